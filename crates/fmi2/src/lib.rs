@@ -1,0 +1,432 @@
+//! Generic FMI 2.0 co-simulation slave layer.
+//!
+//! A model implements [`slave::Slave`] and describes its interface with a
+//! [`variables::ModelInfo`]; [`export_fmi2!`] then emits every FMI 2.0
+//! common and co-simulation C function for it in a `cdylib`. The layer does
+//! the C ABI, argument and state-machine checks, value-reference lookup,
+//! logging ([`logger::Logger`]), FMU-state framing and panic handling;
+//! [`xml`] generates `modelDescription.xml` (and the GUID) and [`package`]
+//! zips the FMU. All `unsafe` code of an FMU lives in this crate and in the
+//! expansion of [`export_fmi2!`].
+//!
+//! ```ignore
+//! // in the cdylib's lib.rs
+//! fmi2::export_fmi2!(my_crate::MyModel);
+//! ```
+
+#![warn(missing_docs)]
+
+pub mod ffi;
+pub mod instance;
+pub mod logger;
+pub mod package;
+pub mod slave;
+pub mod types;
+pub mod variables;
+pub mod xml;
+
+pub use instance::FmiState;
+pub use logger::Logger;
+pub use slave::{Experiment, InstanceContext, Slave, StepOutcome};
+pub use types::Status;
+pub use variables::ModelInfo;
+
+/// Emit every FMI 2.0 common and co-simulation function (`#[no_mangle]
+/// extern "C"`, unprefixed names) for the model type `$model`, which must
+/// implement [`Slave`]. Invoke once per `cdylib`, at the crate root:
+///
+/// ```ignore
+/// fmi2::export_fmi2!(crate::adapter::TetherSlave);
+/// ```
+///
+/// Each function forwards in one line to the generic function of the same
+/// name in [`ffi`].
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        mod __fmi2_exports {
+            #[allow(unused_imports)]
+            use super::*;
+            use ::std::ffi::{c_char, c_int};
+            use $crate::types::{
+                fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate,
+                fmi2Integer, fmi2Real, fmi2String, fmi2ValueReference, Status,
+            };
+            type M = $model;
+
+            /// `fmi2GetTypesPlatform`.
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                $crate::ffi::get_types_platform()
+            }
+            /// `fmi2GetVersion`.
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                $crate::ffi::get_version()
+            }
+            /// `fmi2SetDebugLogging`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                logging_on: fmi2Boolean,
+                n: usize,
+                categories: *const fmi2String,
+            ) -> Status {
+                unsafe { $crate::ffi::set_debug_logging::<M>(c, logging_on, n, categories) }
+            }
+            /// `fmi2Instantiate`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                instance_name: fmi2String,
+                fmu_type: c_int,
+                guid: fmi2String,
+                resource_location: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe {
+                    $crate::ffi::instantiate::<M>(
+                        instance_name,
+                        fmu_type,
+                        guid,
+                        resource_location,
+                        functions,
+                        visible,
+                        logging_on,
+                    )
+                }
+            }
+            /// `fmi2FreeInstance`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { $crate::ffi::free_instance::<M>(c) }
+            }
+            /// `fmi2SetupExperiment`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tolerance_defined: fmi2Boolean,
+                tolerance: fmi2Real,
+                start_time: fmi2Real,
+                stop_time_defined: fmi2Boolean,
+                stop_time: fmi2Real,
+            ) -> Status {
+                unsafe {
+                    $crate::ffi::setup_experiment::<M>(
+                        c,
+                        tolerance_defined,
+                        tolerance,
+                        start_time,
+                        stop_time_defined,
+                        stop_time,
+                    )
+                }
+            }
+            /// `fmi2EnterInitializationMode`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Status {
+                unsafe { $crate::ffi::enter_initialization_mode::<M>(c) }
+            }
+            /// `fmi2ExitInitializationMode`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Status {
+                unsafe { $crate::ffi::exit_initialization_mode::<M>(c) }
+            }
+            /// `fmi2Terminate`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> Status {
+                unsafe { $crate::ffi::terminate::<M>(c) }
+            }
+            /// `fmi2Reset`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Status {
+                unsafe { $crate::ffi::reset::<M>(c) }
+            }
+            /// `fmi2GetReal`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Real,
+            ) -> Status {
+                unsafe { $crate::ffi::get_real::<M>(c, vr, nvr, value) }
+            }
+            /// `fmi2GetInteger`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Integer,
+            ) -> Status {
+                unsafe { $crate::ffi::get_integer::<M>(c, vr, nvr, value) }
+            }
+            /// `fmi2GetBoolean`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Boolean,
+            ) -> Status {
+                unsafe { $crate::ffi::get_boolean::<M>(c, vr, nvr, value) }
+            }
+            /// `fmi2GetString`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2String,
+            ) -> Status {
+                unsafe { $crate::ffi::get_string::<M>(c, vr, nvr, value) }
+            }
+            /// `fmi2SetReal`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Real,
+            ) -> Status {
+                unsafe { $crate::ffi::set_real::<M>(c, vr, nvr, value) }
+            }
+            /// `fmi2SetInteger`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Integer,
+            ) -> Status {
+                unsafe { $crate::ffi::set_integer::<M>(c, vr, nvr, value) }
+            }
+            /// `fmi2SetBoolean`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Boolean,
+            ) -> Status {
+                unsafe { $crate::ffi::set_boolean::<M>(c, vr, nvr, value) }
+            }
+            /// `fmi2SetString`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2String,
+            ) -> Status {
+                unsafe { $crate::ffi::set_string::<M>(c, vr, nvr, value) }
+            }
+            /// `fmi2GetFMUstate`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                state: *mut fmi2FMUstate,
+            ) -> Status {
+                unsafe { $crate::ffi::get_fmu_state::<M>(c, state) }
+            }
+            /// `fmi2SetFMUstate`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+            ) -> Status {
+                unsafe { $crate::ffi::set_fmu_state::<M>(c, state) }
+            }
+            /// `fmi2FreeFMUstate`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                state: *mut fmi2FMUstate,
+            ) -> Status {
+                unsafe { $crate::ffi::free_fmu_state::<M>(c, state) }
+            }
+            /// `fmi2SerializedFMUstateSize`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+                size: *mut usize,
+            ) -> Status {
+                unsafe { $crate::ffi::serialized_fmu_state_size::<M>(c, state, size) }
+            }
+            /// `fmi2SerializeFMUstate`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+                buf: *mut fmi2Byte,
+                size: usize,
+            ) -> Status {
+                unsafe { $crate::ffi::serialize_fmu_state::<M>(c, state, buf, size) }
+            }
+            /// `fmi2DeSerializeFMUstate`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                buf: *const fmi2Byte,
+                size: usize,
+                state: *mut fmi2FMUstate,
+            ) -> Status {
+                unsafe { $crate::ffi::de_serialize_fmu_state::<M>(c, buf, size, state) }
+            }
+            /// `fmi2GetDirectionalDerivative`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                v_unknown_ref: *const fmi2ValueReference,
+                n_unknown: usize,
+                v_known_ref: *const fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const fmi2Real,
+                dv_unknown: *mut fmi2Real,
+            ) -> Status {
+                unsafe {
+                    $crate::ffi::get_directional_derivative::<M>(
+                        c,
+                        v_unknown_ref,
+                        n_unknown,
+                        v_known_ref,
+                        n_known,
+                        dv_known,
+                        dv_unknown,
+                    )
+                }
+            }
+            /// `fmi2SetRealInputDerivatives`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                order: *const fmi2Integer,
+                value: *const fmi2Real,
+            ) -> Status {
+                unsafe { $crate::ffi::set_real_input_derivatives::<M>(c, vr, nvr, order, value) }
+            }
+            /// `fmi2GetRealOutputDerivatives`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                order: *const fmi2Integer,
+                value: *mut fmi2Real,
+            ) -> Status {
+                unsafe { $crate::ffi::get_real_output_derivatives::<M>(c, vr, nvr, order, value) }
+            }
+            /// `fmi2DoStep`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                current_communication_point: fmi2Real,
+                communication_step_size: fmi2Real,
+                no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+            ) -> Status {
+                unsafe {
+                    $crate::ffi::do_step::<M>(
+                        c,
+                        current_communication_point,
+                        communication_step_size,
+                        no_set_fmu_state_prior_to_current_point,
+                    )
+                }
+            }
+            /// `fmi2CancelStep`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> Status {
+                unsafe { $crate::ffi::cancel_step::<M>(c) }
+            }
+            /// `fmi2GetStatus`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                kind: c_int,
+                value: *mut c_int,
+            ) -> Status {
+                unsafe { $crate::ffi::get_status::<M>(c, kind, value) }
+            }
+            /// `fmi2GetRealStatus`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                kind: c_int,
+                value: *mut fmi2Real,
+            ) -> Status {
+                unsafe { $crate::ffi::get_real_status::<M>(c, kind, value) }
+            }
+            /// `fmi2GetIntegerStatus`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                kind: c_int,
+                value: *mut fmi2Integer,
+            ) -> Status {
+                unsafe { $crate::ffi::get_integer_status::<M>(c, kind, value) }
+            }
+            /// `fmi2GetBooleanStatus`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                kind: c_int,
+                value: *mut fmi2Boolean,
+            ) -> Status {
+                unsafe { $crate::ffi::get_boolean_status::<M>(c, kind, value) }
+            }
+            /// `fmi2GetStringStatus`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                kind: c_int,
+                value: *mut fmi2String,
+            ) -> Status {
+                unsafe { $crate::ffi::get_string_status::<M>(c, kind, value) }
+            }
+        }
+    };
+}
+
+/// The names of every function [`export_fmi2!`] emits (for symbol checks).
+pub const EXPORTED_SYMBOLS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];

@@ -1,0 +1,120 @@
+//! The contract between the generic FMI 2.0 co-simulation layer and one model.
+//!
+//! A model implements [`Slave`]; the layer does everything else: the C ABI,
+//! argument and state-machine checks, value-reference lookup, logging,
+//! FMU-state framing (magic, version, GUID, checksum) and panics.
+//! The model never sees a raw pointer.
+
+use crate::logger::Logger;
+use crate::variables::ModelInfo;
+
+/// What the host asked for in `fmi2SetupExperiment`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Experiment {
+    /// `tolerance` when `toleranceDefined` was true.
+    pub tolerance: Option<f64>,
+    /// Start time (s).
+    pub start_time: f64,
+    /// `stopTime` when `stopTimeDefined` was true. Models must not let it
+    /// change their internal step sequence (libcosim and Ecos never pass it).
+    pub stop_time: Option<f64>,
+}
+
+/// Where the instance lives, from `fmi2Instantiate`.
+#[derive(Clone, Debug, Default)]
+pub struct InstanceContext {
+    /// `instanceName` given to `fmi2Instantiate`.
+    pub instance_name: String,
+    /// Resource folder, decoded from the `fmuResourceLocation` URI; `None`
+    /// when the host passed NULL or an empty string.
+    pub resource_dir: Option<std::path::PathBuf>,
+}
+
+/// Result of one communication step.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepOutcome {
+    /// The step reached `current_time + step`.
+    Complete,
+    /// The step could not be completed; the model stopped at
+    /// `last_successful_time` (s), which it must be able to report. The layer
+    /// returns fmi2Discard with Terminated set.
+    Discard {
+        /// End of the part of the step that was completed (s).
+        last_successful_time: f64,
+        /// Why the step could not be completed (logged by the layer).
+        message: String,
+    },
+    /// The instance is unusable; fmi2Error.
+    Error(String),
+}
+
+/// One model behind the FMI 2.0 co-simulation ABI.
+///
+/// The layer guarantees before each call: the value reference exists and has
+/// the type of the call; the call is legal in the current state; a set is
+/// legal for the variable's causality and variability in that state.
+/// The model checks the *value* (NaN, range) and answers with a message that
+/// names the variable, the value and the allowed range.
+pub trait Slave: Sized + Send + 'static {
+    /// The interface: identifiers, units, types, variables, log categories,
+    /// default experiment. Must be deterministic: the GUID is a hash of the
+    /// modelDescription.xml generated from it.
+    fn model_info() -> ModelInfo;
+
+    /// A new instance holding every start value.
+    fn instantiate(ctx: &InstanceContext) -> Self;
+
+    /// `fmi2SetupExperiment`.
+    fn setup_experiment(&mut self, experiment: Experiment);
+
+    /// `fmi2EnterInitializationMode`.
+    fn enter_initialization_mode(&mut self, log: &Logger) -> Result<(), String> {
+        let _ = log;
+        Ok(())
+    }
+
+    /// `fmi2ExitInitializationMode`: validate every parameter and build the
+    /// initial state. An `Err` message names the variable, its value and the
+    /// allowed range.
+    fn exit_initialization_mode(&mut self, log: &Logger) -> Result<(), String>;
+
+    /// Value getters; `vr` is known to be a variable of that type.
+    fn get_real(&mut self, vr: u32) -> Result<f64, String>;
+    /// Integer and Enumeration getter.
+    fn get_integer(&mut self, vr: u32) -> Result<i32, String>;
+    /// Boolean getter.
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, String>;
+    /// String getter; the default knows no String variable.
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        Err(format!("no String variable with value reference {vr}"))
+    }
+
+    /// Value setters; `vr` is known to be settable now. Enumerations go
+    /// through the Integer calls.
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
+    /// Integer and Enumeration setter.
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String>;
+    /// Boolean setter.
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String>;
+    /// String setter; the default knows no String variable.
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
+        let _ = value;
+        Err(format!("no String variable with value reference {vr}"))
+    }
+
+    /// `fmi2DoStep` from `current_time` (s) over `step` (s > 0).
+    fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> StepOutcome;
+
+    /// `fmi2Terminate`.
+    fn terminate(&mut self) {}
+
+    /// The complete model state as bytes: parameters, inputs, time, physics
+    /// and solver state. Restoring it and continuing must reproduce the
+    /// original continuation bit for bit. The layer adds magic, version, GUID
+    /// and checksum around it.
+    fn save_state(&self, out: &mut Vec<u8>);
+
+    /// Restore from bytes written by `save_state` of the same model version.
+    /// Must reject anything malformed with a message, never panic.
+    fn load_state(&mut self, bytes: &[u8]) -> Result<(), String>;
+}

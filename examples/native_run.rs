@@ -1,0 +1,81 @@
+//! Run a scenario directly on the model (no FMI), printing outputs and
+//! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H]`.
+
+use std::time::Instant;
+use tether_fmu::model::params::{Kind, Value};
+use tether_fmu::model::{Params, Simulation};
+
+fn main() {
+    let mut params = Params::default();
+    let mut stop = 5431.0;
+    let mut dt = 10.0;
+    let mut rate = 0.0;
+    let mut every = 50usize;
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut i = 0;
+    while i < args.len() {
+        match args[i].as_str() {
+            "--stop" => {
+                stop = args[i + 1].parse().expect("stop");
+                i += 2;
+                continue;
+            }
+            "--dt" => {
+                dt = args[i + 1].parse().expect("dt");
+                i += 2;
+                continue;
+            }
+            "--rate" => {
+                rate = args[i + 1].parse().expect("rate");
+                i += 2;
+                continue;
+            }
+            "--every" => {
+                every = args[i + 1].parse().expect("every");
+                i += 2;
+                continue;
+            }
+            _ => {}
+        }
+        let (name, value) = args[i].split_once('=').expect("name=value");
+        let spec = Params::spec(name).unwrap_or_else(|| panic!("unknown parameter {name}"));
+        let v = match spec.kind {
+            Kind::Real => Value::Real(value.parse().expect("real")),
+            Kind::Integer => Value::Integer(value.parse().expect("int")),
+            Kind::Enumeration(_) => Value::Enumeration(value.parse().expect("enum")),
+            Kind::Boolean => Value::Boolean(value == "true" || value == "1"),
+        };
+        (spec.set)(&mut params, v);
+        i += 1;
+    }
+    let t0 = Instant::now();
+    let mut sim = Simulation::new(&params, 0.0, rate, params.solver_rel_tol)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let mut k = 0usize;
+    let print = |sim: &Simulation| {
+        let o = sim.outputs();
+        println!(
+            "t={:9.1} TA={:9.4} TB={:9.4} elong={:8.4} pitch={:8.4}deg roll={:8.4}deg L={:9.2} E={:.9e} M={:.12e} seg={} steps={} rej={}",
+            sim.t, o.tension_a, o.tension_b, o.elongation, o.pitch.to_degrees(), o.roll.to_degrees(),
+            o.length_unstretched, o.energy_total, o.mass_total, o.segments, sim.stats.steps, sim.stats.rejected
+        );
+    };
+    print(&sim);
+    while sim.t < stop - 1e-9 {
+        let t_next = (sim.t + dt).min(stop);
+        if let Err(e) = sim.advance(t_next) {
+            println!("FAILED: {e:?}");
+            break;
+        }
+        k += 1;
+        if k % every == 0 {
+            print(&sim);
+        }
+    }
+    print(&sim);
+    println!(
+        "wall {:.3} s, stats {:?}",
+        t0.elapsed().as_secs_f64(),
+        sim.stats
+    );
+}

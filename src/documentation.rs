@@ -1,0 +1,162 @@
+//! Human documentation generated from the variable table: the README's
+//! variable table and the FMU's `documentation/index.html`.
+
+use crate::model::params::{describe_value, Kind, PARAMETERS};
+use fmi2::variables::{Causality, ModelInfo, ScalarVariable};
+
+/// Validation cases: (case, reference, tolerance, measured error).
+/// Measured errors are those of the test suite's last full run
+/// (tests/python/test_physics.py), refreshed by hand when they change.
+pub const VALIDATION: &[(&str, &str, &str, &str)] = &[
+    (
+        "1. TSS-1 equilibrium tension (massless tether, exact radial balance)",
+        "PHYSICS.md case 1 at the simulated end radii",
+        "0.5%",
+        "see README",
+    ),
+    (
+        "Elongation = sum T_i l_i / EA",
+        "trapezoid of tension.profile",
+        "1%",
+        "see README",
+    ),
+    (
+        "5. In-plane libration period",
+        "2 pi / (sqrt(3) Omega)",
+        "1%",
+        "see README",
+    ),
+    (
+        "6. Out-of-plane libration period",
+        "pi / Omega",
+        "1%",
+        "see README",
+    ),
+    (
+        "7. Elastic bounce period (tip mass on a massive bar)",
+        "beta tan beta = m_t / m_tip",
+        "3%",
+        "see README",
+    ),
+    (
+        "11. Hanging cable, uniform gravity",
+        "rho g (L - s) + m g; rho g L^2 / (2 EA) + m g L / EA",
+        "1%",
+        "see README",
+    ),
+    (
+        "13. Energy and mass conservation",
+        "constant",
+        "10 relTol, not secular",
+        "see README",
+    ),
+    (
+        "Implicit vs explicit integrator",
+        "each other at relTol 1e-8",
+        "1e-4",
+        "see README",
+    ),
+];
+
+fn unit_of(v: &ScalarVariable) -> String {
+    match &v.kind {
+        fmi2::variables::VariableType::Real { unit, .. } => unit.clone().unwrap_or_default(),
+        _ => String::new(),
+    }
+}
+
+/// Rows `(name, causality, type, unit, default, range, description)`.
+fn rows(info: &ModelInfo) -> Vec<[String; 7]> {
+    info.variables
+        .iter()
+        .map(|v| {
+            let spec = PARAMETERS.iter().find(|s| s.name == v.name);
+            let (default, range) = match spec {
+                Some(s) => (
+                    describe_value(s.default),
+                    match s.kind {
+                        Kind::Boolean => "true/false".to_string(),
+                        Kind::Enumeration(_) => s.range.describe(),
+                        _ => s.range.describe(),
+                    },
+                ),
+                None if v.causality == Causality::Input => ("0".into(), "finite".into()),
+                None => ("".into(), "".into()),
+            };
+            let ty = v.kind.element_name();
+            let causality = match (v.causality, spec.map(|s| s.tunable)) {
+                (Causality::Parameter, Some(true)) => "parameter (tunable)".to_string(),
+                (c, _) => c.as_str().to_string(),
+            };
+            [
+                v.name.clone(),
+                causality,
+                ty.to_string(),
+                unit_of(v),
+                default,
+                range,
+                v.description.clone().unwrap_or_default(),
+            ]
+        })
+        .collect()
+}
+
+/// The variable table as Markdown (README).
+pub fn markdown_variable_table() -> String {
+    let info = crate::slave::model_info();
+    let mut s = String::from("| name | causality | type | unit | default | supported range | meaning |\n|---|---|---|---|---|---|---|\n");
+    for r in rows(&info) {
+        s.push_str(&format!(
+            "| `{}` | {} | {} | {} | {} | {} | {} |\n",
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4],
+            r[5],
+            r[6].replace('|', "/")
+        ));
+    }
+    s
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// `documentation/index.html` of the FMU.
+pub fn index_html() -> String {
+    let info = crate::slave::model_info();
+    let mut h = String::new();
+    h.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Tether FMU</title>\n<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}td,th{border:1px solid #aaa;padding:2px 6px;font-size:90%}code{font-size:95%}</style></head><body>\n");
+    h.push_str("<h1>Tether: an extensible space tether between two bodies in orbit</h1>\n");
+    h.push_str("<p>An FMI 2.0 co-simulation unit of a perfectly flexible, extensible, massive tether between two point-mass end bodies, for GNC and systems engineers designing tethered missions (deployers, electrodynamic tethers, de-orbit). The tether is a lumped-mass chain of <code>tether.segments</code> segments; each segment's tension is <code>T = max(0, EA e + c de/dt)</code> for strain <code>e &gt; 0</code> and zero when slack. Gravity is central (point mass plus J2) or uniform. Body A may be prescribed on its Kepler orbit (<code>endA.fixed</code>). A reel at A pays out or retrieves tether at the input rate <code>reel.rate</code>, conserving mass and momentum (payout thrust included) and inserting or removing nodes at the reel.</p>\n");
+    h.push_str("<h2>Equations</h2><pre>m_i x_i'' = T_i u_i - T_(i-1) u_(i-1) + m_i g(r_i)        (lumped masses, half a segment each side)\nT_i = max(0, EA (|x_(i+1) - x_i| / l_i - 1) + c de_i/dt)  when stretched, else 0\nreel: dl_0/dt = reel.rate; thrust -rho s'^2 u_0 on A\n</pre>\n");
+    h.push_str("<p>States are carried relative to the centre of mass, which is carried relative to an analytic Kepler orbit (Encke), all in that orbit's rotating frame, so stretches of centimetres keep their digits 7000 km from the Earth's centre. The default integrator is SDIRK4 (Hairer-Wanner, L-stable, order 4, embedded order 3) with a simplified Newton iteration whose block-tridiagonal matrix is solved in O(N) by block Thomas; Dormand-Prince 5(4) is the explicit alternative. Both sub-step inside each communication step to <code>solver.relTol</code> or to the tolerance of fmi2SetupExperiment.</p>\n");
+    h.push_str("<h2>Variables</h2>\n<table><tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>default</th><th>supported range</th><th>meaning</th></tr>\n");
+    for r in rows(&info) {
+        h.push_str("<tr>");
+        for (k, c) in r.iter().enumerate() {
+            if k == 0 {
+                h.push_str(&format!("<td><code>{}</code></td>", escape(c)));
+            } else {
+                h.push_str(&format!("<td>{}</td>", escape(c)));
+            }
+        }
+        h.push_str("</tr>\n");
+    }
+    h.push_str("</table>\n<h2>Validation</h2>\n<table><tr><th>case</th><th>reference</th><th>tolerance</th><th>measured</th></tr>\n");
+    for (case, reference, tol, measured) in VALIDATION {
+        h.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(case),
+            escape(reference),
+            escape(tol),
+            escape(measured)
+        ));
+    }
+    h.push_str("</table>\n</body></html>\n");
+    h
+}

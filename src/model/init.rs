@@ -1,0 +1,266 @@
+//! The initial state (INTERFACE.md, "Frames"): the centre of mass (A when
+//! fixed) on the orbit of the `orbit.*` elements, the tether straight at
+//! `init.pitch` / `init.roll` from the local vertical, the whole system
+//! turning rigidly with the orbital frame plus the initial libration rates,
+//! and each segment at the stretch of the relative equilibrium on the local
+//! vertical (quiet start) or unstretched.
+//!
+//! When the reel is already paying out at t = 0 (`reel.rate` set before
+//! initialisation), the deployed tether and B start moving away from A at
+//! the payout speed, as in steady deployment; otherwise the start would be
+//! an impulsive jerk of the reel.
+
+use super::gravity::Gravity;
+use super::orbit::{Elements, KeplerOrbit};
+use super::params::{GravityModel, Params};
+use super::system::{Reference, TetherSystem};
+use super::tether::Material;
+use crate::solver::Vec3;
+
+/// The orbital frame at the reference point: radial, along-track and normal
+/// unit vectors (ground frame: z, x, y) and the frame's angular velocity.
+#[derive(Clone, Copy, Debug)]
+pub struct OrbitalFrame {
+    pub radial: Vec3,
+    pub along_track: Vec3,
+    pub normal: Vec3,
+    /// Angular velocity of the frame (rad/s).
+    pub omega: Vec3,
+}
+
+impl OrbitalFrame {
+    /// The frame of a body at `r` (m) moving at `v` (m/s) around the origin.
+    pub fn of_orbit(r: &Vec3, v: &Vec3) -> Self {
+        let h = r.cross(v);
+        let radial = r.normalize();
+        let normal = h.normalize();
+        Self {
+            radial,
+            along_track: normal.cross(&radial),
+            normal,
+            omega: h / r.norm_squared(),
+        }
+    }
+
+    /// The ground frame of uniform gravity: "radial" is up (z), "along-track"
+    /// is x, "normal" is y.
+    pub fn ground() -> Self {
+        Self {
+            radial: Vec3::z(),
+            along_track: Vec3::x(),
+            normal: Vec3::y(),
+            omega: Vec3::zeros(),
+        }
+    }
+
+    /// Unit vector at pitch `theta` and roll `phi` from the radial direction
+    /// (PHYSICS.md section 4), and its derivatives with respect to both.
+    pub fn direction(&self, theta: f64, phi: f64) -> (Vec3, Vec3, Vec3) {
+        let (st, ct) = theta.sin_cos();
+        let (sp, cp) = phi.sin_cos();
+        let u = self.radial * (cp * ct) + self.along_track * (cp * st) + self.normal * sp;
+        let du_dtheta = (self.along_track * ct - self.radial * st) * cp;
+        let du_dphi = self.normal * cp - (self.radial * ct + self.along_track * st) * sp;
+        (u, du_dtheta, du_dphi)
+    }
+}
+
+/// The initial system, positions and velocities.
+pub struct InitialState {
+    pub system: TetherSystem,
+    pub q: Vec<Vec3>,
+    pub p: Vec<Vec3>,
+}
+
+/// Build the initial state at time `t0` (s) with the reel paying out at
+/// `reel_rate` (m/s). Parameters must already be valid.
+pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<InitialState, String> {
+    let n = params.tether_segments as usize;
+    let l = params.tether_length / n as f64;
+    let (gravity, reference, frame, r_ref, omega_ref) = match params.gravity_model {
+        GravityModel::Central => {
+            let el = Elements {
+                perigee_radius: params.planet_radius + params.orbit_altitude,
+                eccentricity: params.orbit_eccentricity,
+                inclination: params.orbit_inclination,
+                raan: params.orbit_raan,
+                arg_perigee: params.orbit_arg_perigee,
+                true_anomaly: params.orbit_true_anomaly,
+            };
+            let orbit = KeplerOrbit::from_elements(params.planet_mu, &el, t0);
+            let gravity = Gravity::Central {
+                mu: params.planet_mu,
+                radius: params.planet_radius,
+                j2: params.planet_j2,
+            };
+            let omega = (params.planet_mu / orbit.semi_major_axis().powi(3)).sqrt();
+            (
+                gravity,
+                Reference::Kepler(orbit),
+                OrbitalFrame::of_orbit(&orbit.r0, &orbit.v0),
+                orbit.r0,
+                omega,
+            )
+        }
+        GravityModel::Uniform => {
+            let omega = (params.gravity_g / params.tether_length).sqrt().max(1e-6);
+            (
+                Gravity::Uniform {
+                    g: params.gravity_g,
+                },
+                Reference::Fixed,
+                OrbitalFrame::ground(),
+                Vec3::zeros(),
+                omega,
+            )
+        }
+    };
+    let system = TetherSystem {
+        gravity,
+        material: Material {
+            ea: params.tether_ea,
+            damping: params.tether_damping,
+        },
+        density: params.tether_linear_density,
+        mass_b: params.end_b_mass,
+        mass_a_body: params.end_a_mass,
+        seg_len: vec![l; n],
+        reference,
+        a_prescribed: params.end_a_fixed,
+        t_ref: t0,
+        reel_rate,
+        omega_ref,
+        length_scale: params.tether_length,
+    };
+    let mut masses = vec![0.0; n + 2];
+    system.node_masses(t0, &mut masses);
+    let sign = if params.init_deploy_up { 1.0 } else { -1.0 };
+    let strains = if params.init_equilibrium_stretch {
+        equilibrium_strains(params, &system, &masses, &r_ref, &frame, sign)
+    } else {
+        vec![0.0; n]
+    };
+    // Distance of each node from A along the line (m).
+    let mut s_node = vec![0.0; n + 2];
+    for k in 0..n {
+        s_node[k + 2] = s_node[k + 1] + l * (1.0 + strains[k]);
+    }
+    let pivot = if params.end_a_fixed {
+        0.0
+    } else {
+        let total: f64 = masses[1..].iter().sum();
+        (1..n + 2).map(|i| masses[i] * s_node[i]).sum::<f64>() / total
+    };
+    let (u, du_dtheta, du_dphi) = frame.direction(params.init_pitch, params.init_roll);
+    let line = u * sign;
+    let libration_velocity = du_dtheta * params.init_pitch_rate + du_dphi * params.init_roll_rate;
+    let mut q = vec![Vec3::zeros(); n + 2];
+    let mut p = vec![Vec3::zeros(); n + 2];
+    for i in 1..n + 2 {
+        let sigma = s_node[i] - pivot;
+        q[i] = line * sigma;
+        p[i] = frame.omega.cross(&q[i]) + libration_velocity * (sign * sigma);
+        if i >= 2 {
+            p[i] += line * (reel_rate * (1.0 + strains[0]));
+        }
+    }
+    // To components and rates in the reference's rotating frame.
+    let f = system.reference.frame_at(t0);
+    for (x, v) in q.iter_mut().zip(p.iter_mut()) {
+        (*x, *v) = f.from_inertial(x, v);
+    }
+    if params.end_a_fixed {
+        p[1] = Vec3::zeros();
+    } else {
+        system.recentre(t0, &mut q, &mut p);
+        q[0] = Vec3::zeros();
+        p[0] = Vec3::zeros();
+    }
+    if let Gravity::Central { .. } = system.gravity {
+        for (i, x) in q.iter().enumerate().skip(1) {
+            let r = (f.k + x).norm();
+            if r <= params.planet_radius {
+                return Err(format!(
+                    "the initial tether reaches below the planet surface: node {i} at radius {r:e} m < planet.radius = {:e} m; allowed: orbit.altitude and tether.length such that the whole tether is above the surface",
+                    params.planet_radius
+                ));
+            }
+        }
+    }
+    Ok(InitialState { system, q, p })
+}
+
+/// Strains of the relative equilibrium on the local vertical: the tension
+/// of each segment balances gravity, the centrifugal force of the rotating
+/// frame and the tension of the next one, summed from B inwards. For a free
+/// system in central gravity the rotation rate is the one at which the net
+/// force vanishes (PHYSICS.md case 1); for a prescribed A it is A's orbital
+/// rate. The stretch changes the positions, so this is iterated (strains are
+/// small, three passes converge to rounding for any realistic tether).
+fn equilibrium_strains(
+    params: &Params,
+    system: &TetherSystem,
+    masses: &[f64],
+    r_ref: &Vec3,
+    frame: &OrbitalFrame,
+    sign: f64,
+) -> Vec<f64> {
+    let n = system.segments();
+    let l = system.seg_len[0];
+    let mut strains = vec![0.0; n];
+    let line = frame.radial * sign;
+    for _ in 0..4 {
+        let mut s_node = vec![0.0; n + 2];
+        for k in 0..n {
+            s_node[k + 2] = s_node[k + 1] + l * (1.0 + strains[k]);
+        }
+        let pivot = if params.end_a_fixed {
+            0.0
+        } else {
+            let total: f64 = masses[1..].iter().sum();
+            (1..n + 2).map(|i| masses[i] * s_node[i]).sum::<f64>() / total
+        };
+        let positions: Vec<Vec3> = (0..n + 2)
+            .map(|i| r_ref + line * (s_node[i] - pivot))
+            .collect();
+        // Specific force along the line at each node (m/s^2), pointing away from A.
+        let along = |omega2: f64, i: usize| -> f64 {
+            let g = system.gravity.acceleration(&positions[i]);
+            let centrifugal = match system.gravity {
+                Gravity::Central { .. } => positions[i] * omega2,
+                Gravity::Uniform { .. } => Vec3::zeros(),
+            };
+            (g + centrifugal).dot(&line)
+        };
+        let omega2 = match system.gravity {
+            Gravity::Central { .. } if !params.end_a_fixed => {
+                // Net radial force zero: sum m (omega^2 r + g_r) = 0.
+                let num: f64 = (1..n + 2)
+                    .map(|i| {
+                        masses[i]
+                            * system
+                                .gravity
+                                .acceleration(&positions[i])
+                                .dot(&frame.radial)
+                    })
+                    .sum();
+                let den: f64 = (1..n + 2)
+                    .map(|i| masses[i] * positions[i].dot(&frame.radial))
+                    .sum();
+                -num / den
+            }
+            Gravity::Central { .. } => frame.omega.norm_squared(),
+            Gravity::Uniform { .. } => 0.0,
+        };
+        let free_fall = matches!(system.gravity, Gravity::Uniform { .. }) && !params.end_a_fixed;
+        let mut tension = 0.0;
+        for s in (0..n).rev() {
+            // Segment s holds node s+2 and everything beyond it.
+            if !free_fall {
+                tension += masses[s + 2] * along(omega2, s + 2);
+            }
+            strains[s] = tension.max(0.0) / params.tether_ea;
+        }
+    }
+    strains
+}

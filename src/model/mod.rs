@@ -1,0 +1,25 @@
+//! The physics of the tether system, knowing nothing of FMI.
+//!
+//! - [`params`]: parameters with units, defaults and supported ranges;
+//! - [`gravity`]: central (with J2) and uniform gravity;
+//! - [`orbit`]: Kepler orbits, the reference trajectory of the state;
+//! - [`tether`]: the tension law of a segment;
+//! - [`system`]: the lumped-mass equations of motion;
+//! - [`init`]: the initial state;
+//! - [`reel`]: node insertion and removal at the reel;
+//! - [`outputs`]: derived quantities;
+//! - [`simulation`]: one run, its integration loop and saved state.
+
+pub mod gravity;
+pub mod init;
+pub mod orbit;
+pub mod outputs;
+pub mod params;
+pub mod reel;
+pub mod simulation;
+pub mod snapshot;
+pub mod system;
+pub mod tether;
+
+pub use params::Params;
+pub use simulation::Simulation;

@@ -1,0 +1,178 @@
+//! Derived quantities: tensions, lengths, libration angles, energy
+//! (PHYSICS.md section 4, INTERFACE.md outputs).
+
+use super::gravity::Gravity;
+use super::init::OrbitalFrame;
+use super::system::TetherSystem;
+use crate::solver::Vec3;
+
+/// Number of points of `tension.profile`.
+pub const PROFILE_POINTS: usize = 11;
+
+/// Everything the FMU reports at a communication point.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// Tension of the segment at A / at B, damping included (N).
+    pub tension_a: f64,
+    pub tension_b: f64,
+    /// Largest segment tension (N).
+    pub tension_max: f64,
+    /// Tension at 0, 10%, ..., 100% of the unstretched arc length from A (N).
+    pub tension_profile: [f64; PROFILE_POINTS],
+    /// Stretched minus unstretched length (m).
+    pub elongation: f64,
+    /// Largest segment strain (1).
+    pub strain_max: f64,
+    /// Deployed unstretched length (m).
+    pub length_unstretched: f64,
+    /// Arc length of the polyline (m).
+    pub length_stretched: f64,
+    /// Straight-line distance between A and B (m).
+    pub distance: f64,
+    /// In-plane and out-of-plane libration (rad).
+    pub pitch: f64,
+    pub roll: f64,
+    /// Altitude of the centre of mass (m): above the sphere of
+    /// `planet.radius` (central) or z (uniform).
+    pub cm_altitude: f64,
+    /// Kinetic + gravitational + elastic energy (J).
+    pub energy_total: f64,
+    /// Total mass (kg).
+    pub mass_total: f64,
+    /// Current number of segments.
+    pub segments: i32,
+    /// Some segment carries zero tension.
+    pub slack: bool,
+    /// Absolute positions (m) and velocities (m/s) of A and B (ECI or ground).
+    pub pos_a: Vec3,
+    pub pos_b: Vec3,
+    pub vel_a: Vec3,
+    pub vel_b: Vec3,
+    /// B relative to A in the CM orbital frame (m): radial, along-track, normal.
+    pub relative: Vec3,
+}
+
+/// Compute the outputs at time `t` (s) from the state `(q, p)`.
+pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[Vec3]) -> Outputs {
+    let n = sys.segments();
+    let mut m = vec![0.0; n + 2];
+    sys.node_masses(t, &mut m);
+    let f = sys.reference.frame_at(t);
+    // Absolute positions and velocities of every node.
+    let absolute: Vec<(Vec3, Vec3)> = (1..=n + 1)
+        .map(|i| f.to_inertial(&(q[0] + q[i]), &(p[0] + p[i])))
+        .collect();
+    let mut out = Outputs {
+        segments: n as i32,
+        ..Default::default()
+    };
+
+    // Segments: tension, strain, lengths, energy.
+    let mut tensions = Vec::with_capacity(n);
+    let mut mid_arc = Vec::with_capacity(n);
+    let mut arc = 0.0;
+    let mut elastic = 0.0;
+    out.strain_max = f64::NEG_INFINITY;
+    for s in 0..n {
+        let (i, j) = (s + 1, s + 2);
+        let l = sys.segment_length(s, t);
+        let l_dot = if s == 0 { sys.reel_rate } else { 0.0 };
+        let seg = sys
+            .material
+            .segment(&(q[j] - q[i]), &(p[j] - p[i]), l, l_dot);
+        tensions.push(seg.tension);
+        mid_arc.push(arc + 0.5 * l);
+        arc += l;
+        out.length_stretched += seg.length;
+        out.strain_max = out.strain_max.max(seg.strain);
+        out.tension_max = out.tension_max.max(seg.tension);
+        out.slack |= seg.tension <= 0.0;
+        elastic += sys.material.strain_energy(seg.strain, l);
+    }
+    out.length_unstretched = arc;
+    out.elongation = out.length_stretched - arc;
+    out.tension_a = tensions[0];
+    out.tension_b = tensions[n - 1];
+    for (k_pt, value) in out.tension_profile.iter_mut().enumerate() {
+        let s = arc * k_pt as f64 / (PROFILE_POINTS - 1) as f64;
+        *value = interpolate(&mid_arc, &tensions, s);
+    }
+    out.tension_profile[0] = out.tension_a;
+    out.tension_profile[PROFILE_POINTS - 1] = out.tension_b;
+
+    // Bodies and the centre of mass.
+    let total: f64 = m[1..].iter().sum();
+    let mut cm = Vec3::zeros();
+    let mut cm_v = Vec3::zeros();
+    let mut kinetic = 0.0;
+    let mut potential = 0.0;
+    for i in 1..=n + 1 {
+        let (r, v) = absolute[i - 1];
+        cm += (q[0] + q[i]) * m[i];
+        cm_v += (p[0] + p[i]) * m[i];
+        kinetic += 0.5 * m[i] * v.norm_squared();
+        potential += m[i] * sys.gravity.potential(&r);
+    }
+    let (cm_abs, cm_vel) = f.to_inertial(&(cm / total), &(cm_v / total));
+    out.mass_total = total;
+    out.energy_total = kinetic + potential + elastic;
+    (out.pos_a, out.vel_a) = absolute[0];
+    (out.pos_b, out.vel_b) = absolute[n];
+
+    let frame = match sys.gravity {
+        Gravity::Central { .. } => {
+            out.cm_altitude = cm_abs.norm() - planet_radius;
+            OrbitalFrame::of_orbit(&cm_abs, &cm_vel)
+        }
+        Gravity::Uniform { .. } => {
+            out.cm_altitude = cm_abs.z;
+            OrbitalFrame::ground()
+        }
+    };
+    let ab = out.pos_b - out.pos_a;
+    out.distance = ab.norm();
+    out.relative = Vec3::new(
+        ab.dot(&frame.radial),
+        ab.dot(&frame.along_track),
+        ab.dot(&frame.normal),
+    );
+    if out.distance > 0.0 {
+        let mut u = ab / out.distance;
+        if u.dot(&frame.radial) < 0.0 {
+            u = -u;
+        }
+        out.pitch = u.dot(&frame.along_track).atan2(u.dot(&frame.radial));
+        out.roll = u.dot(&frame.normal).clamp(-1.0, 1.0).asin();
+    }
+    out
+}
+
+/// Piecewise-linear interpolation through `(xs, ys)`, constant beyond the ends.
+fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    if x <= xs[0] {
+        return ys[0];
+    }
+    let last = xs.len() - 1;
+    if x >= xs[last] {
+        return ys[last];
+    }
+    let i = xs.partition_point(|&xi| xi <= x).clamp(1, last);
+    let (x0, x1) = (xs[i - 1], xs[i]);
+    let w = (x - x0) / (x1 - x0);
+    ys[i - 1] * (1.0 - w) + ys[i] * w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::interpolate;
+
+    #[test]
+    fn interpolation_is_linear_between_midpoints_and_flat_outside() {
+        let xs = [0.5, 1.5, 2.5];
+        let ys = [10.0, 20.0, 40.0];
+        assert_eq!(interpolate(&xs, &ys, 0.0), 10.0);
+        assert_eq!(interpolate(&xs, &ys, 1.0), 15.0);
+        assert_eq!(interpolate(&xs, &ys, 2.0), 30.0);
+        assert_eq!(interpolate(&xs, &ys, 3.0), 40.0);
+    }
+}

@@ -1,0 +1,476 @@
+//! Model parameters: one table gives each parameter's name, unit, default,
+//! supported range and meaning. The FMI variable table, the validation at
+//! initialisation and the documentation are all generated from it.
+
+use std::f64::consts::FRAC_PI_2;
+
+/// Gravity field model (`gravity.model`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GravityModel {
+    /// Point-mass Earth `mu / r^2`, plus J2 when `planet.J2` is not zero.
+    Central = 1,
+    /// Constant `g` along -z of a ground frame.
+    Uniform = 2,
+}
+
+/// Integrator (`solver.method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolverMethod {
+    /// SDIRK4, L-stable, block-tridiagonal Newton.
+    Implicit = 1,
+    /// Dormand-Prince 5(4).
+    Explicit = 2,
+}
+
+/// All parameters, in SI units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Params {
+    /// Gravitational parameter (m^3/s^2).
+    pub planet_mu: f64,
+    /// Equatorial radius (m).
+    pub planet_radius: f64,
+    /// Oblateness coefficient (1).
+    pub planet_j2: f64,
+    /// Planet rotation rate (rad/s).
+    pub planet_rotation_rate: f64,
+    pub gravity_model: GravityModel,
+    /// Uniform gravity (m/s^2).
+    pub gravity_g: f64,
+    /// Perigee altitude of the CM's (A's when fixed) orbit (m).
+    pub orbit_altitude: f64,
+    pub orbit_eccentricity: f64,
+    /// Inclination (rad).
+    pub orbit_inclination: f64,
+    /// Right ascension of the ascending node (rad).
+    pub orbit_raan: f64,
+    /// Argument of perigee (rad).
+    pub orbit_arg_perigee: f64,
+    /// True anomaly at t = 0 (rad).
+    pub orbit_true_anomaly: f64,
+    /// Mass of A at t = 0, including tether on its reel (kg).
+    pub end_a_mass: f64,
+    /// Mass of B (kg).
+    pub end_b_mass: f64,
+    /// A follows its unperturbed path.
+    pub end_a_fixed: bool,
+    /// Deployed unstretched length at t = 0 (m).
+    pub tether_length: f64,
+    /// Axial stiffness (N).
+    pub tether_ea: f64,
+    /// Mass per unstretched length (kg/m).
+    pub tether_linear_density: f64,
+    /// Kelvin-Voigt coefficient (N s).
+    pub tether_damping: f64,
+    /// Segments at t = 0.
+    pub tether_segments: i32,
+    /// Initial in-plane libration angle (rad).
+    pub init_pitch: f64,
+    /// Initial out-of-plane libration angle (rad).
+    pub init_roll: f64,
+    /// Initial pitch rate relative to the orbital frame (rad/s).
+    pub init_pitch_rate: f64,
+    /// Initial roll rate relative to the orbital frame (rad/s).
+    pub init_roll_rate: f64,
+    pub init_deploy_up: bool,
+    pub init_equilibrium_stretch: bool,
+    pub solver_method: SolverMethod,
+    /// Relative tolerance (1); tunable.
+    pub solver_rel_tol: f64,
+    /// Retrieval stops at this deployed length (m).
+    pub reel_min_length: f64,
+    /// Unstretched length of the segments inserted at the reel (m); 0 means
+    /// `tether.length / tether.segments`.
+    pub reel_segment_length: f64,
+}
+
+/// Value of a parameter, by FMI type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    /// An enumeration item (the FMI Integer representation).
+    Enumeration(i32),
+}
+
+/// The FMI type of a parameter, for the variable table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    /// With the name of its enumeration type.
+    Enumeration(&'static str),
+}
+
+/// The supported range of a numeric parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    pub min: f64,
+    pub max: f64,
+    /// `min` itself is excluded.
+    pub min_open: bool,
+    /// `max` itself is excluded.
+    pub max_open: bool,
+}
+
+impl Range {
+    const fn closed(min: f64, max: f64) -> Self {
+        Self {
+            min,
+            max,
+            min_open: false,
+            max_open: false,
+        }
+    }
+    const fn positive(max: f64) -> Self {
+        Self {
+            min: 0.0,
+            max,
+            min_open: true,
+            max_open: false,
+        }
+    }
+    const fn non_negative(max: f64) -> Self {
+        Self::closed(0.0, max)
+    }
+
+    /// True when `x` is finite and inside the range.
+    pub fn contains(&self, x: f64) -> bool {
+        let lo = if self.min_open {
+            x > self.min
+        } else {
+            x >= self.min
+        };
+        let hi = if self.max_open {
+            x < self.max
+        } else {
+            x <= self.max
+        };
+        x.is_finite() && lo && hi
+    }
+
+    /// Interval notation, e.g. `(0, 1e+12]`.
+    pub fn describe(&self) -> String {
+        format!(
+            "{}{}, {}{}",
+            if self.min_open { '(' } else { '[' },
+            fmt_num(self.min),
+            fmt_num(self.max),
+            if self.max_open { ')' } else { ']' }
+        )
+    }
+}
+
+/// Short human formatting of a bound.
+fn fmt_num(x: f64) -> String {
+    if x == x.trunc() && x.abs() < 1e6 {
+        format!("{x:.0}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// One row of the parameter table.
+pub struct ParamSpec {
+    /// FMI name (structured convention).
+    pub name: &'static str,
+    pub kind: Kind,
+    /// Unit name, declared in the unit definitions ("" for none).
+    pub unit: &'static str,
+    pub default: Value,
+    /// Supported range (numeric kinds; booleans ignore it).
+    pub range: Range,
+    /// Settable at communication points.
+    pub tunable: bool,
+    pub description: &'static str,
+    pub get: fn(&Params) -> Value,
+    pub set: fn(&mut Params, Value),
+}
+
+fn real(v: Value) -> f64 {
+    match v {
+        Value::Real(x) => x,
+        Value::Integer(i) | Value::Enumeration(i) => i as f64,
+        Value::Boolean(b) => f64::from(u8::from(b)),
+    }
+}
+fn int(v: Value) -> i32 {
+    match v {
+        Value::Integer(i) | Value::Enumeration(i) => i,
+        Value::Real(x) => x as i32,
+        Value::Boolean(b) => i32::from(b),
+    }
+}
+fn boolean(v: Value) -> bool {
+    match v {
+        Value::Boolean(b) => b,
+        Value::Integer(i) | Value::Enumeration(i) => i != 0,
+        Value::Real(x) => x != 0.0,
+    }
+}
+
+macro_rules! real_param {
+    ($name:literal, $field:ident, $unit:literal, $default:expr, $range:expr, $tunable:expr, $desc:literal) => {
+        ParamSpec {
+            name: $name,
+            kind: Kind::Real,
+            unit: $unit,
+            default: Value::Real($default),
+            range: $range,
+            tunable: $tunable,
+            description: $desc,
+            get: |p| Value::Real(p.$field),
+            set: |p, v| p.$field = real(v),
+        }
+    };
+}
+macro_rules! bool_param {
+    ($name:literal, $field:ident, $default:expr, $desc:literal) => {
+        ParamSpec {
+            name: $name,
+            kind: Kind::Boolean,
+            unit: "",
+            default: Value::Boolean($default),
+            range: Range::closed(0.0, 1.0),
+            tunable: false,
+            description: $desc,
+            get: |p| Value::Boolean(p.$field),
+            set: |p, v| p.$field = boolean(v),
+        }
+    };
+}
+
+/// Largest supported segment count at t = 0.
+pub const MAX_SEGMENTS: i32 = 100_000;
+
+/// The parameter table, in the order of the FMI variable list.
+pub static PARAMETERS: &[ParamSpec] = &[
+    real_param!("planet.mu", planet_mu, "m3/s2", 3.986004418e14, Range::positive(1e22), false, "Gravitational parameter"),
+    real_param!("planet.radius", planet_radius, "m", 6378137.0, Range::positive(1e9), false, "Equatorial radius"),
+    real_param!("planet.J2", planet_j2, "1", 1.08262668e-3, Range::closed(-0.1, 0.1), false, "Oblateness coefficient J2; 0 switches it off"),
+    real_param!("planet.rotationRate", planet_rotation_rate, "rad/s", 7.2921159e-5, Range::closed(-1e-2, 1e-2), false, "Planet rotation rate, for the co-rotating atmosphere and magnetic field"),
+    ParamSpec {
+        name: "gravity.model",
+        kind: Kind::Enumeration("GravityModel"),
+        unit: "",
+        default: Value::Enumeration(1),
+        range: Range::closed(1.0, 2.0),
+        tunable: false,
+        description: "Gravity field: central (1) or uniform (2)",
+        get: |p| Value::Enumeration(p.gravity_model as i32),
+        set: |p, v| {
+            p.gravity_model = if int(v) == 2 { GravityModel::Uniform } else { GravityModel::Central }
+        },
+    },
+    real_param!("gravity.g", gravity_g, "m/s2", 9.80665, Range::non_negative(1e3), false, "Uniform gravity (uniform model only)"),
+    real_param!("orbit.altitude", orbit_altitude, "m", 300e3, Range::positive(1e9), false, "Perigee altitude above a sphere of planet.radius of the CM's orbit (A's orbit when endA.fixed)"),
+    real_param!("orbit.eccentricity", orbit_eccentricity, "1", 0.0, Range { min: 0.0, max: 1.0, min_open: false, max_open: true }, false, "Orbit eccentricity"),
+    real_param!("orbit.inclination", orbit_inclination, "rad", 0.497419, Range::closed(0.0, std::f64::consts::PI), false, "Orbit inclination"),
+    real_param!("orbit.raan", orbit_raan, "rad", 0.0, Range::closed(-10.0, 10.0), false, "Right ascension of the ascending node"),
+    real_param!("orbit.argPerigee", orbit_arg_perigee, "rad", 0.0, Range::closed(-10.0, 10.0), false, "Argument of perigee"),
+    real_param!("orbit.trueAnomaly", orbit_true_anomaly, "rad", 0.0, Range::closed(-10.0, 10.0), false, "True anomaly of the CM (of A when fixed) at t = 0"),
+    real_param!("endA.mass", end_a_mass, "kg", 1e5, Range::positive(1e12), false, "Mass of A at t = 0, including tether still on its reel"),
+    real_param!("endB.mass", end_b_mass, "kg", 500.0, Range::positive(1e12), false, "Mass of B"),
+    bool_param!("endA.fixed", end_a_fixed, false, "A follows its unperturbed path: its Kepler orbit (central) or the origin (uniform)"),
+    real_param!("tether.length", tether_length, "m", 20e3, Range::positive(1e8), false, "Initial unstretched deployed length"),
+    real_param!("tether.EA", tether_ea, "N", 1e5, Range::positive(1e13), false, "Axial stiffness"),
+    real_param!("tether.linearDensity", tether_linear_density, "kg/m", 5e-3, Range::positive(1e4), false, "Mass per unstretched length"),
+    real_param!("tether.damping", tether_damping, "N.s", 200.0, Range::non_negative(1e13), false, "Kelvin-Voigt coefficient: damping tension = damping * d(strain)/dt. Default: damping/EA = 2e-3 s, the material time constant of seed 002's Kevlar (Ka l / (Ke l)), a loss factor of about 0.013 at 1 Hz as measured for aramid fibre"),
+    ParamSpec {
+        name: "tether.segments",
+        kind: Kind::Integer,
+        unit: "",
+        default: Value::Integer(20),
+        range: Range::closed(1.0, MAX_SEGMENTS as f64),
+        tunable: false,
+        description: "Number of segments at t = 0; deployment may insert or remove segments (output segments)",
+        get: |p| Value::Integer(p.tether_segments),
+        set: |p, v| p.tether_segments = int(v),
+    },
+    real_param!("init.pitch", init_pitch, "rad", 0.0, Range::closed(-FRAC_PI_2, FRAC_PI_2), false, "Initial in-plane libration angle of the straight tether"),
+    real_param!("init.roll", init_roll, "rad", 0.0, Range::closed(-FRAC_PI_2, FRAC_PI_2), false, "Initial out-of-plane libration angle of the straight tether"),
+    real_param!("init.pitchRate", init_pitch_rate, "rad/s", 0.0, Range::closed(-1.0, 1.0), false, "Initial pitch rate relative to the orbital frame"),
+    real_param!("init.rollRate", init_roll_rate, "rad/s", 0.0, Range::closed(-1.0, 1.0), false, "Initial roll rate relative to the orbital frame"),
+    bool_param!("init.deployUp", init_deploy_up, true, "B starts above A (true) or below"),
+    bool_param!("init.equilibriumStretch", init_equilibrium_stretch, true, "Segments start at the stretch of the relative equilibrium on the local vertical; false: unstretched"),
+    ParamSpec {
+        name: "solver.method",
+        kind: Kind::Enumeration("SolverMethod"),
+        unit: "",
+        default: Value::Enumeration(1),
+        range: Range::closed(1.0, 2.0),
+        tunable: false,
+        description: "Integrator: implicit (1, SDIRK4) or explicit (2, Dormand-Prince 5(4))",
+        get: |p| Value::Enumeration(p.solver_method as i32),
+        set: |p, v| {
+            p.solver_method = if int(v) == 2 { SolverMethod::Explicit } else { SolverMethod::Implicit }
+        },
+    },
+    real_param!("solver.relTol", solver_rel_tol, "1", 1e-6, Range::closed(1e-12, 1e-2), true, "Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence"),
+    real_param!("reel.minLength", reel_min_length, "m", 10.0, Range::positive(1e8), false, "Retrieval stops at this deployed length (a warning is logged once)"),
+    real_param!("reel.segmentLength", reel_segment_length, "m", 0.0, Range::non_negative(1e8), false, "Unstretched length of segments inserted or removed at the reel; 0 means tether.length / tether.segments"),
+];
+
+impl Default for Params {
+    fn default() -> Self {
+        let mut p = Params {
+            planet_mu: 0.0,
+            planet_radius: 0.0,
+            planet_j2: 0.0,
+            planet_rotation_rate: 0.0,
+            gravity_model: GravityModel::Central,
+            gravity_g: 0.0,
+            orbit_altitude: 0.0,
+            orbit_eccentricity: 0.0,
+            orbit_inclination: 0.0,
+            orbit_raan: 0.0,
+            orbit_arg_perigee: 0.0,
+            orbit_true_anomaly: 0.0,
+            end_a_mass: 0.0,
+            end_b_mass: 0.0,
+            end_a_fixed: false,
+            tether_length: 0.0,
+            tether_ea: 0.0,
+            tether_linear_density: 0.0,
+            tether_damping: 0.0,
+            tether_segments: 0,
+            init_pitch: 0.0,
+            init_roll: 0.0,
+            init_pitch_rate: 0.0,
+            init_roll_rate: 0.0,
+            init_deploy_up: false,
+            init_equilibrium_stretch: false,
+            solver_method: SolverMethod::Implicit,
+            solver_rel_tol: 0.0,
+            reel_min_length: 0.0,
+            reel_segment_length: 0.0,
+        };
+        for spec in PARAMETERS {
+            (spec.set)(&mut p, spec.default);
+        }
+        p
+    }
+}
+
+/// Format a value for a message.
+pub fn describe_value(v: Value) -> String {
+    match v {
+        Value::Real(x) => format!("{x:e}"),
+        Value::Integer(i) | Value::Enumeration(i) => i.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    }
+}
+
+/// Check one value against its spec; the message names the variable, the
+/// value and the allowed range.
+pub fn check_value(spec: &ParamSpec, v: Value) -> Result<(), String> {
+    let ok = match (spec.kind, v) {
+        (Kind::Boolean, Value::Boolean(_)) => true,
+        (Kind::Real, Value::Real(x)) => spec.range.contains(x),
+        (Kind::Integer, Value::Integer(i)) | (Kind::Enumeration(_), Value::Enumeration(i)) => {
+            spec.range.contains(i as f64)
+        }
+        _ => false,
+    };
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} = {} is outside the allowed range {}{}",
+            spec.name,
+            describe_value(v),
+            spec.range.describe(),
+            if spec.unit.is_empty() || spec.unit == "1" {
+                String::new()
+            } else {
+                format!(" {}", spec.unit)
+            }
+        ))
+    }
+}
+
+impl Params {
+    /// Validate every parameter and the relations between them. All
+    /// problems are reported, one per line.
+    pub fn validate(&self) -> Result<(), String> {
+        let mut problems: Vec<String> = PARAMETERS
+            .iter()
+            .filter_map(|spec| check_value(spec, (spec.get)(self)).err())
+            .collect();
+        if self.reel_segment_length > 0.0
+            && self.reel_segment_length
+                < 1e-3 * self.tether_length / self.tether_segments.max(1) as f64
+        {
+            problems.push(format!(
+                "reel.segmentLength = {:e} m is below 1e-3 of the initial segment length {:e} m; allowed: 0 or [{:e}, 1e8] m",
+                self.reel_segment_length,
+                self.tether_length / self.tether_segments.max(1) as f64,
+                1e-3 * self.tether_length / self.tether_segments.max(1) as f64
+            ));
+        }
+        if problems.is_empty() {
+            Ok(())
+        } else {
+            Err(problems.join("\n"))
+        }
+    }
+
+    /// Find a parameter's spec by name.
+    pub fn spec(name: &str) -> Option<&'static ParamSpec> {
+        PARAMETERS.iter().find(|s| s.name == name)
+    }
+
+    /// Nominal unstretched length of segments at the reel (m).
+    pub fn nominal_segment_length(&self) -> f64 {
+        if self.reel_segment_length > 0.0 {
+            self.reel_segment_length
+        } else {
+            self.tether_length / self.tether_segments.max(1) as f64
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_match_the_interface() {
+        let p = Params::default();
+        p.validate().expect("defaults valid");
+        assert_eq!(p.planet_mu, 3.986004418e14);
+        assert_eq!(p.tether_segments, 20);
+        assert!(p.init_deploy_up && p.init_equilibrium_stretch && !p.end_a_fixed);
+        assert_eq!(p.solver_method, SolverMethod::Implicit);
+    }
+
+    #[test]
+    fn bad_values_are_named_with_value_and_range() {
+        let mut p = Params::default();
+        p.end_a_mass = -1.0;
+        p.orbit_eccentricity = 1.0;
+        p.tether_segments = 0;
+        let msg = p.validate().unwrap_err();
+        assert!(msg.contains("endA.mass = -1e0"), "{msg}");
+        assert!(
+            msg.contains("orbit.eccentricity = 1e0") && msg.contains("[0, 1)"),
+            "{msg}"
+        );
+        assert!(
+            msg.contains("tether.segments = 0") && msg.contains("[1, 100000]"),
+            "{msg}"
+        );
+        p = Params::default();
+        p.tether_ea = f64::NAN;
+        assert!(p.validate().unwrap_err().contains("tether.EA = NaN"));
+    }
+
+    #[test]
+    fn names_are_unique() {
+        let mut names: Vec<_> = PARAMETERS.iter().map(|s| s.name).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), PARAMETERS.len());
+    }
+}

@@ -1,0 +1,153 @@
+//! Node insertion and removal at the reel.
+//!
+//! Only segment 0, at the reel, changes length. When it grows to twice the
+//! nominal length a node is inserted so that the new interior segment has the
+//! nominal length; when it shrinks below half the nominal length (retrieval)
+//! it is merged with its neighbour. Mass is conserved exactly in both. An
+//! insertion places the node by linear interpolation along the segment, which
+//! also conserves momentum and the centre of mass exactly. A removal hands the
+//! removed node's mass and momentum to its neighbours in the shares its mass
+//! came from; momentum is conserved exactly, and the small shift of the
+//! centre of mass is absorbed by moving the reference point.
+
+use super::system::TetherSystem;
+use crate::solver::Vec3;
+
+/// Insert at `INSERT_AT` times the nominal length.
+pub const INSERT_AT: f64 = 2.0;
+/// Merge below `MERGE_BELOW` times the nominal length.
+pub const MERGE_BELOW: f64 = 0.5;
+/// During one step segment 0 may grow to at most this multiple of the
+/// nominal length, or shrink to at least `MIN_DURING_STEP` of it.
+pub const MAX_DURING_STEP: f64 = 2.5;
+pub const MIN_DURING_STEP: f64 = 0.25;
+
+/// Adjust the mesh at the reel after an accepted step at time `t` (which must
+/// equal `sys.t_ref`). Returns true when nodes were inserted or removed.
+pub fn remesh(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>, nominal: f64) -> bool {
+    let mut changed = false;
+    while sys.seg_len[0] >= INSERT_AT * nominal {
+        insert_node(sys, q, p, nominal);
+        changed = true;
+    }
+    while sys.seg_len.len() >= 2 && sys.seg_len[0] < MERGE_BELOW * nominal {
+        remove_node(sys, q, p);
+        changed = true;
+    }
+    changed
+}
+
+fn insert_node(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>, nominal: f64) {
+    let l0 = sys.seg_len[0];
+    let l_reel = l0 - nominal;
+    let f = l_reel / l0;
+    let x = q[1] + (q[2] - q[1]) * f;
+    let v = p[1] + (p[2] - p[1]) * f;
+    q.insert(2, x);
+    p.insert(2, v);
+    sys.seg_len[0] = l_reel;
+    sys.seg_len.insert(1, nominal);
+}
+
+fn remove_node(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) {
+    let rho = sys.density;
+    let (l0, l1) = (sys.seg_len[0], sys.seg_len[1]);
+    let n = sys.segments();
+    let mut m = vec![0.0; n + 2];
+    sys.node_masses(sys.t_ref, &mut m);
+    let v1 = p[2];
+    let to_a = 0.5 * rho * l1;
+    let to_next = 0.5 * rho * l0;
+    if !sys.a_prescribed {
+        p[1] = (p[1] * m[1] + v1 * to_a) / (m[1] + to_a);
+    }
+    p[3] = (p[3] * m[3] + v1 * to_next) / (m[3] + to_next);
+    q.remove(2);
+    p.remove(2);
+    sys.seg_len[0] = l0 + l1;
+    sys.seg_len.remove(1);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::gravity::Gravity;
+    use crate::model::system::Reference;
+    use crate::model::tether::Material;
+
+    fn system(n: usize, l: f64) -> TetherSystem {
+        TetherSystem {
+            gravity: Gravity::Uniform { g: 0.0 },
+            material: Material {
+                ea: 1e5,
+                damping: 0.0,
+            },
+            density: 0.01,
+            mass_b: 5.0,
+            mass_a_body: 100.0,
+            seg_len: vec![l; n],
+            reference: Reference::Fixed,
+            a_prescribed: false,
+            t_ref: 0.0,
+            reel_rate: 0.0,
+            omega_ref: 1e-3,
+            length_scale: l * n as f64,
+        }
+    }
+
+    fn totals(sys: &TetherSystem, q: &[Vec3], p: &[Vec3]) -> (f64, Vec3, Vec3) {
+        let mut m = vec![0.0; sys.segments() + 2];
+        sys.node_masses(0.0, &mut m);
+        let mass: f64 = m[1..].iter().sum();
+        let mom = (1..q.len()).map(|i| p[i] * m[i]).sum::<Vec3>();
+        let first = (1..q.len()).map(|i| q[i] * m[i]).sum::<Vec3>();
+        (mass, mom, first)
+    }
+
+    #[test]
+    fn insertion_conserves_mass_momentum_and_centre_of_mass() {
+        let mut sys = system(3, 10.0);
+        sys.seg_len[0] = 21.0;
+        let mut q: Vec<Vec3> = vec![
+            Vec3::zeros(),
+            Vec3::zeros(),
+            Vec3::new(21.1, 0.0, 0.0),
+            Vec3::new(31.2, 1.0, 0.0),
+            Vec3::new(41.3, 2.0, 0.0),
+        ];
+        let mut p: Vec<Vec3> = (0..5)
+            .map(|i| Vec3::new(0.1 * i as f64, -0.2, 0.3 * i as f64))
+            .collect();
+        let before = totals(&sys, &q, &p);
+        assert!(remesh(&mut sys, &mut q, &mut p, 10.0));
+        let after = totals(&sys, &q, &p);
+        assert_eq!(sys.segments(), 4);
+        assert!((sys.seg_len[0] - 11.0).abs() < 1e-12 && sys.seg_len[1] == 10.0);
+        assert!((before.0 - after.0).abs() < 1e-12);
+        assert!((before.1 - after.1).norm() < 1e-12);
+        assert!((before.2 - after.2).norm() < 1e-10);
+    }
+
+    #[test]
+    fn removal_conserves_mass_and_momentum() {
+        let mut sys = system(3, 10.0);
+        sys.seg_len[0] = 4.0;
+        let mut q: Vec<Vec3> = vec![
+            Vec3::zeros(),
+            Vec3::zeros(),
+            Vec3::new(4.0, 0.0, 0.0),
+            Vec3::new(14.0, 1.0, 0.0),
+            Vec3::new(24.0, 2.0, 0.0),
+        ];
+        let mut p: Vec<Vec3> = (0..5)
+            .map(|i| Vec3::new(0.1 * i as f64, -0.2, 0.3 * i as f64))
+            .collect();
+        let before = totals(&sys, &q, &p);
+        assert!(remesh(&mut sys, &mut q, &mut p, 10.0));
+        let after = totals(&sys, &q, &p);
+        assert_eq!(sys.segments(), 2);
+        assert_eq!(sys.seg_len, vec![14.0, 10.0]);
+        assert!((before.0 - after.0).abs() < 1e-12);
+        assert!((before.1 - after.1).norm() < 1e-12);
+    }
+}

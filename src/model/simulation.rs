@@ -1,0 +1,498 @@
+//! One simulation run: the state, the integrator and the loop of internal
+//! steps between communication points.
+
+use super::gravity::Gravity;
+use super::init::initial_state;
+use super::orbit::KeplerOrbit;
+use super::outputs::{self, Outputs};
+use super::params::{Params, SolverMethod, Value, PARAMETERS};
+use super::reel;
+use super::snapshot::{Reader, Writer};
+use super::system::{Reference, TetherSystem};
+use super::tether::Material;
+use crate::solver::dopri5::Dopri5;
+use crate::solver::sdirk4::Sdirk4;
+use crate::solver::step_control::{starting_step, StepControl};
+use crate::solver::{Attempt, OneStepMethod, SolverStats, Vec3};
+
+/// Internal steps allowed in one communication step before giving up, so a
+/// hopeless case ends with an error instead of hanging the host.
+pub const MAX_STEPS_PER_ADVANCE: u64 = 5_000_000;
+
+/// The reference point is re-based on the osculating orbit of the centre of
+/// mass when it drifts this far from its Kepler reference (m).
+const RECTIFY_DISTANCE: f64 = 1000.0;
+
+/// What happened during one `advance`.
+#[derive(Clone, Debug, Default)]
+pub struct AdvanceReport {
+    /// Solver counters for this advance only.
+    pub stats: SolverStats,
+    /// Nodes inserted and removed at the reel.
+    pub inserted: u32,
+    pub removed: u32,
+    /// Discrete events to log (time-stamped).
+    pub events: Vec<String>,
+    /// Warnings to log.
+    pub warnings: Vec<String>,
+}
+
+/// A simulation that could not reach the requested time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolverFailure {
+    /// Time reached (s); the state is valid there.
+    pub t: f64,
+    pub message: String,
+}
+
+/// The tether simulation.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    pub params: Params,
+    pub system: TetherSystem,
+    /// Time (s).
+    pub t: f64,
+    pub q: Vec<Vec3>,
+    pub p: Vec<Vec3>,
+    /// Commanded reel rate (m/s), the `reel.rate` input.
+    pub reel_rate_input: f64,
+    /// Relative tolerance in use.
+    pub rel_tol: f64,
+    pub control: StepControl,
+    pub stats: SolverStats,
+    /// The retrieval stop at `reel.minLength` has been reported.
+    pub min_length_warned: bool,
+    outputs: Outputs,
+    sdirk: Sdirk4,
+    dopri: Dopri5,
+}
+
+impl Simulation {
+    /// Validate `params` and build the initial state at `t0` (s).
+    pub fn new(params: &Params, t0: f64, reel_rate: f64, rel_tol: f64) -> Result<Self, String> {
+        params.validate()?;
+        let init = initial_state(params, t0, reel_rate)?;
+        let mut sim = Simulation {
+            params: params.clone(),
+            system: init.system,
+            t: t0,
+            q: init.q,
+            p: init.p,
+            reel_rate_input: reel_rate,
+            rel_tol,
+            control: StepControl::default(),
+            stats: SolverStats::default(),
+            min_length_warned: false,
+            outputs: Outputs::default(),
+            sdirk: Sdirk4::default(),
+            dopri: Dopri5::default(),
+        };
+        sim.refresh_outputs();
+        Ok(sim)
+    }
+
+    /// Outputs at the current time.
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    fn refresh_outputs(&mut self) {
+        self.outputs = outputs::compute(
+            &self.system,
+            self.params.planet_radius,
+            self.t,
+            &self.q,
+            &self.p,
+        );
+    }
+
+    /// Nominal segment length at the reel (m).
+    fn nominal_length(&self) -> f64 {
+        self.params.nominal_segment_length()
+    }
+
+    /// The reel rate that applies now: retrieval stops at `reel.minLength`.
+    fn effective_reel_rate(&self) -> f64 {
+        let length: f64 = self.system.seg_len.iter().sum();
+        let floor = self.params.reel_min_length;
+        if self.reel_rate_input < 0.0 && length <= floor * (1.0 + 1e-12) {
+            0.0
+        } else {
+            self.reel_rate_input
+        }
+    }
+
+    /// Longest step the reel allows (s): segment 0 stays within its band and
+    /// retrieval lands exactly on `reel.minLength`.
+    fn reel_step_limit(&self, rate: f64) -> f64 {
+        let nominal = self.nominal_length();
+        let l0 = self.system.seg_len[0];
+        if rate > 0.0 {
+            ((reel::MAX_DURING_STEP * nominal - l0) / rate).max(0.0)
+        } else if rate < 0.0 {
+            let length: f64 = self.system.seg_len.iter().sum();
+            let to_floor = (length - self.params.reel_min_length) / -rate;
+            if self.system.segments() >= 2 {
+                to_floor.min((l0 - reel::MIN_DURING_STEP * nominal) / -rate)
+            } else {
+                to_floor
+            }
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// Integrate to `t_end` (s).
+    pub fn advance(&mut self, t_end: f64) -> Result<AdvanceReport, SolverFailure> {
+        let mut report = AdvanceReport::default();
+        let start_stats = self.stats;
+        self.dopri.reset_history();
+        let mut steps_here = 0u64;
+        while self.t < t_end {
+            let rate = self.effective_reel_rate();
+            self.system.reel_rate = rate;
+            self.system.t_ref = self.t;
+            let remaining = t_end - self.t;
+            let h_wanted = match self.control.next {
+                Some(h) => h,
+                None => self.starting_step(),
+            };
+            let mut h = h_wanted.min(self.reel_step_limit(rate));
+            let mut last = false;
+            if h >= remaining * (1.0 - 1e-12) {
+                h = remaining;
+                last = true;
+            }
+            let h_min = 1e-12 * self.t.abs().max(1.0);
+            if !(h > h_min) {
+                return Err(self.failure(
+                    format!(
+                        "step size {h:e} s below the minimum {h_min:e} s at t = {} s",
+                        self.t
+                    ),
+                    start_stats,
+                    &mut report,
+                ));
+            }
+            if steps_here >= MAX_STEPS_PER_ADVANCE {
+                return Err(self.failure(format!("more than {MAX_STEPS_PER_ADVANCE} internal steps in one communication step (t = {} s)", self.t), start_stats, &mut report));
+            }
+            let attempt = match self.params.solver_method {
+                SolverMethod::Implicit => self.sdirk.attempt(
+                    &self.system,
+                    self.t,
+                    h,
+                    &mut self.q,
+                    &mut self.p,
+                    self.rel_tol,
+                    &mut self.stats,
+                ),
+                SolverMethod::Explicit => self.dopri.attempt(
+                    &self.system,
+                    self.t,
+                    h,
+                    &mut self.q,
+                    &mut self.p,
+                    self.rel_tol,
+                    &mut self.stats,
+                ),
+            };
+            let order = match self.params.solver_method {
+                SolverMethod::Implicit => self.sdirk.order(),
+                SolverMethod::Explicit => self.dopri.order(),
+            };
+            match attempt {
+                Attempt::Accepted { error } => {
+                    steps_here += 1;
+                    self.stats.steps += 1;
+                    let next = self.control.accepted(h, error, order);
+                    if h < h_wanted {
+                        self.control.next = Some(next.max(h_wanted));
+                    }
+                    self.t = if last { t_end } else { self.t + h };
+                    self.after_step(h, rate, &mut report);
+                }
+                Attempt::Rejected { error } => {
+                    self.stats.rejected += 1;
+                    self.control.rejected(h, error, order);
+                }
+                Attempt::NewtonFailed => {
+                    self.stats.rejected += 1;
+                    self.control.newton_failed(h);
+                }
+            }
+        }
+        self.system.t_ref = self.t;
+        self.refresh_outputs();
+        report.stats = self.stats.since(&start_stats);
+        Ok(report)
+    }
+
+    fn failure(
+        &mut self,
+        message: String,
+        start: SolverStats,
+        report: &mut AdvanceReport,
+    ) -> SolverFailure {
+        self.system.t_ref = self.t;
+        self.refresh_outputs();
+        report.stats = self.stats.since(&start);
+        SolverFailure { t: self.t, message }
+    }
+
+    fn starting_step(&self) -> f64 {
+        let order = match self.params.solver_method {
+            SolverMethod::Implicit => 4,
+            SolverMethod::Explicit => 5,
+        };
+        let h_max = 0.1 / self.system.omega_ref;
+        let mut work: [Vec<Vec3>; 6] = Default::default();
+        starting_step(
+            &self.system,
+            self.t,
+            &self.q,
+            &self.p,
+            order,
+            self.rel_tol,
+            h_max,
+            &mut work,
+        )
+    }
+
+    /// Book-keeping after an accepted step of `h` (s) at reel rate `rate`.
+    fn after_step(&mut self, h: f64, rate: f64, report: &mut AdvanceReport) {
+        let sys = &mut self.system;
+        if rate != 0.0 {
+            sys.seg_len[0] += rate * h;
+            sys.mass_a_body -= sys.density * rate * h;
+        }
+        sys.t_ref = self.t;
+        let mut changed = false;
+        if rate != 0.0 {
+            let before = sys.segments();
+            if reel::remesh(
+                sys,
+                &mut self.q,
+                &mut self.p,
+                self.params.nominal_segment_length(),
+            ) {
+                changed = true;
+                let after = sys.segments();
+                if after > before {
+                    report.inserted += (after - before) as u32;
+                } else {
+                    report.removed += (before - after) as u32;
+                }
+            }
+            let length: f64 = sys.seg_len.iter().sum();
+            if rate < 0.0
+                && length <= self.params.reel_min_length * (1.0 + 1e-12)
+                && !self.min_length_warned
+            {
+                self.min_length_warned = true;
+                report.warnings.push(format!(
+                    "retrieval stopped at reel.minLength = {} m at t = {} s; reel.rate < 0 is ignored while the deployed length is at the minimum",
+                    self.params.reel_min_length, self.t
+                ));
+            }
+        }
+        if changed {
+            self.system.recentre(self.t, &mut self.q, &mut self.p);
+        }
+        if !self.system.a_prescribed && self.q[0].norm() > RECTIFY_DISTANCE {
+            if let Reference::Kepler(k) = self.system.reference {
+                let old = self.system.reference.frame_at(self.t);
+                let (r, v) = old.to_inertial(&self.q[0], &self.p[0]);
+                if let Ok(orbit) = KeplerOrbit::from_state(k.mu, r, v, self.t) {
+                    // Re-express every node in the new frame: same inertial
+                    // offsets from the (unchanged) reference point.
+                    let new = Reference::Kepler(orbit);
+                    let frame = new.frame_at(self.t);
+                    let w_old = old.omega_vec();
+                    for i in 1..self.q.len() {
+                        let dx = old.rot * self.q[i];
+                        let dv = old.rot * (self.p[i] + w_old.cross(&self.q[i]));
+                        (self.q[i], self.p[i]) = frame.from_inertial(&dx, &dv);
+                    }
+                    self.system.reference = new;
+                    self.q[0] = Vec3::zeros();
+                    self.p[0] = Vec3::zeros();
+                    changed = true;
+                }
+            }
+        }
+        if changed {
+            self.dopri.reset_history();
+        }
+    }
+
+    /// Set the commanded reel rate (m/s).
+    pub fn set_reel_rate(&mut self, rate: f64) {
+        self.reel_rate_input = rate;
+    }
+
+    /// Serialize the complete state.
+    pub fn save(&self, out: &mut Vec<u8>) {
+        let mut w = Writer { out };
+        for spec in PARAMETERS {
+            match (spec.get)(&self.params) {
+                Value::Real(x) => w.f64(x),
+                Value::Integer(i) | Value::Enumeration(i) => w.u64(i as i64 as u64),
+                Value::Boolean(b) => w.bool(b),
+            }
+        }
+        w.f64(self.t);
+        w.f64(self.reel_rate_input);
+        w.f64(self.rel_tol);
+        w.bool(self.min_length_warned);
+        w.f64(self.control.next.unwrap_or(-1.0));
+        w.f64(self.control.last_error);
+        let s = &self.stats;
+        for c in [
+            s.steps,
+            s.rejected,
+            s.rhs_evaluations,
+            s.jacobians,
+            s.newton_iterations,
+            s.newton_failures,
+        ] {
+            w.u64(c);
+        }
+        let sys = &self.system;
+        w.f64(sys.mass_a_body);
+        w.f64(sys.t_ref);
+        w.f64(sys.reel_rate);
+        w.f64s(&sys.seg_len);
+        match sys.reference {
+            Reference::Kepler(k) => {
+                w.bool(true);
+                w.vec3(&k.r0);
+                w.vec3(&k.v0);
+                w.f64(k.epoch);
+            }
+            Reference::Fixed => w.bool(false),
+        }
+        w.vec3s(&self.q);
+        w.vec3s(&self.p);
+    }
+
+    /// Restore a state written by [`Simulation::save`].
+    pub fn load(bytes: &[u8]) -> Result<Self, String> {
+        let mut r = Reader::new(bytes);
+        let mut params = Params::default();
+        for spec in PARAMETERS {
+            let v = match spec.default {
+                Value::Real(_) => Value::Real(r.f64()?),
+                Value::Integer(_) => Value::Integer(r.u64()? as i64 as i32),
+                Value::Enumeration(_) => Value::Enumeration(r.u64()? as i64 as i32),
+                Value::Boolean(_) => Value::Boolean(r.bool()?),
+            };
+            (spec.set)(&mut params, v);
+        }
+        params
+            .validate()
+            .map_err(|e| format!("saved state holds invalid parameters: {e}"))?;
+        let t = r.f64()?;
+        let reel_rate_input = r.f64()?;
+        let rel_tol = r.f64()?;
+        let min_length_warned = r.bool()?;
+        let next = r.f64()?;
+        let last_error = r.f64()?;
+        let mut counters = [0u64; 6];
+        for c in counters.iter_mut() {
+            *c = r.u64()?;
+        }
+        let mass_a_body = r.f64()?;
+        let t_ref = r.f64()?;
+        let reel_rate = r.f64()?;
+        let seg_len = r.f64s()?;
+        let reference = if r.bool()? {
+            let (r0, v0, epoch) = (r.vec3()?, r.vec3()?, r.f64()?);
+            Reference::Kepler(KeplerOrbit {
+                mu: params.planet_mu,
+                r0,
+                v0,
+                epoch,
+            })
+        } else {
+            Reference::Fixed
+        };
+        let q = r.vec3s()?;
+        let p = r.vec3s()?;
+        r.finish()?;
+        let n = seg_len.len();
+        if n == 0 || q.len() != n + 2 || p.len() != n + 2 {
+            return Err(format!(
+                "saved state is inconsistent: {n} segments but {} positions and {} velocities",
+                q.len(),
+                p.len()
+            ));
+        }
+        let finite = [
+            t,
+            reel_rate_input,
+            rel_tol,
+            last_error,
+            mass_a_body,
+            t_ref,
+            reel_rate,
+        ]
+        .iter()
+        .chain(seg_len.iter())
+        .chain(q.iter().chain(p.iter()).flat_map(|v| v.iter()))
+        .all(|x| x.is_finite());
+        if !finite || seg_len.iter().any(|&l| !(l > 0.0)) || !(rel_tol > 0.0) {
+            return Err("saved state holds non-finite or non-positive values".to_string());
+        }
+        let mut sim = Simulation::new(&params, 0.0, 0.0, rel_tol)
+            .map_err(|e| format!("saved state cannot be rebuilt: {e}"))?;
+        let omega_ref = sim.system.omega_ref;
+        let length_scale = sim.system.length_scale;
+        sim.system = TetherSystem {
+            gravity: match params.gravity_model {
+                super::params::GravityModel::Central => Gravity::Central {
+                    mu: params.planet_mu,
+                    radius: params.planet_radius,
+                    j2: params.planet_j2,
+                },
+                super::params::GravityModel::Uniform => Gravity::Uniform {
+                    g: params.gravity_g,
+                },
+            },
+            material: Material {
+                ea: params.tether_ea,
+                damping: params.tether_damping,
+            },
+            density: params.tether_linear_density,
+            mass_b: params.end_b_mass,
+            mass_a_body,
+            seg_len,
+            reference,
+            a_prescribed: params.end_a_fixed,
+            t_ref,
+            reel_rate,
+            omega_ref,
+            length_scale,
+        };
+        sim.t = t;
+        sim.q = q;
+        sim.p = p;
+        sim.reel_rate_input = reel_rate_input;
+        sim.min_length_warned = min_length_warned;
+        sim.control = StepControl {
+            next: if next > 0.0 { Some(next) } else { None },
+            last_error,
+        };
+        let [steps, rejected, rhs, jac, newton, nfail] = counters;
+        sim.stats = SolverStats {
+            steps,
+            rejected,
+            rhs_evaluations: rhs,
+            jacobians: jac,
+            newton_iterations: newton,
+            newton_failures: nfail,
+        };
+        sim.refresh_outputs();
+        Ok(sim)
+    }
+}

@@ -1,0 +1,419 @@
+//! The lumped-mass tether system and its equations of motion.
+//!
+//! ## State layout
+//!
+//! Unknowns are 3-vectors (`q` positions in m, `p` velocities in m/s):
+//!
+//! - `q[0]`: offset of the reference point from a Kepler reference orbit `k(t)`
+//!   (the system's centre of mass when A is free; unused and zero when A is
+//!   prescribed);
+//! - `q[1]`: end body A, `q[2..=N]`: interior nodes, `q[N+1]`: end body B,
+//!   all relative to `k(t) + q[0]`.
+//!
+//! All vectors are components in the rotating orbital frame of the reference
+//! orbit (radial, along-track, normal), and velocities are rates in that
+//! frame. Keeping node positions relative to the reference point, and the
+//! reference point relative to an analytic Kepler orbit (Encke's method),
+//! keeps the centimetre stretches of kilometre segments at full precision,
+//! although absolute positions are ~7e6 m (PHYSICS.md section 3, "Frames").
+//! The rotating frame makes the gravity-gradient equilibrium a fixed point:
+//! in an inertial frame the centripetal acceleration of a tether turning
+//! with its orbit lies along the stiff axial direction, and the low stage
+//! order of any diagonally implicit method then costs accuracy in exactly
+//! the stiff components (order reduction), which limited the step to ~3 s.
+//!
+//! ## Masses and the reel
+//!
+//! Segment `s` joins `q[s+1]` and `q[s+2]`. Each node carries half of each
+//! neighbouring segment; A and B also carry their own body mass. The reel
+//! sits at A and changes the unstretched length of segment 0 at the rate
+//! `reel_rate` (m/s): tether leaves (or joins) A's body. Paid-out tether
+//! leaves the reel at `v_A + s' u_0` (u_0: direction of segment 0). Its
+//! reaction on A is `-rho s'^2 u_0` (the thrust term of seed 001 eq. 7);
+//! half of the paid-out mass stays lumped at A, giving back `+rho s'^2/2 u_0`,
+//! and half goes to node 1 with momentum flux `rho s'/2 (v_A + s' u_0 - v_1)`.
+//! Total mass and momentum are conserved exactly, for pay-out and retrieval.
+
+use super::gravity::Gravity;
+use super::orbit::KeplerOrbit;
+use super::tether::Material;
+use crate::solver::{BlockTridiagonal, Mat3, SecondOrderSystem, Vec3};
+
+/// The trajectory the state is measured from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Reference {
+    /// An analytic Kepler orbit (central gravity); the state is expressed
+    /// in its rotating orbital frame.
+    Kepler(KeplerOrbit),
+    /// The fixed origin of the ground frame (uniform gravity).
+    Fixed,
+}
+
+/// The reference point and its frame at one instant. State vectors are
+/// components in this frame: `absolute = pos + rot * x`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameState {
+    /// Reference position (m) and velocity (m/s), inertial.
+    pub pos: Vec3,
+    pub vel: Vec3,
+    /// Columns: radial, along-track and normal unit vectors (inertial).
+    pub rot: Mat3,
+    /// The reference position in frame components: `(r, 0, 0)` (m).
+    pub k: Vec3,
+    /// Angular rate of the frame about its normal (rad/s) and its rate
+    /// (rad/s^2).
+    pub omega: f64,
+    pub omega_dot: f64,
+    /// The planet's spin axis (uniform gravity: "up") in frame components.
+    pub axis: Vec3,
+}
+
+impl FrameState {
+    /// Angular velocity vector in frame components (rad/s).
+    pub fn omega_vec(&self) -> Vec3 {
+        Vec3::new(0.0, 0.0, self.omega)
+    }
+
+    /// Fictitious acceleration of a point at `x` moving at `v` in the frame:
+    /// Coriolis, Euler and centrifugal terms (m/s^2).
+    pub fn fictitious(&self, x: &Vec3, v: &Vec3) -> Vec3 {
+        let w = self.omega;
+        let wd = self.omega_dot;
+        // -2 w x v - wd x x - w x (w x x), with w along z.
+        Vec3::new(
+            2.0 * w * v.y + wd * x.y + w * w * x.x,
+            -2.0 * w * v.x - wd * x.x + w * w * x.y,
+            0.0,
+        )
+    }
+
+    /// Absolute position (m) and velocity (m/s) of a frame point `(x, v)`.
+    pub fn to_inertial(&self, x: &Vec3, v: &Vec3) -> (Vec3, Vec3) {
+        (
+            self.pos + self.rot * x,
+            self.vel + self.rot * (v + self.omega_vec().cross(x)),
+        )
+    }
+
+    /// Frame components of an inertial offset `dx` from the reference
+    /// position and its rate `dv` relative to the reference velocity.
+    pub fn from_inertial(&self, dx: &Vec3, dv: &Vec3) -> (Vec3, Vec3) {
+        let x = self.rot.transpose() * dx;
+        let v = self.rot.transpose() * dv - self.omega_vec().cross(&x);
+        (x, v)
+    }
+}
+
+impl Reference {
+    /// The reference frame at `t` (s).
+    pub fn frame_at(&self, t: f64) -> FrameState {
+        match self {
+            Reference::Kepler(orbit) => {
+                let (r, v) = orbit.state_at(t);
+                let rn = r.norm();
+                let h = r.cross(&v);
+                let radial = r / rn;
+                let normal = h / h.norm();
+                let along = normal.cross(&radial);
+                let rot = Mat3::from_columns(&[radial, along, normal]);
+                let omega = h.norm() / (rn * rn);
+                let r_dot = r.dot(&v) / rn;
+                FrameState {
+                    pos: r,
+                    vel: v,
+                    rot,
+                    k: Vec3::new(rn, 0.0, 0.0),
+                    omega,
+                    omega_dot: -2.0 * omega * r_dot / rn,
+                    axis: rot.transpose() * Vec3::z(),
+                }
+            }
+            Reference::Fixed => FrameState {
+                pos: Vec3::zeros(),
+                vel: Vec3::zeros(),
+                rot: Mat3::identity(),
+                k: Vec3::zeros(),
+                omega: 0.0,
+                omega_dot: 0.0,
+                axis: Vec3::z(),
+            },
+        }
+    }
+}
+
+/// Everything that defines the system besides `(t, q, p)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TetherSystem {
+    pub gravity: Gravity,
+    pub material: Material,
+    /// Linear density (kg/m).
+    pub density: f64,
+    /// Mass of body B (kg).
+    pub mass_b: f64,
+    /// Mass of body A including the tether on its reel, at `t_ref` (kg).
+    pub mass_a_body: f64,
+    /// Unstretched segment lengths at `t_ref` (m); segment 0 is at the reel.
+    pub seg_len: Vec<f64>,
+    /// The reference trajectory.
+    pub reference: Reference,
+    /// A follows the reference exactly (`endA.fixed`).
+    pub a_prescribed: bool,
+    /// Time at which `seg_len[0]` and `mass_a_body` hold (s).
+    pub t_ref: f64,
+    /// Reel rate during the current step (m/s), positive paying out.
+    pub reel_rate: f64,
+    /// Characteristic angular rate for velocity error scales (rad/s).
+    pub omega_ref: f64,
+    /// Length scale for position error scales (m).
+    pub length_scale: f64,
+}
+
+impl TetherSystem {
+    /// Number of segments.
+    pub fn segments(&self) -> usize {
+        self.seg_len.len()
+    }
+
+    /// Unstretched length of segment 0 at `t` (m).
+    pub fn reel_segment_length(&self, t: f64) -> f64 {
+        self.seg_len[0] + self.reel_rate * (t - self.t_ref)
+    }
+
+    /// Unstretched length of segment `s` at `t` (m).
+    pub fn segment_length(&self, s: usize, t: f64) -> f64 {
+        if s == 0 {
+            self.reel_segment_length(t)
+        } else {
+            self.seg_len[s]
+        }
+    }
+
+    /// Deployed unstretched length at `t` (m).
+    pub fn deployed_length(&self, t: f64) -> f64 {
+        self.seg_len.iter().sum::<f64>() + self.reel_rate * (t - self.t_ref)
+    }
+
+    /// Lumped node masses at `t` (kg), into `m` (length N + 2; `m[0]` unused).
+    pub fn node_masses(&self, t: f64, m: &mut [f64]) {
+        let n = self.segments();
+        let rho = self.density;
+        let l0 = self.reel_segment_length(t);
+        m[0] = 0.0;
+        m[1] = self.mass_a_body - rho * self.reel_rate * (t - self.t_ref) + 0.5 * rho * l0;
+        for node in 2..=n {
+            let left = if node == 2 {
+                l0
+            } else {
+                self.seg_len[node - 2]
+            };
+            m[node] = 0.5 * rho * (left + self.seg_len[node - 1]);
+        }
+        let last = if n == 1 { l0 } else { self.seg_len[n - 1] };
+        m[n + 1] = self.mass_b + 0.5 * rho * last;
+    }
+
+    /// Gravity difference at node position `x` (frame components).
+    fn gravity_difference(&self, f: &FrameState, q0: &Vec3, x: &Vec3) -> Vec3 {
+        self.gravity.difference(&f.k, &(q0 + x), &f.axis)
+    }
+}
+
+/// Node masses without allocation for the usual sizes.
+fn with_masses<R>(sys: &TetherSystem, t: f64, f: impl FnOnce(&[f64]) -> R) -> R {
+    let n = sys.segments() + 2;
+    if n <= 64 {
+        let mut buf = [0.0; 64];
+        sys.node_masses(t, &mut buf[..n]);
+        f(&buf[..n])
+    } else {
+        let mut buf = vec![0.0; n];
+        sys.node_masses(t, &mut buf);
+        f(&buf)
+    }
+}
+
+impl SecondOrderSystem for TetherSystem {
+    fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
+        with_masses(self, t, |m| self.acceleration_with(t, q, p, a, m))
+    }
+
+    fn jacobian(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        da_dq: &mut BlockTridiagonal,
+        da_dp: &mut BlockTridiagonal,
+    ) {
+        with_masses(self, t, |m| self.jacobian_with(t, q, p, da_dq, da_dp, m))
+    }
+
+    fn error_norm(&self, q: &[Vec3], p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+        let l = self.length_scale;
+        let w = self.omega_ref;
+        let mut sum = 0.0;
+        let mut count = 0usize;
+        let mut add = |e: &Vec3, scale: f64| {
+            sum += e.norm_squared() / (scale * scale);
+            count += 3;
+        };
+        let first = if self.a_prescribed { 2 } else { 0 };
+        for i in first..q.len() {
+            add(&eq[i], q[i].norm() + l);
+            add(&ep[i], p[i].norm() + w * l);
+        }
+        for s in 0..self.segments() {
+            let (i, j) = (s + 1, s + 2);
+            let d = q[j] - q[i];
+            let scale = d.norm().max(self.seg_len[s]);
+            add(&(eq[j] - eq[i]), scale);
+            add(&(ep[j] - ep[i]), (p[j] - p[i]).norm() + w * scale);
+        }
+        (sum / count.max(1) as f64).sqrt()
+    }
+}
+
+impl TetherSystem {
+    fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &[f64]) {
+        let n = self.segments();
+        let rate = self.reel_rate;
+        let rho = self.density;
+        for ai in a.iter_mut() {
+            *ai = Vec3::zeros();
+        }
+        let mut u0 = Vec3::zeros();
+        for s in 0..n {
+            let (i, j) = (s + 1, s + 2);
+            let (l, l_dot) = if s == 0 {
+                (self.reel_segment_length(t), rate)
+            } else {
+                (self.seg_len[s], 0.0)
+            };
+            let seg = self
+                .material
+                .segment(&(q[j] - q[i]), &(p[j] - p[i]), l, l_dot);
+            let f = seg.direction * seg.tension;
+            a[i] += f;
+            a[j] -= f;
+            if s == 0 {
+                u0 = seg.direction;
+            }
+        }
+        if rate != 0.0 {
+            a[1] -= u0 * (0.5 * rho * rate * rate);
+            a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
+        }
+        for i in 1..=n + 1 {
+            a[i] /= m[i];
+        }
+        let f = self.reference.frame_at(t);
+        let k = &f;
+        if self.a_prescribed {
+            a[0] = Vec3::zeros();
+            a[1] = Vec3::zeros();
+            for i in 2..=n + 1 {
+                a[i] += self.gravity_difference(k, &q[0], &q[i]) + f.fictitious(&q[i], &p[i]);
+            }
+        } else {
+            // The reference point moves with the centre of mass: its
+            // acceleration is the mass-weighted mean gravity difference.
+            let mut total = 0.0;
+            let mut mean = Vec3::zeros();
+            for i in 1..=n + 1 {
+                let g = self.gravity_difference(k, &q[0], &q[i]);
+                mean += g * m[i];
+                total += m[i];
+                a[i] += g;
+            }
+            mean /= total;
+            for i in 1..=n + 1 {
+                a[i] += f.fictitious(&q[i], &p[i]) - mean;
+            }
+            a[0] = mean + f.fictitious(&q[0], &p[0]);
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn jacobian_with(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        da_dq: &mut BlockTridiagonal,
+        da_dp: &mut BlockTridiagonal,
+        m: &[f64],
+    ) {
+        let n = self.segments();
+        let nb = n + 2;
+        da_dq.resize_zeroed(nb);
+        da_dp.resize_zeroed(nb);
+        for s in 0..n {
+            let (i, j) = (s + 1, s + 2);
+            let (l, l_dot) = if s == 0 {
+                (self.reel_segment_length(t), self.reel_rate)
+            } else {
+                (self.seg_len[s], 0.0)
+            };
+            let seg = self
+                .material
+                .segment(&(q[j] - q[i]), &(p[j] - p[i]), l, l_dot);
+            let (k, c) = self.material.segment_jacobian(&seg, l);
+            for (jac, blk) in [(&mut *da_dq, k), (&mut *da_dp, c)] {
+                jac.upper[i] += blk / m[i];
+                jac.diag[i] -= blk / m[i];
+                jac.lower[j] += blk / m[j];
+                jac.diag[j] -= blk / m[j];
+            }
+        }
+        if self.reel_rate != 0.0 {
+            let f = 0.5 * self.density * self.reel_rate / m[2];
+            da_dp.diag[2] -= Mat3::identity() * f;
+            da_dp.lower[2] += Mat3::identity() * f;
+        }
+        let f = self.reference.frame_at(t);
+        let w = f.omega;
+        let wd = f.omega_dot;
+        // Fictitious terms: d/dq of -wd x x - w x (w x x), d/dp of -2 w x v.
+        let centrifugal = Mat3::new(w * w, wd, 0.0, -wd, w * w, 0.0, 0.0, 0.0, 0.0);
+        let coriolis = Mat3::new(0.0, 2.0 * w, 0.0, -2.0 * w, 0.0, 0.0, 0.0, 0.0, 0.0);
+        for i in 0..=n + 1 {
+            let rho = if i == 0 { q[0] } else { q[0] + q[i] };
+            da_dq.diag[i] += self.gravity.gradient(&(f.k + rho)) + centrifugal;
+            da_dp.diag[i] += coriolis;
+        }
+        if self.a_prescribed {
+            for jac in [da_dq, da_dp] {
+                for b in 0..2 {
+                    jac.diag[b] = Mat3::zeros();
+                    jac.upper[b] = Mat3::zeros();
+                    jac.lower[b] = Mat3::zeros();
+                }
+            }
+        }
+    }
+
+    /// Move the reference point onto the nodes' centre of mass (positions and
+    /// velocities), without changing any absolute position. A free system only.
+    pub fn recentre(&self, t: f64, q: &mut [Vec3], p: &mut [Vec3]) {
+        if self.a_prescribed {
+            return;
+        }
+        let n = self.segments();
+        let (cq, cp) = with_masses(self, t, |m| {
+            let total: f64 = m[1..=n + 1].iter().sum();
+            let mut cq = Vec3::zeros();
+            let mut cp = Vec3::zeros();
+            for i in 1..=n + 1 {
+                cq += q[i] * m[i];
+                cp += p[i] * m[i];
+            }
+            (cq / total, cp / total)
+        });
+        q[0] += cq;
+        p[0] += cp;
+        for i in 1..=n + 1 {
+            q[i] -= cq;
+            p[i] -= cp;
+        }
+    }
+}

@@ -1,0 +1,626 @@
+//! The tether model behind the generic FMI 2.0 layer: the variable table
+//! (the single source of truth for `modelDescription.xml`), get/set, and the
+//! step. Everything unsafe lives in the `fmi2` crate.
+
+use crate::model::outputs::{Outputs, PROFILE_POINTS};
+use crate::model::params::{check_value, describe_value, Kind, Value, PARAMETERS};
+use crate::model::{Params, Simulation};
+use fmi2::slave::{Experiment, InstanceContext, Slave, StepOutcome};
+use fmi2::variables::{
+    Causality, DefaultExperiment, EnumerationType, ModelInfo, ScalarVariable, Unit, Variability,
+};
+use fmi2::Logger;
+
+/// Value reference of the first parameter; parameters follow in table order.
+const VR_PARAMETERS: u32 = 1;
+/// Value reference of `reel.rate`.
+pub const VR_REEL_RATE: u32 = 100;
+/// Value reference of the first output.
+const VR_OUTPUTS: u32 = 200;
+
+/// The value of an output, by FMI type.
+enum Out {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// One output: name, unit ("" for Integer/Boolean), meaning, accessor.
+struct OutputSpec {
+    name: String,
+    unit: &'static str,
+    description: String,
+    get: Box<dyn Fn(&Outputs) -> Out + Send + Sync>,
+}
+
+fn output_specs() -> Vec<OutputSpec> {
+    fn real(
+        name: &str,
+        unit: &'static str,
+        d: &str,
+        f: impl Fn(&Outputs) -> f64 + Send + Sync + 'static,
+    ) -> OutputSpec {
+        OutputSpec {
+            name: name.to_string(),
+            unit,
+            description: d.to_string(),
+            get: Box::new(move |o| Out::Real(f(o))),
+        }
+    }
+    let mut v = vec![
+        real(
+            "tension.A",
+            "N",
+            "Tension in the segment at A's attachment, damping included",
+            |o| o.tension_a,
+        ),
+        real(
+            "tension.B",
+            "N",
+            "Tension in the segment at B's attachment, damping included",
+            |o| o.tension_b,
+        ),
+        real("tension.max", "N", "Largest segment tension", |o| {
+            o.tension_max
+        }),
+    ];
+    for k in 0..PROFILE_POINTS {
+        v.push(real(
+            &format!("tension.profile[{}]", k + 1),
+            "N",
+            &format!("Tension at {}% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)", 10 * k),
+            move |o| o.tension_profile[k],
+        ));
+    }
+    v.extend([
+        real(
+            "elongation",
+            "m",
+            "length.stretched - length.unstretched",
+            |o| o.elongation,
+        ),
+        real("strain.max", "1", "Largest segment strain", |o| {
+            o.strain_max
+        }),
+        real(
+            "length.unstretched",
+            "m",
+            "Deployed unstretched length",
+            |o| o.length_unstretched,
+        ),
+        real(
+            "length.stretched",
+            "m",
+            "Sum of segment lengths (arc length of the polyline)",
+            |o| o.length_stretched,
+        ),
+        real(
+            "distance",
+            "m",
+            "Straight-line distance between the attachment points",
+            |o| o.distance,
+        ),
+        real(
+            "libration.pitch",
+            "rad",
+            "In-plane libration: atan2(u.t, u.r) of the upward tether line in the CM orbital frame",
+            |o| o.pitch,
+        ),
+        real(
+            "libration.roll",
+            "rad",
+            "Out-of-plane libration: asin(u.h)",
+            |o| o.roll,
+        ),
+        real(
+            "cm.altitude",
+            "m",
+            "Altitude of the system centre of mass (above planet.radius; z under uniform gravity)",
+            |o| o.cm_altitude,
+        ),
+        real(
+            "energy.total",
+            "J",
+            "Kinetic + gravitational + elastic energy of bodies and deployed tether",
+            |o| o.energy_total,
+        ),
+        real(
+            "mass.total",
+            "kg",
+            "End bodies (including tether on the reel) + deployed tether",
+            |o| o.mass_total,
+        ),
+        OutputSpec {
+            name: "segments".into(),
+            unit: "",
+            description: "Current number of segments".into(),
+            get: Box::new(|o| Out::Integer(o.segments)),
+        },
+        OutputSpec {
+            name: "slack".into(),
+            unit: "",
+            description: "Some segment carries zero tension".into(),
+            get: Box::new(|o| Out::Boolean(o.slack)),
+        },
+    ]);
+    for (body, pos, vel) in [("endA", 0usize, 0usize), ("endB", 1, 1)] {
+        for (c, axis) in ["x", "y", "z"].iter().enumerate() {
+            v.push(real(
+                &format!("{body}.position.{axis}"),
+                "m",
+                &format!("Position of {body}, {axis} (ECI; ground frame under uniform gravity)"),
+                move |o| if pos == 0 { o.pos_a[c] } else { o.pos_b[c] },
+            ));
+        }
+        for (c, axis) in ["x", "y", "z"].iter().enumerate() {
+            v.push(real(
+                &format!("{body}.velocity.{axis}"),
+                "m/s",
+                &format!("Velocity of {body}, {axis} (ECI; ground frame under uniform gravity)"),
+                move |o| if vel == 0 { o.vel_a[c] } else { o.vel_b[c] },
+            ));
+        }
+    }
+    for (c, axis) in ["radial", "alongTrack", "normal"].iter().enumerate() {
+        v.push(real(
+            &format!("relative.{axis}"),
+            "m",
+            &format!("B relative to A in the system CM's orbital frame: {axis}"),
+            move |o| o.relative[c],
+        ));
+    }
+    v
+}
+
+/// The tether FMU instance.
+pub struct TetherSlave {
+    params: Params,
+    reel_rate: f64,
+    experiment: Experiment,
+    sim: Option<Simulation>,
+    outputs: Vec<OutputSpec>,
+}
+
+impl TetherSlave {
+    fn param_spec(vr: u32) -> Option<&'static crate::model::params::ParamSpec> {
+        vr.checked_sub(VR_PARAMETERS)
+            .and_then(|i| PARAMETERS.get(i as usize))
+    }
+
+    fn output(&self, vr: u32) -> Option<&OutputSpec> {
+        vr.checked_sub(VR_OUTPUTS)
+            .and_then(|i| self.outputs.get(i as usize))
+    }
+
+    fn rel_tol(&self) -> f64 {
+        self.experiment
+            .tolerance
+            .unwrap_or(self.params.solver_rel_tol)
+    }
+
+    /// The simulation, built from the current parameters if needed (in
+    /// initialization mode outputs are computed from the initial state).
+    fn simulation(&mut self) -> Result<&Simulation, String> {
+        if self.sim.is_none() {
+            self.sim = Some(Simulation::new(
+                &self.params,
+                self.experiment.start_time,
+                self.reel_rate,
+                self.rel_tol(),
+            )?);
+        }
+        self.sim.as_ref().ok_or_else(|| "no simulation".to_string())
+    }
+
+    fn read_output(&mut self, vr: u32) -> Result<Out, String> {
+        let spec_index = vr - VR_OUTPUTS;
+        self.simulation()?;
+        let sim = self.sim.as_ref().ok_or("no simulation")?;
+        let spec = &self.outputs[spec_index as usize];
+        Ok((spec.get)(sim.outputs()))
+    }
+
+    fn set_param(&mut self, vr: u32, v: Value) -> Result<(), String> {
+        let spec = Self::param_spec(vr)
+            .ok_or_else(|| format!("value reference {vr} is not a parameter"))?;
+        if let Value::Real(x) = v {
+            if !x.is_finite() {
+                return Err(format!(
+                    "{} = {} is not a finite number; allowed range {}",
+                    spec.name,
+                    describe_value(v),
+                    spec.range.describe()
+                ));
+            }
+        }
+        if spec.tunable {
+            check_value(spec, v)?;
+        }
+        (spec.set)(&mut self.params, v);
+        if spec.tunable {
+            let tol = self.rel_tol();
+            if let Some(sim) = self.sim.as_mut() {
+                sim.rel_tol = tol;
+            }
+        } else {
+            self.sim = None;
+        }
+        Ok(())
+    }
+
+    fn get_param(&self, vr: u32) -> Result<Value, String> {
+        Self::param_spec(vr)
+            .map(|s| (s.get)(&self.params))
+            .ok_or_else(|| format!("value reference {vr} is not a parameter"))
+    }
+}
+
+/// The interface description (units, types, variables, default experiment).
+pub fn model_info() -> ModelInfo {
+    let mut variables = Vec::new();
+    for (i, spec) in PARAMETERS.iter().enumerate() {
+        let vr = VR_PARAMETERS + i as u32;
+        let var = match (spec.kind, spec.default) {
+            (Kind::Real, Value::Real(x)) => {
+                let mut v = ScalarVariable::real(spec.name, vr).unit(spec.unit).start(x);
+                if spec.unit == "rad" || spec.unit == "rad/s" {
+                    v = v.display_unit(if spec.unit == "rad" { "deg" } else { "deg/s" });
+                }
+                v
+            }
+            (Kind::Integer, Value::Integer(n)) => ScalarVariable::integer(spec.name, vr)
+                .min(spec.range.min as i32)
+                .max(spec.range.max as i32)
+                .start(n),
+            (Kind::Boolean, Value::Boolean(b)) => ScalarVariable::boolean(spec.name, vr).start(b),
+            (Kind::Enumeration(t), Value::Enumeration(n)) => {
+                ScalarVariable::enumeration(spec.name, vr, t).start(n)
+            }
+            _ => ScalarVariable::real(spec.name, vr),
+        };
+        variables.push(
+            var.causality(Causality::Parameter)
+                .variability(if spec.tunable {
+                    Variability::Tunable
+                } else {
+                    Variability::Fixed
+                })
+                .description(spec.description),
+        );
+    }
+    variables.push(
+        ScalarVariable::real("reel.rate", VR_REEL_RATE)
+            .causality(Causality::Input)
+            .variability(Variability::Continuous)
+            .unit("m/s")
+            .start(0.0)
+            .description(
+                "Rate of change of the unstretched deployed length at A; positive pays out",
+            ),
+    );
+    for (i, spec) in output_specs().iter().enumerate() {
+        let vr = VR_OUTPUTS + i as u32;
+        let var = match spec.unit {
+            "" if spec.name == "segments" => {
+                ScalarVariable::integer(&spec.name, vr).variability(Variability::Discrete)
+            }
+            "" => ScalarVariable::boolean(&spec.name, vr).variability(Variability::Discrete),
+            unit => {
+                let v = ScalarVariable::real(&spec.name, vr)
+                    .variability(Variability::Continuous)
+                    .unit(unit);
+                if unit == "rad" {
+                    v.display_unit("deg")
+                } else {
+                    v
+                }
+            }
+        };
+        variables.push(
+            var.causality(Causality::Output)
+                .description(&spec.description),
+        );
+    }
+    let mu = 3.986004418e14_f64;
+    let a = 6378137.0 + 300e3_f64;
+    let period = std::f64::consts::TAU * (a.powi(3) / mu).sqrt();
+    ModelInfo {
+        model_name: "Tether".into(),
+        model_identifier: "Tether".into(),
+        description: "Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration".into(),
+        author: "tether-fmu developers".into(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        generation_tool: format!("tether-fmu {}", env!("CARGO_PKG_VERSION")),
+        log_categories: Vec::new(),
+        default_experiment: Some(DefaultExperiment { start_time: 0.0, stop_time: (period * 10.0).round() / 10.0, step_size: 10.0, tolerance: None }),
+        unit_definitions: vec![
+            Unit::si("1", [0; 8]),
+            Unit::si("m", [0, 1, 0, 0, 0, 0, 0, 0]).with_display_unit("km", 1e-3, 0.0),
+            Unit::si("m3/s2", [0, 3, -2, 0, 0, 0, 0, 0]),
+            Unit::si("m/s", [0, 1, -1, 0, 0, 0, 0, 0]),
+            Unit::si("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
+            Unit::si("rad", [0, 0, 0, 0, 0, 0, 0, 1]).with_display_unit("deg", 180.0 / std::f64::consts::PI, 0.0),
+            Unit::si("rad/s", [0, 0, -1, 0, 0, 0, 0, 1]).with_display_unit("deg/s", 180.0 / std::f64::consts::PI, 0.0),
+            Unit::si("kg", [1, 0, 0, 0, 0, 0, 0, 0]),
+            Unit::si("kg/m", [1, -1, 0, 0, 0, 0, 0, 0]),
+            Unit::si("N", [1, 1, -2, 0, 0, 0, 0, 0]),
+            Unit::si("N.s", [1, 1, -1, 0, 0, 0, 0, 0]),
+            Unit::si("J", [1, 2, -2, 0, 0, 0, 0, 0]),
+        ],
+        type_definitions: vec![
+            EnumerationType::new("GravityModel", &[("central", 1, "Point-mass planet with optional J2"), ("uniform", 2, "Constant g along -z of a ground frame")]),
+            EnumerationType::new("SolverMethod", &[("implicit", 1, "SDIRK4, L-stable, block-tridiagonal Newton"), ("explicit", 2, "Dormand-Prince 5(4)")]),
+        ],
+        variables,
+    }
+}
+
+impl Slave for TetherSlave {
+    fn model_info() -> ModelInfo {
+        model_info()
+    }
+
+    fn instantiate(_ctx: &InstanceContext) -> Self {
+        TetherSlave {
+            params: Params::default(),
+            reel_rate: 0.0,
+            experiment: Experiment {
+                tolerance: None,
+                start_time: 0.0,
+                stop_time: None,
+            },
+            sim: None,
+            outputs: output_specs(),
+        }
+    }
+
+    fn setup_experiment(&mut self, experiment: Experiment) {
+        self.experiment = experiment;
+        self.sim = None;
+    }
+
+    fn exit_initialization_mode(&mut self, log: &Logger) -> Result<(), String> {
+        if let Some(tol) = self.experiment.tolerance {
+            if !(tol > 0.0 && tol.is_finite()) {
+                return Err(format!("fmi2SetupExperiment tolerance = {tol:e} is not a positive number; allowed range [1e-12, 1e-2]"));
+            }
+            if !(1e-12..=1e-2).contains(&tol) {
+                log.warning(&format!(
+                    "fmi2SetupExperiment tolerance = {tol:e} is outside [1e-12, 1e-2]; clamped"
+                ));
+                self.experiment.tolerance = Some(tol.clamp(1e-12, 1e-2));
+            }
+        }
+        self.sim = None;
+        self.simulation()?;
+        if log.debug_enabled("logEvents") {
+            if let Some(sim) = &self.sim {
+                let o = sim.outputs();
+                log.event(&format!(
+                    "initialized: {} segments, tension A {:.6} N, B {:.6} N, elongation {:.6} m, relTol {:e}",
+                    o.segments, o.tension_a, o.tension_b, o.elongation, sim.rel_tol
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        if vr == VR_REEL_RATE {
+            return Ok(self.reel_rate);
+        }
+        if self.output(vr).is_some() {
+            return match self.read_output(vr)? {
+                Out::Real(x) => Ok(x),
+                _ => Err(format!("value reference {vr} is not a Real")),
+            };
+        }
+        match self.get_param(vr)? {
+            Value::Real(x) => Ok(x),
+            _ => Err(format!("value reference {vr} is not a Real")),
+        }
+    }
+
+    fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
+        if self.output(vr).is_some() {
+            return match self.read_output(vr)? {
+                Out::Integer(i) => Ok(i),
+                _ => Err(format!("value reference {vr} is not an Integer")),
+            };
+        }
+        match self.get_param(vr)? {
+            Value::Integer(i) | Value::Enumeration(i) => Ok(i),
+            _ => Err(format!("value reference {vr} is not an Integer")),
+        }
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
+        if self.output(vr).is_some() {
+            return match self.read_output(vr)? {
+                Out::Boolean(b) => Ok(b),
+                _ => Err(format!("value reference {vr} is not a Boolean")),
+            };
+        }
+        match self.get_param(vr)? {
+            Value::Boolean(b) => Ok(b),
+            _ => Err(format!("value reference {vr} is not a Boolean")),
+        }
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        if vr == VR_REEL_RATE {
+            if !value.is_finite() {
+                return Err(format!(
+                    "reel.rate = {value} is not a finite number; allowed: any finite rate in m/s"
+                ));
+            }
+            self.reel_rate = value;
+            if let Some(sim) = self.sim.as_mut() {
+                sim.set_reel_rate(value);
+            }
+            return Ok(());
+        }
+        self.set_param(vr, Value::Real(value))
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        let spec = Self::param_spec(vr)
+            .ok_or_else(|| format!("value reference {vr} is not an Integer parameter"))?;
+        match spec.kind {
+            Kind::Enumeration(_) => {
+                check_value(spec, Value::Enumeration(value))?;
+                self.set_param(vr, Value::Enumeration(value))
+            }
+            _ => self.set_param(vr, Value::Integer(value)),
+        }
+    }
+
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+        self.set_param(vr, Value::Boolean(value))
+    }
+
+    fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> StepOutcome {
+        let sim = match self.sim.as_mut() {
+            Some(sim) => sim,
+            None => return StepOutcome::Error("the model was not initialized".into()),
+        };
+        let t_end = current_time + step;
+        match sim.advance(t_end) {
+            Ok(report) => {
+                for w in &report.warnings {
+                    log.warning(w);
+                }
+                if log.debug_enabled("logEvents") {
+                    for e in &report.events {
+                        log.event(e);
+                    }
+                    if report.inserted + report.removed > 0 {
+                        log.event(&format!(
+                            "t = {t_end} s: {} nodes inserted, {} removed at the reel; {} segments",
+                            report.inserted,
+                            report.removed,
+                            sim.system.segments()
+                        ));
+                    }
+                }
+                if log.debug_enabled("logSolver") {
+                    let s = report.stats;
+                    log.solver(&format!(
+                        "t = {t_end} s: {} steps, {} rejected, {} Newton iterations, {} Newton failures, {} RHS evaluations, {} Jacobians",
+                        s.steps, s.rejected, s.newton_iterations, s.newton_failures, s.rhs_evaluations, s.jacobians
+                    ));
+                }
+                StepOutcome::Complete
+            }
+            Err(f) => StepOutcome::Discard {
+                last_successful_time: f.t,
+                message: format!("integration stopped at t = {} s: {}", f.t, f.message),
+            },
+        }
+    }
+
+    fn save_state(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(&self.reel_rate.to_le_bytes());
+        out.extend_from_slice(&self.experiment.start_time.to_le_bytes());
+        out.extend_from_slice(&self.experiment.tolerance.unwrap_or(-1.0).to_le_bytes());
+        out.extend_from_slice(&self.experiment.stop_time.unwrap_or(f64::NAN).to_le_bytes());
+        let mut params = Vec::new();
+        for spec in PARAMETERS {
+            params.extend_from_slice(
+                &match (spec.get)(&self.params) {
+                    Value::Real(x) => x,
+                    Value::Integer(i) | Value::Enumeration(i) => i as f64,
+                    Value::Boolean(b) => f64::from(u8::from(b)),
+                }
+                .to_le_bytes(),
+            );
+        }
+        out.extend_from_slice(&params);
+        match &self.sim {
+            Some(sim) => {
+                out.push(1);
+                sim.save(out);
+            }
+            None => out.push(0),
+        }
+    }
+
+    fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let head = 8 * (4 + PARAMETERS.len()) + 1;
+        if bytes.len() < head {
+            return Err(format!(
+                "saved state is {} bytes, shorter than its {head}-byte header",
+                bytes.len()
+            ));
+        }
+        let f = |i: usize| {
+            let mut b = [0u8; 8];
+            b.copy_from_slice(&bytes[8 * i..8 * i + 8]);
+            f64::from_le_bytes(b)
+        };
+        let reel_rate = f(0);
+        let start_time = f(1);
+        let tol = f(2);
+        let stop = f(3);
+        let mut params = Params::default();
+        for (k, spec) in PARAMETERS.iter().enumerate() {
+            let x = f(4 + k);
+            let v = match spec.default {
+                Value::Real(_) => Value::Real(x),
+                Value::Integer(_) => Value::Integer(x as i32),
+                Value::Enumeration(_) => Value::Enumeration(x as i32),
+                Value::Boolean(_) => Value::Boolean(x != 0.0),
+            };
+            (spec.set)(&mut params, v);
+        }
+        if !reel_rate.is_finite() || !start_time.is_finite() {
+            return Err("saved state holds a non-finite reel rate or start time".into());
+        }
+        let sim = match bytes[head - 1] {
+            0 => None,
+            1 => Some(Simulation::load(&bytes[head..])?),
+            b => {
+                return Err(format!(
+                    "saved state has simulation flag {b}, expected 0 or 1"
+                ))
+            }
+        };
+        self.params = params;
+        self.reel_rate = reel_rate;
+        self.experiment = Experiment {
+            tolerance: if tol > 0.0 { Some(tol) } else { None },
+            start_time,
+            stop_time: if stop.is_finite() { Some(stop) } else { None },
+        };
+        self.sim = sim;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn variable_table_is_valid() {
+        let info = model_info();
+        if let Err(problems) = info.validate() {
+            panic!("{}", problems.join("\n"));
+        }
+    }
+
+    /// The checked-in modelDescription.xml is the one generated from the table.
+    #[test]
+    fn checked_in_model_description_is_current() {
+        let generated = fmi2::xml::model_description(&model_info());
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/modelDescription/modelDescription.xml"
+        );
+        let on_disk = std::fs::read_to_string(path).unwrap_or_default();
+        assert!(
+            on_disk == generated,
+            "modelDescription/modelDescription.xml is stale: run `cargo run --bin package -- --write-model-description`"
+        );
+    }
+}

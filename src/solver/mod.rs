@@ -1,0 +1,139 @@
+//! Time integrators for second-order systems `q'' = a(t, q, q')` over
+//! 3-vectors, with a block-tridiagonal Jacobian. Nothing here knows about
+//! tethers: the physics supplies the right-hand side, the Jacobian blocks and
+//! the error norm through [`SecondOrderSystem`].
+//!
+//! - [`sdirk4`]: Hairer-Wanner SDIRK4, L-stable, order 4 with an embedded
+//!   order-3 estimate, simplified Newton with a block-Thomas solve (O(N)).
+//! - [`dopri5`]: Dormand-Prince 5(4), explicit, for comparison and for
+//!   non-stiff cases.
+//! - [`step_control`]: step-size selection shared by both.
+
+pub mod block_tridiagonal;
+pub mod dopri5;
+pub mod sdirk4;
+pub mod step_control;
+
+pub use block_tridiagonal::{BlockThomas, BlockTridiagonal};
+
+/// A 3-vector of the state (position in m, velocity in m/s).
+pub type Vec3 = nalgebra::Vector3<f64>;
+/// A 3x3 Jacobian block.
+pub type Mat3 = nalgebra::Matrix3<f64>;
+
+/// A second-order ODE `q'' = a(t, q, q')` whose unknowns are 3-vectors
+/// ("blocks") coupled only to their neighbours, so that `da/dq` and `da/dp`
+/// are block tridiagonal.
+pub trait SecondOrderSystem {
+    /// Accelerations `a(t, q, p)` (m/s^2) into `a`.
+    fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]);
+
+    /// `da/dq` (1/s^2) and `da/dp` (1/s) at `(t, q, p)`. Approximations are
+    /// allowed (the Newton iteration is a simplified one), but the closer the
+    /// better.
+    fn jacobian(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        da_dq: &mut BlockTridiagonal,
+        da_dp: &mut BlockTridiagonal,
+    );
+
+    /// Weighted RMS size of a perturbation `(eq, ep)` of the state `(q, p)`,
+    /// relative to the system's natural scales (dimensionless). The solver
+    /// accepts a step when this norm of the local error is below the relative
+    /// tolerance.
+    fn error_norm(&self, q: &[Vec3], p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64;
+}
+
+/// Counters of one integration, cumulative.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SolverStats {
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected steps (error too large or Newton failure).
+    pub rejected: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+    /// Jacobian evaluations (implicit method only).
+    pub jacobians: u64,
+    /// Newton iterations (implicit method only).
+    pub newton_iterations: u64,
+    /// Newton failures that forced a smaller step.
+    pub newton_failures: u64,
+}
+
+impl SolverStats {
+    /// Difference `self - earlier`, for per-communication-step reports.
+    pub fn since(&self, earlier: &SolverStats) -> SolverStats {
+        SolverStats {
+            steps: self.steps - earlier.steps,
+            rejected: self.rejected - earlier.rejected,
+            rhs_evaluations: self.rhs_evaluations - earlier.rhs_evaluations,
+            jacobians: self.jacobians - earlier.jacobians,
+            newton_iterations: self.newton_iterations - earlier.newton_iterations,
+            newton_failures: self.newton_failures - earlier.newton_failures,
+        }
+    }
+}
+
+/// The outcome of one step attempt.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Attempt {
+    /// The step was taken; `q`, `p` now hold the state at `t + h`.
+    Accepted {
+        /// Error estimate relative to the tolerance (<= 1).
+        error: f64,
+    },
+    /// The error estimate was too large; the state is unchanged.
+    Rejected {
+        /// Error estimate relative to the tolerance (> 1).
+        error: f64,
+    },
+    /// The Newton iteration did not converge or the Newton matrix was
+    /// singular; the state is unchanged. Retry with a smaller step.
+    NewtonFailed,
+}
+
+/// A one-step method with an embedded error estimate.
+pub trait OneStepMethod {
+    /// Order of the propagated solution; the error estimate is of order
+    /// `order() - 1`, so the step-size exponent is `1 / order()`.
+    fn order(&self) -> u32;
+
+    /// Try one step of size `h` (s) from `(t, q, p)` at relative tolerance
+    /// `rtol`. On acceptance `q` and `p` are overwritten.
+    fn attempt<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        h: f64,
+        q: &mut [Vec3],
+        p: &mut [Vec3],
+        rtol: f64,
+        stats: &mut SolverStats,
+    ) -> Attempt;
+
+    /// Forget anything carried from the previous step (FSAL values).
+    fn reset_history(&mut self);
+}
+
+/// `out[i] = x[i] + s * y[i]`.
+pub(crate) fn axpy_into(out: &mut [Vec3], x: &[Vec3], s: f64, y: &[Vec3]) {
+    for ((o, xi), yi) in out.iter_mut().zip(x).zip(y) {
+        *o = xi + yi * s;
+    }
+}
+
+/// `out[i] += s * y[i]`.
+pub(crate) fn add_scaled(out: &mut [Vec3], s: f64, y: &[Vec3]) {
+    for (o, yi) in out.iter_mut().zip(y) {
+        *o += yi * s;
+    }
+}
+
+/// Resize a work vector to `n` blocks, zero-filled.
+pub(crate) fn fit(v: &mut Vec<Vec3>, n: usize) {
+    v.resize(n, Vec3::zeros());
+}

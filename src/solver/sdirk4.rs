@@ -1,0 +1,420 @@
+//! SDIRK4: the L-stable, stiffly accurate singly diagonally implicit
+//! Runge-Kutta method of order 4 with an embedded order-3 solution
+//! (Hairer and Wanner, Solving ODEs II, section IV.6, table 6.5; gamma = 1/4).
+//!
+//! For the second-order system `q'' = a(t, q, p)` a stage with unknown
+//! position `X` and velocity `V = (X - xt) / (h g)` satisfies
+//!
+//! ```text
+//! X - xt - h g vt - (h g)^2 a(t_i, X, V) = 0
+//! ```
+//!
+//! with `xt`, `vt` the explicit parts of the stage. The Newton matrix is
+//! `I - h g da/dp - (h g)^2 da/dq`, block tridiagonal with 3x3 blocks, factored
+//! once per step attempt (block Thomas, O(N)) and shared by all five stages
+//! since the diagonal coefficient is the same.
+//!
+//! The local error estimate `h sum (b_i - bhat_i) k_i` is filtered through
+//! `(I - h g J)^{-1}` (Shampine's device) so that stiff, fast-decaying
+//! components do not force tiny steps.
+
+use super::{
+    add_scaled, axpy_into, fit, Attempt, BlockThomas, BlockTridiagonal, OneStepMethod,
+    SecondOrderSystem, SolverStats, Vec3,
+};
+
+/// Diagonal coefficient.
+const GAMMA: f64 = 0.25;
+/// Stage times.
+const C: [f64; 5] = [0.25, 0.75, 11.0 / 20.0, 0.5, 1.0];
+/// Strictly lower part of the Butcher matrix, row by row.
+const A: [[f64; 4]; 5] = [
+    [0.0, 0.0, 0.0, 0.0],
+    [0.5, 0.0, 0.0, 0.0],
+    [17.0 / 50.0, -1.0 / 25.0, 0.0, 0.0],
+    [371.0 / 1360.0, -137.0 / 2720.0, 15.0 / 544.0, 0.0],
+    [25.0 / 24.0, -49.0 / 48.0, 125.0 / 16.0, -85.0 / 12.0],
+];
+/// Order-4 weights (equal to the last row: stiffly accurate).
+const B: [f64; 5] = [25.0 / 24.0, -49.0 / 48.0, 125.0 / 16.0, -85.0 / 12.0, 0.25];
+/// Embedded order-3 weights.
+const B_HAT: [f64; 5] = [59.0 / 48.0, -17.0 / 96.0, 225.0 / 32.0, -85.0 / 12.0, 0.0];
+
+/// Newton stops when the predicted remaining error is below this fraction
+/// of the tolerance.
+const NEWTON_KAPPA: f64 = 1e-3;
+/// Newton iterations per stage before giving up.
+const NEWTON_MAX_ITER: usize = 8;
+
+/// Workspace and settings of the SDIRK4 integrator.
+#[derive(Clone, Debug, Default)]
+pub struct Sdirk4 {
+    da_dq: BlockTridiagonal,
+    da_dp: BlockTridiagonal,
+    newton: BlockTridiagonal,
+    lu: BlockThomas,
+    xt: Vec<Vec3>,
+    vt: Vec<Vec3>,
+    x: Vec<Vec3>,
+    v: Vec<Vec3>,
+    acc: Vec<Vec3>,
+    dx: Vec<Vec3>,
+    dv: Vec<Vec3>,
+    stage_v: [Vec<Vec3>; 5],
+    stage_a: [Vec<Vec3>; 5],
+    eq: Vec<Vec3>,
+    ep: Vec<Vec3>,
+    tmp: Vec<Vec3>,
+}
+
+impl Sdirk4 {
+    fn fit_all(&mut self, n: usize) {
+        for w in [
+            &mut self.xt,
+            &mut self.vt,
+            &mut self.x,
+            &mut self.v,
+            &mut self.acc,
+            &mut self.dx,
+            &mut self.dv,
+            &mut self.eq,
+            &mut self.ep,
+            &mut self.tmp,
+        ] {
+            fit(w, n);
+        }
+        for w in self.stage_v.iter_mut().chain(self.stage_a.iter_mut()) {
+            fit(w, n);
+        }
+        if self.da_dq.len() != n {
+            self.da_dq.resize_zeroed(n);
+            self.da_dp.resize_zeroed(n);
+        }
+    }
+
+    /// Jacobian at `(t, q, p)` and the Newton matrix for step `h`.
+    fn factor_at<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        h: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        stats: &mut SolverStats,
+    ) -> bool {
+        sys.jacobian(t, q, p, &mut self.da_dq, &mut self.da_dp);
+        stats.jacobians += 1;
+        let hg = h * GAMMA;
+        self.newton
+            .set_identity_minus(hg, &self.da_dp, hg * hg, &self.da_dq);
+        self.lu.factor(&self.newton).is_ok()
+    }
+
+    /// Solve stage `i` by simplified Newton; on success `x`, `v` hold the
+    /// stage position and velocity and `acc` its acceleration.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_stage<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        t_stage: f64,
+        h: f64,
+        q0: &[Vec3],
+        p0: &[Vec3],
+        rtol: f64,
+        stats: &mut SolverStats,
+    ) -> bool {
+        let hg = h * GAMMA;
+        let n = q0.len();
+        let mut refreshed = false;
+        'restart: loop {
+            let mut eta_prev = f64::INFINITY;
+            for iter in 0..NEWTON_MAX_ITER {
+                for k in 0..n {
+                    self.v[k] = (self.x[k] - self.xt[k]) / hg;
+                }
+                sys.acceleration(t_stage, &self.x, &self.v, &mut self.acc);
+                stats.rhs_evaluations += 1;
+                stats.newton_iterations += 1;
+                for k in 0..n {
+                    self.dx[k] = self.xt[k] + self.vt[k] * hg + self.acc[k] * (hg * hg) - self.x[k];
+                }
+                if !self.dx.iter().all(|d| d.iter().all(|c| c.is_finite())) {
+                    break;
+                }
+                self.lu.solve(&mut self.dx);
+                for k in 0..n {
+                    self.x[k] += self.dx[k];
+                    self.dv[k] = self.dx[k] / hg;
+                }
+                let eta = sys.error_norm(q0, p0, &self.dx, &self.dv) / rtol;
+                if !eta.is_finite() {
+                    break;
+                }
+                if eta < 1e-3 * NEWTON_KAPPA {
+                    return self.finish_stage(hg, n);
+                }
+                if iter > 0 {
+                    let theta = eta / eta_prev;
+                    if theta >= 0.9 {
+                        break;
+                    }
+                    if theta / (1.0 - theta) * eta < NEWTON_KAPPA {
+                        return self.finish_stage(hg, n);
+                    }
+                }
+                eta_prev = eta;
+            }
+            // Not converging: once per stage, take the Jacobian at the
+            // current iterate (a slack segment may have become taut, or the
+            // reverse), then give up and let the caller shrink the step.
+            if refreshed {
+                return false;
+            }
+            refreshed = true;
+            let (x, v) = (std::mem::take(&mut self.x), std::mem::take(&mut self.v));
+            let ok = self.factor_at(sys, t_stage, h, &x, &v, stats);
+            self.x = x;
+            self.v = v;
+            if !ok {
+                return false;
+            }
+            // Restart from the explicit predictor.
+            axpy_into(&mut self.x, &self.xt, hg, &self.vt);
+            continue 'restart;
+        }
+    }
+
+    fn finish_stage(&mut self, hg: f64, n: usize) -> bool {
+        for k in 0..n {
+            self.v[k] = (self.x[k] - self.xt[k]) / hg;
+            // The acceleration consistent with the converged stage equation
+            // (avoids amplifying Newton residuals in stiff components).
+            self.acc[k] = (self.v[k] - self.vt[k]) / hg;
+        }
+        true
+    }
+}
+
+impl OneStepMethod for Sdirk4 {
+    fn order(&self) -> u32 {
+        4
+    }
+
+    fn attempt<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        h: f64,
+        q: &mut [Vec3],
+        p: &mut [Vec3],
+        rtol: f64,
+        stats: &mut SolverStats,
+    ) -> Attempt {
+        let n = q.len();
+        self.fit_all(n);
+        if !self.factor_at(sys, t, h, q, p, stats) {
+            stats.newton_failures += 1;
+            return Attempt::NewtonFailed;
+        }
+        // Acceleration at the start, for the first stage's predictor.
+        sys.acceleration(t, q, p, &mut self.tmp);
+        stats.rhs_evaluations += 1;
+        let hg = h * GAMMA;
+        for i in 0..5 {
+            self.xt.copy_from_slice(q);
+            self.vt.copy_from_slice(p);
+            for j in 0..i {
+                add_scaled(&mut self.xt, h * A[i][j], &self.stage_v[j]);
+                add_scaled(&mut self.vt, h * A[i][j], &self.stage_a[j]);
+            }
+            // Predictor: the stage keeps the previous stage's acceleration.
+            let a_guess: &[Vec3] = if i == 0 {
+                &self.tmp
+            } else {
+                &self.stage_a[i - 1]
+            };
+            for k in 0..n {
+                self.x[k] = self.xt[k] + (self.vt[k] + a_guess[k] * hg) * hg;
+            }
+            if !self.solve_stage(sys, t + C[i] * h, h, q, p, rtol, stats) {
+                stats.newton_failures += 1;
+                return Attempt::NewtonFailed;
+            }
+            self.stage_v[i].copy_from_slice(&self.v);
+            self.stage_a[i].copy_from_slice(&self.acc);
+        }
+        // Embedded error: e = h sum (b - bhat) k, filtered by (I - h g J)^-1:
+        // z_q = N^-1 (e_q + h g (e_p - Jp e_q)), z_p = (z_q - e_q) / (h g).
+        for k in 0..n {
+            self.eq[k] = Vec3::zeros();
+            self.ep[k] = Vec3::zeros();
+        }
+        for i in 0..5 {
+            let w = h * (B[i] - B_HAT[i]);
+            add_scaled(&mut self.eq, w, &self.stage_v[i]);
+            add_scaled(&mut self.ep, w, &self.stage_a[i]);
+        }
+        self.da_dp.mul_vec(&self.eq, &mut self.tmp);
+        for k in 0..n {
+            self.dx[k] = self.eq[k] + (self.ep[k] - self.tmp[k]) * hg;
+        }
+        self.lu.solve(&mut self.dx);
+        for k in 0..n {
+            self.dv[k] = (self.dx[k] - self.eq[k]) / hg;
+        }
+        // The state at t + h is the last stage (stiffly accurate).
+        let error = sys.error_norm(q, p, &self.dx, &self.dv) / rtol;
+        if !error.is_finite() || error > 1.0 {
+            return Attempt::Rejected { error };
+        }
+        q.copy_from_slice(&self.x);
+        p.copy_from_slice(&self.v);
+        Attempt::Accepted { error }
+    }
+
+    fn reset_history(&mut self) {}
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Order conditions up to order 4 for the main weights and up to 3 for
+    /// the embedded ones, from the Butcher tableau (exact rationals, so the
+    /// residuals are at rounding level).
+    #[test]
+    fn tableau_satisfies_the_order_conditions() {
+        let full = |i: usize, j: usize| {
+            if j == i {
+                GAMMA
+            } else if j < i {
+                A[i][j]
+            } else {
+                0.0
+            }
+        };
+        for i in 0..5 {
+            let row: f64 = (0..5).map(|j| full(i, j)).sum();
+            assert!((row - C[i]).abs() < 1e-14, "row sum {i}");
+        }
+        let ac: Vec<f64> = (0..5)
+            .map(|i| (0..5).map(|j| full(i, j) * C[j]).sum())
+            .collect();
+        let ac2: Vec<f64> = (0..5)
+            .map(|i| (0..5).map(|j| full(i, j) * C[j] * C[j]).sum())
+            .collect();
+        let aac: Vec<f64> = (0..5)
+            .map(|i| (0..5).map(|j| full(i, j) * ac[j]).sum())
+            .collect();
+        let check = |b: &[f64; 5], order: usize| {
+            let s = |f: &dyn Fn(usize) -> f64| (0..5).map(|i| b[i] * f(i)).sum::<f64>();
+            let mut conds = vec![(s(&|_| 1.0), 1.0)];
+            if order >= 2 {
+                conds.push((s(&|i| C[i]), 0.5));
+            }
+            if order >= 3 {
+                conds.push((s(&|i| C[i] * C[i]), 1.0 / 3.0));
+                conds.push((s(&|i| ac[i]), 1.0 / 6.0));
+            }
+            if order >= 4 {
+                conds.push((s(&|i| C[i].powi(3)), 0.25));
+                conds.push((s(&|i| C[i] * ac[i]), 1.0 / 8.0));
+                conds.push((s(&|i| ac2[i]), 1.0 / 12.0));
+                conds.push((s(&|i| aac[i]), 1.0 / 24.0));
+            }
+            for (k, (got, want)) in conds.iter().enumerate() {
+                assert!(
+                    (got - want).abs() < 1e-13,
+                    "order {order} condition {k}: {got} vs {want}"
+                );
+            }
+        };
+        check(&B, 4);
+        check(&B_HAT, 3);
+    }
+}
+
+#[cfg(test)]
+mod convergence {
+    use super::*;
+    use crate::solver::Mat3;
+
+    /// x'' = -w^2 x - 2 z w x' per component.
+    struct Oscillator {
+        w: f64,
+        z: f64,
+    }
+
+    impl SecondOrderSystem for Oscillator {
+        fn acceleration(&self, _t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
+            for i in 0..q.len() {
+                a[i] = -q[i] * (self.w * self.w) - p[i] * (2.0 * self.z * self.w);
+            }
+        }
+        fn jacobian(
+            &self,
+            _t: f64,
+            q: &[Vec3],
+            _p: &[Vec3],
+            dq: &mut BlockTridiagonal,
+            dp: &mut BlockTridiagonal,
+        ) {
+            dq.resize_zeroed(q.len());
+            dp.resize_zeroed(q.len());
+            for i in 0..q.len() {
+                dq.diag[i] = -Mat3::identity() * (self.w * self.w);
+                dp.diag[i] = -Mat3::identity() * (2.0 * self.z * self.w);
+            }
+        }
+        fn error_norm(&self, _q: &[Vec3], _p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+            let s: f64 = eq.iter().chain(ep.iter()).map(|e| e.norm_squared()).sum();
+            (s / (6.0 * eq.len() as f64)).sqrt()
+        }
+    }
+
+    /// Fixed steps (tolerance huge so every step is accepted): the global
+    /// error of x'' = -x over one period falls as h^4.
+    #[test]
+    fn global_error_is_fourth_order() {
+        let sys = Oscillator { w: 1.0, z: 0.0 };
+        let mut errors = Vec::new();
+        for steps in [40usize, 80, 160] {
+            let h = std::f64::consts::TAU / steps as f64;
+            let mut q = vec![Vec3::new(1.0, 0.0, 0.0)];
+            let mut p = vec![Vec3::new(0.0, 1.0, 0.0)];
+            let mut m = Sdirk4::default();
+            let mut stats = SolverStats::default();
+            for k in 0..steps {
+                let r = m.attempt(&sys, k as f64 * h, h, &mut q, &mut p, 1e12, &mut stats);
+                assert!(matches!(r, Attempt::Accepted { .. }), "{r:?}");
+            }
+            errors.push(((q[0] - Vec3::new(1.0, 0.0, 0.0)).norm(), 0));
+        }
+        let p1 = (errors[0].0 / errors[1].0).log2();
+        let p2 = (errors[1].0 / errors[2].0).log2();
+        assert!(
+            p1 > 3.7 && p2 > 3.7,
+            "observed orders {p1} {p2}: {errors:?}"
+        );
+    }
+
+    /// The local error estimate scales as h^4 (order of the embedded pair).
+    #[test]
+    fn error_estimate_scales_as_h4() {
+        let sys = Oscillator { w: 1.0, z: 0.0 };
+        let mut est = Vec::new();
+        for h in [0.2, 0.1, 0.05] {
+            let mut q = vec![Vec3::new(1.0, 0.0, 0.0)];
+            let mut p = vec![Vec3::new(0.0, 1.0, 0.0)];
+            let mut m = Sdirk4::default();
+            let mut stats = SolverStats::default();
+            match m.attempt(&sys, 0.0, h, &mut q, &mut p, 1.0, &mut stats) {
+                Attempt::Accepted { error } | Attempt::Rejected { error } => est.push(error),
+                Attempt::NewtonFailed => panic!("newton"),
+            }
+        }
+        let p1 = (est[0] / est[1]).log2();
+        let p2 = (est[1] / est[2]).log2();
+        assert!(p1 > 3.5 && p2 > 3.5, "estimate orders {p1} {p2}: {est:?}");
+    }
+}

@@ -1,0 +1,61 @@
+"""pytest configuration for the tests that drive the packaged Tether.fmu.
+
+The FMU is built by ./fmu-build.sh (tests/run-all.sh runs it first). If it is
+missing, every test that needs it fails with a clear message: nothing is skipped.
+"""
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import helpers  # noqa: E402
+
+_MEASUREMENTS: list[tuple[str, str]] = []
+
+
+@pytest.fixture(scope="session")
+def fmu_path() -> Path:
+    """Path of target/fmu/Tether.fmu; fails (does not skip) when it is missing."""
+    return helpers.require_fmu()
+
+
+@pytest.fixture(scope="session")
+def unzipped(fmu_path) -> Path:
+    """The FMU extracted once per session."""
+    return helpers.unzipdir()
+
+
+@pytest.fixture(scope="session")
+def md(unzipped):
+    """fmpy's ModelDescription of the packaged FMU."""
+    return helpers.model_description()
+
+
+@pytest.fixture
+def record(request):
+    """record(label, value): keep a measured number for the summary printed at
+    the end of the run and written to target/results/pytest_measurements.json."""
+
+    def _record(label, value):
+        _MEASUREMENTS.append((f"{request.node.name}: {label}", str(value)))
+
+    return _record
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    if not _MEASUREMENTS:
+        return
+    terminalreporter.write_sep("-", "measured values")
+    for label, value in _MEASUREMENTS:
+        terminalreporter.write_line(f"{label} = {value}")
+    try:
+        helpers.RESULTS.mkdir(parents=True, exist_ok=True)
+        (helpers.RESULTS / "pytest_measurements.json").write_text(
+            json.dumps(dict(_MEASUREMENTS), indent=1) + "\n"
+        )
+    except OSError:
+        pass

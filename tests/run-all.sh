@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# THE test command (see README): sets everything up on a fresh machine, then runs
+# formatting, lints, the Rust tests, builds and packages the FMU, and runs the
+# Python tests that drive the packaged FMU through fmpy.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+step() { printf '\n==> %s\n' "$*"; }
+
+step "Python environment (.venv)"
+tests/setup-venv.sh
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+
+step "cargo clippy"
+cargo clippy --workspace --all-targets -- -D warnings
+
+step "cargo test (release: the physics tests are heavy)"
+cargo test --workspace --release
+
+step "build and package the FMU"
+./fmu-build.sh
+
+step "pytest: the packaged FMU through fmpy"
+.venv/bin/python -m pytest -q tests/python

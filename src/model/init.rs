@@ -130,6 +130,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         t_ref: t0,
         reel_rate,
         omega_ref,
+        omega_wave: bounce_rate(params),
         length_scale: params.tether_length,
     };
     let mut masses = vec![0.0; n + 2];
@@ -188,6 +189,18 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         }
     }
     Ok(InitialState { system, q, p })
+}
+
+/// Elastic bounce rate of the end bodies on the tether (rad/s), with the
+/// reduced mass of the end bodies (B's mass alone when A is prescribed).
+pub fn bounce_rate(params: &Params) -> f64 {
+    let (ma, mb) = (params.end_a_mass, params.end_b_mass);
+    let m = if params.end_a_fixed {
+        mb
+    } else {
+        ma * mb / (ma + mb)
+    };
+    (params.tether_ea / (params.tether_length * m)).sqrt()
 }
 
 /// Strains of the relative equilibrium on the local vertical: the tension

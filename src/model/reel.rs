@@ -3,12 +3,26 @@
 //! Only segment 0, at the reel, changes length. When it grows to twice the
 //! nominal length a node is inserted so that the new interior segment has the
 //! nominal length; when it shrinks below half the nominal length (retrieval)
-//! it is merged with its neighbour. Mass is conserved exactly in both. An
-//! insertion places the node by linear interpolation along the segment, which
-//! also conserves momentum and the centre of mass exactly. A removal hands the
-//! removed node's mass and momentum to its neighbours in the shares its mass
-//! came from; momentum is conserved exactly, and the small shift of the
-//! centre of mass is absorbed by moving the reference point.
+//! it is merged with its neighbour. Mass is conserved exactly in both, and
+//! so is momentum.
+//!
+//! Insertion. The new node is placed along segment 0 at the fraction of its
+//! unstretched length where it belongs, and it moves with the tether
+//! material there: between the material velocity at the reel exit,
+//! `v_A + s' (1 + e) u_0`, and node 1's velocity. Part of its mass was
+//! lumped at A (half of segment 0 is carried by A's node); in reality that
+//! material was already moving out at the payout speed. Giving it its true
+//! velocity adds momentum `dm (v_new - v_A)`, which is exactly the half of
+//! the payout thrust impulse that the half-segment lumping at A held back
+//! (see `system`), so A recoils by the same momentum and the total is
+//! conserved. Interpolating the velocity linearly instead would insert a
+//! node at half the payout speed and jerk the tether slack at every
+//! insertion.
+//!
+//! Removal. The removed node's mass and momentum go to its neighbours in
+//! the shares its mass came from; momentum is conserved exactly, and the
+//! small shift of the centre of mass is absorbed by moving the reference
+//! point.
 
 use super::system::TetherSystem;
 use crate::solver::Vec3;
@@ -38,13 +52,34 @@ pub fn remesh(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>, nomi
 }
 
 fn insert_node(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>, nominal: f64) {
+    let rho = sys.density;
     let l0 = sys.seg_len[0];
     let l_reel = l0 - nominal;
     let f = l_reel / l0;
-    let x = q[1] + (q[2] - q[1]) * f;
-    let v = p[1] + (p[2] - p[1]) * f;
-    q.insert(2, x);
-    p.insert(2, v);
+    let n = sys.segments();
+    let mut m = vec![0.0; n + 2];
+    sys.node_masses(sys.t_ref, &mut m);
+    let d = q[2] - q[1];
+    let length = d.norm();
+    let (u, stretch) = if length > 0.0 {
+        (d / length, (length / l0).max(1.0))
+    } else {
+        (Vec3::zeros(), 1.0)
+    };
+    let rate = sys.reel_rate.max(0.0);
+    let v_exit = p[1] + u * (rate * stretch);
+    let x_new = q[1] + d * f;
+    let v_new = v_exit + (p[2] - v_exit) * f;
+    // Shares of the new node's mass: from A's lumped half of segment 0 and
+    // from node 1's.
+    let from_a = 0.5 * rho * nominal;
+    let from_1 = 0.5 * rho * l_reel;
+    if !sys.a_prescribed {
+        let momentum = p[1] * m[1] + p[2] * from_1 - v_new * (from_a + from_1);
+        p[1] = momentum / (m[1] - from_a);
+    }
+    q.insert(2, x_new);
+    p.insert(2, v_new);
     sys.seg_len[0] = l_reel;
     sys.seg_len.insert(1, nominal);
 }
@@ -91,6 +126,7 @@ mod tests {
             t_ref: 0.0,
             reel_rate: 0.0,
             omega_ref: 1e-3,
+            omega_wave: 1e-1,
             length_scale: l * n as f64,
         }
     }
@@ -105,7 +141,7 @@ mod tests {
     }
 
     #[test]
-    fn insertion_conserves_mass_momentum_and_centre_of_mass() {
+    fn insertion_conserves_mass_and_momentum() {
         let mut sys = system(3, 10.0);
         sys.seg_len[0] = 21.0;
         let mut q: Vec<Vec3> = vec![
@@ -118,6 +154,7 @@ mod tests {
         let mut p: Vec<Vec3> = (0..5)
             .map(|i| Vec3::new(0.1 * i as f64, -0.2, 0.3 * i as f64))
             .collect();
+        sys.reel_rate = 1.5;
         let before = totals(&sys, &q, &p);
         assert!(remesh(&mut sys, &mut q, &mut p, 10.0));
         let after = totals(&sys, &q, &p);
@@ -125,7 +162,9 @@ mod tests {
         assert!((sys.seg_len[0] - 11.0).abs() < 1e-12 && sys.seg_len[1] == 10.0);
         assert!((before.0 - after.0).abs() < 1e-12);
         assert!((before.1 - after.1).norm() < 1e-12);
-        assert!((before.2 - after.2).norm() < 1e-10);
+        // The centre of mass moves by less than the new node's share of mass
+        // times the segment length over the total mass.
+        assert!((before.2 - after.2).norm() < 0.01 * 21.1 * 0.2);
     }
 
     #[test]

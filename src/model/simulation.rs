@@ -153,6 +153,12 @@ impl Simulation {
             self.system.reel_rate = rate;
             self.system.t_ref = self.t;
             let remaining = t_end - self.t;
+            if remaining <= 1e-12 * self.t.abs().max(1.0) {
+                // A step clipped to an event (the reel floor) landed within
+                // rounding of the communication point.
+                self.t = t_end;
+                break;
+            }
             let h_wanted = match self.control.next {
                 Some(h) => h,
                 None => self.starting_step(),
@@ -447,6 +453,7 @@ impl Simulation {
         let mut sim = Simulation::new(&params, 0.0, 0.0, rel_tol)
             .map_err(|e| format!("saved state cannot be rebuilt: {e}"))?;
         let omega_ref = sim.system.omega_ref;
+        let omega_wave = sim.system.omega_wave;
         let length_scale = sim.system.length_scale;
         sim.system = TetherSystem {
             gravity: match params.gravity_model {
@@ -472,6 +479,7 @@ impl Simulation {
             t_ref,
             reel_rate,
             omega_ref,
+            omega_wave,
             length_scale,
         };
         sim.t = t;

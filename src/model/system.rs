@@ -162,8 +162,14 @@ pub struct TetherSystem {
     pub t_ref: f64,
     /// Reel rate during the current step (m/s), positive paying out.
     pub reel_rate: f64,
-    /// Characteristic angular rate for velocity error scales (rad/s).
+    /// Characteristic angular rate of the whole system's motion, for the
+    /// velocity error scales of the nodes (rad/s): the orbit rate, or the
+    /// pendulum rate under uniform gravity.
     pub omega_ref: f64,
+    /// Characteristic angular rate of the tether's own vibration, for the
+    /// velocity error scales of segment length changes (rad/s): the elastic
+    /// bounce rate `sqrt(EA / (L m_red))` (PHYSICS.md case 7).
+    pub omega_wave: f64,
     /// Length scale for position error scales (m).
     pub length_scale: f64,
 }
@@ -251,6 +257,7 @@ impl SecondOrderSystem for TetherSystem {
     fn error_norm(&self, q: &[Vec3], p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64 {
         let l = self.length_scale;
         let w = self.omega_ref;
+        let w_seg = self.omega_wave.max(w);
         let mut sum = 0.0;
         let mut count = 0usize;
         let mut add = |e: &Vec3, scale: f64| {
@@ -267,7 +274,7 @@ impl SecondOrderSystem for TetherSystem {
             let d = q[j] - q[i];
             let scale = d.norm().max(self.seg_len[s]);
             add(&(eq[j] - eq[i]), scale);
-            add(&(ep[j] - ep[i]), (p[j] - p[i]).norm() + w * scale);
+            add(&(ep[j] - ep[i]), (p[j] - p[i]).norm() + w_seg * scale);
         }
         (sum / count.max(1) as f64).sqrt()
     }

@@ -279,6 +279,10 @@ def _corruptions(blob):
         b = bytearray(blob)
         b[i] ^= 0x01
         out[f"bitflip_byte_{i}"] = bytes(b)
+    for label, i in (("middle", len(blob) // 2), ("last", len(blob) - 1)):  # the data / its end
+        b = bytearray(blob)
+        b[i] ^= 0x10
+        out[f"bitflip_{label}"] = bytes(b)
     pos = blob.find(md.guid.encode())
     if pos >= 0:  # the GUID carried in the header
         b = bytearray(blob)
@@ -289,7 +293,9 @@ def _corruptions(blob):
 
 @pytest.mark.parametrize(
     "kind",
-    ["truncated_by_1", "truncated_to_half", "truncated_to_8"] + [f"bitflip_byte_{i}" for i in range(4)] + ["bitflip_guid"],
+    ["truncated_by_1", "truncated_to_half", "truncated_to_8"]
+    + [f"bitflip_byte_{i}" for i in range(4)]
+    + ["bitflip_middle", "bitflip_last", "bitflip_guid"],
 )
 def test_corrupted_serialized_state_is_an_error(serialized, kind):
     bad = _corruptions(serialized).get(kind)

@@ -52,8 +52,10 @@ fn main() {
     let mut sim = Simulation::new(&params, 0.0, rate, params.solver_rel_tol)
         .unwrap_or_else(|e| panic!("{e}"));
     let mut k = 0usize;
+    let e0 = sim.outputs().energy_total;
     let print = |sim: &Simulation| {
         let o = sim.outputs();
+        print!("dE/E={:+.3e} ", (o.energy_total - e0) / e0.abs());
         println!(
             "t={:9.1} TA={:9.4} TB={:9.4} elong={:8.4} pitch={:8.4}deg roll={:8.4}deg L={:9.2} E={:.9e} M={:.12e} seg={} steps={} rej={}",
             sim.t, o.tension_a, o.tension_b, o.elongation, o.pitch.to_degrees(), o.roll.to_degrees(),

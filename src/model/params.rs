@@ -309,7 +309,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     },
     real_param!("solver.relTol", solver_rel_tol, "1", 1e-6, Range::closed(1e-12, 1e-2), true, "Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence"),
     real_param!("reel.minLength", reel_min_length, "m", 10.0, Range::positive(1e8), false, "Retrieval stops at this deployed length (a warning is logged once)"),
-    real_param!("reel.segmentLength", reel_segment_length, "m", 0.0, Range::non_negative(1e8), false, "Unstretched length of segments inserted or removed at the reel; 0 means tether.length / tether.segments"),
+    real_param!("reel.segmentLength", reel_segment_length, "m", 0.0, Range::non_negative(1e8), false, "Unstretched length of segments inserted or removed at the reel; 0: the longer of tether.length / tether.segments and (deployed length) / tether.segments"),
 ];
 
 impl Default for Params {
@@ -421,12 +421,19 @@ impl Params {
         PARAMETERS.iter().find(|s| s.name == name)
     }
 
-    /// Nominal unstretched length of segments at the reel (m).
-    pub fn nominal_segment_length(&self) -> f64 {
+    /// Nominal unstretched length of the segments inserted or removed at the
+    /// reel when `deployed` metres are deployed (m): `reel.segmentLength`
+    /// when set, else the initial segment length or `deployed /
+    /// tether.segments`, whichever is longer. The default keeps the mesh at
+    /// about `tether.segments` segments per e-fold of deployed length
+    /// (100 m to 20 km with 20 segments: about 126 segments), fine near B and
+    /// as coarse near A as the initial mesh was for its length.
+    pub fn nominal_segment_length(&self, deployed: f64) -> f64 {
         if self.reel_segment_length > 0.0 {
             self.reel_segment_length
         } else {
-            self.tether_length / self.tether_segments.max(1) as f64
+            let n = self.tether_segments.max(1) as f64;
+            (self.tether_length / n).max(deployed / n)
         }
     }
 }

@@ -106,9 +106,10 @@ impl Simulation {
         );
     }
 
-    /// Nominal segment length at the reel (m).
+    /// Nominal segment length at the reel now (m).
     fn nominal_length(&self) -> f64 {
-        self.params.nominal_segment_length()
+        self.params
+            .nominal_segment_length(self.system.seg_len.iter().sum())
     }
 
     /// The reel rate that applies now: retrieval stops at `reel.minLength`.
@@ -276,12 +277,8 @@ impl Simulation {
         let mut changed = false;
         if rate != 0.0 {
             let before = sys.segments();
-            if reel::remesh(
-                sys,
-                &mut self.q,
-                &mut self.p,
-                self.params.nominal_segment_length(),
-            ) {
+            let nominal = self.params.nominal_segment_length(sys.seg_len.iter().sum());
+            if reel::remesh(sys, &mut self.q, &mut self.p, nominal) {
                 changed = true;
                 let after = sys.segments();
                 if after > before {

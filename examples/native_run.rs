@@ -70,7 +70,7 @@ fn main() {
             break;
         }
         k += 1;
-        if k % every == 0 {
+        if k.is_multiple_of(every) {
             print(&sim);
         }
     }

@@ -52,7 +52,7 @@ impl KeplerOrbit {
     /// The osculating orbit through `(r, v)` at `epoch`; `Err` unless elliptic.
     pub fn from_state(mu: f64, r: Vec3, v: Vec3, epoch: f64) -> Result<Self, String> {
         let energy = v.norm_squared() / 2.0 - mu / r.norm();
-        if !(energy < 0.0) || !r.iter().chain(v.iter()).all(|x| x.is_finite()) {
+        if energy.is_nan() || energy >= 0.0 || !r.iter().chain(v.iter()).all(|x| x.is_finite()) {
             return Err(format!(
                 "the centre of mass is no longer on an elliptic orbit (specific energy {energy:e} J/kg at radius {:e} m)",
                 r.norm()

@@ -454,10 +454,12 @@ mod tests {
 
     #[test]
     fn bad_values_are_named_with_value_and_range() {
-        let mut p = Params::default();
-        p.end_a_mass = -1.0;
-        p.orbit_eccentricity = 1.0;
-        p.tether_segments = 0;
+        let mut p = Params {
+            end_a_mass: -1.0,
+            orbit_eccentricity: 1.0,
+            tether_segments: 0,
+            ..Default::default()
+        };
         let msg = p.validate().unwrap_err();
         assert!(msg.contains("endA.mass = -1e0"), "{msg}");
         assert!(
@@ -468,8 +470,10 @@ mod tests {
             msg.contains("tether.segments = 0") && msg.contains("[1, 100000]"),
             "{msg}"
         );
-        p = Params::default();
-        p.tether_ea = f64::NAN;
+        p = Params {
+            tether_ea: f64::NAN,
+            ..Default::default()
+        };
         assert!(p.validate().unwrap_err().contains("tether.EA = NaN"));
     }
 

@@ -13,7 +13,7 @@ use super::tether::Material;
 use crate::solver::dopri5::Dopri5;
 use crate::solver::sdirk4::Sdirk4;
 use crate::solver::step_control::{starting_step, StepControl};
-use crate::solver::{Attempt, OneStepMethod, SolverStats, Vec3};
+use crate::solver::{Attempt, OneStepMethod, SolverStats, Step, Vec3};
 
 /// Internal steps allowed in one communication step before giving up, so a
 /// hopeless case ends with an error instead of hanging the host.
@@ -171,7 +171,7 @@ impl Simulation {
                 last = true;
             }
             let h_min = 1e-12 * self.t.abs().max(1.0);
-            if !(h > h_min) {
+            if h.is_nan() || h <= h_min {
                 return Err(self.failure(
                     format!(
                         "step size {h:e} s below the minimum {h_min:e} s at t = {} s",
@@ -184,23 +184,24 @@ impl Simulation {
             if steps_here >= MAX_STEPS_PER_ADVANCE {
                 return Err(self.failure(format!("more than {MAX_STEPS_PER_ADVANCE} internal steps in one communication step (t = {} s)", self.t), start_stats, &mut report));
             }
+            let step = Step {
+                t: self.t,
+                h,
+                rtol: self.rel_tol,
+            };
             let attempt = match self.params.solver_method {
                 SolverMethod::Implicit => self.sdirk.attempt(
                     &self.system,
-                    self.t,
-                    h,
+                    step,
                     &mut self.q,
                     &mut self.p,
-                    self.rel_tol,
                     &mut self.stats,
                 ),
                 SolverMethod::Explicit => self.dopri.attempt(
                     &self.system,
-                    self.t,
-                    h,
+                    step,
                     &mut self.q,
                     &mut self.p,
-                    self.rel_tol,
                     &mut self.stats,
                 ),
             };
@@ -444,7 +445,11 @@ impl Simulation {
         .chain(seg_len.iter())
         .chain(q.iter().chain(p.iter()).flat_map(|v| v.iter()))
         .all(|x| x.is_finite());
-        if !finite || seg_len.iter().any(|&l| !(l > 0.0)) || !(rel_tol > 0.0) {
+        if !finite
+            || seg_len.iter().any(|&l| l.is_nan() || l <= 0.0)
+            || rel_tol.is_nan()
+            || rel_tol <= 0.0
+        {
             return Err("saved state holds non-finite or non-positive values".to_string());
         }
         let mut sim = Simulation::new(&params, 0.0, 0.0, rel_tol)

@@ -4,7 +4,7 @@
 //! axial mode (PHYSICS.md eq. 8); it is here for comparison and for soft
 //! tethers with few segments.
 
-use super::{add_scaled, fit, Attempt, OneStepMethod, SecondOrderSystem, SolverStats, Vec3};
+use super::{add_scaled, fit, Attempt, OneStepMethod, SecondOrderSystem, SolverStats, Step, Vec3};
 
 const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
 const A: [[f64; 6]; 7] = [
@@ -70,13 +70,12 @@ impl OneStepMethod for Dopri5 {
     fn attempt<S: SecondOrderSystem>(
         &mut self,
         sys: &S,
-        t: f64,
-        h: f64,
+        step: Step,
         q: &mut [Vec3],
         p: &mut [Vec3],
-        rtol: f64,
         stats: &mut SolverStats,
     ) -> Attempt {
+        let Step { t, h, rtol } = step;
         let n = q.len();
         for w in self.kq.iter_mut().chain(self.kp.iter_mut()) {
             fit(w, n);

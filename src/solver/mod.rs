@@ -96,22 +96,29 @@ pub enum Attempt {
     NewtonFailed,
 }
 
+/// One step to try: from time `t` (s) over `h` (s) at relative tolerance
+/// `rtol`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Step {
+    pub t: f64,
+    pub h: f64,
+    pub rtol: f64,
+}
+
 /// A one-step method with an embedded error estimate.
 pub trait OneStepMethod {
     /// Order of the propagated solution; the error estimate is of order
     /// `order() - 1`, so the step-size exponent is `1 / order()`.
     fn order(&self) -> u32;
 
-    /// Try one step of size `h` (s) from `(t, q, p)` at relative tolerance
-    /// `rtol`. On acceptance `q` and `p` are overwritten.
+    /// Try `step` from the state `(q, p)`. On acceptance `q` and `p` are
+    /// overwritten.
     fn attempt<S: SecondOrderSystem>(
         &mut self,
         sys: &S,
-        t: f64,
-        h: f64,
+        step: Step,
         q: &mut [Vec3],
         p: &mut [Vec3],
-        rtol: f64,
         stats: &mut SolverStats,
     ) -> Attempt;
 

@@ -20,7 +20,7 @@
 
 use super::{
     add_scaled, axpy_into, fit, Attempt, BlockThomas, BlockTridiagonal, OneStepMethod,
-    SecondOrderSystem, SolverStats, Vec3,
+    SecondOrderSystem, SolverStats, Step, Vec3,
 };
 
 /// Diagonal coefficient.
@@ -203,13 +203,12 @@ impl OneStepMethod for Sdirk4 {
     fn attempt<S: SecondOrderSystem>(
         &mut self,
         sys: &S,
-        t: f64,
-        h: f64,
+        step: Step,
         q: &mut [Vec3],
         p: &mut [Vec3],
-        rtol: f64,
         stats: &mut SolverStats,
     ) -> Attempt {
+        let Step { t, h, rtol } = step;
         let n = q.len();
         self.fit_all(n);
         if !self.factor_at(sys, t, h, q, p, stats) {
@@ -385,7 +384,17 @@ mod convergence {
             let mut m = Sdirk4::default();
             let mut stats = SolverStats::default();
             for k in 0..steps {
-                let r = m.attempt(&sys, k as f64 * h, h, &mut q, &mut p, 1e12, &mut stats);
+                let r = m.attempt(
+                    &sys,
+                    Step {
+                        t: k as f64 * h,
+                        h,
+                        rtol: 1e12,
+                    },
+                    &mut q,
+                    &mut p,
+                    &mut stats,
+                );
                 assert!(matches!(r, Attempt::Accepted { .. }), "{r:?}");
             }
             errors.push(((q[0] - Vec3::new(1.0, 0.0, 0.0)).norm(), 0));
@@ -408,7 +417,17 @@ mod convergence {
             let mut p = vec![Vec3::new(0.0, 1.0, 0.0)];
             let mut m = Sdirk4::default();
             let mut stats = SolverStats::default();
-            match m.attempt(&sys, 0.0, h, &mut q, &mut p, 1.0, &mut stats) {
+            match m.attempt(
+                &sys,
+                Step {
+                    t: 0.0,
+                    h,
+                    rtol: 1.0,
+                },
+                &mut q,
+                &mut p,
+                &mut stats,
+            ) {
                 Attempt::Accepted { error } | Attempt::Rejected { error } => est.push(error),
                 Attempt::NewtonFailed => panic!("newton"),
             }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{97eef278-61b1-1f2c-5128-a55e26881e88}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{73864e8f-c03b-746b-8ad6-fd25b551ade6}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -181,7 +181,7 @@
       <Real unit="m" start="10.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="reel.segmentLength" valueReference="30" description="Unstretched length of segments inserted or removed at the reel; 0: the longer of tether.length / tether.segments and (deployed length) / tether.segments" causality="parameter" variability="fixed">
+    <ScalarVariable name="reel.segmentLength" valueReference="30" description="Unstretched length of segments inserted or removed at the reel; 0: (deployed length) / tether.segments" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->

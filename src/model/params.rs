@@ -309,7 +309,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     },
     real_param!("solver.relTol", solver_rel_tol, "1", 1e-6, Range::closed(1e-12, 1e-2), true, "Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence"),
     real_param!("reel.minLength", reel_min_length, "m", 10.0, Range::positive(1e8), false, "Retrieval stops at this deployed length (a warning is logged once)"),
-    real_param!("reel.segmentLength", reel_segment_length, "m", 0.0, Range::non_negative(1e8), false, "Unstretched length of segments inserted or removed at the reel; 0: the longer of tether.length / tether.segments and (deployed length) / tether.segments"),
+    real_param!("reel.segmentLength", reel_segment_length, "m", 0.0, Range::non_negative(1e8), false, "Unstretched length of segments inserted or removed at the reel; 0: (deployed length) / tether.segments"),
 ];
 
 impl Default for Params {
@@ -353,9 +353,11 @@ impl Default for Params {
     }
 }
 
-/// Format a value for a message.
+/// Format a value for a message: plain notation for moderate magnitudes
+/// (`-5`, `0.25`), exponent notation otherwise (`3.986004418e14`).
 pub fn describe_value(v: Value) -> String {
     match v {
+        Value::Real(x) if x == 0.0 || (1e-4..1e6).contains(&x.abs()) => format!("{x}"),
         Value::Real(x) => format!("{x:e}"),
         Value::Integer(i) | Value::Enumeration(i) => i.to_string(),
         Value::Boolean(b) => b.to_string(),
@@ -423,17 +425,17 @@ impl Params {
 
     /// Nominal unstretched length of the segments inserted or removed at the
     /// reel when `deployed` metres are deployed (m): `reel.segmentLength`
-    /// when set, else the initial segment length or `deployed /
-    /// tether.segments`, whichever is longer. The default keeps the mesh at
-    /// about `tether.segments` segments per e-fold of deployed length
-    /// (100 m to 20 km with 20 segments: about 126 segments), fine near B and
-    /// as coarse near A as the initial mesh was for its length.
+    /// when set, else `deployed / tether.segments`. The default keeps the
+    /// mesh at about `tether.segments` segments per e-fold of deployed length
+    /// while paying out (100 m to 20 km with 20 segments: about 120
+    /// segments, fine near B, as coarse near A as the initial mesh was for
+    /// its length), and re-divides the remaining tether while retrieving, so
+    /// that a short tether is still resolved.
     pub fn nominal_segment_length(&self, deployed: f64) -> f64 {
         if self.reel_segment_length > 0.0 {
             self.reel_segment_length
         } else {
-            let n = self.tether_segments.max(1) as f64;
-            (self.tether_length / n).max(deployed / n)
+            deployed / self.tether_segments.max(1) as f64
         }
     }
 }
@@ -461,7 +463,10 @@ mod tests {
             ..Default::default()
         };
         let msg = p.validate().unwrap_err();
-        assert!(msg.contains("endA.mass = -1e0"), "{msg}");
+        assert!(
+            msg.contains("endA.mass = -1 is outside the allowed range (0, 1e12] kg"),
+            "{msg}"
+        );
         assert!(
             msg.contains("orbit.eccentricity = 1e0") && msg.contains("[0, 1)"),
             "{msg}"

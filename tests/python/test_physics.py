@@ -228,6 +228,20 @@ def test_case13_energy_conservation(record):
     # and the fitted trend over two orbits is itself at the tolerance level
     # (less than relTol per orbit).
     assert slope_per_orbit < REL_TOL, slope_per_orbit
+    # The relative drift above is dominated by the orbital energy of the CM
+    # (~3e12 J), which hides the tether. The energy of the motion relative to
+    # the orbit is of order E_rel = m_red (Omega L)^2 (~2.7e5 J here; the
+    # libration at 0.1 rad exchanges ~4e3 J with the orbit). The absolute drift
+    # must be at the tolerance level of that scale, 10 relTol E_rel (~2.7 J),
+    # which a formulation that lost the stretch digits (an error of ~1 m in a
+    # segment length is ~50 J of strain energy) or a secular integrator drift
+    # would exceed. Round-off of the 3e12 J sum is ~1e-3 J.
+    omega = np.sqrt(MU / (RADIUS + ALTITUDE) ** 3)
+    m_red = MASS_A * MASS_B / (MASS_A + MASS_B)
+    e_rel = m_red * (omega * LENGTH) ** 2
+    abs_drift = float(np.max(np.abs(e - e0)))
+    record("energy max |drift| [J] vs 10 relTol m_red (Omega L)^2", f"{abs_drift:.3e} vs {10 * REL_TOL * e_rel:.3e}")
+    assert abs_drift < 10 * REL_TOL * e_rel, (abs_drift, e_rel)
     m = res["mass.total"]
     assert np.all(np.abs(m - m[0]) <= 1e-12 * m[0]), "mass.total not constant"
     # mass.total = end bodies + deployed tether

@@ -160,3 +160,24 @@ pub fn index_html() -> String {
     h.push_str("</table>\n</body></html>\n");
     h
 }
+
+#[cfg(test)]
+mod tests {
+    /// The README's variable table is the one generated from the table in
+    /// the code (refresh with `cargo run --bin package -- --markdown-table`).
+    #[test]
+    fn readme_variable_table_is_current() {
+        let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+            .unwrap_or_default();
+        let begin = "<!-- VARIABLES:BEGIN -->\n";
+        let section = readme
+            .split_once(begin)
+            .and_then(|(_, rest)| rest.split_once("<!-- VARIABLES:END -->"))
+            .map(|(table, _)| table.to_string());
+        assert_eq!(
+            section.as_deref(),
+            Some(super::markdown_variable_table().as_str()),
+            "README.md variable table is stale: paste the output of `cargo run --bin package -- --markdown-table`"
+        );
+    }
+}

@@ -162,13 +162,18 @@ impl Range {
     }
 }
 
-/// Short human formatting of a bound.
-fn fmt_num(x: f64) -> String {
-    if x == x.trunc() && x.abs() < 1e6 {
-        format!("{x:.0}")
+/// Plain notation for moderate magnitudes (`-5`, `0.25`, `300000`),
+/// exponent notation otherwise (`3.986004418e14`, `1e-12`).
+pub fn format_real(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e7).contains(&x.abs()) {
+        format!("{x}")
     } else {
         format!("{x:e}")
     }
+}
+
+fn fmt_num(x: f64) -> String {
+    format_real(x)
 }
 
 /// One row of the parameter table.
@@ -357,8 +362,7 @@ impl Default for Params {
 /// (`-5`, `0.25`), exponent notation otherwise (`3.986004418e14`).
 pub fn describe_value(v: Value) -> String {
     match v {
-        Value::Real(x) if x == 0.0 || (1e-4..1e6).contains(&x.abs()) => format!("{x}"),
-        Value::Real(x) => format!("{x:e}"),
+        Value::Real(x) => format_real(x),
         Value::Integer(i) | Value::Enumeration(i) => i.to_string(),
         Value::Boolean(b) => b.to_string(),
     }

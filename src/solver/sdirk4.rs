@@ -19,8 +19,8 @@
 //! components do not force tiny steps.
 
 use super::{
-    add_scaled, axpy_into, fit, Attempt, BlockThomas, BlockTridiagonal, OneStepMethod,
-    SecondOrderSystem, SolverStats, Step, Vec3,
+    add_scaled, fit, Attempt, BlockThomas, BlockTridiagonal, OneStepMethod, SecondOrderSystem,
+    SolverStats, Step, Vec3,
 };
 
 /// Diagonal coefficient.
@@ -55,6 +55,11 @@ pub struct Sdirk4 {
     lu: BlockThomas,
     xt: Vec<Vec3>,
     vt: Vec<Vec3>,
+    /// Stage position increment `X - xt` (m): the Newton unknown. Solving for
+    /// the increment rather than the position keeps `V = z / (h g)` free of
+    /// the round-off of positions ~1e4 m, which would otherwise dominate the
+    /// error estimate at small steps and tight tolerances.
+    z: Vec<Vec3>,
     x: Vec<Vec3>,
     v: Vec<Vec3>,
     acc: Vec<Vec3>,
@@ -72,6 +77,7 @@ impl Sdirk4 {
         for w in [
             &mut self.xt,
             &mut self.vt,
+            &mut self.z,
             &mut self.x,
             &mut self.v,
             &mut self.acc,
@@ -130,20 +136,21 @@ impl Sdirk4 {
             let mut eta_prev = f64::INFINITY;
             for iter in 0..NEWTON_MAX_ITER {
                 for k in 0..n {
-                    self.v[k] = (self.x[k] - self.xt[k]) / hg;
+                    self.x[k] = self.xt[k] + self.z[k];
+                    self.v[k] = self.z[k] / hg;
                 }
                 sys.acceleration(t_stage, &self.x, &self.v, &mut self.acc);
                 stats.rhs_evaluations += 1;
                 stats.newton_iterations += 1;
                 for k in 0..n {
-                    self.dx[k] = self.xt[k] + self.vt[k] * hg + self.acc[k] * (hg * hg) - self.x[k];
+                    self.dx[k] = self.vt[k] * hg + self.acc[k] * (hg * hg) - self.z[k];
                 }
                 if !self.dx.iter().all(|d| d.iter().all(|c| c.is_finite())) {
                     break;
                 }
                 self.lu.solve(&mut self.dx);
                 for k in 0..n {
-                    self.x[k] += self.dx[k];
+                    self.z[k] += self.dx[k];
                     self.dv[k] = self.dx[k] / hg;
                 }
                 let eta = sys.error_norm(q0, p0, &self.dx, &self.dv) / rtol;
@@ -179,17 +186,20 @@ impl Sdirk4 {
                 return false;
             }
             // Restart from the explicit predictor.
-            axpy_into(&mut self.x, &self.xt, hg, &self.vt);
+            for k in 0..n {
+                self.z[k] = self.vt[k] * hg;
+            }
             continue 'restart;
         }
     }
 
     fn finish_stage(&mut self, hg: f64, n: usize) -> bool {
         for k in 0..n {
-            self.v[k] = (self.x[k] - self.xt[k]) / hg;
+            self.x[k] = self.xt[k] + self.z[k];
+            self.v[k] = self.z[k] / hg;
             // The acceleration consistent with the converged stage equation
             // (avoids amplifying Newton residuals in stiff components).
-            self.acc[k] = (self.v[k] - self.vt[k]) / hg;
+            self.acc[k] = (self.z[k] - self.vt[k] * hg) / (hg * hg);
         }
         true
     }
@@ -233,7 +243,7 @@ impl OneStepMethod for Sdirk4 {
                 &self.stage_a[i - 1]
             };
             for k in 0..n {
-                self.x[k] = self.xt[k] + (self.vt[k] + a_guess[k] * hg) * hg;
+                self.z[k] = (self.vt[k] + a_guess[k] * hg) * hg;
             }
             if !self.solve_stage(sys, t + C[i] * h, h, q, p, rtol, stats) {
                 stats.newton_failures += 1;

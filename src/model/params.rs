@@ -472,7 +472,7 @@ mod tests {
             "{msg}"
         );
         assert!(
-            msg.contains("orbit.eccentricity = 1e0") && msg.contains("[0, 1)"),
+            msg.contains("orbit.eccentricity = 1 is outside the allowed range [0, 1)"),
             "{msg}"
         );
         assert!(

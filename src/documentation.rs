@@ -4,59 +4,71 @@
 use crate::model::params::{describe_value, Kind, PARAMETERS};
 use fmi2::variables::{Causality, ModelInfo, ScalarVariable};
 
-/// Validation cases: (case, reference, tolerance, measured error).
-/// Measured errors are those of the test suite's last full run
-/// (tests/python/test_physics.py), refreshed by hand when they change.
+/// Validation cases: (case, reference, tolerance, measured), as measured by
+/// tests/python/test_physics.py and test_deployment.py (their printed
+/// summary); refreshed by hand when the numbers change. The README's
+/// validation table is generated from this one.
 pub const VALIDATION: &[(&str, &str, &str, &str)] = &[
     (
-        "1. TSS-1 equilibrium tension (massless tether, exact radial balance)",
-        "PHYSICS.md case 1 at the simulated end radii",
+        "1: TSS-1 tension, near-massless tether",
+        "exact radial balance at the simulated radii (37.678 N)",
         "0.5%",
-        "see README",
+        "8e-7 (B), 2e-5 (A)",
     ),
+    ("elongation", "sum of T_i l_i / EA", "1%", "9e-12"),
     (
-        "Elongation = sum T_i l_i / EA",
-        "trapezoid of tension.profile",
+        "5: pitch libration",
+        "2 pi / (sqrt(3) Omega) = 3135.7 s",
         "1%",
-        "see README",
+        "0.38%",
     ),
+    ("6: roll libration", "pi / Omega = 2715.6 s", "1%", "0.26%"),
     (
-        "5. In-plane libration period",
-        "2 pi / (sqrt(3) Omega)",
-        "1%",
-        "see README",
-    ),
-    (
-        "6. Out-of-plane libration period",
-        "pi / Omega",
-        "1%",
-        "see README",
-    ),
-    (
-        "7. Elastic bounce period (tip mass on a massive bar)",
-        "beta tan beta = m_t / m_tip",
+        "7: bounce, 100 kg tether and 500 kg tip",
+        "beta tan beta = m_t/m_tip: 64.92 s",
         "3%",
-        "see README",
+        "3e-5",
     ),
     (
-        "11. Hanging cable, uniform gravity",
-        "rho g (L - s) + m g; rho g L^2 / (2 EA) + m g L / EA",
+        "7: bounce, near-massless tether",
+        "2 pi sqrt(L m_B / EA) = 62.83 s",
+        "3%",
+        "6e-5",
+    ),
+    (
+        "11: hanging cable, 1 km, 50 kg tip",
+        "rho g (L - s) + m g; elongation 1.2258 m",
         "1%",
-        "see README",
+        "3e-11",
     ),
     (
-        "13. Energy and mass conservation",
+        "13: energy over 2 orbits, no damping",
         "constant",
-        "10 relTol, not secular",
-        "see README",
+        "10 relTol x m_red (Omega L)^2 = 2.7 J",
+        "0.015 J, not secular",
     ),
     (
-        "Implicit vs explicit integrator",
-        "each other at relTol 1e-8",
-        "1e-4",
-        "see README",
+        "implicit vs explicit, relTol 1e-8",
+        "each other",
+        "1e-4 of the scale",
+        "1e-5 (tension), 6e-6 (elongation)",
+    ),
+    (
+        "deployment 1 km to 10 km at 1 m/s",
+        "integral of reel.rate; case-12 pitch ODE",
+        "1e-6; 1 deg",
+        "2e-15; 0.16 deg",
     ),
 ];
+
+/// The validation table as Markdown (README).
+pub fn markdown_validation_table() -> String {
+    let mut s = String::from("| case | reference | tolerance | measured |\n|---|---|---|---|\n");
+    for (case, reference, tol, measured) in VALIDATION {
+        s.push_str(&format!("| {case} | {reference} | {tol} | {measured} |\n"));
+    }
+    s
+}
 
 fn unit_of(v: &ScalarVariable) -> String {
     match &v.kind {
@@ -101,7 +113,7 @@ fn rows(info: &ModelInfo) -> Vec<[String; 7]> {
         .collect()
 }
 
-/// The variable table as Markdown (README).
+/// The variable table as Markdown (README), one row per variable.
 pub fn markdown_variable_table() -> String {
     let info = crate::slave::model_info();
     let mut s = String::from("| name | causality | type | unit | default | supported range | meaning |\n|---|---|---|---|---|---|---|\n");

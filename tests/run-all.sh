@@ -22,5 +22,16 @@ cargo test --workspace --release
 step "build and package the FMU"
 ./fmu-build.sh
 
+step "reproducible packaging: a rebuild from the same sources gives a byte-identical FMU"
+first="$(sha256sum target/fmu/Tether.fmu | cut -d' ' -f1)"
+touch src/lib.rs            # force the crate (cdylib and packer) to recompile
+./fmu-build.sh >/dev/null
+second="$(sha256sum target/fmu/Tether.fmu | cut -d' ' -f1)"
+if [[ "$first" != "$second" ]]; then
+    echo "run-all: two builds of Tether.fmu differ ($first vs $second)" >&2
+    exit 1
+fi
+echo "Tether.fmu sha256 $first (identical after a rebuild)"
+
 step "pytest: the packaged FMU through fmpy"
 .venv/bin/python -m pytest -q tests/python

@@ -5,6 +5,7 @@
 //! package --so target/release/libtether_fmu.so --out target/fmu/Tether.fmu
 //! package --write-model-description     # refresh modelDescription/modelDescription.xml
 //! package --markdown-table              # print the README variable table
+//! package --markdown-validation         # print the README validation table
 //! ```
 
 use std::path::PathBuf;
@@ -41,6 +42,10 @@ fn main() -> ExitCode {
             }
             "--markdown-table" => {
                 print!("{}", documentation::markdown_variable_table());
+                return ExitCode::SUCCESS;
+            }
+            "--markdown-validation" => {
+                print!("{}", documentation::markdown_validation_table());
                 return ExitCode::SUCCESS;
             }
             other => {

@@ -204,12 +204,12 @@ pub fn bounce_rate(params: &Params) -> f64 {
 }
 
 /// Strains of the relative equilibrium on the local vertical: the tension
-/// of each segment balances gravity, the centrifugal force of the rotating
-/// frame and the tension of the next one, summed from B inwards. For a free
-/// system in central gravity the rotation rate is the one at which the net
-/// force vanishes (PHYSICS.md case 1); for a prescribed A it is A's orbital
-/// rate. The stretch changes the positions, so this is iterated (strains are
-/// small, three passes converge to rounding for any realistic tether).
+/// of each segment balances gravity (J2 included), the centrifugal force of
+/// the frame turning at the orbit's rate (the rate the initial velocities
+/// use) and the tension of the next one, summed from B inwards, relative to
+/// the centre of mass (to A when A is prescribed). The stretch changes the
+/// positions, so this is iterated (strains are small; four passes converge
+/// to rounding for any realistic tether).
 fn equilibrium_strains(
     params: &Params,
     system: &TetherSystem,
@@ -236,42 +236,27 @@ fn equilibrium_strains(
         let positions: Vec<Vec3> = (0..n + 2)
             .map(|i| r_ref + line * (s_node[i] - pivot))
             .collect();
-        // Specific force along the line at each node (m/s^2), pointing away from A.
-        let along = |omega2: f64, i: usize| -> f64 {
-            let g = system.gravity.acceleration(&positions[i]);
-            let centrifugal = match system.gravity {
-                Gravity::Central { .. } => positions[i] * omega2,
-                Gravity::Uniform { .. } => Vec3::zeros(),
-            };
-            (g + centrifugal).dot(&line)
-        };
-        let omega2 = match system.gravity {
-            Gravity::Central { .. } if !params.end_a_fixed => {
-                // Net radial force zero: sum m (omega^2 r + g_r) = 0.
-                let num: f64 = (1..n + 2)
-                    .map(|i| {
-                        masses[i]
-                            * system
-                                .gravity
-                                .acceleration(&positions[i])
-                                .dot(&frame.radial)
-                    })
-                    .sum();
-                let den: f64 = (1..n + 2)
-                    .map(|i| masses[i] * positions[i].dot(&frame.radial))
-                    .sum();
-                -num / den
+        // Specific force along the line at each node in the frame turning at
+        // the orbit's rate (m/s^2, pointing away from A): gravity (with J2)
+        // plus centrifugal.
+        let omega2 = frame.omega.norm_squared();
+        let mut along: Vec<f64> = (0..n + 2)
+            .map(|i| (system.gravity.acceleration(&positions[i]) + positions[i] * omega2).dot(&line))
+            .collect();
+        if !params.end_a_fixed {
+            // Relative to the centre of mass, which carries the mean: the
+            // recursion then closes exactly at A whatever the rate, and a free
+            // fall under uniform gravity gives zero tension.
+            let total: f64 = masses[1..].iter().sum();
+            let mean = (1..n + 2).map(|i| masses[i] * along[i]).sum::<f64>() / total;
+            for a in along.iter_mut() {
+                *a -= mean;
             }
-            Gravity::Central { .. } => frame.omega.norm_squared(),
-            Gravity::Uniform { .. } => 0.0,
-        };
-        let free_fall = matches!(system.gravity, Gravity::Uniform { .. }) && !params.end_a_fixed;
+        }
         let mut tension = 0.0;
         for s in (0..n).rev() {
             // Segment s holds node s+2 and everything beyond it.
-            if !free_fall {
-                tension += masses[s + 2] * along(omega2, s + 2);
-            }
+            tension += masses[s + 2] * along[s + 2];
             strains[s] = tension.max(0.0) / params.tether_ea;
         }
     }

@@ -141,17 +141,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
     } else {
         vec![0.0; n]
     };
-    // Distance of each node from A along the line (m).
-    let mut s_node = vec![0.0; n + 2];
-    for k in 0..n {
-        s_node[k + 2] = s_node[k + 1] + l * (1.0 + strains[k]);
-    }
-    let pivot = if params.end_a_fixed {
-        0.0
-    } else {
-        let total: f64 = masses[1..].iter().sum();
-        (1..n + 2).map(|i| masses[i] * s_node[i]).sum::<f64>() / total
-    };
+    let (s_node, pivot) = stations(l, &strains, &masses, params.end_a_fixed);
     let (u, du_dtheta, du_dphi) = frame.direction(params.init_pitch, params.init_roll);
     let line = u * sign;
     let libration_velocity = du_dtheta * params.init_pitch_rate + du_dphi * params.init_roll_rate;
@@ -203,6 +193,25 @@ pub fn bounce_rate(params: &Params) -> f64 {
     (params.tether_ea / (params.tether_length * m)).sqrt()
 }
 
+/// Distance of each node from A along the straight tether (m, indexed like
+/// the state: `[1]` is A) for segments of unstretched length `l` at
+/// `strains`, and the distance of the pivot (the centre of mass, or A when A
+/// is prescribed) from A.
+fn stations(l: f64, strains: &[f64], masses: &[f64], a_prescribed: bool) -> (Vec<f64>, f64) {
+    let n = strains.len();
+    let mut s_node = vec![0.0; n + 2];
+    for k in 0..n {
+        s_node[k + 2] = s_node[k + 1] + l * (1.0 + strains[k]);
+    }
+    let pivot = if a_prescribed {
+        0.0
+    } else {
+        let total: f64 = masses[1..].iter().sum();
+        (1..n + 2).map(|i| masses[i] * s_node[i]).sum::<f64>() / total
+    };
+    (s_node, pivot)
+}
+
 /// Strains of the relative equilibrium on the local vertical: the tension
 /// of each segment balances gravity (J2 included), the centrifugal force of
 /// the frame turning at the orbit's rate (the rate the initial velocities
@@ -223,16 +232,7 @@ fn equilibrium_strains(
     let mut strains = vec![0.0; n];
     let line = frame.radial * sign;
     for _ in 0..4 {
-        let mut s_node = vec![0.0; n + 2];
-        for k in 0..n {
-            s_node[k + 2] = s_node[k + 1] + l * (1.0 + strains[k]);
-        }
-        let pivot = if params.end_a_fixed {
-            0.0
-        } else {
-            let total: f64 = masses[1..].iter().sum();
-            (1..n + 2).map(|i| masses[i] * s_node[i]).sum::<f64>() / total
-        };
+        let (s_node, pivot) = stations(l, &strains, masses, params.end_a_fixed);
         let positions: Vec<Vec3> = (0..n + 2)
             .map(|i| r_ref + line * (s_node[i] - pivot))
             .collect();
@@ -241,7 +241,9 @@ fn equilibrium_strains(
         // plus centrifugal.
         let omega2 = frame.omega.norm_squared();
         let mut along: Vec<f64> = (0..n + 2)
-            .map(|i| (system.gravity.acceleration(&positions[i]) + positions[i] * omega2).dot(&line))
+            .map(|i| {
+                (system.gravity.acceleration(&positions[i]) + positions[i] * omega2).dot(&line)
+            })
             .collect();
         if !params.end_a_fixed {
             // Relative to the centre of mass, which carries the mean: the

@@ -132,6 +132,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         omega_ref,
         omega_wave: bounce_rate(params),
         length_scale: params.tether_length,
+        strain_scale: characteristic_strain(params, omega_ref),
     };
     let mut masses = vec![0.0; n + 2];
     system.node_masses(t0, &mut masses);
@@ -179,6 +180,25 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         }
     }
     Ok(InitialState { system, q, p })
+}
+
+/// Strain of the characteristic tension (1): the gravity-gradient tension
+/// `3 m_red Omega^2 L` of the end bodies in central gravity (PHYSICS.md case
+/// 2), the weight of B and the tether under uniform gravity; at least 1e-9.
+pub fn characteristic_strain(params: &Params, orbit_rate: f64) -> f64 {
+    let (ma, mb) = (params.end_a_mass, params.end_b_mass);
+    let m = if params.end_a_fixed {
+        mb
+    } else {
+        ma * mb / (ma + mb)
+    };
+    let tension = match params.gravity_model {
+        GravityModel::Central => 3.0 * m * orbit_rate * orbit_rate * params.tether_length,
+        GravityModel::Uniform => {
+            (mb + params.tether_linear_density * params.tether_length) * params.gravity_g
+        }
+    };
+    (tension / params.tether_ea).max(1e-9)
 }
 
 /// Elastic bounce rate of the end bodies on the tether (rad/s), with the

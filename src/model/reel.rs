@@ -128,6 +128,7 @@ mod tests {
             omega_ref: 1e-3,
             omega_wave: 1e-1,
             length_scale: l * n as f64,
+            strain_scale: 1e-4,
         }
     }
 

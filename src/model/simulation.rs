@@ -457,6 +457,7 @@ impl Simulation {
         let omega_ref = sim.system.omega_ref;
         let omega_wave = sim.system.omega_wave;
         let length_scale = sim.system.length_scale;
+        let strain_scale = sim.system.strain_scale;
         sim.system = TetherSystem {
             gravity: match params.gravity_model {
                 super::params::GravityModel::Central => Gravity::Central {
@@ -483,6 +484,7 @@ impl Simulation {
             omega_ref,
             omega_wave,
             length_scale,
+            strain_scale,
         };
         sim.t = t;
         sim.q = q;

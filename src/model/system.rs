@@ -172,6 +172,10 @@ pub struct TetherSystem {
     pub omega_wave: f64,
     /// Length scale for position error scales (m).
     pub length_scale: f64,
+    /// Characteristic strain of the system (1): that of the gravity-gradient
+    /// tension `3 m_red Omega^2 L` (of the weight under uniform gravity), the
+    /// floor of the scale against which strain errors are measured.
+    pub strain_scale: f64,
 }
 
 impl TetherSystem {
@@ -271,10 +275,35 @@ impl SecondOrderSystem for TetherSystem {
         }
         for s in 0..self.segments() {
             let (i, j) = (s + 1, s + 2);
+            let l_s = self.seg_len[s];
             let d = q[j] - q[i];
-            let scale = d.norm().max(self.seg_len[s]);
-            add(&(eq[j] - eq[i]), scale);
-            add(&(ep[j] - ep[i]), (p[j] - p[i]).norm() + w_seg * scale);
+            let d_dot = p[j] - p[i];
+            let length = d.norm();
+            let scale = length.max(l_s);
+            let u = if length > 0.0 {
+                d / length
+            } else {
+                Vec3::zeros()
+            };
+            // Along the segment the error changes the strain, hence the
+            // tension: it is measured against the strain itself (plus the
+            // characteristic strain of the system), so that tensions are
+            // accurate to about relTol of their size. Across it, the error
+            // turns the segment and is measured against its length. The
+            // velocity error is measured against the segment's length rate
+            // at the bounce rate: a strain-relative velocity scale would ask
+            // for the segment's own fastest axial vibrations (hundreds of
+            // rad/s for short segments) to be resolved at round-off
+            // amplitudes, while their effect on the strain is already held
+            // by the position term.
+            let strain = (length / l_s - 1.0).abs() + self.strain_scale;
+            let de = eq[j] - eq[i];
+            let de_axial = u.dot(&de);
+            sum += (de_axial / (l_s * strain)).powi(2);
+            sum += (de - u * de_axial).norm_squared() / (scale * scale);
+            let v_scale = d_dot.norm() + w_seg * scale;
+            sum += (ep[j] - ep[i]).norm_squared() / (v_scale * v_scale);
+            count += 6;
         }
         (sum / count.max(1) as f64).sqrt()
     }

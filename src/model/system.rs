@@ -203,23 +203,25 @@ impl TetherSystem {
         self.seg_len.iter().sum::<f64>() + self.reel_rate * (t - self.t_ref)
     }
 
+    /// The lumped node masses at `t`, computed on demand.
+    pub fn masses_at(&self, t: f64) -> NodeMasses<'_> {
+        let elapsed = t - self.t_ref;
+        NodeMasses {
+            seg_len: &self.seg_len,
+            half_density: 0.5 * self.density,
+            l0: self.seg_len[0] + self.reel_rate * elapsed,
+            mass_a: self.mass_a_body - self.density * self.reel_rate * elapsed,
+            mass_b: self.mass_b,
+        }
+    }
+
     /// Lumped node masses at `t` (kg), into `m` (length N + 2; `m[0]` unused).
     pub fn node_masses(&self, t: f64, m: &mut [f64]) {
-        let n = self.segments();
-        let rho = self.density;
-        let l0 = self.reel_segment_length(t);
+        let masses = self.masses_at(t);
         m[0] = 0.0;
-        m[1] = self.mass_a_body - rho * self.reel_rate * (t - self.t_ref) + 0.5 * rho * l0;
-        for node in 2..=n {
-            let left = if node == 2 {
-                l0
-            } else {
-                self.seg_len[node - 2]
-            };
-            m[node] = 0.5 * rho * (left + self.seg_len[node - 1]);
+        for (i, mi) in m.iter_mut().enumerate().skip(1) {
+            *mi = masses.at(i);
         }
-        let last = if n == 1 { l0 } else { self.seg_len[n - 1] };
-        m[n + 1] = self.mass_b + 0.5 * rho * last;
     }
 
     /// Gravity difference at node position `x` (frame components).
@@ -228,23 +230,50 @@ impl TetherSystem {
     }
 }
 
-/// Node masses without allocation for the usual sizes.
-fn with_masses<R>(sys: &TetherSystem, t: f64, f: impl FnOnce(&[f64]) -> R) -> R {
-    let n = sys.segments() + 2;
-    if n <= 64 {
-        let mut buf = [0.0; 64];
-        sys.node_masses(t, &mut buf[..n]);
-        f(&buf[..n])
-    } else {
-        let mut buf = vec![0.0; n];
-        sys.node_masses(t, &mut buf);
-        f(&buf)
+/// The lumped masses of the nodes at one instant (kg), indexed like the
+/// state (`at(1)` is A, `at(N + 1)` is B): each node carries half of each
+/// neighbouring segment, A and B also their bodies. Computed on demand so
+/// the right-hand side allocates nothing.
+pub struct NodeMasses<'a> {
+    seg_len: &'a [f64],
+    half_density: f64,
+    /// Length of segment 0 now (m).
+    l0: f64,
+    /// Body A with the tether on its reel now (kg).
+    mass_a: f64,
+    mass_b: f64,
+}
+
+impl NodeMasses<'_> {
+    fn length(&self, s: usize) -> f64 {
+        if s == 0 {
+            self.l0
+        } else {
+            self.seg_len[s]
+        }
+    }
+
+    /// Mass of node `i` (kg), `1 <= i <= N + 1`.
+    pub fn at(&self, i: usize) -> f64 {
+        let n = self.seg_len.len();
+        if i == 1 {
+            self.mass_a + self.half_density * self.l0
+        } else if i == n + 1 {
+            self.mass_b + self.half_density * self.length(n - 1)
+        } else {
+            self.half_density * (self.length(i - 2) + self.length(i - 1))
+        }
+    }
+
+    /// Total mass (kg).
+    pub fn total(&self) -> f64 {
+        (1..=self.seg_len.len() + 1).map(|i| self.at(i)).sum()
     }
 }
 
 impl SecondOrderSystem for TetherSystem {
     fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
-        with_masses(self, t, |m| self.acceleration_with(t, q, p, a, m))
+        self.acceleration_with(t, q, p, a, &self.masses_at(t))
     }
 
     fn jacobian(
@@ -255,7 +284,7 @@ impl SecondOrderSystem for TetherSystem {
         da_dq: &mut BlockTridiagonal,
         da_dp: &mut BlockTridiagonal,
     ) {
-        with_masses(self, t, |m| self.jacobian_with(t, q, p, da_dq, da_dp, m))
+        self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses_at(t))
     }
 
     fn error_norm(&self, q: &[Vec3], p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64 {
@@ -310,7 +339,7 @@ impl SecondOrderSystem for TetherSystem {
 }
 
 impl TetherSystem {
-    fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &[f64]) {
+    fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &NodeMasses) {
         let n = self.segments();
         let rate = self.reel_rate;
         let rho = self.density;
@@ -340,7 +369,7 @@ impl TetherSystem {
             a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
         }
         for i in 1..=n + 1 {
-            a[i] /= m[i];
+            a[i] /= m.at(i);
         }
         let f = self.reference.frame_at(t);
         let k = &f;
@@ -357,8 +386,8 @@ impl TetherSystem {
             let mut mean = Vec3::zeros();
             for i in 1..=n + 1 {
                 let g = self.gravity_difference(k, &q[0], &q[i]);
-                mean += g * m[i];
-                total += m[i];
+                mean += g * m.at(i);
+                total += m.at(i);
                 a[i] += g;
             }
             mean /= total;
@@ -377,7 +406,7 @@ impl TetherSystem {
         p: &[Vec3],
         da_dq: &mut BlockTridiagonal,
         da_dp: &mut BlockTridiagonal,
-        m: &[f64],
+        m: &NodeMasses,
     ) {
         let n = self.segments();
         let nb = n + 2;
@@ -394,15 +423,16 @@ impl TetherSystem {
                 .material
                 .segment(&(q[j] - q[i]), &(p[j] - p[i]), l, l_dot);
             let (k, c) = self.material.segment_jacobian(&seg, l);
+            let (mi, mj) = (m.at(i), m.at(j));
             for (jac, blk) in [(&mut *da_dq, k), (&mut *da_dp, c)] {
-                jac.upper[i] += blk / m[i];
-                jac.diag[i] -= blk / m[i];
-                jac.lower[j] += blk / m[j];
-                jac.diag[j] -= blk / m[j];
+                jac.upper[i] += blk / mi;
+                jac.diag[i] -= blk / mi;
+                jac.lower[j] += blk / mj;
+                jac.diag[j] -= blk / mj;
             }
         }
         if self.reel_rate != 0.0 {
-            let f = 0.5 * self.density * self.reel_rate / m[2];
+            let f = 0.5 * self.density * self.reel_rate / m.at(2);
             da_dp.diag[2] -= Mat3::identity() * f;
             da_dp.lower[2] += Mat3::identity() * f;
         }
@@ -435,16 +465,15 @@ impl TetherSystem {
             return;
         }
         let n = self.segments();
-        let (cq, cp) = with_masses(self, t, |m| {
-            let total: f64 = m[1..=n + 1].iter().sum();
-            let mut cq = Vec3::zeros();
-            let mut cp = Vec3::zeros();
-            for i in 1..=n + 1 {
-                cq += q[i] * m[i];
-                cp += p[i] * m[i];
-            }
-            (cq / total, cp / total)
-        });
+        let m = self.masses_at(t);
+        let total = m.total();
+        let mut cq = Vec3::zeros();
+        let mut cp = Vec3::zeros();
+        for i in 1..=n + 1 {
+            cq += q[i] * m.at(i);
+            cp += p[i] * m.at(i);
+        }
+        let (cq, cp) = (cq / total, cp / total);
         q[0] += cq;
         p[0] += cp;
         for i in 1..=n + 1 {

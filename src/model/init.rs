@@ -120,6 +120,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         material: Material {
             ea: params.tether_ea,
             damping: params.tether_damping,
+            kappa: params.tether_kappa,
         },
         density: params.tether_linear_density,
         mass_b: params.end_b_mass,
@@ -279,7 +280,11 @@ fn equilibrium_strains(
         for s in (0..n).rev() {
             // Segment s holds node s+2 and everything beyond it.
             tension += masses[s + 2] * along[s + 2];
-            strains[s] = tension.max(0.0) / params.tether_ea;
+            strains[s] = if tension > 0.0 {
+                system.material.strain_at(tension)
+            } else {
+                0.0
+            };
         }
     }
     strains

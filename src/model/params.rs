@@ -61,6 +61,8 @@ pub struct Params {
     pub tether_linear_density: f64,
     /// Kelvin-Voigt coefficient (N s).
     pub tether_damping: f64,
+    /// Low-tension coefficient of seed 001 eq. 1 (N); 0: bilinear law.
+    pub tether_kappa: f64,
     /// Segments at t = 0.
     pub tether_segments: i32,
     /// Initial in-plane libration angle (rad).
@@ -315,6 +317,15 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real_param!("solver.relTol", solver_rel_tol, "1", 1e-6, Range::closed(1e-12, 1e-2), true, "Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence"),
     real_param!("reel.minLength", reel_min_length, "m", 10.0, Range::positive(1e8), false, "Retrieval stops at this deployed length (a warning is logged once)"),
     real_param!("reel.segmentLength", reel_segment_length, "m", 0.0, Range::non_negative(1e8), false, "Unstretched length of segments inserted or removed at the reel; 0: (deployed length) / tether.segments"),
+    real_param!(
+        "tether.kappa",
+        tether_kappa,
+        "N",
+        0.0,
+        Range::non_negative(1e6),
+        false,
+        "Low-tension coefficient of seed 001 eq. 1, strain = -(kappa/T)^2 + T/EA (wrinkles straightening at small tension); 0: bilinear law"
+    ),
 ];
 
 impl Default for Params {
@@ -339,6 +350,7 @@ impl Default for Params {
             tether_ea: 0.0,
             tether_linear_density: 0.0,
             tether_damping: 0.0,
+            tether_kappa: 0.0,
             tether_segments: 0,
             init_pitch: 0.0,
             init_roll: 0.0,

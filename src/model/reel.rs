@@ -116,6 +116,7 @@ mod tests {
             material: Material {
                 ea: 1e5,
                 damping: 0.0,
+                kappa: 0.0,
             },
             density: 0.01,
             mass_b: 5.0,

@@ -472,6 +472,7 @@ impl Simulation {
             material: Material {
                 ea: params.tether_ea,
                 damping: params.tether_damping,
+                kappa: params.tether_kappa,
             },
             density: params.tether_linear_density,
             mass_b: params.end_b_mass,

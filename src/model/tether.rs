@@ -1,18 +1,26 @@
 //! Tether segments: the tension law and the force of one segment on its end
 //! nodes, with its Jacobian.
 //!
-//! Bilinear law with Kelvin-Voigt damping (PHYSICS.md section 2):
-//! `T = EA e + c de/dt` when the strain `e = |d| / l - 1` is positive, and
-//! `T = 0` when slack. The damping term may lower the tension but never
-//! below zero: `T = max(0, EA e + c de/dt)`.
+//! Static law (PHYSICS.md section 2):
+//! - bilinear (`kappa = 0`): `T = EA e` for strain `e = |d| / l - 1 > 0`,
+//!   zero when slack;
+//! - low-tension nonlinear (`kappa > 0`, seed 001 eq. 1): the strain at
+//!   tension `T` is `e = -(kappa / T)^2 + T / EA`, which describes wrinkles
+//!   straightening at small tension. It is smooth and increasing, so every
+//!   strain has one tension `T > 0`, found by a safeguarded Newton iteration
+//!   on `ln T` inside a bracket known in closed form, at every strain however
+//!   negative. Its stiffness is `dT/de = 1 / (2 kappa^2 / T^3 + 1 / EA)`.
 //!
-//! The slack kink: the law is only piecewise smooth at `e = 0` (and where
-//! the damped tension touches zero). The Newton iteration of the implicit
-//! integrator uses the derivative of the branch the iterate is on; when the
-//! iterate crosses a kink and convergence stalls, the Jacobian is re-taken at
-//! the current iterate (once per stage) and, failing that, the step is
-//! shortened. The embedded error estimate sees the kink as a large local
-//! error, so steps that straddle a slack transition are rejected and
+//! Kelvin-Voigt damping adds `c de/dt`; it may lower the tension but never
+//! below zero: `T = max(0, T_static(e) + c de/dt)`.
+//!
+//! The slack kink: the bilinear law is only piecewise smooth at `e = 0` (and
+//! the damped tension where it touches zero). The Newton iteration of the
+//! implicit integrator uses the derivative of the branch the iterate is on;
+//! when the iterate crosses a kink and convergence stalls, the Jacobian is
+//! re-taken at the current iterate (once per stage) and, failing that, the
+//! step is shortened. The embedded error estimate sees the kink as a large
+//! local error, so steps that straddle a slack transition are rejected and
 //! shortened until the transition is resolved to tolerance.
 
 use crate::solver::{Mat3, Vec3};
@@ -24,13 +32,18 @@ pub struct Material {
     pub ea: f64,
     /// Kelvin-Voigt coefficient (N s).
     pub damping: f64,
+    /// Low-tension coefficient kappa of seed 001 eq. 1 (N); 0 for the
+    /// bilinear law.
+    pub kappa: f64,
 }
 
 /// The state of one segment and its force.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SegmentForce {
-    /// Tension (N), >= 0.
+    /// Tension (N), >= 0, damping included.
     pub tension: f64,
+    /// Axial stiffness dT/de at the current strain (N); 0 when slack.
+    pub stiffness: f64,
     /// Strain (1), may be negative (slack).
     pub strain: f64,
     /// Unit vector from the first node to the second.
@@ -40,22 +53,89 @@ pub struct SegmentForce {
 }
 
 impl Material {
-    /// Tension (N) at strain `e` and strain rate `e_dot` (1/s).
-    pub fn tension(&self, e: f64, e_dot: f64) -> f64 {
-        if e <= 0.0 {
-            0.0
+    /// `(kappa^2 EA)^(1/3)` (N): the tension at zero strain of the
+    /// low-tension law.
+    fn zero_strain_tension(&self) -> f64 {
+        (self.kappa * self.kappa * self.ea).cbrt()
+    }
+
+    /// Strain of the static law at tension `t` > 0 (1): seed 001 eq. 1.
+    pub fn strain_at(&self, t: f64) -> f64 {
+        t / self.ea - (self.kappa / t).powi(2)
+    }
+
+    /// Static tension (N) at strain `e`, and its stiffness dT/de (N).
+    pub fn static_tension(&self, e: f64) -> (f64, f64) {
+        if self.kappa <= 0.0 {
+            return if e > 0.0 {
+                (self.ea * e, self.ea)
+            } else {
+                (0.0, 0.0)
+            };
+        }
+        let t0 = self.zero_strain_tension();
+        // Bracket: g(T) = T/EA - (kappa/T)^2 - e is increasing; g(t0) = -e.
+        let (mut lo, mut hi) = if e > 0.0 {
+            (t0.max(self.ea * e), t0 + self.ea * e)
         } else {
-            (self.ea * e + self.damping * e_dot).max(0.0)
+            (self.kappa / (t0 / self.ea - e).sqrt(), t0)
+        };
+        // Newton on x = ln T: g'(x) = T (1/EA + 2 kappa^2 / T^3).
+        let mut t = (lo * hi).sqrt();
+        for _ in 0..60 {
+            let g = self.strain_at(t) - e;
+            if g > 0.0 {
+                hi = t;
+            } else {
+                lo = t;
+            }
+            let slope = 1.0 / self.ea + 2.0 * self.kappa * self.kappa / (t * t * t);
+            let mut next = t * (-g / (t * slope)).exp();
+            if !(next > lo && next < hi) {
+                next = (lo * hi).sqrt();
+            }
+            let done = (next - t).abs() <= 1e-15 * t;
+            t = next;
+            if done || hi - lo <= 1e-15 * hi {
+                break;
+            }
+        }
+        (
+            t,
+            1.0 / (1.0 / self.ea + 2.0 * self.kappa * self.kappa / (t * t * t)),
+        )
+    }
+
+    /// Tension (N) at strain `e` and strain rate `e_dot` (1/s), with its
+    /// stiffness dT/de (N).
+    pub fn tension(&self, e: f64, e_dot: f64) -> (f64, f64) {
+        let (t, k) = self.static_tension(e);
+        if t <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let damped = t + self.damping * e_dot;
+        if damped > 0.0 {
+            (damped, k)
+        } else {
+            (0.0, 0.0)
         }
     }
 
-    /// Elastic strain energy of a segment of unstretched length `l` (J).
+    /// Elastic strain energy of a segment of unstretched length `l` (J),
+    /// zero at zero strain: `EA e^2 l / 2` for the bilinear law (e > 0),
+    /// `l [T^2/(2 EA) - 2 kappa^2/T]` from `T(0)` to `T(e)` for the
+    /// low-tension law.
     pub fn strain_energy(&self, e: f64, l: f64) -> f64 {
-        if e > 0.0 {
-            0.5 * self.ea * e * e * l
-        } else {
-            0.0
+        if self.kappa <= 0.0 {
+            return if e > 0.0 {
+                0.5 * self.ea * e * e * l
+            } else {
+                0.0
+            };
         }
+        let w = |t: f64| t * t / (2.0 * self.ea) - 2.0 * self.kappa * self.kappa / t;
+        let (t, _) = self.static_tension(e);
+        l * (w(t) - w(self.zero_strain_tension()))
     }
 
     /// Force state of a segment with end-to-end vector `d` (m), its rate
@@ -65,6 +145,7 @@ impl Material {
         if length <= 1e-12 * l {
             return SegmentForce {
                 tension: 0.0,
+                stiffness: 0.0,
                 strain: -1.0,
                 direction: Vec3::zeros(),
                 length,
@@ -73,8 +154,10 @@ impl Material {
         let u = d / length;
         let strain = length / l - 1.0;
         let strain_rate = u.dot(d_dot) / l - length * l_dot / (l * l);
+        let (tension, stiffness) = self.tension(strain, strain_rate);
         SegmentForce {
-            tension: self.tension(strain, strain_rate),
+            tension,
+            stiffness,
             strain,
             direction: u,
             length,
@@ -89,7 +172,7 @@ impl Material {
             return (Mat3::zeros(), Mat3::zeros());
         }
         let uu = s.direction * s.direction.transpose();
-        let axial = self.ea / l;
+        let axial = s.stiffness / l;
         let geometric = s.tension / s.length;
         let k = uu * (axial - geometric) + Mat3::identity() * geometric;
         let c = uu * (self.damping / l);
@@ -106,11 +189,56 @@ mod tests {
         let m = Material {
             ea: 1e5,
             damping: 1e3,
+            kappa: 0.0,
         };
-        assert_eq!(m.tension(-1e-3, 0.0), 0.0);
-        assert_eq!(m.tension(1e-3, 0.0), 100.0);
-        assert_eq!(m.tension(1e-3, -1.0), 0.0, "damping cannot push");
-        assert!((m.tension(1e-3, 0.01) - 110.0).abs() < 1e-12);
+        assert_eq!(m.tension(-1e-3, 0.0).0, 0.0);
+        assert_eq!(m.tension(1e-3, 0.0).0, 100.0);
+        assert_eq!(m.tension(1e-3, -1.0).0, 0.0, "damping cannot push");
+        assert!((m.tension(1e-3, 0.01).0 - 110.0).abs() < 1e-12);
+    }
+
+    /// The low-tension law inverts seed 001 eq. 1 at every strain, from
+    /// strongly compressed to stretched, and its stiffness is dT/de.
+    #[test]
+    fn low_tension_law_inverts_equation_1_everywhere() {
+        let m = Material {
+            ea: 1e5,
+            damping: 0.0,
+            kappa: 2.0,
+        };
+        for e in [-0.9, -1e-1, -1e-3, -1e-6, 0.0, 1e-6, 1e-4, 1e-3, 1e-1, 3.0] {
+            let (t, k) = m.static_tension(e);
+            assert!(t > 0.0 && t.is_finite(), "e = {e}: T = {t}");
+            let back = t / m.ea - (m.kappa / t).powi(2);
+            assert!(
+                (back - e).abs() <= 1e-12 * e.abs().max(1e-3),
+                "e = {e}: eq. 1 gives {back}"
+            );
+            let h = 1e-7 * t;
+            let dedt = (m.strain_at(t + h) - m.strain_at(t - h)) / (2.0 * h);
+            assert!(
+                (k * dedt - 1.0).abs() < 1e-6,
+                "e = {e}: stiffness {k} vs {}",
+                1.0 / dedt
+            );
+        }
+        // The bilinear limit.
+        assert_eq!(Material { kappa: 0.0, ..m }.static_tension(1e-3).0, 100.0);
+    }
+
+    #[test]
+    fn strain_energy_derivative_is_the_tension() {
+        let m = Material {
+            ea: 1e5,
+            damping: 0.0,
+            kappa: 2.0,
+        };
+        for e in [-1e-2, -1e-4, 0.0, 1e-4, 1e-2] {
+            let h = 1e-8;
+            let de = (m.strain_energy(e + h, 1.0) - m.strain_energy(e - h, 1.0)) / (2.0 * h);
+            let t = m.static_tension(e).0;
+            assert!((de - t).abs() < 1e-5 * t, "e = {e}: dU/de {de} vs T {t}");
+        }
     }
 
     #[test]
@@ -118,6 +246,7 @@ mod tests {
         let m = Material {
             ea: 1e5,
             damping: 0.0,
+            kappa: 0.0,
         };
         let d = Vec3::new(3.0, 4.0, 12.2);
         let l = 13.0;
@@ -147,6 +276,7 @@ mod tests {
         let m = Material {
             ea: 1e5,
             damping: 1e4,
+            kappa: 0.0,
         };
         let l = 100.0;
         let e = 1e-3;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{c0751240-0129-e9e0-00d5-836e2d7656f6}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{16bca763-c9c9-9bc5-b708-ecedbbd09e6b}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -193,178 +193,196 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
+    <ScalarVariable name="endA.thrust.radial" valueReference="101" description="External force on A, radial component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="endA.thrust.alongTrack" valueReference="102" description="External force on A, along-track component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="endA.thrust.normal" valueReference="103" description="External force on A, orbit-normal component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="endB.thrust.radial" valueReference="104" description="External force on B, radial component in the CM&apos;s orbital frame" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="endB.thrust.alongTrack" valueReference="105" description="External force on B, along-track component in the CM&apos;s orbital frame" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="endB.thrust.normal" valueReference="106" description="External force on B, orbit-normal component in the CM&apos;s orbital frame" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
     <ScalarVariable name="tension.A" valueReference="200" description="Tension in the segment at A&apos;s attachment, damping included" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 40 -->
     <ScalarVariable name="tension.B" valueReference="201" description="Tension in the segment at B&apos;s attachment, damping included" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 41 -->
     <ScalarVariable name="tension.max" valueReference="202" description="Largest segment tension" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 42 -->
     <ScalarVariable name="tension.profile[1]" valueReference="203" description="Tension at 0% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 43 -->
     <ScalarVariable name="tension.profile[2]" valueReference="204" description="Tension at 10% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 44 -->
     <ScalarVariable name="tension.profile[3]" valueReference="205" description="Tension at 20% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 45 -->
     <ScalarVariable name="tension.profile[4]" valueReference="206" description="Tension at 30% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 46 -->
     <ScalarVariable name="tension.profile[5]" valueReference="207" description="Tension at 40% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 47 -->
     <ScalarVariable name="tension.profile[6]" valueReference="208" description="Tension at 50% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 48 -->
     <ScalarVariable name="tension.profile[7]" valueReference="209" description="Tension at 60% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 49 -->
     <ScalarVariable name="tension.profile[8]" valueReference="210" description="Tension at 70% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 50 -->
     <ScalarVariable name="tension.profile[9]" valueReference="211" description="Tension at 80% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 51 -->
     <ScalarVariable name="tension.profile[10]" valueReference="212" description="Tension at 90% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 52 -->
     <ScalarVariable name="tension.profile[11]" valueReference="213" description="Tension at 100% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 53 -->
     <ScalarVariable name="elongation" valueReference="214" description="length.stretched - length.unstretched" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 54 -->
     <ScalarVariable name="strain.max" valueReference="215" description="Largest segment strain" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 55 -->
     <ScalarVariable name="length.unstretched" valueReference="216" description="Deployed unstretched length" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 56 -->
     <ScalarVariable name="length.stretched" valueReference="217" description="Sum of segment lengths (arc length of the polyline)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 57 -->
     <ScalarVariable name="distance" valueReference="218" description="Straight-line distance between the attachment points" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 58 -->
     <ScalarVariable name="libration.pitch" valueReference="219" description="In-plane libration: atan2(u.t, u.r) of the upward tether line in the CM orbital frame" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 59 -->
     <ScalarVariable name="libration.roll" valueReference="220" description="Out-of-plane libration: asin(u.h)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 60 -->
     <ScalarVariable name="cm.altitude" valueReference="221" description="Altitude of the system centre of mass (above planet.radius; z under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 61 -->
     <ScalarVariable name="energy.total" valueReference="222" description="Kinetic + gravitational + elastic energy of bodies and deployed tether" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 62 -->
     <ScalarVariable name="mass.total" valueReference="223" description="End bodies (including tether on the reel) + deployed tether" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 63 -->
     <ScalarVariable name="segments" valueReference="224" description="Current number of segments" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 64 -->
     <ScalarVariable name="slack" valueReference="225" description="Some segment carries zero tension" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 65 -->
     <ScalarVariable name="endA.position.x" valueReference="226" description="Position of endA, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 66 -->
     <ScalarVariable name="endA.position.y" valueReference="227" description="Position of endA, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 67 -->
     <ScalarVariable name="endA.position.z" valueReference="228" description="Position of endA, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 68 -->
     <ScalarVariable name="endA.velocity.x" valueReference="229" description="Velocity of endA, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 69 -->
     <ScalarVariable name="endA.velocity.y" valueReference="230" description="Velocity of endA, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 70 -->
     <ScalarVariable name="endA.velocity.z" valueReference="231" description="Velocity of endA, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 71 -->
     <ScalarVariable name="endB.position.x" valueReference="232" description="Position of endB, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 72 -->
     <ScalarVariable name="endB.position.y" valueReference="233" description="Position of endB, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 73 -->
     <ScalarVariable name="endB.position.z" valueReference="234" description="Position of endB, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 74 -->
     <ScalarVariable name="endB.velocity.x" valueReference="235" description="Velocity of endB, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 75 -->
     <ScalarVariable name="endB.velocity.y" valueReference="236" description="Velocity of endB, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 76 -->
     <ScalarVariable name="endB.velocity.z" valueReference="237" description="Velocity of endB, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 77 -->
     <ScalarVariable name="relative.radial" valueReference="238" description="B relative to A in the system CM&apos;s orbital frame: radial" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 78 -->
     <ScalarVariable name="relative.alongTrack" valueReference="239" description="B relative to A in the system CM&apos;s orbital frame: alongTrack" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 79 -->
     <ScalarVariable name="relative.normal" valueReference="240" description="B relative to A in the system CM&apos;s orbital frame: normal" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
@@ -400,14 +418,14 @@
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
@@ -443,6 +461,12 @@
       <Unknown index="71"/>
       <Unknown index="72"/>
       <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

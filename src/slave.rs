@@ -13,8 +13,27 @@ use fmi2::Logger;
 
 /// Value reference of the first parameter; parameters follow in table order.
 const VR_PARAMETERS: u32 = 1;
-/// Value reference of `reel.rate`.
+/// Value reference of `reel.rate`; the other inputs follow in [`INPUTS`]
+/// order.
 pub const VR_REEL_RATE: u32 = 100;
+
+/// The inputs: name, unit, meaning. All Real, start 0, continuous.
+const INPUTS: [(&str, &str, &str); 7] = [
+    ("reel.rate", "m/s", "Rate of change of the unstretched deployed length at A; positive pays out"),
+    ("endA.thrust.radial", "N", "External force on A, radial component in the CM's orbital frame (ignored when endA.fixed)"),
+    ("endA.thrust.alongTrack", "N", "External force on A, along-track component in the CM's orbital frame (ignored when endA.fixed)"),
+    ("endA.thrust.normal", "N", "External force on A, orbit-normal component in the CM's orbital frame (ignored when endA.fixed)"),
+    ("endB.thrust.radial", "N", "External force on B, radial component in the CM's orbital frame"),
+    ("endB.thrust.alongTrack", "N", "External force on B, along-track component in the CM's orbital frame"),
+    ("endB.thrust.normal", "N", "External force on B, orbit-normal component in the CM's orbital frame"),
+];
+
+/// The input with value reference `vr`, by index.
+fn input_index(vr: u32) -> Option<usize> {
+    vr.checked_sub(VR_REEL_RATE)
+        .map(|i| i as usize)
+        .filter(|&i| i < INPUTS.len())
+}
 /// Value reference of the first output.
 const VR_OUTPUTS: u32 = 200;
 
@@ -175,7 +194,8 @@ fn output_specs() -> Vec<OutputSpec> {
 /// The tether FMU instance.
 pub struct TetherSlave {
     params: Params,
-    reel_rate: f64,
+    /// Input values, in [`INPUTS`] order.
+    inputs: [f64; INPUTS.len()],
     experiment: Experiment,
     sim: Option<Simulation>,
     outputs: Vec<OutputSpec>,
@@ -202,12 +222,14 @@ impl TetherSlave {
     /// initialization mode outputs are computed from the initial state).
     fn simulation(&mut self) -> Result<&Simulation, String> {
         if self.sim.is_none() {
-            self.sim = Some(Simulation::new(
+            let mut sim = Simulation::new(
                 &self.params,
                 self.experiment.start_time,
-                self.reel_rate,
+                self.inputs[0],
                 self.rel_tol(),
-            )?);
+            )?;
+            apply_inputs(&mut sim, &self.inputs);
+            self.sim = Some(sim);
         }
         self.sim.as_ref().ok_or_else(|| "no simulation".to_string())
     }
@@ -255,6 +277,19 @@ impl TetherSlave {
     }
 }
 
+/// Hand the input values to a simulation.
+fn apply_inputs(sim: &mut Simulation, inputs: &[f64; INPUTS.len()]) {
+    sim.set_reel_rate(inputs[0]);
+    sim.set_thrust(
+        false,
+        crate::solver::Vec3::new(inputs[1], inputs[2], inputs[3]),
+    );
+    sim.set_thrust(
+        true,
+        crate::solver::Vec3::new(inputs[4], inputs[5], inputs[6]),
+    );
+}
+
 /// The interface description (units, types, variables, default experiment).
 pub fn model_info() -> ModelInfo {
     let mut variables = Vec::new();
@@ -288,16 +323,16 @@ pub fn model_info() -> ModelInfo {
                 .description(spec.description),
         );
     }
-    variables.push(
-        ScalarVariable::real("reel.rate", VR_REEL_RATE)
-            .causality(Causality::Input)
-            .variability(Variability::Continuous)
-            .unit("m/s")
-            .start(0.0)
-            .description(
-                "Rate of change of the unstretched deployed length at A; positive pays out",
-            ),
-    );
+    for (k, (name, unit, description)) in INPUTS.iter().enumerate() {
+        variables.push(
+            ScalarVariable::real(name, VR_REEL_RATE + k as u32)
+                .causality(Causality::Input)
+                .variability(Variability::Continuous)
+                .unit(unit)
+                .start(0.0)
+                .description(description),
+        );
+    }
     for (i, spec) in output_specs().iter().enumerate() {
         let vr = VR_OUTPUTS + i as u32;
         let var = match spec.unit {
@@ -363,7 +398,7 @@ impl Slave for TetherSlave {
     fn instantiate(_ctx: &InstanceContext) -> Self {
         TetherSlave {
             params: Params::default(),
-            reel_rate: 0.0,
+            inputs: [0.0; INPUTS.len()],
             experiment: Experiment {
                 tolerance: None,
                 start_time: 0.0,
@@ -406,8 +441,8 @@ impl Slave for TetherSlave {
     }
 
     fn get_real(&mut self, vr: u32) -> Result<f64, String> {
-        if vr == VR_REEL_RATE {
-            return Ok(self.reel_rate);
+        if let Some(k) = input_index(vr) {
+            return Ok(self.inputs[k]);
         }
         if self.output(vr).is_some() {
             return match self.read_output(vr)? {
@@ -448,15 +483,16 @@ impl Slave for TetherSlave {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        if vr == VR_REEL_RATE {
+        if let Some(k) = input_index(vr) {
+            let (name, unit, _) = INPUTS[k];
             if !value.is_finite() {
                 return Err(format!(
-                    "reel.rate = {value} is not a finite number; allowed: any finite rate in m/s"
+                    "{name} = {value} is not a finite number; allowed: any finite value in {unit}"
                 ));
             }
-            self.reel_rate = value;
+            self.inputs[k] = value;
             if let Some(sim) = self.sim.as_mut() {
-                sim.set_reel_rate(value);
+                apply_inputs(sim, &self.inputs);
             }
             return Ok(());
         }
@@ -520,7 +556,9 @@ impl Slave for TetherSlave {
     }
 
     fn save_state(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(&self.reel_rate.to_le_bytes());
+        for x in &self.inputs {
+            out.extend_from_slice(&x.to_le_bytes());
+        }
         out.extend_from_slice(&self.experiment.start_time.to_le_bytes());
         out.extend_from_slice(&self.experiment.tolerance.unwrap_or(-1.0).to_le_bytes());
         out.extend_from_slice(&self.experiment.stop_time.unwrap_or(f64::NAN).to_le_bytes());
@@ -546,7 +584,8 @@ impl Slave for TetherSlave {
     }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let head = 8 * (4 + PARAMETERS.len()) + 1;
+        let ni = INPUTS.len();
+        let head = 8 * (ni + 3 + PARAMETERS.len()) + 1;
         if bytes.len() < head {
             return Err(format!(
                 "saved state is {} bytes, shorter than its {head}-byte header",
@@ -558,13 +597,16 @@ impl Slave for TetherSlave {
             b.copy_from_slice(&bytes[8 * i..8 * i + 8]);
             f64::from_le_bytes(b)
         };
-        let reel_rate = f(0);
-        let start_time = f(1);
-        let tol = f(2);
-        let stop = f(3);
+        let mut inputs = [0.0; INPUTS.len()];
+        for (k, x) in inputs.iter_mut().enumerate() {
+            *x = f(k);
+        }
+        let start_time = f(ni);
+        let tol = f(ni + 1);
+        let stop = f(ni + 2);
         let mut params = Params::default();
         for (k, spec) in PARAMETERS.iter().enumerate() {
-            let x = f(4 + k);
+            let x = f(ni + 3 + k);
             let v = match spec.default {
                 Value::Real(_) => Value::Real(x),
                 Value::Integer(_) => Value::Integer(x as i32),
@@ -573,8 +615,8 @@ impl Slave for TetherSlave {
             };
             (spec.set)(&mut params, v);
         }
-        if !reel_rate.is_finite() || !start_time.is_finite() {
-            return Err("saved state holds a non-finite reel rate or start time".into());
+        if !inputs.iter().all(|x| x.is_finite()) || !start_time.is_finite() {
+            return Err("saved state holds a non-finite input or start time".into());
         }
         let sim = match bytes[head - 1] {
             0 => None,
@@ -586,7 +628,7 @@ impl Slave for TetherSlave {
             }
         };
         self.params = params;
-        self.reel_rate = reel_rate;
+        self.inputs = inputs;
         self.experiment = Experiment {
             tolerance: if tol > 0.0 { Some(tol) } else { None },
             start_time,

@@ -134,6 +134,8 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         omega_wave: bounce_rate(params),
         length_scale: params.tether_length,
         strain_scale: characteristic_strain(params, omega_ref),
+        thrust_a: Vec3::zeros(),
+        thrust_b: Vec3::zeros(),
     };
     let mut masses = vec![0.0; n + 2];
     system.node_masses(t0, &mut masses);

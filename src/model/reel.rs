@@ -130,6 +130,8 @@ mod tests {
             omega_wave: 1e-1,
             length_scale: l * n as f64,
             strain_scale: 1e-4,
+            thrust_a: Vec3::zeros(),
+            thrust_b: Vec3::zeros(),
         }
     }
 

@@ -330,6 +330,16 @@ impl Simulation {
         }
     }
 
+    /// Set the thrust on A and on B (N), components radial, along-track and
+    /// normal in the CM's orbital frame.
+    pub fn set_thrust(&mut self, on_b: bool, thrust: Vec3) {
+        if on_b {
+            self.system.thrust_b = thrust;
+        } else {
+            self.system.thrust_a = thrust;
+        }
+    }
+
     /// Set the commanded reel rate (m/s).
     pub fn set_reel_rate(&mut self, rate: f64) {
         self.reel_rate_input = rate;
@@ -347,6 +357,8 @@ impl Simulation {
         }
         w.f64(self.t);
         w.f64(self.reel_rate_input);
+        w.vec3(&self.system.thrust_a);
+        w.vec3(&self.system.thrust_b);
         w.f64(self.rel_tol);
         w.bool(self.min_length_warned);
         w.f64(self.control.next.unwrap_or(-1.0));
@@ -398,6 +410,7 @@ impl Simulation {
             .map_err(|e| format!("saved state holds invalid parameters: {e}"))?;
         let t = r.f64()?;
         let reel_rate_input = r.f64()?;
+        let (thrust_a, thrust_b) = (r.vec3()?, r.vec3()?);
         let rel_tol = r.f64()?;
         let min_length_warned = r.bool()?;
         let next = r.f64()?;
@@ -435,6 +448,12 @@ impl Simulation {
         let finite = [
             t,
             reel_rate_input,
+            thrust_a.x,
+            thrust_a.y,
+            thrust_a.z,
+            thrust_b.x,
+            thrust_b.y,
+            thrust_b.z,
             rel_tol,
             last_error,
             mass_a_body,
@@ -486,6 +505,8 @@ impl Simulation {
             omega_wave,
             length_scale,
             strain_scale,
+            thrust_a,
+            thrust_b,
         };
         sim.t = t;
         sim.q = q;

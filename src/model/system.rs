@@ -66,6 +66,8 @@ pub struct FrameState {
     pub omega_dot: f64,
     /// The planet's spin axis (uniform gravity: "up") in frame components.
     pub axis: Vec3,
+    /// The fixed ground frame of uniform gravity.
+    pub ground: bool,
 }
 
 impl FrameState {
@@ -85,6 +87,20 @@ impl FrameState {
             -2.0 * w * v.x - wd * x.x + w * w * x.y,
             0.0,
         )
+    }
+
+    /// The orbital frame (radial, along-track, normal: the columns) of a
+    /// point at `x` moving at `v` in this frame, in this frame's components.
+    /// The ground frame's is up (z), x, y.
+    pub fn orbital_basis(&self, x: &Vec3, v: &Vec3) -> Mat3 {
+        if self.ground {
+            return Mat3::from_columns(&[Vec3::z(), Vec3::x(), Vec3::y()]);
+        }
+        let r = self.k + x;
+        let vel = self.rot.transpose() * self.vel + v + self.omega_vec().cross(x);
+        let radial = r.normalize();
+        let normal = r.cross(&vel).normalize();
+        Mat3::from_columns(&[radial, normal.cross(&radial), normal])
     }
 
     /// Absolute position (m) and velocity (m/s) of a frame point `(x, v)`.
@@ -126,6 +142,7 @@ impl Reference {
                     omega,
                     omega_dot: -2.0 * omega * r_dot / rn,
                     axis: rot.transpose() * Vec3::z(),
+                    ground: false,
                 }
             }
             Reference::Fixed => FrameState {
@@ -136,6 +153,7 @@ impl Reference {
                 omega: 0.0,
                 omega_dot: 0.0,
                 axis: Vec3::z(),
+                ground: true,
             },
         }
     }
@@ -172,6 +190,10 @@ pub struct TetherSystem {
     pub omega_wave: f64,
     /// Length scale for position error scales (m).
     pub length_scale: f64,
+    /// Thrust on A and on B (N), components in the CM's orbital frame:
+    /// radial, along-track, normal. Ignored on A when A is prescribed.
+    pub thrust_a: Vec3,
+    pub thrust_b: Vec3,
     /// Characteristic strain of the system (1): that of the gravity-gradient
     /// tension `3 m_red Omega^2 L` (of the weight under uniform gravity), the
     /// floor of the scale against which strain errors are measured.
@@ -368,11 +390,24 @@ impl TetherSystem {
             a[1] -= u0 * (0.5 * rho * rate * rate);
             a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
         }
+        let f = self.reference.frame_at(t);
+        let k = &f;
+        // External forces on the bodies, from the CM's orbital frame (the
+        // reference point follows the CM) to this frame's components.
+        let mut external = Vec3::zeros();
+        if self.thrust_a != Vec3::zeros() || self.thrust_b != Vec3::zeros() {
+            let basis = f.orbital_basis(&q[0], &p[0]);
+            let (fa, fb) = (basis * self.thrust_a, basis * self.thrust_b);
+            a[n + 1] += fb;
+            external += fb;
+            if !self.a_prescribed {
+                a[1] += fa;
+                external += fa;
+            }
+        }
         for i in 1..=n + 1 {
             a[i] /= m.at(i);
         }
-        let f = self.reference.frame_at(t);
-        let k = &f;
         if self.a_prescribed {
             a[0] = Vec3::zeros();
             a[1] = Vec3::zeros();
@@ -381,9 +416,10 @@ impl TetherSystem {
             }
         } else {
             // The reference point moves with the centre of mass: its
-            // acceleration is the mass-weighted mean gravity difference.
+            // acceleration is the mass-weighted mean gravity difference plus
+            // the external forces over the total mass.
             let mut total = 0.0;
-            let mut mean = Vec3::zeros();
+            let mut mean = external;
             for i in 1..=n + 1 {
                 let g = self.gravity_difference(k, &q[0], &q[i]);
                 mean += g * m.at(i);

@@ -53,8 +53,8 @@ fn main() {
         .unwrap_or_else(|e| panic!("{e}"));
     let mut k = 0usize;
     let e0 = sim.outputs().energy_total;
-    let print = |sim: &Simulation| {
-        let o = sim.outputs();
+    let print = |sim: &mut Simulation| {
+        let o = sim.outputs().clone();
         print!("dE/E={:+.3e} ", (o.energy_total - e0) / e0.abs());
         println!(
             "t={:9.1} TA={:9.4} TB={:9.4} elong={:8.4} pitch={:8.4}deg roll={:8.4}deg L={:9.2} E={:.9e} M={:.12e} seg={} steps={} rej={}",
@@ -62,7 +62,7 @@ fn main() {
             o.length_unstretched, o.energy_total, o.mass_total, o.segments, sim.stats.steps, sim.stats.rejected
         );
     };
-    print(&sim);
+    print(&mut sim);
     while sim.t < stop - 1e-9 {
         let t_next = (sim.t + dt).min(stop);
         if let Err(e) = sim.advance(t_next) {
@@ -71,10 +71,10 @@ fn main() {
         }
         k += 1;
         if k.is_multiple_of(every) {
-            print(&sim);
+            print(&mut sim);
         }
     }
-    print(&sim);
+    print(&mut sim);
     println!(
         "wall {:.3} s, stats {:?}",
         t0.elapsed().as_secs_f64(),

@@ -18,7 +18,7 @@ const VR_PARAMETERS: u32 = 1;
 pub const VR_REEL_RATE: u32 = 100;
 
 /// The inputs: name, unit, meaning. All Real, start 0, continuous.
-const INPUTS: [(&str, &str, &str); 7] = [
+const INPUTS: [(&str, &str, &str); 8] = [
     ("reel.rate", "m/s", "Rate of change of the unstretched deployed length at A; positive pays out"),
     ("endA.thrust.radial", "N", "External force on A, radial component in the CM's orbital frame (ignored when endA.fixed)"),
     ("endA.thrust.alongTrack", "N", "External force on A, along-track component in the CM's orbital frame (ignored when endA.fixed)"),
@@ -26,6 +26,7 @@ const INPUTS: [(&str, &str, &str); 7] = [
     ("endB.thrust.radial", "N", "External force on B, radial component in the CM's orbital frame"),
     ("endB.thrust.alongTrack", "N", "External force on B, along-track component in the CM's orbital frame"),
     ("endB.thrust.normal", "N", "External force on B, orbit-normal component in the CM's orbital frame"),
+    ("tether.current", "A", "Current in the tether, positive from A towards B; force I dl x B per segment in the dipole field"),
 ];
 
 /// The input with value reference `vr`, by index.
@@ -188,6 +189,32 @@ fn output_specs() -> Vec<OutputSpec> {
             move |o| o.relative[c],
         ));
     }
+    v.extend([
+        real(
+            "drag.tether",
+            "N",
+            "Magnitude of the total aerodynamic drag on the tether segments",
+            |o| o.drag_tether,
+        ),
+        real(
+            "drag.endA",
+            "N",
+            "Magnitude of the aerodynamic drag on A",
+            |o| o.drag_a,
+        ),
+        real(
+            "drag.endB",
+            "N",
+            "Magnitude of the aerodynamic drag on B",
+            |o| o.drag_b,
+        ),
+        real(
+            "electrodynamic.force",
+            "N",
+            "Magnitude of the total electrodynamic force I dl x B on the tether",
+            |o| o.electrodynamic,
+        ),
+    ]);
     v
 }
 
@@ -198,6 +225,11 @@ pub struct TetherSlave {
     inputs: [f64; INPUTS.len()],
     experiment: Experiment,
     sim: Option<Simulation>,
+    /// fmi2ExitInitializationMode succeeded: the initial state is fixed and
+    /// `sim` is the running simulation. Before that, `sim` is only a preview
+    /// of the initial state for outputs read in initialization mode and is
+    /// rebuilt whenever something it was built from changes.
+    initialized: bool,
     outputs: Vec<OutputSpec>,
 }
 
@@ -237,7 +269,7 @@ impl TetherSlave {
     fn read_output(&mut self, vr: u32) -> Result<Out, String> {
         let spec_index = vr - VR_OUTPUTS;
         self.simulation()?;
-        let sim = self.sim.as_ref().ok_or("no simulation")?;
+        let sim = self.sim.as_mut().ok_or("no simulation")?;
         let spec = &self.outputs[spec_index as usize];
         Ok((spec.get)(sim.outputs()))
     }
@@ -277,6 +309,14 @@ impl TetherSlave {
     }
 }
 
+/// The solver counters of one communication step, for `logSolver`.
+fn solver_counts(s: &crate::solver::SolverStats) -> String {
+    format!(
+        "{} steps, {} rejected, {} Newton iterations, {} Newton failures, {} RHS evaluations, {} Jacobians",
+        s.steps, s.rejected, s.newton_iterations, s.newton_failures, s.rhs_evaluations, s.jacobians
+    )
+}
+
 /// Hand the input values to a simulation.
 fn apply_inputs(sim: &mut Simulation, inputs: &[f64; INPUTS.len()]) {
     sim.set_reel_rate(inputs[0]);
@@ -288,6 +328,7 @@ fn apply_inputs(sim: &mut Simulation, inputs: &[f64; INPUTS.len()]) {
         true,
         crate::solver::Vec3::new(inputs[4], inputs[5], inputs[6]),
     );
+    sim.set_current(inputs[7]);
 }
 
 /// The interface description (units, types, variables, default experiment).
@@ -381,10 +422,14 @@ pub fn model_info() -> ModelInfo {
             Unit::si("N", [1, 1, -2, 0, 0, 0, 0, 0]),
             Unit::si("N.s", [1, 1, -1, 0, 0, 0, 0, 0]),
             Unit::si("J", [1, 2, -2, 0, 0, 0, 0, 0]),
+            Unit::si("m2", [0, 2, 0, 0, 0, 0, 0, 0]),
+            Unit::si("A", [0, 0, 0, 1, 0, 0, 0, 0]),
+            Unit::si("T", [1, 0, -2, -1, 0, 0, 0, 0]),
         ],
         type_definitions: vec![
             EnumerationType::new("GravityModel", &[("central", 1, "Point-mass planet with optional J2"), ("uniform", 2, "Constant g along -z of a ground frame")]),
             EnumerationType::new("SolverMethod", &[("implicit", 1, "SDIRK4, L-stable, block-tridiagonal Newton"), ("explicit", 2, "Dormand-Prince 5(4)")]),
+            EnumerationType::new("AtmosphereModel", &[("none", 1, "No aerodynamic drag"), ("exponential", 2, "Piecewise-exponential density, Vallado table 8-4 (CIRA-72), co-rotating")]),
         ],
         variables,
     }
@@ -405,6 +450,7 @@ impl Slave for TetherSlave {
                 stop_time: None,
             },
             sim: None,
+            initialized: false,
             outputs: output_specs(),
         }
     }
@@ -428,12 +474,14 @@ impl Slave for TetherSlave {
         }
         self.sim = None;
         self.simulation()?;
+        self.initialized = true;
         if log.debug_enabled("logEvents") {
-            if let Some(sim) = &self.sim {
+            if let Some(sim) = self.sim.as_mut() {
+                let rel_tol = sim.rel_tol;
                 let o = sim.outputs();
                 log.event(&format!(
                     "initialized: {} segments, tension A {:.6} N, B {:.6} N, elongation {:.6} m, relTol {:e}",
-                    o.segments, o.tension_a, o.tension_b, o.elongation, sim.rel_tol
+                    o.segments, o.tension_a, o.tension_b, o.elongation, rel_tol
                 ));
             }
         }
@@ -491,8 +539,16 @@ impl Slave for TetherSlave {
                 ));
             }
             self.inputs[k] = value;
-            if let Some(sim) = self.sim.as_mut() {
-                apply_inputs(sim, &self.inputs);
+            if self.initialized {
+                if let Some(sim) = self.sim.as_mut() {
+                    apply_inputs(sim, &self.inputs);
+                }
+            } else {
+                // Before fmi2ExitInitializationMode the initial state itself
+                // depends on the inputs (paid-out material moves with the
+                // reel): rebuild the preview, so that outputs read in
+                // initialization mode see the new value.
+                self.sim = None;
             }
             return Ok(());
         }
@@ -521,6 +577,7 @@ impl Slave for TetherSlave {
             None => return StepOutcome::Error("the model was not initialized".into()),
         };
         let t_end = current_time + step;
+        let stats_before = sim.stats;
         match sim.advance(t_end) {
             Ok(report) => {
                 for w in &report.warnings {
@@ -540,18 +597,25 @@ impl Slave for TetherSlave {
                     }
                 }
                 if log.debug_enabled("logSolver") {
-                    let s = report.stats;
-                    log.solver(&format!(
-                        "t = {t_end} s: {} steps, {} rejected, {} Newton iterations, {} Newton failures, {} RHS evaluations, {} Jacobians",
-                        s.steps, s.rejected, s.newton_iterations, s.newton_failures, s.rhs_evaluations, s.jacobians
-                    ));
+                    log.solver(&format!("t = {t_end} s: {}", solver_counts(&report.stats)));
                 }
                 StepOutcome::Complete
             }
-            Err(f) => StepOutcome::Discard {
-                last_successful_time: f.t,
-                message: format!("integration stopped at t = {} s: {}", f.t, f.message),
-            },
+            Err(f) => {
+                // One logSolver line per communication step, failed ones too:
+                // that is where the counts matter most.
+                if log.debug_enabled("logSolver") {
+                    log.solver(&format!(
+                        "t = {} s (step to {t_end} s discarded): {}",
+                        f.t,
+                        solver_counts(&sim.stats.since(&stats_before))
+                    ));
+                }
+                StepOutcome::Discard {
+                    last_successful_time: f.t,
+                    message: f.message,
+                }
+            }
         }
     }
 
@@ -574,6 +638,7 @@ impl Slave for TetherSlave {
             );
         }
         out.extend_from_slice(&params);
+        out.push(u8::from(self.initialized));
         match &self.sim {
             Some(sim) => {
                 out.push(1);
@@ -585,7 +650,8 @@ impl Slave for TetherSlave {
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         let ni = INPUTS.len();
-        let head = 8 * (ni + 3 + PARAMETERS.len()) + 1;
+        // Numbers, then the initialized flag and the simulation flag.
+        let head = 8 * (ni + 3 + PARAMETERS.len()) + 2;
         if bytes.len() < head {
             return Err(format!(
                 "saved state is {} bytes, shorter than its {head}-byte header",
@@ -618,6 +684,15 @@ impl Slave for TetherSlave {
         if !inputs.iter().all(|x| x.is_finite()) || !start_time.is_finite() {
             return Err("saved state holds a non-finite input or start time".into());
         }
+        let initialized = match bytes[head - 2] {
+            0 => false,
+            1 => true,
+            b => {
+                return Err(format!(
+                    "saved state has initialized flag {b}, expected 0 or 1"
+                ))
+            }
+        };
         let sim = match bytes[head - 1] {
             0 => None,
             1 => Some(Simulation::load(&bytes[head..])?),
@@ -634,7 +709,11 @@ impl Slave for TetherSlave {
             start_time,
             stop_time: if stop.is_finite() { Some(stop) } else { None },
         };
+        if initialized && sim.is_none() {
+            return Err("saved state is initialized but holds no simulation".into());
+        }
         self.sim = sim;
+        self.initialized = initialized;
         Ok(())
     }
 }

@@ -10,6 +10,7 @@
 //! the payout speed, as in steady deployment; otherwise the start would be
 //! an impulsive jerk of the reel.
 
+use super::environment::Environment;
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
 use super::params::{GravityModel, Params};
@@ -134,6 +135,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         omega_wave: bounce_rate(params),
         length_scale: params.tether_length,
         strain_scale: characteristic_strain(params, omega_ref),
+        environment: environment(params, 0.0),
         thrust_a: Vec3::zeros(),
         thrust_b: Vec3::zeros(),
     };
@@ -183,6 +185,23 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         }
     }
     Ok(InitialState { system, q, p })
+}
+
+/// The environment from the parameters, with tether current `current` (A).
+pub fn environment(params: &Params, current: f64) -> Environment {
+    Environment {
+        atmosphere: params.atmosphere_exponential && params.gravity_model == GravityModel::Central,
+        radius: params.planet_radius,
+        rotation_rate: params.planet_rotation_rate,
+        tether_cd: params.tether_drag_coefficient,
+        tether_diameter: params.tether_diameter,
+        cd_area_a: params.end_a_drag_coefficient * params.end_a_drag_area,
+        cd_area_b: params.end_b_drag_coefficient * params.end_b_drag_area,
+        b0: params.magnetic_b0,
+        tilt: params.magnetic_tilt,
+        tilt_longitude: params.magnetic_tilt_longitude,
+        current,
+    }
 }
 
 /// Strain of the characteristic tension (1): the gravity-gradient tension

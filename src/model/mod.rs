@@ -2,6 +2,8 @@
 //!
 //! - [`params`]: parameters with units, defaults and supported ranges;
 //! - [`gravity`]: central (with J2) and uniform gravity;
+//! - [`environment`]: atmosphere and drag, magnetic field and the
+//!   electrodynamic force;
 //! - [`orbit`]: Kepler orbits, the reference trajectory of the state;
 //! - [`tether`]: the tension law of a segment;
 //! - [`system`]: the lumped-mass equations of motion;
@@ -10,6 +12,7 @@
 //! - [`outputs`]: derived quantities;
 //! - [`simulation`]: one run, its integration loop and saved state.
 
+pub mod environment;
 pub mod gravity;
 pub mod init;
 pub mod orbit;

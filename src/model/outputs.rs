@@ -50,6 +50,12 @@ pub struct Outputs {
     pub vel_b: Vec3,
     /// B relative to A in the CM orbital frame (m): radial, along-track, normal.
     pub relative: Vec3,
+    /// Magnitudes of the total aerodynamic drag on the tether, on A and on B,
+    /// and of the electrodynamic force on the tether (N).
+    pub drag_tether: f64,
+    pub drag_a: f64,
+    pub drag_b: f64,
+    pub electrodynamic: f64,
 }
 
 /// Compute the outputs at time `t` (s) from the state `(q, p)`.
@@ -129,6 +135,14 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
             OrbitalFrame::ground()
         }
     };
+    if sys.environment.active() {
+        let mut scratch = vec![Vec3::zeros(); q.len()];
+        let env = sys.environment_forces(t, &f, q, p, &mut scratch);
+        out.drag_tether = env.drag_tether.norm();
+        out.drag_a = env.drag_a.norm();
+        out.drag_b = env.drag_b.norm();
+        out.electrodynamic = env.electrodynamic.norm();
+    }
     let ab = out.pos_b - out.pos_a;
     out.distance = ab.norm();
     out.relative = Vec3::new(

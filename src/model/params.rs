@@ -63,6 +63,22 @@ pub struct Params {
     pub tether_damping: f64,
     /// Low-tension coefficient of seed 001 eq. 1 (N); 0: bilinear law.
     pub tether_kappa: f64,
+    /// Drag from the exponential atmosphere is on.
+    pub atmosphere_exponential: bool,
+    /// Tether drag coefficient (1) and diameter (m).
+    pub tether_drag_coefficient: f64,
+    pub tether_diameter: f64,
+    /// End-body drag coefficients (1) and reference areas (m^2).
+    pub end_a_drag_coefficient: f64,
+    pub end_a_drag_area: f64,
+    pub end_b_drag_coefficient: f64,
+    pub end_b_drag_area: f64,
+    /// Dipole field at the magnetic equator on the surface (T), its tilt
+    /// from the spin axis and the inertial longitude of its northern end at
+    /// t = 0 (rad).
+    pub magnetic_b0: f64,
+    pub magnetic_tilt: f64,
+    pub magnetic_tilt_longitude: f64,
     /// Segments at t = 0.
     pub tether_segments: i32,
     /// Initial in-plane libration angle (rad).
@@ -326,6 +342,26 @@ pub static PARAMETERS: &[ParamSpec] = &[
         false,
         "Low-tension coefficient of seed 001 eq. 1, strain = -(kappa/T)^2 + T/EA (wrinkles straightening at small tension); 0: bilinear law"
     ),
+    ParamSpec {
+        name: "atmosphere.model",
+        kind: Kind::Enumeration("AtmosphereModel"),
+        unit: "",
+        default: Value::Enumeration(1),
+        range: Range::closed(1.0, 2.0),
+        tunable: false,
+        description: "Atmosphere for aerodynamic drag: none (1) or exponential (2, Vallado table 8-4 after CIRA-72, co-rotating)",
+        get: |p| Value::Enumeration(if p.atmosphere_exponential { 2 } else { 1 }),
+        set: |p, v| p.atmosphere_exponential = int(v) == 2,
+    },
+    real_param!("tether.dragCoefficient", tether_drag_coefficient, "1", 2.2, Range::non_negative(10.0), false, "Drag coefficient of the tether, on the velocity component normal to it (free-molecular cylinder: 2.2)"),
+    real_param!("tether.diameter", tether_diameter, "m", 2.5e-3, Range::non_negative(1.0), false, "Tether diameter for drag (TSS-1: 2.5 mm)"),
+    real_param!("endA.dragCoefficient", end_a_drag_coefficient, "1", 2.2, Range::non_negative(10.0), false, "Drag coefficient of A"),
+    real_param!("endA.dragArea", end_a_drag_area, "m2", 0.0, Range::non_negative(1e6), false, "Drag reference area of A; 0: no drag on A"),
+    real_param!("endB.dragCoefficient", end_b_drag_coefficient, "1", 2.2, Range::non_negative(10.0), false, "Drag coefficient of B"),
+    real_param!("endB.dragArea", end_b_drag_area, "m2", 0.0, Range::non_negative(1e6), false, "Drag reference area of B; 0: no drag on B"),
+    real_param!("magnetic.B0", magnetic_b0, "T", 3.12e-5, Range::non_negative(1.0), false, "Dipole field strength at the magnetic equator on the planet's surface"),
+    real_param!("magnetic.tilt", magnetic_tilt, "rad", 0.0, Range::closed(0.0, std::f64::consts::PI), false, "Dipole tilt from the spin axis"),
+    real_param!("magnetic.tiltLongitude", magnetic_tilt_longitude, "rad", 0.0, Range::closed(-10.0, 10.0), false, "Inertial longitude of the dipole's northern end at t = 0; it turns with the planet"),
 ];
 
 impl Default for Params {
@@ -351,6 +387,16 @@ impl Default for Params {
             tether_linear_density: 0.0,
             tether_damping: 0.0,
             tether_kappa: 0.0,
+            atmosphere_exponential: false,
+            tether_drag_coefficient: 0.0,
+            tether_diameter: 0.0,
+            end_a_drag_coefficient: 0.0,
+            end_a_drag_area: 0.0,
+            end_b_drag_coefficient: 0.0,
+            end_b_drag_area: 0.0,
+            magnetic_b0: 0.0,
+            magnetic_tilt: 0.0,
+            magnetic_tilt_longitude: 0.0,
             tether_segments: 0,
             init_pitch: 0.0,
             init_roll: 0.0,

@@ -130,6 +130,7 @@ mod tests {
             omega_wave: 1e-1,
             length_scale: l * n as f64,
             strain_scale: 1e-4,
+            environment: crate::model::init::environment(&crate::model::Params::default(), 0.0),
             thrust_a: Vec3::zeros(),
             thrust_b: Vec3::zeros(),
         }

@@ -63,6 +63,8 @@ pub struct Simulation {
     /// The retrieval stop at `reel.minLength` has been reported.
     pub min_length_warned: bool,
     outputs: Outputs,
+    /// An input changed since `outputs` was computed.
+    outputs_stale: bool,
     sdirk: Sdirk4,
     dopri: Dopri5,
 }
@@ -84,6 +86,7 @@ impl Simulation {
             stats: SolverStats::default(),
             min_length_warned: false,
             outputs: Outputs::default(),
+            outputs_stale: true,
             sdirk: Sdirk4::default(),
             dopri: Dopri5::default(),
         };
@@ -92,11 +95,15 @@ impl Simulation {
     }
 
     /// Outputs at the current time.
-    pub fn outputs(&self) -> &Outputs {
+    pub fn outputs(&mut self) -> &Outputs {
+        if self.outputs_stale {
+            self.refresh_outputs();
+        }
         &self.outputs
     }
 
     fn refresh_outputs(&mut self) {
+        self.outputs_stale = false;
         self.outputs = outputs::compute(
             &self.system,
             self.params.planet_radius,
@@ -338,6 +345,13 @@ impl Simulation {
         } else {
             self.system.thrust_a = thrust;
         }
+        self.outputs_stale = true;
+    }
+
+    /// Set the tether current (A), positive from A towards B.
+    pub fn set_current(&mut self, current: f64) {
+        self.system.environment.current = current;
+        self.outputs_stale = true;
     }
 
     /// Set the commanded reel rate (m/s).
@@ -359,6 +373,7 @@ impl Simulation {
         w.f64(self.reel_rate_input);
         w.vec3(&self.system.thrust_a);
         w.vec3(&self.system.thrust_b);
+        w.f64(self.system.environment.current);
         w.f64(self.rel_tol);
         w.bool(self.min_length_warned);
         w.f64(self.control.next.unwrap_or(-1.0));
@@ -411,6 +426,7 @@ impl Simulation {
         let t = r.f64()?;
         let reel_rate_input = r.f64()?;
         let (thrust_a, thrust_b) = (r.vec3()?, r.vec3()?);
+        let current = r.f64()?;
         let rel_tol = r.f64()?;
         let min_length_warned = r.bool()?;
         let next = r.f64()?;
@@ -454,6 +470,7 @@ impl Simulation {
             thrust_b.x,
             thrust_b.y,
             thrust_b.z,
+            current,
             rel_tol,
             last_error,
             mass_a_body,
@@ -505,6 +522,7 @@ impl Simulation {
             omega_wave,
             length_scale,
             strain_scale,
+            environment: super::init::environment(&params, current),
             thrust_a,
             thrust_b,
         };

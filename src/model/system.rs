@@ -34,6 +34,7 @@
 //! and half goes to node 1 with momentum flux `rho s'/2 (v_A + s' u_0 - v_1)`.
 //! Total mass and momentum are conserved exactly, for pay-out and retrieval.
 
+use super::environment::Environment;
 use super::gravity::Gravity;
 use super::orbit::KeplerOrbit;
 use super::tether::Material;
@@ -190,6 +191,8 @@ pub struct TetherSystem {
     pub omega_wave: f64,
     /// Length scale for position error scales (m).
     pub length_scale: f64,
+    /// Atmosphere, magnetic field and tether current.
+    pub environment: Environment,
     /// Thrust on A and on B (N), components in the CM's orbital frame:
     /// radial, along-track, normal. Ignored on A when A is prescribed.
     pub thrust_a: Vec3,
@@ -360,7 +363,83 @@ impl SecondOrderSystem for TetherSystem {
     }
 }
 
+/// Environment forces summed over the system (N, frame components).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnvironmentForces {
+    pub drag_tether: Vec3,
+    pub drag_a: Vec3,
+    pub drag_b: Vec3,
+    pub electrodynamic: Vec3,
+}
+
+impl EnvironmentForces {
+    /// The sum of all of them (N).
+    pub fn total(&self) -> Vec3 {
+        self.drag_tether + self.drag_a + self.drag_b + self.electrodynamic
+    }
+}
+
 impl TetherSystem {
+    /// Add the drag and electrodynamic forces on every node to `forces` (N,
+    /// frame components; a segment's force is shared equally by its end
+    /// nodes) and return their sums. A prescribed A takes no force.
+    pub fn environment_forces(
+        &self,
+        t: f64,
+        f: &FrameState,
+        q: &[Vec3],
+        p: &[Vec3],
+        forces: &mut [Vec3],
+    ) -> EnvironmentForces {
+        let env = &self.environment;
+        let n = self.segments();
+        let mut sums = EnvironmentForces::default();
+        let v_ref = f.rot.transpose() * f.vel;
+        let w = f.omega_vec();
+        // Absolute position and velocity relative to the atmosphere, in
+        // frame components, of a frame point (x, v).
+        let air = |x: &Vec3, v: &Vec3| -> (Vec3, Vec3) {
+            let r = f.k + q[0] + x;
+            let vel = v_ref + p[0] + v + w.cross(&(q[0] + x));
+            (r, vel - env.wind(&f.axis, &r))
+        };
+        let (ex, ey) = (f.rot.transpose() * Vec3::x(), f.rot.transpose() * Vec3::y());
+        for s in 0..n {
+            let (i, j) = (s + 1, s + 2);
+            let d = q[j] - q[i];
+            let (r_mid, v_rel) = air(&((q[i] + q[j]) * 0.5), &((p[i] + p[j]) * 0.5));
+            let drag = env.segment_drag(&d, &r_mid, &v_rel);
+            let lorentz = if env.current != 0.0 {
+                let b = if f.ground {
+                    Vec3::zeros()
+                } else {
+                    env.magnetic_field(t, &r_mid, &f.axis, &ex, &ey)
+                };
+                env.segment_lorentz(&d, &b)
+            } else {
+                Vec3::zeros()
+            };
+            let share = (drag + lorentz) * 0.5;
+            if !(self.a_prescribed && i == 1) {
+                forces[i] += share;
+                sums.drag_tether += drag * 0.5;
+                sums.electrodynamic += lorentz * 0.5;
+            }
+            forces[j] += share;
+            sums.drag_tether += drag * 0.5;
+            sums.electrodynamic += lorentz * 0.5;
+        }
+        if !self.a_prescribed {
+            let (r, v_rel) = air(&q[1], &p[1]);
+            sums.drag_a = env.body_drag(env.cd_area_a, &r, &v_rel);
+            forces[1] += sums.drag_a;
+        }
+        let (r, v_rel) = air(&q[n + 1], &p[n + 1]);
+        sums.drag_b = env.body_drag(env.cd_area_b, &r, &v_rel);
+        forces[n + 1] += sums.drag_b;
+        sums
+    }
+
     fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &NodeMasses) {
         let n = self.segments();
         let rate = self.reel_rate;
@@ -404,6 +483,9 @@ impl TetherSystem {
                 a[1] += fa;
                 external += fa;
             }
+        }
+        if self.environment.active() {
+            external += self.environment_forces(t, &f, q, p, a).total();
         }
         for i in 1..=n + 1 {
             a[i] /= m.at(i);

@@ -215,6 +215,14 @@ fn output_specs() -> Vec<OutputSpec> {
             |o| o.electrodynamic,
         ),
     ]);
+    v.push(OutputSpec {
+        name: "broken".into(),
+        unit: "",
+        description:
+            "The tether has severed at a segment whose tension reached tether.breakingTension"
+                .into(),
+        get: Box::new(|o| Out::Boolean(o.broken)),
+    });
     v
 }
 

@@ -136,6 +136,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         length_scale: params.tether_length,
         strain_scale: characteristic_strain(params, omega_ref),
         environment: environment(params, 0.0),
+        broken_segment: None,
         thrust_a: Vec3::zeros(),
         thrust_b: Vec3::zeros(),
     };

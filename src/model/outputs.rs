@@ -56,6 +56,8 @@ pub struct Outputs {
     pub drag_a: f64,
     pub drag_b: f64,
     pub electrodynamic: f64,
+    /// The tether has severed.
+    pub broken: bool,
 }
 
 /// Compute the outputs at time `t` (s) from the state `(q, p)`.
@@ -69,6 +71,7 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
         .map(|i| f.to_inertial(&(q[0] + q[i]), &(p[0] + p[i])))
         .collect();
     let mut out = Outputs {
+        broken: sys.broken_segment.is_some(),
         segments: n as i32,
         ..Default::default()
     };
@@ -80,12 +83,8 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
     let mut elastic = 0.0;
     out.strain_max = f64::NEG_INFINITY;
     for s in 0..n {
-        let (i, j) = (s + 1, s + 2);
         let l = sys.segment_length(s, t);
-        let l_dot = if s == 0 { sys.reel_rate } else { 0.0 };
-        let seg = sys
-            .material
-            .segment(&(q[j] - q[i]), &(p[j] - p[i]), l, l_dot);
+        let seg = sys.segment_state(s, t, q, p);
         tensions.push(seg.tension);
         mid_arc.push(arc + 0.5 * l);
         arc += l;

@@ -79,6 +79,8 @@ pub struct Params {
     pub magnetic_b0: f64,
     pub magnetic_tilt: f64,
     pub magnetic_tilt_longitude: f64,
+    /// Breaking tension (N); 0: unbreakable.
+    pub tether_breaking_tension: f64,
     /// Segments at t = 0.
     pub tether_segments: i32,
     /// Initial in-plane libration angle (rad).
@@ -362,6 +364,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real_param!("magnetic.B0", magnetic_b0, "T", 3.12e-5, Range::non_negative(1.0), false, "Dipole field strength at the magnetic equator on the planet's surface"),
     real_param!("magnetic.tilt", magnetic_tilt, "rad", 0.0, Range::closed(0.0, std::f64::consts::PI), false, "Dipole tilt from the spin axis"),
     real_param!("magnetic.tiltLongitude", magnetic_tilt_longitude, "rad", 0.0, Range::closed(-10.0, 10.0), false, "Inertial longitude of the dipole's northern end at t = 0; it turns with the planet"),
+    real_param!("tether.breakingTension", tether_breaking_tension, "N", 0.0, Range::non_negative(1e12), false, "Tension at which a segment severs (as TSS-1R's did); 0: unbreakable. Both pieces fly on with their bodies"),
 ];
 
 impl Default for Params {
@@ -397,6 +400,7 @@ impl Default for Params {
             magnetic_b0: 0.0,
             magnetic_tilt: 0.0,
             magnetic_tilt_longitude: 0.0,
+            tether_breaking_tension: 0.0,
             tether_segments: 0,
             init_pitch: 0.0,
             init_roll: 0.0,

@@ -131,6 +131,7 @@ mod tests {
             length_scale: l * n as f64,
             strain_scale: 1e-4,
             environment: crate::model::init::environment(&crate::model::Params::default(), 0.0),
+            broken_segment: None,
             thrust_a: Vec3::zeros(),
             thrust_b: Vec3::zeros(),
         }

@@ -35,6 +35,8 @@ pub struct AdvanceReport {
     pub events: Vec<String>,
     /// Warnings to log.
     pub warnings: Vec<String>,
+    /// The tether broke during this advance.
+    pub broke: bool,
 }
 
 /// A simulation that could not reach the requested time.
@@ -63,6 +65,11 @@ pub struct Simulation {
     /// The retrieval stop at `reel.minLength` has been reported.
     pub min_length_warned: bool,
     outputs: Outputs,
+    /// State before the current step, kept while a break is possible.
+    saved_q: Vec<Vec3>,
+    saved_p: Vec<Vec3>,
+    /// Largest tension after the last step tried (N).
+    break_probe: f64,
     /// An input changed since `outputs` was computed.
     outputs_stale: bool,
     sdirk: Sdirk4,
@@ -86,6 +93,9 @@ impl Simulation {
             stats: SolverStats::default(),
             min_length_warned: false,
             outputs: Outputs::default(),
+            saved_q: Vec::new(),
+            saved_p: Vec::new(),
+            break_probe: 0.0,
             outputs_stale: true,
             sdirk: Sdirk4::default(),
             dopri: Dopri5::default(),
@@ -135,7 +145,16 @@ impl Simulation {
     fn reel_step_limit(&self, rate: f64) -> f64 {
         let nominal = self.nominal_length();
         let l0 = self.system.seg_len[0];
-        if rate > 0.0 {
+        if self.system.broken_segment.is_some() {
+            // No remeshing after a break (segment indices stay put): only
+            // the retrieval floor limits the step.
+            let length: f64 = self.system.seg_len.iter().sum();
+            if rate < 0.0 {
+                (length - self.params.reel_min_length) / -rate
+            } else {
+                f64::INFINITY
+            }
+        } else if rate > 0.0 {
             ((reel::MAX_DURING_STEP * nominal - l0) / rate).max(0.0)
         } else if rate < 0.0 {
             let length: f64 = self.system.seg_len.iter().sum();
@@ -156,6 +175,7 @@ impl Simulation {
         let start_stats = self.stats;
         self.dopri.reset_history();
         let mut steps_here = 0u64;
+        let mut break_tries = 0u32;
         while self.t < t_end {
             let rate = self.effective_reel_rate();
             self.system.reel_rate = rate;
@@ -196,6 +216,15 @@ impl Simulation {
                 h,
                 rtol: self.rel_tol,
             };
+            let watch_break =
+                self.params.tether_breaking_tension > 0.0 && self.system.broken_segment.is_none();
+            let tension_before = if watch_break {
+                self.saved_q.clone_from(&self.q);
+                self.saved_p.clone_from(&self.p);
+                self.max_tension(self.t).0
+            } else {
+                0.0
+            };
             let attempt = match self.params.solver_method {
                 SolverMethod::Implicit => self.sdirk.attempt(
                     &self.system,
@@ -217,6 +246,24 @@ impl Simulation {
                 SolverMethod::Explicit => self.dopri.order(),
             };
             match attempt {
+                Attempt::Accepted { error }
+                    if watch_break
+                        && self.overshoots_break(self.t + h, tension_before, &mut break_tries) =>
+                {
+                    // The breaking tension was crossed inside the step: go
+                    // back and land closer to the crossing (the regula falsi
+                    // step on the tension), so the break happens within
+                    // 0.1% of the breaking tension.
+                    let _ = error;
+                    self.q.clone_from(&self.saved_q);
+                    self.p.clone_from(&self.saved_p);
+                    let tension_after = self.break_probe;
+                    let frac = ((self.params.tether_breaking_tension - tension_before)
+                        / (tension_after - tension_before))
+                        .clamp(0.05, 0.9);
+                    self.control.next = Some(h * frac);
+                    self.stats.rejected += 1;
+                }
                 Attempt::Accepted { error } => {
                     steps_here += 1;
                     self.stats.steps += 1;
@@ -226,6 +273,22 @@ impl Simulation {
                     }
                     self.t = if last { t_end } else { self.t + h };
                     self.after_step(h, rate, &mut report);
+                    if watch_break {
+                        let (tension, segment) = self.max_tension(self.t);
+                        if tension >= self.params.tether_breaking_tension {
+                            self.system.broken_segment = Some(segment);
+                            self.dopri.reset_history();
+                            break_tries = 0;
+                            report.events.push(format!(
+                                "tether broke at segment {} of {} (1 = at A) at t = {} s: tension {tension:.6} N >= tether.breakingTension = {} N",
+                                segment + 1,
+                                self.system.segments(),
+                                self.t,
+                                self.params.tether_breaking_tension
+                            ));
+                            report.broke = true;
+                        }
+                    }
                 }
                 Attempt::Rejected { error } => {
                     self.stats.rejected += 1;
@@ -283,7 +346,7 @@ impl Simulation {
         }
         sys.t_ref = self.t;
         let mut changed = false;
-        if rate != 0.0 {
+        if rate != 0.0 && sys.broken_segment.is_none() {
             let before = sys.segments();
             let nominal = self.params.nominal_segment_length(sys.seg_len.iter().sum());
             if reel::remesh(sys, &mut self.q, &mut self.p, nominal) {
@@ -348,6 +411,32 @@ impl Simulation {
         self.outputs_stale = true;
     }
 
+    /// Largest segment tension (N) at time `t` of the current state, and its
+    /// segment.
+    fn max_tension(&self, t: f64) -> (f64, usize) {
+        (0..self.system.segments())
+            .map(|s| (self.system.segment_state(s, t, &self.q, &self.p).tension, s))
+            .fold(
+                (f64::NEG_INFINITY, 0),
+                |best, x| if x.0 > best.0 { x } else { best },
+            )
+    }
+
+    /// After an accepted step to `t`: true when the largest tension crossed
+    /// the breaking tension by more than 0.1% and the crossing should be
+    /// approached more closely (at most 40 times).
+    fn overshoots_break(&mut self, t: f64, before: f64, tries: &mut u32) -> bool {
+        let limit = self.params.tether_breaking_tension;
+        let after = self.max_tension(t).0;
+        self.break_probe = after;
+        if after > limit * (1.0 + 1e-3) && before < limit && *tries < 40 {
+            *tries += 1;
+            true
+        } else {
+            false
+        }
+    }
+
     /// Set the tether current (A), positive from A towards B.
     pub fn set_current(&mut self, current: f64) {
         self.system.environment.current = current;
@@ -374,6 +463,7 @@ impl Simulation {
         w.vec3(&self.system.thrust_a);
         w.vec3(&self.system.thrust_b);
         w.f64(self.system.environment.current);
+        w.u64(self.system.broken_segment.map_or(0, |s| s as u64 + 1));
         w.f64(self.rel_tol);
         w.bool(self.min_length_warned);
         w.f64(self.control.next.unwrap_or(-1.0));
@@ -427,6 +517,7 @@ impl Simulation {
         let reel_rate_input = r.f64()?;
         let (thrust_a, thrust_b) = (r.vec3()?, r.vec3()?);
         let current = r.f64()?;
+        let broken = r.u64()?;
         let rel_tol = r.f64()?;
         let min_length_warned = r.bool()?;
         let next = r.f64()?;
@@ -523,6 +614,11 @@ impl Simulation {
             length_scale,
             strain_scale,
             environment: super::init::environment(&params, current),
+            broken_segment: if broken == 0 {
+                None
+            } else {
+                Some((broken - 1) as usize)
+            },
             thrust_a,
             thrust_b,
         };

@@ -37,7 +37,7 @@
 use super::environment::Environment;
 use super::gravity::Gravity;
 use super::orbit::KeplerOrbit;
-use super::tether::Material;
+use super::tether::{Material, SegmentForce};
 use crate::solver::{BlockTridiagonal, Mat3, SecondOrderSystem, Vec3};
 
 /// The trajectory the state is measured from.
@@ -193,6 +193,8 @@ pub struct TetherSystem {
     pub length_scale: f64,
     /// Atmosphere, magnetic field and tether current.
     pub environment: Environment,
+    /// The segment where the tether has severed (it carries no force).
+    pub broken_segment: Option<usize>,
     /// Thrust on A and on B (N), components in the CM's orbital frame:
     /// radial, along-track, normal. Ignored on A when A is prescribed.
     pub thrust_a: Vec3,
@@ -221,6 +223,24 @@ impl TetherSystem {
         } else {
             self.seg_len[s]
         }
+    }
+
+    /// The force state of segment `s` at `t`: its tension law, or no force at
+    /// all once the tether has broken there.
+    pub fn segment_state(&self, s: usize, t: f64, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
+        let (i, j) = (s + 1, s + 2);
+        let l_dot = if s == 0 { self.reel_rate } else { 0.0 };
+        let mut seg = self.material.segment(
+            &(q[j] - q[i]),
+            &(p[j] - p[i]),
+            self.segment_length(s, t),
+            l_dot,
+        );
+        if self.broken_segment == Some(s) {
+            seg.tension = 0.0;
+            seg.stiffness = 0.0;
+        }
+        seg
     }
 
     /// Deployed unstretched length at `t` (m).
@@ -450,14 +470,7 @@ impl TetherSystem {
         let mut u0 = Vec3::zeros();
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
-            let (l, l_dot) = if s == 0 {
-                (self.reel_segment_length(t), rate)
-            } else {
-                (self.seg_len[s], 0.0)
-            };
-            let seg = self
-                .material
-                .segment(&(q[j] - q[i]), &(p[j] - p[i]), l, l_dot);
+            let seg = self.segment_state(s, t, q, p);
             let f = seg.direction * seg.tension;
             a[i] += f;
             a[j] -= f;
@@ -532,15 +545,10 @@ impl TetherSystem {
         da_dp.resize_zeroed(nb);
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
-            let (l, l_dot) = if s == 0 {
-                (self.reel_segment_length(t), self.reel_rate)
-            } else {
-                (self.seg_len[s], 0.0)
-            };
-            let seg = self
+            let seg = self.segment_state(s, t, q, p);
+            let (k, c) = self
                 .material
-                .segment(&(q[j] - q[i]), &(p[j] - p[i]), l, l_dot);
-            let (k, c) = self.material.segment_jacobian(&seg, l);
+                .segment_jacobian(&seg, self.segment_length(s, t));
             let (mi, mj) = (m.at(i), m.at(j));
             for (jac, blk) in [(&mut *da_dq, k), (&mut *da_dp, c)] {
                 jac.upper[i] += blk / mi;

@@ -9,56 +9,28 @@ use fmi2::variables::{Causality, ModelInfo, ScalarVariable};
 /// summary); refreshed by hand when the numbers change. The README's
 /// validation table is generated from this one.
 pub const VALIDATION: &[(&str, &str, &str, &str)] = &[
-    (
-        "1: TSS-1 tension, near-massless tether",
-        "exact radial balance at the simulated radii (37.678 N)",
-        "0.5%",
-        "8e-7 (B), 2e-5 (A)",
-    ),
+    ("1: TSS-1 tension, near-massless tether", "exact radial balance at the simulated radii (37.678 N)", "0.5%", "8e-7 (B), 2e-5 (A)"),
+    ("3: heavy tether on the vertical, 100 km Kevlar", "exact radial equilibrium of a continuous extensible string", "1%", "7.5e-8"),
+    ("4: Kevlar exercise of seed 000 slide 32", "sigma_max A = 212.1 N at the CM, 3 m Omega^2 l = 203.2 N at the 500 kg end (linear theory)", "2.5%", "+2.2% (expected: +1.5% nonlinear field, +0.6% stretch)"),
     ("elongation", "sum of T_i l_i / EA", "1%", "9e-12"),
-    (
-        "5: pitch libration",
-        "2 pi / (sqrt(3) Omega) = 3135.7 s",
-        "1%",
-        "0.38%",
-    ),
+    ("5: pitch libration", "2 pi / (sqrt(3) Omega) = 3135.7 s", "1%", "0.38%"),
     ("6: roll libration", "pi / Omega = 2715.6 s", "1%", "0.26%"),
-    (
-        "7: bounce, 100 kg tether and 500 kg tip",
-        "beta tan beta = m_t/m_tip: 64.92 s",
-        "3%",
-        "3e-5",
-    ),
-    (
-        "7: bounce, near-massless tether",
-        "2 pi sqrt(L m_B / EA) = 62.83 s",
-        "3%",
-        "6e-5",
-    ),
-    (
-        "11: hanging cable, 1 km, 50 kg tip",
-        "rho g (L - s) + m g; elongation 1.2258 m",
-        "1%",
-        "3e-11",
-    ),
-    (
-        "13: energy over 2 orbits, no damping",
-        "constant",
-        "10 relTol x m_red (Omega L)^2 = 2.7 J",
-        "0.015 J, not secular",
-    ),
-    (
-        "implicit vs explicit, relTol 1e-8",
-        "each other",
-        "1e-4 of the scale",
-        "1e-5 (tension), 6e-6 (elongation)",
-    ),
-    (
-        "deployment 1 km to 10 km at 1 m/s",
-        "integral of reel.rate; case-12 pitch ODE",
-        "1e-6; 1 deg",
-        "2e-15; 0.16 deg",
-    ),
+    ("7: bounce, 100 kg tether and 500 kg tip", "beta tan beta = m_t/m_tip: 64.92 s", "3%", "3e-5"),
+    ("7: bounce, near-massless tether", "2 pi sqrt(L m_B / EA) = 62.83 s", "3%", "6e-5"),
+    ("11: hanging cable, 1 km, 50 kg tip", "rho g (L - s) + m g; elongation 1.2258 m", "1%", "1e-11"),
+    ("12: exponential deployment, k = 0.1 Omega", "sin 2 theta = -4k/(3 Omega): -3.83 deg", "0.5 deg", "0.09 deg"),
+    ("13: energy over 2 orbits, no damping", "constant", "10 relTol x m_red (Omega L)^2 = 2.7 J", "0.010 J, not secular"),
+    ("implicit vs explicit, relTol 1e-8", "each other", "1e-4 of the scale", "2e-6 (tension), 3e-7 (elongation)"),
+    ("independent ECI model, DOP853 at rtol 1e-13", "the same equations, integrated separately", "1e-6 of the tension scale", "5e-9 (relTol 1e-10); 2e-5 at the default 1e-6"),
+    ("deployment 1 km to 10 km at 1 m/s", "integral of reel.rate; case-12 pitch ODE", "1e-6; 1 deg", "3e-15; 0.16 deg"),
+    ("low-tension law, hanging line at 3 tip masses", "seed 001 eq. 1", "1e-5", "7e-12"),
+    ("low-tension law, bounce of a 5 kg tip", "2 pi sqrt(m L / (dT/de)) = 11.58 s", "0.5%", "0.12%"),
+    ("side force on a hanging body", "turning angle 2 atan(F/(m g))", "1e-4", "2.5e-6"),
+    ("along-track thrust, one orbit", "Hill: radial rise 4 pi f / n^2", "2e-3", "2e-4"),
+    ("drag on a single body, one orbit", "da/dt = -rho sqrt(mu a) Cd A / m", "2%", "0.16%"),
+    ("tether drag at 300 km", "seed 001: 1e-6 to 1e-5 N/m", "range", "3.0e-6 N/m"),
+    ("electrodynamic force", "seed 001: ~2e-5 N/m per A; upward current de-orbits", "1e-5 to 5e-5", "2.3-2.7e-5 N/m/A; +10 A: -441 m per orbit"),
+    ("break by a thrust pulse, then free flight of B", "two-body orbit of B's state", "0.05 m", "7e-6 m over 1050 s"),
 ];
 
 /// The validation table as Markdown (README).

@@ -223,6 +223,20 @@ fn output_specs() -> Vec<OutputSpec> {
                 .into(),
         get: Box::new(|o| Out::Boolean(o.broken)),
     });
+    v.push(OutputSpec {
+        name: "solver.steps".into(),
+        unit: "",
+        description: "Accepted internal integrator steps since initialization".into(),
+        get: Box::new(|o| Out::Integer(o.solver_steps)),
+    });
+    v.push(OutputSpec {
+        name: "solver.rejectedSteps".into(),
+        unit: "",
+        description:
+            "Rejected internal integrator steps (error test or Newton failure) since initialization"
+                .into(),
+        get: Box::new(|o| Out::Integer(o.solver_rejected)),
+    });
     v
 }
 
@@ -384,16 +398,19 @@ pub fn model_info() -> ModelInfo {
     }
     for (i, spec) in output_specs().iter().enumerate() {
         let vr = VR_OUTPUTS + i as u32;
-        let var = match spec.unit {
-            "" if spec.name == "segments" => {
+        // The FMI type follows from the type the accessor returns.
+        let var = match (spec.get)(&Outputs::default()) {
+            Out::Integer(_) => {
                 ScalarVariable::integer(&spec.name, vr).variability(Variability::Discrete)
             }
-            "" => ScalarVariable::boolean(&spec.name, vr).variability(Variability::Discrete),
-            unit => {
+            Out::Boolean(_) => {
+                ScalarVariable::boolean(&spec.name, vr).variability(Variability::Discrete)
+            }
+            Out::Real(_) => {
                 let v = ScalarVariable::real(&spec.name, vr)
                     .variability(Variability::Continuous)
-                    .unit(unit);
-                if unit == "rad" {
+                    .unit(spec.unit);
+                if spec.unit == "rad" {
                     v.display_unit("deg")
                 } else {
                     v
@@ -736,6 +753,53 @@ mod tests {
         if let Err(problems) = info.validate() {
             panic!("{}", problems.join("\n"));
         }
+    }
+
+    fn velocity_b_x(s: &mut TetherSlave) -> f64 {
+        let vr = VR_OUTPUTS
+            + output_specs()
+                .iter()
+                .position(|o| o.name == "endB.velocity.x")
+                .unwrap() as u32;
+        s.get_real(vr).unwrap()
+    }
+
+    /// Outputs read in initialization mode follow an input set after they
+    /// were first read, also through a saved and restored state; after
+    /// initialization an input no longer changes the initial state.
+    #[test]
+    fn initialization_mode_outputs_follow_inputs() {
+        let log = Logger::null();
+        let ctx = InstanceContext::default();
+        let mut fresh = TetherSlave::instantiate(&ctx);
+        fresh.set_real(VR_REEL_RATE, 5.0).unwrap();
+        let expected = velocity_b_x(&mut fresh);
+
+        let mut s = TetherSlave::instantiate(&ctx);
+        let at_rest = velocity_b_x(&mut s);
+        assert_ne!(at_rest, expected);
+        let mut saved = Vec::new();
+        s.save_state(&mut saved);
+        s.set_real(VR_REEL_RATE, 5.0).unwrap();
+        assert_eq!(velocity_b_x(&mut s), expected);
+
+        let mut r = TetherSlave::instantiate(&ctx);
+        r.load_state(&saved).unwrap();
+        assert_eq!(velocity_b_x(&mut r), at_rest);
+        r.set_real(VR_REEL_RATE, 5.0).unwrap();
+        assert_eq!(velocity_b_x(&mut r), expected);
+
+        let mut i = TetherSlave::instantiate(&ctx);
+        i.exit_initialization_mode(&log).unwrap();
+        i.set_real(VR_REEL_RATE, 5.0).unwrap();
+        assert_eq!(velocity_b_x(&mut i), at_rest);
+        let mut saved = Vec::new();
+        i.save_state(&mut saved);
+        let mut j = TetherSlave::instantiate(&ctx);
+        j.load_state(&saved).unwrap();
+        j.set_real(VR_REEL_RATE, 0.0).unwrap();
+        assert_eq!(velocity_b_x(&mut j), at_rest);
+        assert!(j.load_state(&saved[..saved.len() - 1]).is_err());
     }
 
     /// The checked-in modelDescription.xml is the one generated from the table.

@@ -137,6 +137,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         strain_scale: characteristic_strain(params, omega_ref),
         environment: environment(params, 0.0),
         broken_segment: None,
+        roundoff_floor: 0.0,
         thrust_a: Vec3::zeros(),
         thrust_b: Vec3::zeros(),
     };

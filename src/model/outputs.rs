@@ -58,6 +58,9 @@ pub struct Outputs {
     pub electrodynamic: f64,
     /// The tether has severed.
     pub broken: bool,
+    /// Accepted and rejected internal steps since initialization.
+    pub solver_steps: i32,
+    pub solver_rejected: i32,
 }
 
 /// Compute the outputs at time `t` (s) from the state `(q, p)`.

@@ -132,6 +132,7 @@ mod tests {
             strain_scale: 1e-4,
             environment: crate::model::init::environment(&crate::model::Params::default(), 0.0),
             broken_segment: None,
+            roundoff_floor: 0.0,
             thrust_a: Vec3::zeros(),
             thrust_b: Vec3::zeros(),
         }

@@ -15,6 +15,10 @@ use crate::solver::sdirk4::Sdirk4;
 use crate::solver::step_control::{starting_step, StepControl};
 use crate::solver::{Attempt, OneStepMethod, SolverStats, Step, Vec3};
 
+/// Tag and layout version of the saved simulation state; bump the number
+/// whenever `save` writes something different.
+const STATE_TAG: &[u8; 8] = b"TSIM0004";
+
 /// Internal steps allowed in one communication step before giving up, so a
 /// hopeless case ends with an error instead of hanging the host.
 pub const MAX_STEPS_PER_ADVANCE: u64 = 5_000_000;
@@ -121,6 +125,8 @@ impl Simulation {
             &self.q,
             &self.p,
         );
+        self.outputs.solver_steps = i32::try_from(self.stats.steps).unwrap_or(i32::MAX);
+        self.outputs.solver_rejected = i32::try_from(self.stats.rejected).unwrap_or(i32::MAX);
     }
 
     /// Nominal segment length at the reel now (m).
@@ -176,12 +182,13 @@ impl Simulation {
         self.dopri.reset_history();
         let mut steps_here = 0u64;
         let mut break_tries = 0u32;
+        self.system.roundoff_floor = 64.0 * f64::EPSILON / self.rel_tol;
         while self.t < t_end {
             let rate = self.effective_reel_rate();
             self.system.reel_rate = rate;
             self.system.t_ref = self.t;
             let remaining = t_end - self.t;
-            if remaining <= 1e-12 * self.t.abs().max(1.0) {
+            if remaining <= 64.0 * f64::EPSILON * self.t.abs().max(1.0) {
                 // A step clipped to an event (the reel floor) landed within
                 // rounding of the communication point.
                 self.t = t_end;
@@ -197,7 +204,7 @@ impl Simulation {
                 h = remaining;
                 last = true;
             }
-            let h_min = 1e-12 * self.t.abs().max(1.0);
+            let h_min = 64.0 * f64::EPSILON * self.t.abs().max(1.0);
             if h.is_nan() || h <= h_min {
                 return Err(self.failure(
                     format!(
@@ -450,6 +457,7 @@ impl Simulation {
 
     /// Serialize the complete state.
     pub fn save(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(STATE_TAG);
         let mut w = Writer { out };
         for spec in PARAMETERS {
             match (spec.get)(&self.params) {
@@ -499,6 +507,12 @@ impl Simulation {
 
     /// Restore a state written by [`Simulation::save`].
     pub fn load(bytes: &[u8]) -> Result<Self, String> {
+        let Some(bytes) = bytes.strip_prefix(STATE_TAG) else {
+            return Err(format!(
+                "saved simulation state does not start with {:?}: it comes from another version of the model",
+                String::from_utf8_lossy(STATE_TAG)
+            ));
+        };
         let mut r = Reader::new(bytes);
         let mut params = Params::default();
         for spec in PARAMETERS {
@@ -619,6 +633,7 @@ impl Simulation {
             } else {
                 Some((broken - 1) as usize)
             },
+            roundoff_floor: 0.0,
             thrust_a,
             thrust_b,
         };

@@ -195,6 +195,9 @@ pub struct TetherSystem {
     pub environment: Environment,
     /// The segment where the tether has severed (it carries no force).
     pub broken_segment: Option<usize>,
+    /// `64 eps / relTol` (1): scales position magnitudes into the smallest
+    /// length error worth asking for at the current tolerance.
+    pub roundoff_floor: f64,
     /// Thrust on A and on B (N), components in the CM's orbital frame:
     /// radial, along-track, normal. Ignored on A when A is prescribed.
     pub thrust_a: Vec3,
@@ -371,9 +374,13 @@ impl SecondOrderSystem for TetherSystem {
             // amplitudes, while their effect on the strain is already held
             // by the position term.
             let strain = (length / l_s - 1.0).abs() + self.strain_scale;
+            // Never ask for the length to better than ~64 rounding units of
+            // the positions it is computed from (a very stiff tether has
+            // strains of 1e-11, below what doubles can resolve at 1e4 m).
+            let roundoff = self.roundoff_floor * (q[0].norm() + q[i].norm() + q[j].norm() + l_s);
             let de = eq[j] - eq[i];
             let de_axial = u.dot(&de);
-            sum += (de_axial / (l_s * strain)).powi(2);
+            sum += (de_axial / (l_s * strain + roundoff)).powi(2);
             sum += (de - u * de_axial).norm_squared() / (scale * scale);
             let v_scale = d_dot.norm() + w_seg * scale;
             sum += (ep[j] - ep[i]).norm_squared() / (v_scale * v_scale);

@@ -19,6 +19,7 @@ pub const VALIDATION: &[(&str, &str, &str, &str)] = &[
     ("7: bounce, near-massless tether", "2 pi sqrt(L m_B / EA) = 62.83 s", "3%", "6e-5"),
     ("11: hanging cable, 1 km, 50 kg tip", "rho g (L - s) + m g; elongation 1.2258 m", "1%", "1e-11"),
     ("12: exponential deployment, k = 0.1 Omega", "sin 2 theta = -4k/(3 Omega): -3.83 deg", "0.5 deg", "0.09 deg"),
+    ("14: uniform lateral load (electrodynamic, 0.75 A) on a light tether", "mid-point sag L^2 / (8 R), R = T / f (22.94 m)", "5%", "0.4%"),
     ("13: energy over 2 orbits, no damping", "constant", "10 relTol x m_red (Omega L)^2 = 2.7 J", "0.010 J, not secular"),
     ("implicit vs explicit, relTol 1e-8", "each other", "1e-4 of the scale", "2e-6 (tension), 3e-7 (elongation)"),
     ("independent ECI model, DOP853 at rtol 1e-13", "the same equations, integrated separately", "1e-6 of the tension scale", "5e-9 (relTol 1e-10); 2e-5 at the default 1e-6"),

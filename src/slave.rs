@@ -67,6 +67,18 @@ fn output_specs() -> Vec<OutputSpec> {
             get: Box::new(move |o| Out::Real(f(o))),
         }
     }
+    fn discrete(
+        name: &str,
+        d: &str,
+        f: impl Fn(&Outputs) -> Out + Send + Sync + 'static,
+    ) -> OutputSpec {
+        OutputSpec {
+            name: name.to_string(),
+            unit: "",
+            description: d.to_string(),
+            get: Box::new(f),
+        }
+    }
     let mut v = vec![
         real(
             "tension.A",
@@ -150,18 +162,12 @@ fn output_specs() -> Vec<OutputSpec> {
             "End bodies (including tether on the reel) + deployed tether",
             |o| o.mass_total,
         ),
-        OutputSpec {
-            name: "segments".into(),
-            unit: "",
-            description: "Current number of segments".into(),
-            get: Box::new(|o| Out::Integer(o.segments)),
-        },
-        OutputSpec {
-            name: "slack".into(),
-            unit: "",
-            description: "Some segment carries zero tension".into(),
-            get: Box::new(|o| Out::Boolean(o.slack)),
-        },
+        discrete("segments", "Current number of segments", |o| {
+            Out::Integer(o.segments)
+        }),
+        discrete("slack", "Some segment carries zero tension", |o| {
+            Out::Boolean(o.slack)
+        }),
     ]);
     for (body, pos, vel) in [("endA", 0usize, 0usize), ("endB", 1, 1)] {
         for (c, axis) in ["x", "y", "z"].iter().enumerate() {
@@ -215,28 +221,23 @@ fn output_specs() -> Vec<OutputSpec> {
             |o| o.electrodynamic,
         ),
     ]);
-    v.push(OutputSpec {
-        name: "broken".into(),
-        unit: "",
-        description:
-            "The tether has severed at a segment whose tension reached tether.breakingTension"
-                .into(),
-        get: Box::new(|o| Out::Boolean(o.broken)),
-    });
-    v.push(OutputSpec {
-        name: "solver.steps".into(),
-        unit: "",
-        description: "Accepted internal integrator steps since initialization".into(),
-        get: Box::new(|o| Out::Integer(o.solver_steps)),
-    });
-    v.push(OutputSpec {
-        name: "solver.rejectedSteps".into(),
-        unit: "",
-        description:
-            "Rejected internal integrator steps (error test or Newton failure) since initialization"
-                .into(),
-        get: Box::new(|o| Out::Integer(o.solver_rejected)),
-    });
+    v.extend([
+        discrete(
+            "broken",
+            "The tether has severed at a segment whose tension reached tether.breakingTension",
+            |o| Out::Boolean(o.broken),
+        ),
+        discrete(
+            "solver.steps",
+            "Accepted internal integrator steps since initialization",
+            |o| Out::Integer(o.solver_steps),
+        ),
+        discrete(
+            "solver.rejectedSteps",
+            "Rejected internal integrator steps (error test or Newton failure) since initialization",
+            |o| Out::Integer(o.solver_rejected),
+        ),
+    ]);
     v
 }
 

@@ -175,8 +175,8 @@ impl Range {
         format!(
             "{}{}, {}{}",
             if self.min_open { '(' } else { '[' },
-            fmt_num(self.min),
-            fmt_num(self.max),
+            format_real(self.min),
+            format_real(self.max),
             if self.max_open { ')' } else { ']' }
         )
     }
@@ -190,10 +190,6 @@ pub fn format_real(x: f64) -> String {
     } else {
         format!("{x:e}")
     }
-}
-
-fn fmt_num(x: f64) -> String {
-    format_real(x)
 }
 
 /// One row of the parameter table.

@@ -253,7 +253,7 @@ impl Simulation {
                 SolverMethod::Explicit => self.dopri.order(),
             };
             match attempt {
-                Attempt::Accepted { error }
+                Attempt::Accepted { .. }
                     if watch_break
                         && self.overshoots_break(self.t + h, tension_before, &mut break_tries) =>
                 {
@@ -261,7 +261,6 @@ impl Simulation {
                     // back and land closer to the crossing (the regula falsi
                     // step on the tension), so the break happens within
                     // 0.1% of the breaking tension.
-                    let _ = error;
                     self.q.clone_from(&self.saved_q);
                     self.p.clone_from(&self.saved_p);
                     let tension_after = self.break_probe;

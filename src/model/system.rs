@@ -246,11 +246,6 @@ impl TetherSystem {
         seg
     }
 
-    /// Deployed unstretched length at `t` (m).
-    pub fn deployed_length(&self, t: f64) -> f64 {
-        self.seg_len.iter().sum::<f64>() + self.reel_rate * (t - self.t_ref)
-    }
-
     /// The lumped node masses at `t`, computed on demand.
     pub fn masses_at(&self, t: f64) -> NodeMasses<'_> {
         let elapsed = t - self.t_ref;
@@ -490,7 +485,6 @@ impl TetherSystem {
             a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
         }
         let f = self.reference.frame_at(t);
-        let k = &f;
         // External forces on the bodies, from the CM's orbital frame (the
         // reference point follows the CM) to this frame's components.
         let mut external = Vec3::zeros();
@@ -514,7 +508,7 @@ impl TetherSystem {
             a[0] = Vec3::zeros();
             a[1] = Vec3::zeros();
             for i in 2..=n + 1 {
-                a[i] += self.gravity_difference(k, &q[0], &q[i]) + f.fictitious(&q[i], &p[i]);
+                a[i] += self.gravity_difference(&f, &q[0], &q[i]) + f.fictitious(&q[i], &p[i]);
             }
         } else {
             // The reference point moves with the centre of mass: its
@@ -523,7 +517,7 @@ impl TetherSystem {
             let mut total = 0.0;
             let mut mean = external;
             for i in 1..=n + 1 {
-                let g = self.gravity_difference(k, &q[0], &q[i]);
+                let g = self.gravity_difference(&f, &q[0], &q[i]);
                 mean += g * m.at(i);
                 total += m.at(i);
                 a[i] += g;

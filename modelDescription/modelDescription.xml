@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{c53693cb-89af-7266-98bb-06c75c989121}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{215addc4-a038-abd9-41c8-8e7cd0f7ee08}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -50,6 +50,12 @@
     <Unit name="T">
       <BaseUnit kg="1" s="-2" A="-1"/>
     </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="GravityModel">
@@ -62,6 +68,12 @@
       <Enumeration>
         <Item name="implicit" value="1" description="SDIRK4, L-stable, block-tridiagonal Newton"/>
         <Item name="explicit" value="2" description="Dormand-Prince 5(4)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ReelMode">
+      <Enumeration>
+        <Item name="rate" value="1" description="The payout follows the reel.rate input"/>
+        <Item name="tension" value="2" description="reel.tensionCommand brakes the payout, whose speed is a state with the reel&apos;s inertia"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="AtmosphereModel">
@@ -248,267 +260,432 @@
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
+    <ScalarVariable name="reel.mode" valueReference="43" description="Reel drive: rate (1, the payout follows reel.rate) or tension (2, reel.tensionCommand brakes the payout, whose speed is a state; the initial speed is reel.rate&apos;s value at initialization)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="ReelMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="reel.inertia" valueReference="44" description="Equivalent inertia of the reel referred to the tether exit, I_reel / r_reel^2 (tension mode): inertia * d(reel.speed)/dt = tension.A - reel.tensionCommand" causality="parameter" variability="fixed">
+      <Real unit="kg" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="endA.rigid" valueReference="45" description="endA is a rigid body with attitude (inertia, tether attachment offset, gravity-gradient torque, torque inputs) instead of a point mass" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="endA.inertia.xx" valueReference="46" description="Moment of inertia of endA about its centre of mass, body axis x (default: the seed-001 Table 1 value)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="10000000.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="endA.inertia.yy" valueReference="47" description="Moment of inertia of endA about its centre of mass, body axis y (default: the seed-001 Table 1 value)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="10000000.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="endA.inertia.zz" valueReference="48" description="Moment of inertia of endA about its centre of mass, body axis z (default: the seed-001 Table 1 value)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="10000000.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="endA.inertia.xy" valueReference="49" description="Product of inertia of endA: the (x, y) entry of its inertia tensor (-sum m x y)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="endA.inertia.xz" valueReference="50" description="Product of inertia of endA: the (x, z) entry of its inertia tensor (-sum m x z)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="endA.inertia.yz" valueReference="51" description="Product of inertia of endA: the (y, z) entry of its inertia tensor (-sum m y z)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="endA.attachment.x" valueReference="52" description="Tether attachment point of endA from its centre of mass, body axis x (seed 001 Table 1: 10 m for the orbiter)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="endA.attachment.y" valueReference="53" description="Tether attachment point of endA from its centre of mass, body axis y (seed 001 Table 1: 10 m for the orbiter)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="endA.attachment.z" valueReference="54" description="Tether attachment point of endA from its centre of mass, body axis z (seed 001 Table 1: 10 m for the orbiter)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="endA.initialRate.x" valueReference="55" description="Initial angular rate of endA relative to the orbital frame, body axis x; the body starts aligned with the CM&apos;s orbital frame (x radial, y along-track, z normal)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="endA.initialRate.y" valueReference="56" description="Initial angular rate of endA relative to the orbital frame, body axis y; the body starts aligned with the CM&apos;s orbital frame (x radial, y along-track, z normal)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="endA.initialRate.z" valueReference="57" description="Initial angular rate of endA relative to the orbital frame, body axis z; the body starts aligned with the CM&apos;s orbital frame (x radial, y along-track, z normal)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="endB.rigid" valueReference="58" description="endB is a rigid body with attitude (inertia, tether attachment offset, gravity-gradient torque, torque inputs) instead of a point mass" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="endB.inertia.xx" valueReference="59" description="Moment of inertia of endB about its centre of mass, body axis x (default: the seed-001 Table 1 value)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="125.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="endB.inertia.yy" valueReference="60" description="Moment of inertia of endB about its centre of mass, body axis y (default: the seed-001 Table 1 value)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="125.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="endB.inertia.zz" valueReference="61" description="Moment of inertia of endB about its centre of mass, body axis z (default: the seed-001 Table 1 value)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="125.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="endB.inertia.xy" valueReference="62" description="Product of inertia of endB: the (x, y) entry of its inertia tensor (-sum m x y)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="endB.inertia.xz" valueReference="63" description="Product of inertia of endB: the (x, z) entry of its inertia tensor (-sum m x z)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="endB.inertia.yz" valueReference="64" description="Product of inertia of endB: the (y, z) entry of its inertia tensor (-sum m y z)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="endB.attachment.x" valueReference="65" description="Tether attachment point of endB from its centre of mass, body axis x (seed 001 Table 1: 0.75 m for the subsatellite)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="endB.attachment.y" valueReference="66" description="Tether attachment point of endB from its centre of mass, body axis y (seed 001 Table 1: 0.75 m for the subsatellite)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="endB.attachment.z" valueReference="67" description="Tether attachment point of endB from its centre of mass, body axis z (seed 001 Table 1: 0.75 m for the subsatellite)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="endB.initialRate.x" valueReference="68" description="Initial angular rate of endB relative to the orbital frame, body axis x; the body starts aligned with the CM&apos;s orbital frame (x radial, y along-track, z normal)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="endB.initialRate.y" valueReference="69" description="Initial angular rate of endB relative to the orbital frame, body axis y; the body starts aligned with the CM&apos;s orbital frame (x radial, y along-track, z normal)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="endB.initialRate.z" valueReference="70" description="Initial angular rate of endB relative to the orbital frame, body axis z; the body starts aligned with the CM&apos;s orbital frame (x radial, y along-track, z normal)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
     <ScalarVariable name="reel.rate" valueReference="100" description="Rate of change of the unstretched deployed length at A; positive pays out" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 72 -->
     <ScalarVariable name="endA.thrust.radial" valueReference="101" description="External force on A, radial component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 73 -->
     <ScalarVariable name="endA.thrust.alongTrack" valueReference="102" description="External force on A, along-track component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 74 -->
     <ScalarVariable name="endA.thrust.normal" valueReference="103" description="External force on A, orbit-normal component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 75 -->
     <ScalarVariable name="endB.thrust.radial" valueReference="104" description="External force on B, radial component in the CM&apos;s orbital frame" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 76 -->
     <ScalarVariable name="endB.thrust.alongTrack" valueReference="105" description="External force on B, along-track component in the CM&apos;s orbital frame" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 77 -->
     <ScalarVariable name="endB.thrust.normal" valueReference="106" description="External force on B, orbit-normal component in the CM&apos;s orbital frame" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 78 -->
     <ScalarVariable name="tether.current" valueReference="107" description="Current in the tether, positive from A towards B; force I dl x B per segment in the dipole field" causality="input" variability="continuous">
       <Real unit="A" start="0.0"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 79 -->
+    <ScalarVariable name="reel.tensionCommand" valueReference="108" description="Braking tension of the reel in tension mode (reel.mode = tension), &gt;= 0: the payout accelerates while tension.A exceeds it and slows (or reels in) while it is larger" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="endA.torque.x" valueReference="109" description="Torque on rigid A about its centre of mass, body axis x (ignored unless endA.rigid)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="endA.torque.y" valueReference="110" description="Torque on rigid A about its centre of mass, body axis y (ignored unless endA.rigid)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="endA.torque.z" valueReference="111" description="Torque on rigid A about its centre of mass, body axis z (ignored unless endA.rigid)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="endB.torque.x" valueReference="112" description="Torque on rigid B about its centre of mass, body axis x (ignored unless endB.rigid)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="endB.torque.y" valueReference="113" description="Torque on rigid B about its centre of mass, body axis y (ignored unless endB.rigid)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="endB.torque.z" valueReference="114" description="Torque on rigid B about its centre of mass, body axis z (ignored unless endB.rigid)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 86 -->
     <ScalarVariable name="tension.A" valueReference="200" description="Tension in the segment at A&apos;s attachment, damping included" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 87 -->
     <ScalarVariable name="tension.B" valueReference="201" description="Tension in the segment at B&apos;s attachment, damping included" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 88 -->
     <ScalarVariable name="tension.max" valueReference="202" description="Largest segment tension" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 89 -->
     <ScalarVariable name="tension.profile[1]" valueReference="203" description="Tension at 0% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 90 -->
     <ScalarVariable name="tension.profile[2]" valueReference="204" description="Tension at 10% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 91 -->
     <ScalarVariable name="tension.profile[3]" valueReference="205" description="Tension at 20% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 92 -->
     <ScalarVariable name="tension.profile[4]" valueReference="206" description="Tension at 30% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 93 -->
     <ScalarVariable name="tension.profile[5]" valueReference="207" description="Tension at 40% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 94 -->
     <ScalarVariable name="tension.profile[6]" valueReference="208" description="Tension at 50% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 95 -->
     <ScalarVariable name="tension.profile[7]" valueReference="209" description="Tension at 60% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 96 -->
     <ScalarVariable name="tension.profile[8]" valueReference="210" description="Tension at 70% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 97 -->
     <ScalarVariable name="tension.profile[9]" valueReference="211" description="Tension at 80% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 98 -->
     <ScalarVariable name="tension.profile[10]" valueReference="212" description="Tension at 90% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 99 -->
     <ScalarVariable name="tension.profile[11]" valueReference="213" description="Tension at 100% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 100 -->
     <ScalarVariable name="elongation" valueReference="214" description="length.stretched - length.unstretched" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 101 -->
     <ScalarVariable name="strain.max" valueReference="215" description="Largest segment strain" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 102 -->
     <ScalarVariable name="length.unstretched" valueReference="216" description="Deployed unstretched length" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 103 -->
     <ScalarVariable name="length.stretched" valueReference="217" description="Sum of segment lengths (arc length of the polyline)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 104 -->
     <ScalarVariable name="distance" valueReference="218" description="Straight-line distance between the attachment points" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 105 -->
     <ScalarVariable name="libration.pitch" valueReference="219" description="In-plane libration: atan2(u.t, u.r) of the upward tether line in the CM orbital frame" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 106 -->
     <ScalarVariable name="libration.roll" valueReference="220" description="Out-of-plane libration: asin(u.h)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 107 -->
     <ScalarVariable name="cm.altitude" valueReference="221" description="Altitude of the system centre of mass (above planet.radius; z under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 108 -->
     <ScalarVariable name="energy.total" valueReference="222" description="Kinetic + gravitational + elastic energy of bodies and deployed tether" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 109 -->
     <ScalarVariable name="mass.total" valueReference="223" description="End bodies (including tether on the reel) + deployed tether" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 110 -->
     <ScalarVariable name="segments" valueReference="224" description="Current number of segments" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 111 -->
     <ScalarVariable name="slack" valueReference="225" description="Some segment carries zero tension" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 112 -->
     <ScalarVariable name="endA.position.x" valueReference="226" description="Position of endA, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 113 -->
     <ScalarVariable name="endA.position.y" valueReference="227" description="Position of endA, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 114 -->
     <ScalarVariable name="endA.position.z" valueReference="228" description="Position of endA, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 115 -->
     <ScalarVariable name="endA.velocity.x" valueReference="229" description="Velocity of endA, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 116 -->
     <ScalarVariable name="endA.velocity.y" valueReference="230" description="Velocity of endA, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 117 -->
     <ScalarVariable name="endA.velocity.z" valueReference="231" description="Velocity of endA, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 118 -->
     <ScalarVariable name="endB.position.x" valueReference="232" description="Position of endB, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 119 -->
     <ScalarVariable name="endB.position.y" valueReference="233" description="Position of endB, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 120 -->
     <ScalarVariable name="endB.position.z" valueReference="234" description="Position of endB, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 121 -->
     <ScalarVariable name="endB.velocity.x" valueReference="235" description="Velocity of endB, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 122 -->
     <ScalarVariable name="endB.velocity.y" valueReference="236" description="Velocity of endB, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 123 -->
     <ScalarVariable name="endB.velocity.z" valueReference="237" description="Velocity of endB, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 124 -->
     <ScalarVariable name="relative.radial" valueReference="238" description="B relative to A in the system CM&apos;s orbital frame: radial" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 125 -->
     <ScalarVariable name="relative.alongTrack" valueReference="239" description="B relative to A in the system CM&apos;s orbital frame: alongTrack" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 126 -->
     <ScalarVariable name="relative.normal" valueReference="240" description="B relative to A in the system CM&apos;s orbital frame: normal" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 127 -->
     <ScalarVariable name="drag.tether" valueReference="241" description="Magnitude of the total aerodynamic drag on the tether segments" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 128 -->
     <ScalarVariable name="drag.endA" valueReference="242" description="Magnitude of the aerodynamic drag on A" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 129 -->
     <ScalarVariable name="drag.endB" valueReference="243" description="Magnitude of the aerodynamic drag on B" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 130 -->
     <ScalarVariable name="electrodynamic.force" valueReference="244" description="Magnitude of the total electrodynamic force I dl x B on the tether" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 131 -->
     <ScalarVariable name="broken" valueReference="245" description="The tether has severed at a segment whose tension reached tether.breakingTension" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 132 -->
     <ScalarVariable name="solver.steps" valueReference="246" description="Accepted internal integrator steps since initialization" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 133 -->
     <ScalarVariable name="solver.rejectedSteps" valueReference="247" description="Rejected internal integrator steps (error test or Newton failure) since initialization" causality="output" variability="discrete">
       <Integer/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="reel.speed" valueReference="248" description="Payout speed at the reel, positive paying out: the applied reel.rate (zero once retrieval stops at reel.minLength), or the state of a tension-mode reel" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="endA.attitude.w" valueReference="249" description="Attitude quaternion of endA, component w: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="endA.attitude.x" valueReference="250" description="Attitude quaternion of endA, component x: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="endA.attitude.y" valueReference="251" description="Attitude quaternion of endA, component y: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="endA.attitude.z" valueReference="252" description="Attitude quaternion of endA, component z: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="endA.rate.x" valueReference="253" description="Absolute angular velocity of endA, body axis x (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="endA.rate.y" valueReference="254" description="Absolute angular velocity of endA, body axis y (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="endA.rate.z" valueReference="255" description="Absolute angular velocity of endA, body axis z (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="endB.attitude.w" valueReference="256" description="Attitude quaternion of endB, component w: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="endB.attitude.x" valueReference="257" description="Attitude quaternion of endB, component x: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="endB.attitude.y" valueReference="258" description="Attitude quaternion of endB, component y: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="endB.attitude.z" valueReference="259" description="Attitude quaternion of endB, component z: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="endB.rate.x" valueReference="260" description="Absolute angular velocity of endB, body axis x (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="endB.rate.y" valueReference="261" description="Absolute angular velocity of endB, body axis y (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="endB.rate.z" valueReference="262" description="Absolute angular velocity of endB, body axis z (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
@@ -522,43 +699,58 @@
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
@@ -572,6 +764,56 @@
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

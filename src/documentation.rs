@@ -65,7 +65,9 @@ fn rows(info: &ModelInfo) -> Vec<[String; 7]> {
                         _ => s.range.describe(),
                     },
                 ),
-                None if v.causality == Causality::Input => ("0".into(), "finite".into()),
+                None if v.causality == Causality::Input => {
+                    ("0".into(), crate::slave::input_allowed(&v.name).into())
+                }
                 None => ("".into(), "".into()),
             };
             let ty = v.kind.element_name();

@@ -5,6 +5,8 @@
 use crate::model::outputs::{Outputs, PROFILE_POINTS};
 use crate::model::params::{check_value, describe_value, Kind, Value, PARAMETERS};
 use crate::model::{Params, Simulation};
+use crate::model::system::End;
+use crate::solver::Vec3;
 use fmi2::slave::{Experiment, InstanceContext, Slave, StepOutcome};
 use fmi2::variables::{
     Causality, DefaultExperiment, EnumerationType, ModelInfo, ScalarVariable, Unit, Variability,
@@ -18,7 +20,7 @@ const VR_PARAMETERS: u32 = 1;
 pub const VR_REEL_RATE: u32 = 100;
 
 /// The inputs: name, unit, meaning. All Real, start 0, continuous.
-const INPUTS: [(&str, &str, &str); 8] = [
+const INPUTS: [(&str, &str, &str); 15] = [
     ("reel.rate", "m/s", "Rate of change of the unstretched deployed length at A; positive pays out"),
     ("endA.thrust.radial", "N", "External force on A, radial component in the CM's orbital frame (ignored when endA.fixed)"),
     ("endA.thrust.alongTrack", "N", "External force on A, along-track component in the CM's orbital frame (ignored when endA.fixed)"),
@@ -27,7 +29,27 @@ const INPUTS: [(&str, &str, &str); 8] = [
     ("endB.thrust.alongTrack", "N", "External force on B, along-track component in the CM's orbital frame"),
     ("endB.thrust.normal", "N", "External force on B, orbit-normal component in the CM's orbital frame"),
     ("tether.current", "A", "Current in the tether, positive from A towards B; force I dl x B per segment in the dipole field"),
+    ("reel.tensionCommand", "N", "Braking tension of the reel in tension mode (reel.mode = tension), >= 0: the payout accelerates while tension.A exceeds it and slows (or reels in) while it is larger"),
+    ("endA.torque.x", "N.m", "Torque on rigid A about its centre of mass, body axis x (ignored unless endA.rigid)"),
+    ("endA.torque.y", "N.m", "Torque on rigid A about its centre of mass, body axis y (ignored unless endA.rigid)"),
+    ("endA.torque.z", "N.m", "Torque on rigid A about its centre of mass, body axis z (ignored unless endA.rigid)"),
+    ("endB.torque.x", "N.m", "Torque on rigid B about its centre of mass, body axis x (ignored unless endB.rigid)"),
+    ("endB.torque.y", "N.m", "Torque on rigid B about its centre of mass, body axis y (ignored unless endB.rigid)"),
+    ("endB.torque.z", "N.m", "Torque on rigid B about its centre of mass, body axis z (ignored unless endB.rigid)"),
 ];
+
+/// Index in [`INPUTS`] of `reel.tensionCommand`, the one input with a
+/// lower bound (0 N: a reel cannot push the tether).
+const TENSION_COMMAND: usize = 8;
+
+/// The values an input accepts, for the documentation.
+pub fn input_allowed(name: &str) -> &'static str {
+    if name == INPUTS[TENSION_COMMAND].0 {
+        "[0, inf)"
+    } else {
+        "finite"
+    }
+}
 
 /// The input with value reference `vr`, by index.
 fn input_index(vr: u32) -> Option<usize> {
@@ -237,7 +259,34 @@ fn output_specs() -> Vec<OutputSpec> {
             "Rejected internal integrator steps (error test or Newton failure) since initialization",
             |o| Out::Integer(o.solver_rejected),
         ),
+        real(
+            "reel.speed",
+            "m/s",
+            "Payout speed at the reel, positive paying out: the applied reel.rate (zero once retrieval stops at reel.minLength), or the state of a tension-mode reel",
+            |o| o.reel_speed,
+        ),
     ]);
+    for (end, attitude, rate) in [
+        ("endA", (|o: &Outputs| o.attitude_a) as fn(&Outputs) -> [f64; 4], (|o: &Outputs| o.rate_a) as fn(&Outputs) -> Vec3),
+        ("endB", |o: &Outputs| o.attitude_b, |o: &Outputs| o.rate_b),
+    ] {
+        for (k, c) in ["w", "x", "y", "z"].into_iter().enumerate() {
+            v.push(real(
+                &format!("{end}.attitude.{c}"),
+                "1",
+                &format!("Attitude quaternion of {end}, component {c}: body axes to the CM's orbital frame (radial, along-track, normal), w >= 0; 1, 0, 0, 0 for a point mass"),
+                move |o| attitude(o)[k],
+            ));
+        }
+        for (k, c) in ["x", "y", "z"].into_iter().enumerate() {
+            v.push(real(
+                &format!("{end}.rate.{c}"),
+                "rad/s",
+                &format!("Absolute angular velocity of {end}, body axis {c} (what a gyro measures); 0 for a point mass"),
+                move |o| rate(o)[k],
+            ));
+        }
+    }
     v
 }
 
@@ -345,13 +394,16 @@ fn apply_inputs(sim: &mut Simulation, inputs: &[f64; INPUTS.len()]) {
     sim.set_reel_rate(inputs[0]);
     sim.set_thrust(
         false,
-        crate::solver::Vec3::new(inputs[1], inputs[2], inputs[3]),
+        Vec3::new(inputs[1], inputs[2], inputs[3]),
     );
     sim.set_thrust(
         true,
-        crate::solver::Vec3::new(inputs[4], inputs[5], inputs[6]),
+        Vec3::new(inputs[4], inputs[5], inputs[6]),
     );
     sim.set_current(inputs[7]);
+    sim.set_reel_tension(inputs[TENSION_COMMAND]);
+    sim.set_torque(End::A, Vec3::new(inputs[9], inputs[10], inputs[11]));
+    sim.set_torque(End::B, Vec3::new(inputs[12], inputs[13], inputs[14]));
 }
 
 /// The interface description (units, types, variables, default experiment).
@@ -451,10 +503,13 @@ pub fn model_info() -> ModelInfo {
             Unit::si("m2", [0, 2, 0, 0, 0, 0, 0, 0]),
             Unit::si("A", [0, 0, 0, 1, 0, 0, 0, 0]),
             Unit::si("T", [1, 0, -2, -1, 0, 0, 0, 0]),
+            Unit::si("kg.m2", [1, 2, 0, 0, 0, 0, 0, 0]),
+            Unit::si("N.m", [1, 2, -2, 0, 0, 0, 0, 0]),
         ],
         type_definitions: vec![
             EnumerationType::new("GravityModel", &[("central", 1, "Point-mass planet with optional J2"), ("uniform", 2, "Constant g along -z of a ground frame")]),
             EnumerationType::new("SolverMethod", &[("implicit", 1, "SDIRK4, L-stable, block-tridiagonal Newton"), ("explicit", 2, "Dormand-Prince 5(4)")]),
+            EnumerationType::new("ReelMode", &[("rate", 1, "The payout follows the reel.rate input"), ("tension", 2, "reel.tensionCommand brakes the payout, whose speed is a state with the reel's inertia")]),
             EnumerationType::new("AtmosphereModel", &[("none", 1, "No aerodynamic drag"), ("exponential", 2, "Piecewise-exponential density, Vallado table 8-4 (CIRA-72), co-rotating")]),
         ],
         variables,
@@ -562,6 +617,11 @@ impl Slave for TetherSlave {
             if !value.is_finite() {
                 return Err(format!(
                     "{name} = {value} is not a finite number; allowed: any finite value in {unit}"
+                ));
+            }
+            if k == TENSION_COMMAND && value < 0.0 {
+                return Err(format!(
+                    "{name} = {value} N is negative: a reel cannot push the tether; allowed: [0, inf) N"
                 ));
             }
             self.inputs[k] = value;

@@ -14,9 +14,11 @@ use super::environment::Environment;
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
 use super::params::{GravityModel, Params};
-use super::system::{Reference, TetherSystem};
+use super::rigid_body::RigidBody;
+use super::system::{Reference, TensionReel, TetherSystem};
 use super::tether::Material;
 use crate::solver::Vec3;
+use nalgebra::UnitQuaternion;
 
 /// The orbital frame at the reference point: radial, along-track and normal
 /// unit vectors (ground frame: z, x, y) and the frame's angular velocity.
@@ -140,9 +142,16 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         roundoff_floor: 0.0,
         thrust_a: Vec3::zeros(),
         thrust_b: Vec3::zeros(),
+        tension_reel: params.reel_tension_mode.then_some(TensionReel {
+            command: 0.0,
+            inertia: params.reel_inertia,
+            locked: false,
+        }),
+        rigid_a: None,
+        rigid_b: None,
     };
     let mut masses = vec![0.0; n + 2];
-    system.node_masses(t0, &mut masses);
+    system.node_masses(t0, &[], &[], &mut masses);
     let sign = if params.init_deploy_up { 1.0 } else { -1.0 };
     let strains = if params.init_equilibrium_stretch {
         equilibrium_strains(params, &system, &masses, &r_ref, &frame, sign)
@@ -167,6 +176,34 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
     let f = system.reference.frame_at(t0);
     for (x, v) in q.iter_mut().zip(p.iter_mut()) {
         (*x, *v) = f.from_inertial(x, v);
+    }
+    // Extra blocks: the reel's payout (zero since t_ref) at the initial
+    // speed, then the attitudes, aligned with the orbital frame and turning
+    // at their initial rates relative to it.
+    let mut system = system;
+    if system.tension_reel.is_some() {
+        q.push(Vec3::zeros());
+        p.push(Vec3::new(reel_rate, 0.0, 0.0));
+    }
+    let aligned = UnitQuaternion::from_matrix(&f.orbital_basis(&Vec3::zeros(), &Vec3::zeros()));
+    for (body, slot) in [
+        (&params.end_a_body, &mut system.rigid_a),
+        (&params.end_b_body, &mut system.rigid_b),
+    ] {
+        if body.rigid {
+            *slot = Some(RigidBody {
+                inertia: body.inertia_matrix(),
+                attachment: Vec3::from(body.attachment),
+                reference: aligned,
+                torque: Vec3::zeros(),
+            });
+        }
+    }
+    for body in [&params.end_a_body, &params.end_b_body] {
+        if body.rigid {
+            q.push(Vec3::zeros());
+            p.push(Vec3::from(body.initial_rate));
+        }
     }
     if params.end_a_fixed {
         p[1] = Vec3::zeros();

@@ -19,6 +19,7 @@ pub mod orbit;
 pub mod outputs;
 pub mod params;
 pub mod reel;
+pub mod rigid_body;
 pub mod simulation;
 pub mod snapshot;
 pub mod system;

@@ -3,8 +3,10 @@
 
 use super::gravity::Gravity;
 use super::init::OrbitalFrame;
-use super::system::TetherSystem;
-use crate::solver::Vec3;
+use super::rigid_body;
+use super::system::{End, TetherSystem};
+use crate::solver::{Mat3, Vec3};
+use nalgebra::{Rotation3, UnitQuaternion};
 
 /// Number of points of `tension.profile`.
 pub const PROFILE_POINTS: usize = 11;
@@ -58,6 +60,17 @@ pub struct Outputs {
     pub electrodynamic: f64,
     /// The tether has severed.
     pub broken: bool,
+    /// Payout speed at the reel (m/s): the effective `reel.rate`, or the
+    /// state of a tension-mode reel.
+    pub reel_speed: f64,
+    /// Attitude quaternions of A and B (w, x, y, z), body axes to the CM's
+    /// orbital frame; `(1, 0, 0, 0)` for a point mass.
+    pub attitude_a: [f64; 4],
+    pub attitude_b: [f64; 4],
+    /// Absolute angular velocities of A and B in body axes (rad/s); zero for
+    /// a point mass.
+    pub rate_a: Vec3,
+    pub rate_b: Vec3,
     /// Accepted and rejected internal steps since initialization.
     pub solver_steps: i32,
     pub solver_rejected: i32,
@@ -67,7 +80,7 @@ pub struct Outputs {
 pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[Vec3]) -> Outputs {
     let n = sys.segments();
     let mut m = vec![0.0; n + 2];
-    sys.node_masses(t, &mut m);
+    sys.node_masses(t, q, p, &mut m);
     let f = sys.reference.frame_at(t);
     // Absolute positions and velocities of every node.
     let absolute: Vec<(Vec3, Vec3)> = (1..=n + 1)
@@ -76,6 +89,9 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
     let mut out = Outputs {
         broken: sys.broken_segment.is_some(),
         segments: n as i32,
+        reel_speed: sys.payout(t, q, p).1,
+        attitude_a: [1.0, 0.0, 0.0, 0.0],
+        attitude_b: [1.0, 0.0, 0.0, 0.0],
         ..Default::default()
     };
 
@@ -86,7 +102,7 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
     let mut elastic = 0.0;
     out.strain_max = f64::NEG_INFINITY;
     for s in 0..n {
-        let l = sys.segment_length(s, t);
+        let l = sys.segment_length(s, t, q, p);
         let seg = sys.segment_state(s, t, q, p);
         tensions.push(seg.tension);
         mid_arc.push(arc + 0.5 * l);
@@ -108,24 +124,45 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
     out.tension_profile[0] = out.tension_a;
     out.tension_profile[PROFILE_POINTS - 1] = out.tension_b;
 
-    // Bodies and the centre of mass.
+    // Bodies and the centre of mass. A rigid body's mass sits at its centre
+    // of mass, its node keeps the tether's share.
     let total: f64 = m[1..].iter().sum();
-    let mut cm = Vec3::zeros();
-    let mut cm_v = Vec3::zeros();
+    let masses = sys.masses(t, q, p);
     let mut kinetic = 0.0;
     let mut potential = 0.0;
-    for i in 1..=n + 1 {
-        let (r, v) = absolute[i - 1];
-        cm += (q[0] + q[i]) * m[i];
-        cm_v += (p[0] + p[i]) * m[i];
-        kinetic += 0.5 * m[i] * v.norm_squared();
-        potential += m[i] * sys.gravity.potential(&r);
+    let mut point = |mass: f64, (r, v): (Vec3, Vec3)| {
+        kinetic += 0.5 * mass * v.norm_squared();
+        potential += mass * sys.gravity.potential(&r);
+    };
+    let mut attitude_energy = 0.0;
+    let mut node_mass = m.clone();
+    let mut centres = [absolute[0], absolute[n]];
+    for (slot, end) in [End::A, End::B].into_iter().enumerate() {
+        if let Some((body, _, kin)) = sys.body_kinematics(end, &f, q, p) {
+            let i = sys.node_of(end);
+            let mb = masses.body(end);
+            node_mass[i] -= mb;
+            let (dx, dv) = sys.body_offset(end, &f, q, p);
+            let centre = f.to_inertial(&(q[0] + q[i] + dx), &(p[0] + p[i] + dv));
+            point(mb, centre);
+            centres[slot] = centre;
+            attitude_energy += rigid_body::rotational_energy(body, &kin.omega);
+            if let Gravity::Central { mu, .. } = sys.gravity {
+                let radial = kin.rot.transpose() * f.rot.transpose() * centre.0.normalize();
+                attitude_energy +=
+                    rigid_body::gravity_gradient_energy(body, mu, centre.0.norm(), &radial);
+            }
+        }
     }
-    let (cm_abs, cm_vel) = f.to_inertial(&(cm / total), &(cm_v / total));
+    for i in 1..=n + 1 {
+        point(node_mass[i], absolute[i - 1]);
+    }
+    let (cm, cm_v) = sys.centre_of_mass(t, q, p);
+    let (cm_abs, cm_vel) = f.to_inertial(&(q[0] + cm), &(p[0] + cm_v));
     out.mass_total = total;
-    out.energy_total = kinetic + potential + elastic;
-    (out.pos_a, out.vel_a) = absolute[0];
-    (out.pos_b, out.vel_b) = absolute[n];
+    out.energy_total = kinetic + potential + attitude_energy + elastic;
+    (out.pos_a, out.vel_a) = centres[0];
+    (out.pos_b, out.vel_b) = centres[1];
 
     let frame = match sys.gravity {
         Gravity::Central { .. } => {
@@ -145,7 +182,22 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
         out.drag_b = env.drag_b.norm();
         out.electrodynamic = env.electrodynamic.norm();
     }
-    let ab = out.pos_b - out.pos_a;
+    let to_orbital = Mat3::from_columns(&[frame.radial, frame.along_track, frame.normal]).transpose()
+        * f.rot;
+    for (end, attitude, rate) in [
+        (End::A, &mut out.attitude_a, &mut out.rate_a),
+        (End::B, &mut out.attitude_b, &mut out.rate_b),
+    ] {
+        if let Some((_, _, kin)) = sys.body_kinematics(end, &f, q, p) {
+            let rot = Rotation3::from_matrix_unchecked(to_orbital * kin.rot);
+            let c = UnitQuaternion::from_rotation_matrix(&rot).into_inner().coords;
+            // The sign with w >= 0 (q and -q are the same attitude).
+            let sign = if c.w < 0.0 { -1.0 } else { 1.0 };
+            *attitude = [c.w * sign, c.x * sign, c.y * sign, c.z * sign];
+            *rate = kin.omega;
+        }
+    }
+    let ab = absolute[n].0 - absolute[0].0;
     out.distance = ab.norm();
     out.relative = Vec3::new(
         ab.dot(&frame.radial),

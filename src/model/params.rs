@@ -101,6 +101,63 @@ pub struct Params {
     /// Unstretched length of the segments inserted at the reel (m); 0 means
     /// `tether.length / tether.segments`.
     pub reel_segment_length: f64,
+    /// The reel is driven by `reel.tensionCommand` (payout speed a state)
+    /// instead of `reel.rate`.
+    pub reel_tension_mode: bool,
+    /// Equivalent inertia of the reel referred to the tether exit (kg).
+    pub reel_inertia: f64,
+    /// Rigid-body descriptions of A and B.
+    pub end_a_body: BodyParams,
+    pub end_b_body: BodyParams,
+}
+
+/// The rigid-body parameters of one end body (`endA.*`, `endB.*`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BodyParams {
+    /// The body is rigid (with attitude) rather than a point mass.
+    pub rigid: bool,
+    /// Inertia tensor about the centre of mass, body axes (kg m^2):
+    /// `xx, yy, zz, xy, xz, yz` (the products of inertia are the matrix's
+    /// off-diagonal entries, so `I_xy = -sum m x y`).
+    pub inertia: [f64; 6],
+    /// Tether attachment point from the centre of mass, body axes (m).
+    pub attachment: [f64; 3],
+    /// Initial body rates relative to the orbital frame, body axes (rad/s).
+    pub initial_rate: [f64; 3],
+}
+
+impl BodyParams {
+    /// The inertia tensor as a matrix (kg m^2).
+    pub fn inertia_matrix(&self) -> nalgebra::Matrix3<f64> {
+        let [xx, yy, zz, xy, xz, yz] = self.inertia;
+        nalgebra::Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+    }
+
+    /// Physical-inertia check: positive definite, and each principal
+    /// moment at most the sum of the other two (a real mass distribution).
+    fn check(&self, end: &str) -> Option<String> {
+        let m = self.inertia_matrix();
+        let mut eig: Vec<f64> = m.symmetric_eigenvalues().iter().copied().collect();
+        eig.sort_by(f64::total_cmp);
+        let (a, b, c) = (eig[0], eig[1], eig[2]);
+        let [xx, yy, zz, xy, xz, yz] = self.inertia;
+        let listed = format!(
+            "{end}.inertia.xx = {}, .yy = {}, .zz = {}, .xy = {}, .xz = {}, .yz = {} kg.m2",
+            format_real(xx),
+            format_real(yy),
+            format_real(zz),
+            format_real(xy),
+            format_real(xz),
+            format_real(yz)
+        );
+        if !(a > 0.0) {
+            Some(format!("{listed} is not positive definite (principal moments {a:e}, {b:e}, {c:e}); allowed: a positive definite tensor"))
+        } else if c > (a + b) * (1.0 + 1e-9) {
+            Some(format!("{listed} has principal moments {a:e}, {b:e}, {c:e}: the largest exceeds the sum of the other two, which no mass distribution gives; allowed: I3 <= I1 + I2"))
+        } else {
+            None
+        }
+    }
 }
 
 /// Value of a parameter, by FMI type.
@@ -262,6 +319,22 @@ macro_rules! bool_param {
     };
 }
 
+macro_rules! body_param {
+    ($name:literal, $end:ident, $field:ident, $idx:literal, $unit:literal, $default:expr, $range:expr, $desc:literal) => {
+        ParamSpec {
+            name: $name,
+            kind: Kind::Real,
+            unit: $unit,
+            default: Value::Real($default),
+            range: $range,
+            tunable: false,
+            description: $desc,
+            get: |p| Value::Real(p.$end.$field[$idx]),
+            set: |p, v| p.$end.$field[$idx] = real(v),
+        }
+    };
+}
+
 /// Largest supported segment count at t = 0.
 pub const MAX_SEGMENTS: i32 = 100_000;
 
@@ -361,6 +434,64 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real_param!("magnetic.tilt", magnetic_tilt, "rad", 0.0, Range::closed(0.0, std::f64::consts::PI), false, "Dipole tilt from the spin axis"),
     real_param!("magnetic.tiltLongitude", magnetic_tilt_longitude, "rad", 0.0, Range::closed(-10.0, 10.0), false, "Inertial longitude of the dipole's northern end at t = 0; it turns with the planet"),
     real_param!("tether.breakingTension", tether_breaking_tension, "N", 0.0, Range::non_negative(1e12), false, "Tension at which a segment severs (as TSS-1R's did); 0: unbreakable. Both pieces fly on with their bodies"),
+    ParamSpec {
+        name: "reel.mode",
+        kind: Kind::Enumeration("ReelMode"),
+        unit: "",
+        default: Value::Enumeration(1),
+        range: Range::closed(1.0, 2.0),
+        tunable: false,
+        description: "Reel drive: rate (1, the payout follows reel.rate) or tension (2, reel.tensionCommand brakes the payout, whose speed is a state; the initial speed is reel.rate's value at initialization)",
+        get: |p| Value::Enumeration(if p.reel_tension_mode { 2 } else { 1 }),
+        set: |p, v| p.reel_tension_mode = int(v) == 2,
+    },
+    real_param!("reel.inertia", reel_inertia, "kg", 10.0, Range::positive(1e9), false, "Equivalent inertia of the reel referred to the tether exit, I_reel / r_reel^2 (tension mode): inertia * d(reel.speed)/dt = tension.A - reel.tensionCommand"),
+    ParamSpec {
+        name: "endA.rigid",
+        kind: Kind::Boolean,
+        unit: "",
+        default: Value::Boolean(false),
+        range: Range::closed(0.0, 1.0),
+        tunable: false,
+        description: "endA is a rigid body with attitude (inertia, tether attachment offset, gravity-gradient torque, torque inputs) instead of a point mass",
+        get: |p| Value::Boolean(p.end_a_body.rigid),
+        set: |p, v| p.end_a_body.rigid = boolean(v),
+    },
+    body_param!("endA.inertia.xx", end_a_body, inertia, 0, "kg.m2", 1e7, Range::positive(1e15), "Moment of inertia of endA about its centre of mass, body axis x (default: the seed-001 Table 1 value)"),
+    body_param!("endA.inertia.yy", end_a_body, inertia, 1, "kg.m2", 1e7, Range::positive(1e15), "Moment of inertia of endA about its centre of mass, body axis y (default: the seed-001 Table 1 value)"),
+    body_param!("endA.inertia.zz", end_a_body, inertia, 2, "kg.m2", 1e7, Range::positive(1e15), "Moment of inertia of endA about its centre of mass, body axis z (default: the seed-001 Table 1 value)"),
+    body_param!("endA.inertia.xy", end_a_body, inertia, 3, "kg.m2", 0.0, Range::closed(-1e15, 1e15), "Product of inertia of endA: the (x, y) entry of its inertia tensor (-sum m x y)"),
+    body_param!("endA.inertia.xz", end_a_body, inertia, 4, "kg.m2", 0.0, Range::closed(-1e15, 1e15), "Product of inertia of endA: the (x, z) entry of its inertia tensor (-sum m x z)"),
+    body_param!("endA.inertia.yz", end_a_body, inertia, 5, "kg.m2", 0.0, Range::closed(-1e15, 1e15), "Product of inertia of endA: the (y, z) entry of its inertia tensor (-sum m y z)"),
+    body_param!("endA.attachment.x", end_a_body, attachment, 0, "m", 0.0, Range::closed(-1e4, 1e4), "Tether attachment point of endA from its centre of mass, body axis x (seed 001 Table 1: 10 m for the orbiter)"),
+    body_param!("endA.attachment.y", end_a_body, attachment, 1, "m", 0.0, Range::closed(-1e4, 1e4), "Tether attachment point of endA from its centre of mass, body axis y (seed 001 Table 1: 10 m for the orbiter)"),
+    body_param!("endA.attachment.z", end_a_body, attachment, 2, "m", 0.0, Range::closed(-1e4, 1e4), "Tether attachment point of endA from its centre of mass, body axis z (seed 001 Table 1: 10 m for the orbiter)"),
+    body_param!("endA.initialRate.x", end_a_body, initial_rate, 0, "rad/s", 0.0, Range::closed(-10.0, 10.0), "Initial angular rate of endA relative to the orbital frame, body axis x; the body starts aligned with the CM's orbital frame (x radial, y along-track, z normal)"),
+    body_param!("endA.initialRate.y", end_a_body, initial_rate, 1, "rad/s", 0.0, Range::closed(-10.0, 10.0), "Initial angular rate of endA relative to the orbital frame, body axis y; the body starts aligned with the CM's orbital frame (x radial, y along-track, z normal)"),
+    body_param!("endA.initialRate.z", end_a_body, initial_rate, 2, "rad/s", 0.0, Range::closed(-10.0, 10.0), "Initial angular rate of endA relative to the orbital frame, body axis z; the body starts aligned with the CM's orbital frame (x radial, y along-track, z normal)"),
+    ParamSpec {
+        name: "endB.rigid",
+        kind: Kind::Boolean,
+        unit: "",
+        default: Value::Boolean(false),
+        range: Range::closed(0.0, 1.0),
+        tunable: false,
+        description: "endB is a rigid body with attitude (inertia, tether attachment offset, gravity-gradient torque, torque inputs) instead of a point mass",
+        get: |p| Value::Boolean(p.end_b_body.rigid),
+        set: |p, v| p.end_b_body.rigid = boolean(v),
+    },
+    body_param!("endB.inertia.xx", end_b_body, inertia, 0, "kg.m2", 125.0, Range::positive(1e15), "Moment of inertia of endB about its centre of mass, body axis x (default: the seed-001 Table 1 value)"),
+    body_param!("endB.inertia.yy", end_b_body, inertia, 1, "kg.m2", 125.0, Range::positive(1e15), "Moment of inertia of endB about its centre of mass, body axis y (default: the seed-001 Table 1 value)"),
+    body_param!("endB.inertia.zz", end_b_body, inertia, 2, "kg.m2", 125.0, Range::positive(1e15), "Moment of inertia of endB about its centre of mass, body axis z (default: the seed-001 Table 1 value)"),
+    body_param!("endB.inertia.xy", end_b_body, inertia, 3, "kg.m2", 0.0, Range::closed(-1e15, 1e15), "Product of inertia of endB: the (x, y) entry of its inertia tensor (-sum m x y)"),
+    body_param!("endB.inertia.xz", end_b_body, inertia, 4, "kg.m2", 0.0, Range::closed(-1e15, 1e15), "Product of inertia of endB: the (x, z) entry of its inertia tensor (-sum m x z)"),
+    body_param!("endB.inertia.yz", end_b_body, inertia, 5, "kg.m2", 0.0, Range::closed(-1e15, 1e15), "Product of inertia of endB: the (y, z) entry of its inertia tensor (-sum m y z)"),
+    body_param!("endB.attachment.x", end_b_body, attachment, 0, "m", 0.0, Range::closed(-1e4, 1e4), "Tether attachment point of endB from its centre of mass, body axis x (seed 001 Table 1: 0.75 m for the subsatellite)"),
+    body_param!("endB.attachment.y", end_b_body, attachment, 1, "m", 0.0, Range::closed(-1e4, 1e4), "Tether attachment point of endB from its centre of mass, body axis y (seed 001 Table 1: 0.75 m for the subsatellite)"),
+    body_param!("endB.attachment.z", end_b_body, attachment, 2, "m", 0.0, Range::closed(-1e4, 1e4), "Tether attachment point of endB from its centre of mass, body axis z (seed 001 Table 1: 0.75 m for the subsatellite)"),
+    body_param!("endB.initialRate.x", end_b_body, initial_rate, 0, "rad/s", 0.0, Range::closed(-10.0, 10.0), "Initial angular rate of endB relative to the orbital frame, body axis x; the body starts aligned with the CM's orbital frame (x radial, y along-track, z normal)"),
+    body_param!("endB.initialRate.y", end_b_body, initial_rate, 1, "rad/s", 0.0, Range::closed(-10.0, 10.0), "Initial angular rate of endB relative to the orbital frame, body axis y; the body starts aligned with the CM's orbital frame (x radial, y along-track, z normal)"),
+    body_param!("endB.initialRate.z", end_b_body, initial_rate, 2, "rad/s", 0.0, Range::closed(-10.0, 10.0), "Initial angular rate of endB relative to the orbital frame, body axis z; the body starts aligned with the CM's orbital frame (x radial, y along-track, z normal)"),
 ];
 
 impl Default for Params {
@@ -408,6 +539,10 @@ impl Default for Params {
             solver_rel_tol: 0.0,
             reel_min_length: 0.0,
             reel_segment_length: 0.0,
+            reel_tension_mode: false,
+            reel_inertia: 0.0,
+            end_a_body: BodyParams::default(),
+            end_b_body: BodyParams::default(),
         };
         for spec in PARAMETERS {
             (spec.set)(&mut p, spec.default);
@@ -472,6 +607,14 @@ impl Params {
                 self.tether_length / self.tether_segments.max(1) as f64,
                 1e-3 * self.tether_length / self.tether_segments.max(1) as f64
             ));
+        }
+        for (end, body) in [("endA", &self.end_a_body), ("endB", &self.end_b_body)] {
+            if body.rigid {
+                problems.extend(body.check(end));
+            }
+        }
+        if self.end_a_body.rigid && self.end_a_fixed {
+            problems.push("endA.rigid = true with endA.fixed = true: a prescribed A has no attitude dynamics; allowed: at most one of them true".to_string());
         }
         if problems.is_empty() {
             Ok(())

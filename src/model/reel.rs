@@ -58,7 +58,7 @@ fn insert_node(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>, nom
     let f = l_reel / l0;
     let n = sys.segments();
     let mut m = vec![0.0; n + 2];
-    sys.node_masses(sys.t_ref, &mut m);
+    sys.node_masses(sys.t_ref, q, p, &mut m);
     let d = q[2] - q[1];
     let length = d.norm();
     let (u, stretch) = if length > 0.0 {
@@ -66,7 +66,7 @@ fn insert_node(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>, nom
     } else {
         (Vec3::zeros(), 1.0)
     };
-    let rate = sys.reel_rate.max(0.0);
+    let rate = sys.payout(sys.t_ref, q, p).1.max(0.0);
     let v_exit = p[1] + u * (rate * stretch);
     let x_new = q[1] + d * f;
     let v_new = v_exit + (p[2] - v_exit) * f;
@@ -89,7 +89,7 @@ fn remove_node(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) {
     let (l0, l1) = (sys.seg_len[0], sys.seg_len[1]);
     let n = sys.segments();
     let mut m = vec![0.0; n + 2];
-    sys.node_masses(sys.t_ref, &mut m);
+    sys.node_masses(sys.t_ref, q, p, &mut m);
     let v1 = p[2];
     let to_a = 0.5 * rho * l1;
     let to_next = 0.5 * rho * l0;
@@ -135,12 +135,15 @@ mod tests {
             roundoff_floor: 0.0,
             thrust_a: Vec3::zeros(),
             thrust_b: Vec3::zeros(),
+            tension_reel: None,
+            rigid_a: None,
+            rigid_b: None,
         }
     }
 
     fn totals(sys: &TetherSystem, q: &[Vec3], p: &[Vec3]) -> (f64, Vec3, Vec3) {
         let mut m = vec![0.0; sys.segments() + 2];
-        sys.node_masses(0.0, &mut m);
+        sys.node_masses(0.0, q, p, &mut m);
         let mass: f64 = m[1..].iter().sum();
         let mom = (1..q.len()).map(|i| p[i] * m[i]).sum::<Vec3>();
         let first = (1..q.len()).map(|i| q[i] * m[i]).sum::<Vec3>();

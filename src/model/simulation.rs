@@ -1,23 +1,23 @@
 //! One simulation run: the state, the integrator and the loop of internal
 //! steps between communication points.
 
-use super::gravity::Gravity;
 use super::init::initial_state;
 use super::orbit::KeplerOrbit;
 use super::outputs::{self, Outputs};
 use super::params::{Params, SolverMethod, Value, PARAMETERS};
 use super::reel;
 use super::snapshot::{Reader, Writer};
-use super::system::{Reference, TetherSystem};
-use super::tether::Material;
+use super::rigid_body::{self, REBASE_ANGLE};
+use super::system::{End, FrameState, Reference, TetherSystem};
 use crate::solver::dopri5::Dopri5;
 use crate::solver::sdirk4::Sdirk4;
 use crate::solver::step_control::{starting_step, StepControl};
 use crate::solver::{Attempt, OneStepMethod, SolverStats, Step, Vec3};
+use nalgebra::{Quaternion, UnitQuaternion};
 
 /// Tag and layout version of the saved simulation state; bump the number
 /// whenever `save` writes something different.
-const STATE_TAG: &[u8; 8] = b"TSIM0004";
+const STATE_TAG: &[u8; 8] = b"TSIM0005";
 
 /// Internal steps allowed in one communication step before giving up, so a
 /// hopeless case ends with an error instead of hanging the host.
@@ -187,6 +187,8 @@ impl Simulation {
             let rate = self.effective_reel_rate();
             self.system.reel_rate = rate;
             self.system.t_ref = self.t;
+            self.unlock_reel();
+            let payout_rate = self.system.payout(self.t, &self.q, &self.p).1;
             let remaining = t_end - self.t;
             if remaining <= 64.0 * f64::EPSILON * self.t.abs().max(1.0) {
                 // A step clipped to an event (the reel floor) landed within
@@ -198,7 +200,7 @@ impl Simulation {
                 Some(h) => h,
                 None => self.starting_step(),
             };
-            let mut h = h_wanted.min(self.reel_step_limit(rate));
+            let mut h = h_wanted.min(self.reel_step_limit(payout_rate));
             let mut last = false;
             if h >= remaining * (1.0 - 1e-12) {
                 h = remaining;
@@ -225,9 +227,12 @@ impl Simulation {
             };
             let watch_break =
                 self.params.tether_breaking_tension > 0.0 && self.system.broken_segment.is_none();
-            let tension_before = if watch_break {
+            let tension_reel = self.system.tension_reel.is_some();
+            if watch_break || tension_reel {
                 self.saved_q.clone_from(&self.q);
                 self.saved_p.clone_from(&self.p);
+            }
+            let tension_before = if watch_break {
                 self.max_tension(self.t).0
             } else {
                 0.0
@@ -253,6 +258,14 @@ impl Simulation {
                 SolverMethod::Explicit => self.dopri.order(),
             };
             match attempt {
+                Attempt::Accepted { .. } if tension_reel && self.reel_overran() => {
+                    // The payout speed changed so much within the step that
+                    // the reel segment nearly vanished: retry shorter.
+                    self.q.clone_from(&self.saved_q);
+                    self.p.clone_from(&self.saved_p);
+                    self.control.next = Some(0.25 * h);
+                    self.stats.rejected += 1;
+                }
                 Attempt::Accepted { .. }
                     if watch_break
                         && self.overshoots_break(self.t + h, tension_before, &mut break_tries) =>
@@ -345,14 +358,23 @@ impl Simulation {
 
     /// Book-keeping after an accepted step of `h` (s) at reel rate `rate`.
     fn after_step(&mut self, h: f64, rate: f64, report: &mut AdvanceReport) {
+        let paid = match self.system.extras().reel {
+            Some(r) => {
+                let paid = self.q[r].x;
+                self.q[r].x = 0.0;
+                paid
+            }
+            None => rate * h,
+        };
         let sys = &mut self.system;
-        if rate != 0.0 {
-            sys.seg_len[0] += rate * h;
-            sys.mass_a_body -= sys.density * rate * h;
+        if paid != 0.0 {
+            sys.seg_len[0] += paid;
+            sys.mass_a_body -= sys.density * paid;
         }
         sys.t_ref = self.t;
         let mut changed = false;
-        if rate != 0.0 && sys.broken_segment.is_none() {
+        let retrieving = paid < 0.0;
+        if paid != 0.0 && sys.broken_segment.is_none() {
             let before = sys.segments();
             let nominal = self.params.nominal_segment_length(sys.seg_len.iter().sum());
             if reel::remesh(sys, &mut self.q, &mut self.p, nominal) {
@@ -364,18 +386,29 @@ impl Simulation {
                     report.removed += (before - after) as u32;
                 }
             }
-            let length: f64 = sys.seg_len.iter().sum();
-            if rate < 0.0
-                && length <= self.params.reel_min_length * (1.0 + 1e-12)
-                && !self.min_length_warned
+        }
+        let length: f64 = self.system.seg_len.iter().sum();
+        let floor = self.params.reel_min_length;
+        if retrieving && length <= floor + 1e-9 * floor.max(self.nominal_length()) {
+            let reel_block = self.system.extras().reel;
+            let mode = if let (Some(reel), Some(r)) = (self.system.tension_reel.as_mut(), reel_block)
             {
+                reel.locked = true;
+                self.p[r].x = 0.0;
+                changed = true;
+                "the reel holds while reel.tensionCommand exceeds tension.A"
+            } else {
+                "reel.rate < 0 is ignored while the deployed length is at the minimum"
+            };
+            if !self.min_length_warned {
                 self.min_length_warned = true;
                 report.warnings.push(format!(
-                    "retrieval stopped at reel.minLength = {} m at t = {} s; reel.rate < 0 is ignored while the deployed length is at the minimum",
-                    self.params.reel_min_length, self.t
+                    "retrieval stopped at reel.minLength = {floor} m at t = {} s; {mode}",
+                    self.t
                 ));
             }
         }
+        changed |= self.rebase_attitudes(false);
         if changed {
             self.system.recentre(self.t, &mut self.q, &mut self.p);
         }
@@ -389,11 +422,12 @@ impl Simulation {
                     let new = Reference::Kepler(orbit);
                     let frame = new.frame_at(self.t);
                     let w_old = old.omega_vec();
-                    for i in 1..self.q.len() {
+                    for i in 1..=self.system.segments() + 1 {
                         let dx = old.rot * self.q[i];
                         let dv = old.rot * (self.p[i] + w_old.cross(&self.q[i]));
                         (self.q[i], self.p[i]) = frame.from_inertial(&dx, &dv);
                     }
+                    self.reframe_attitudes(&old, &frame);
                     self.system.reference = new;
                     self.q[0] = Vec3::zeros();
                     self.p[0] = Vec3::zeros();
@@ -403,6 +437,99 @@ impl Simulation {
         }
         if changed {
             self.dopri.reset_history();
+        }
+    }
+
+    /// A reel held at `reel.minLength` lets go when the tether pulls harder
+    /// than the command.
+    fn unlock_reel(&mut self) {
+        let Some(reel) = self.system.tension_reel else {
+            return;
+        };
+        if reel.locked && self.system.segment_state(0, self.t, &self.q, &self.p).tension > reel.command
+        {
+            if let Some(reel) = self.system.tension_reel.as_mut() {
+                reel.locked = false;
+            }
+            self.dopri.reset_history();
+        }
+    }
+
+    /// After a step in tension mode: true when segment 0 shrank below a
+    /// tenth of its length at the start of the step.
+    fn reel_overran(&self) -> bool {
+        let l0 = self.system.seg_len[0];
+        self.system.segment_length(0, self.t, &self.q, &self.p) < 0.1 * l0
+    }
+
+    /// Fold each rigid body's rotation vector into its reference attitude
+    /// when it exceeds [`REBASE_ANGLE`] (always when `force`), keeping the
+    /// absolute attitude and rate. Returns true when something changed.
+    fn rebase_attitudes(&mut self, force: bool) -> bool {
+        let mut changed = false;
+        for end in [End::A, End::B] {
+            let Some((_, k)) = self.system.rigid(end) else {
+                continue;
+            };
+            let phi = self.q[k];
+            if !force && phi.norm() <= REBASE_ANGLE {
+                continue;
+            }
+            let omega_rel = rigid_body::right_jacobian(&phi) * self.p[k];
+            let body = match end {
+                End::A => self.system.rigid_a.as_mut(),
+                End::B => self.system.rigid_b.as_mut(),
+            };
+            if let Some(body) = body {
+                body.reference = rigid_body::attitude(&body.reference, &phi);
+                body.reference.renormalize();
+            }
+            self.q[k] = Vec3::zeros();
+            self.p[k] = omega_rel;
+            changed = true;
+        }
+        changed
+    }
+
+    /// Re-express the attitudes in a new frame (the reference orbit was
+    /// re-based): same absolute attitude and absolute body rate.
+    fn reframe_attitudes(&mut self, old: &FrameState, new: &FrameState) {
+        self.rebase_attitudes(true);
+        let turn = UnitQuaternion::from_matrix(&(new.rot.transpose() * old.rot));
+        for end in [End::A, End::B] {
+            let Some((body, k)) = self.system.rigid(end) else {
+                continue;
+            };
+            let rot = body.reference.to_rotation_matrix().into_inner();
+            let omega = self.p[k] + rot.transpose() * old.omega_vec();
+            let reference = turn * body.reference;
+            let rot_new = reference.to_rotation_matrix().into_inner();
+            self.p[k] = omega - rot_new.transpose() * new.omega_vec();
+            let body = match end {
+                End::A => self.system.rigid_a.as_mut(),
+                End::B => self.system.rigid_b.as_mut(),
+            };
+            if let Some(body) = body {
+                body.reference = reference;
+            }
+        }
+    }
+
+    /// Set the braking tension commanded to a tension-mode reel (N).
+    pub fn set_reel_tension(&mut self, command: f64) {
+        if let Some(reel) = self.system.tension_reel.as_mut() {
+            reel.command = command;
+        }
+    }
+
+    /// Set the torque on a rigid end body (N m, body axes).
+    pub fn set_torque(&mut self, end: End, torque: Vec3) {
+        let body = match end {
+            End::A => self.system.rigid_a.as_mut(),
+            End::B => self.system.rigid_b.as_mut(),
+        };
+        if let Some(body) = body {
+            body.torque = torque;
         }
     }
 
@@ -500,6 +627,15 @@ impl Simulation {
             }
             Reference::Fixed => w.bool(false),
         }
+        if let Some(reel) = sys.tension_reel {
+            w.f64(reel.command);
+            w.bool(reel.locked);
+        }
+        for body in [&sys.rigid_a, &sys.rigid_b].into_iter().flatten() {
+            w.vec3(&body.torque);
+            let c = body.reference.quaternion().coords;
+            w.f64s(&[c.w, c.x, c.y, c.z]);
+        }
         w.vec3s(&self.q);
         w.vec3s(&self.p);
     }
@@ -554,11 +690,32 @@ impl Simulation {
         } else {
             Reference::Fixed
         };
+        let reel = if params.reel_tension_mode {
+            Some((r.f64()?, r.bool()?))
+        } else {
+            None
+        };
+        let mut bodies = Vec::new();
+        for body in [&params.end_a_body, &params.end_b_body] {
+            if body.rigid {
+                let torque = r.vec3()?;
+                let c = r.f64s()?;
+                let [w, x, y, z] = c[..] else {
+                    return Err("saved state holds a malformed attitude".to_string());
+                };
+                let quat = Quaternion::new(w, x, y, z);
+                if !(quat.norm() > 0.5 && quat.norm() < 2.0 && torque.iter().all(|v| v.is_finite())) {
+                    return Err("saved state holds a non-finite attitude or torque".to_string());
+                }
+                bodies.push((torque, UnitQuaternion::from_quaternion(quat)));
+            }
+        }
         let q = r.vec3s()?;
         let p = r.vec3s()?;
         r.finish()?;
         let n = seg_len.len();
-        if n == 0 || q.len() != n + 2 || p.len() != n + 2 {
+        let blocks = n + 2 + reel.iter().count() + bodies.len();
+        if n == 0 || q.len() != blocks || p.len() != blocks {
             return Err(format!(
                 "saved state is inconsistent: {n} segments but {} positions and {} velocities",
                 q.len(),
@@ -580,6 +737,7 @@ impl Simulation {
             mass_a_body,
             t_ref,
             reel_rate,
+            reel.map_or(0.0, |r| r.0),
         ]
         .iter()
         .chain(seg_len.iter())
@@ -594,48 +752,32 @@ impl Simulation {
         }
         let mut sim = Simulation::new(&params, 0.0, 0.0, rel_tol)
             .map_err(|e| format!("saved state cannot be rebuilt: {e}"))?;
-        let omega_ref = sim.system.omega_ref;
-        let omega_wave = sim.system.omega_wave;
-        let length_scale = sim.system.length_scale;
-        let strain_scale = sim.system.strain_scale;
-        sim.system = TetherSystem {
-            gravity: match params.gravity_model {
-                super::params::GravityModel::Central => Gravity::Central {
-                    mu: params.planet_mu,
-                    radius: params.planet_radius,
-                    j2: params.planet_j2,
-                },
-                super::params::GravityModel::Uniform => Gravity::Uniform {
-                    g: params.gravity_g,
-                },
-            },
-            material: Material {
-                ea: params.tether_ea,
-                damping: params.tether_damping,
-                kappa: params.tether_kappa,
-            },
-            density: params.tether_linear_density,
-            mass_b: params.end_b_mass,
-            mass_a_body,
-            seg_len,
-            reference,
-            a_prescribed: params.end_a_fixed,
-            t_ref,
-            reel_rate,
-            omega_ref,
-            omega_wave,
-            length_scale,
-            strain_scale,
-            environment: super::init::environment(&params, current),
-            broken_segment: if broken == 0 {
-                None
-            } else {
-                Some((broken - 1) as usize)
-            },
-            roundoff_floor: 0.0,
-            thrust_a,
-            thrust_b,
+        // Everything that does not follow from the parameters.
+        let sys = &mut sim.system;
+        sys.mass_a_body = mass_a_body;
+        sys.seg_len = seg_len;
+        sys.reference = reference;
+        sys.t_ref = t_ref;
+        sys.reel_rate = reel_rate;
+        sys.environment.current = current;
+        sys.broken_segment = if broken == 0 {
+            None
+        } else {
+            Some((broken - 1) as usize)
         };
+        sys.thrust_a = thrust_a;
+        sys.thrust_b = thrust_b;
+        if let (Some(state), Some((command, locked))) = (sys.tension_reel.as_mut(), reel) {
+            state.command = command;
+            state.locked = locked;
+        }
+        let mut saved = bodies.into_iter();
+        for body in [sys.rigid_a.as_mut(), sys.rigid_b.as_mut()].into_iter().flatten() {
+            if let Some((torque, reference)) = saved.next() {
+                body.torque = torque;
+                body.reference = reference;
+            }
+        }
         sim.t = t;
         sim.q = q;
         sim.p = p;

@@ -37,8 +37,9 @@
 use super::environment::Environment;
 use super::gravity::Gravity;
 use super::orbit::KeplerOrbit;
+use super::rigid_body::{self, Kinematics, Loads, RigidBody};
 use super::tether::{Material, SegmentForce};
-use crate::solver::{BlockTridiagonal, Mat3, SecondOrderSystem, Vec3};
+use crate::solver::{BorderedMatrix, Mat3, SecondOrderSystem, Vec3};
 
 /// The trajectory the state is measured from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -206,23 +207,136 @@ pub struct TetherSystem {
     /// tension `3 m_red Omega^2 L` (of the weight under uniform gravity), the
     /// floor of the scale against which strain errors are measured.
     pub strain_scale: f64,
+    /// The tension-controlled reel (`reel.mode = tension`), whose payout is
+    /// a state; `None`: the reel follows `reel_rate`.
+    pub tension_reel: Option<TensionReel>,
+    /// Rigid end bodies (`endA.rigid`, `endB.rigid`); `None`: point masses.
+    pub rigid_a: Option<RigidBody>,
+    pub rigid_b: Option<RigidBody>,
+}
+
+/// A reel driven by a braking (or, reeling in, pulling) tension: its payout
+/// `s` obeys `m_r s'' = T_0 - T_cmd` (PHYSICS.md section 8), with `T_0` the
+/// tension of the tether leaving it (segment 0) and `m_r` the reel's
+/// equivalent inertia referred to the tether exit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TensionReel {
+    /// Commanded tension `T_cmd` (N), the `reel.tensionCommand` input.
+    pub command: f64,
+    /// Equivalent inertia `m_r = I_reel / r_reel^2` (kg).
+    pub inertia: f64,
+    /// Held at `reel.minLength`: the payout neither moves nor accelerates
+    /// until the tether pulls harder than the command.
+    pub locked: bool,
+}
+
+/// Where the extra state blocks sit, after the chain `0..=N+1`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ExtraBlocks {
+    /// Reel payout: position `(s - s_ref, 0, 0)` (m), velocity
+    /// `(s', 0, 0)` (m/s), with `s_ref` the deployed length at `t_ref`.
+    pub reel: Option<usize>,
+    /// Attitude rotation vectors `phi` (rad) and their rates (rad/s).
+    pub attitude_a: Option<usize>,
+    pub attitude_b: Option<usize>,
+    /// Number of extra blocks.
+    pub count: usize,
+}
+
+/// One end of the tether.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum End {
+    A,
+    B,
 }
 
 impl TetherSystem {
+    /// The extra blocks of this system's state.
+    pub fn extras(&self) -> ExtraBlocks {
+        let mut next = self.segments() + 2;
+        let mut take = |on: bool| {
+            on.then(|| {
+                next += 1;
+                next - 1
+            })
+        };
+        let reel = take(self.tension_reel.is_some());
+        let attitude_a = take(self.rigid_a.is_some());
+        let attitude_b = take(self.rigid_b.is_some());
+        ExtraBlocks {
+            reel,
+            attitude_a,
+            attitude_b,
+            count: next - self.segments() - 2,
+        }
+    }
+
+    /// Chain index of end `end`'s node.
+    pub fn node_of(&self, end: End) -> usize {
+        match end {
+            End::A => 1,
+            End::B => self.segments() + 1,
+        }
+    }
+
+    /// The rigid body at `end`, with the index of its attitude block.
+    pub fn rigid(&self, end: End) -> Option<(&RigidBody, usize)> {
+        let x = self.extras();
+        match end {
+            End::A => self.rigid_a.as_ref().zip(x.attitude_a),
+            End::B => self.rigid_b.as_ref().zip(x.attitude_b),
+        }
+    }
+
+    /// Kinematics of the rigid body at `end` in frame `f`.
+    pub fn body_kinematics(
+        &self,
+        end: End,
+        f: &FrameState,
+        q: &[Vec3],
+        p: &[Vec3],
+    ) -> Option<(&RigidBody, usize, Kinematics)> {
+        let (body, k) = self.rigid(end)?;
+        let kin = Kinematics::new(&body.reference, &q[k], &p[k], &f.omega_vec());
+        Some((body, k, kin))
+    }
+
+    /// Offset of the centre of mass of the body at `end` from its node (m)
+    /// and its rate (m/s), frame components: zero for a point mass.
+    pub fn body_offset(&self, end: End, f: &FrameState, q: &[Vec3], p: &[Vec3]) -> (Vec3, Vec3) {
+        match self.body_kinematics(end, f, q, p) {
+            Some((body, _, kin)) => {
+                let d = body.attachment;
+                (-(kin.rot * d), -(kin.rot * kin.omega_rel.cross(&d)))
+            }
+            None => (Vec3::zeros(), Vec3::zeros()),
+        }
+    }
+
+    /// Payout since `t_ref` (m) and payout rate (m/s) at `(t, q, p)`.
+    pub fn payout(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> (f64, f64) {
+        match (self.tension_reel, self.extras().reel) {
+            (Some(reel), Some(r)) if !reel.locked => (
+                q.get(r).map_or(0.0, |x| x.x),
+                p.get(r).map_or(0.0, |v| v.x),
+            ),
+            (Some(_), _) => (0.0, 0.0),
+            (None, _) => (self.reel_rate * (t - self.t_ref), self.reel_rate),
+        }
+    }
+
     /// Number of segments.
     pub fn segments(&self) -> usize {
         self.seg_len.len()
     }
 
-    /// Unstretched length of segment 0 at `t` (m).
-    pub fn reel_segment_length(&self, t: f64) -> f64 {
-        self.seg_len[0] + self.reel_rate * (t - self.t_ref)
-    }
-
-    /// Unstretched length of segment `s` at `t` (m).
-    pub fn segment_length(&self, s: usize, t: f64) -> f64 {
+    /// Unstretched length of segment `s` at `(t, q, p)` (m). Segment 0,
+    /// at the reel, never shrinks below a millionth of its length at
+    /// `t_ref`, so a step that overshoots a retrieval cannot divide by zero.
+    pub fn segment_length(&self, s: usize, t: f64, q: &[Vec3], p: &[Vec3]) -> f64 {
         if s == 0 {
-            self.reel_segment_length(t)
+            let l0 = self.seg_len[0];
+            (l0 + self.payout(t, q, p).0).max(1e-6 * l0)
         } else {
             self.seg_len[s]
         }
@@ -232,11 +346,11 @@ impl TetherSystem {
     /// all once the tether has broken there.
     pub fn segment_state(&self, s: usize, t: f64, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
         let (i, j) = (s + 1, s + 2);
-        let l_dot = if s == 0 { self.reel_rate } else { 0.0 };
+        let l_dot = if s == 0 { self.payout(t, q, p).1 } else { 0.0 };
         let mut seg = self.material.segment(
             &(q[j] - q[i]),
             &(p[j] - p[i]),
-            self.segment_length(s, t),
+            self.segment_length(s, t, q, p),
             l_dot,
         );
         if self.broken_segment == Some(s) {
@@ -246,21 +360,22 @@ impl TetherSystem {
         seg
     }
 
-    /// The lumped node masses at `t`, computed on demand.
-    pub fn masses_at(&self, t: f64) -> NodeMasses<'_> {
-        let elapsed = t - self.t_ref;
+    /// The lumped node masses at `(t, q, p)`, computed on demand.
+    pub fn masses(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> NodeMasses<'_> {
+        let paid = self.payout(t, q, p).0;
         NodeMasses {
             seg_len: &self.seg_len,
             half_density: 0.5 * self.density,
-            l0: self.seg_len[0] + self.reel_rate * elapsed,
-            mass_a: self.mass_a_body - self.density * self.reel_rate * elapsed,
+            l0: self.segment_length(0, t, q, p),
+            mass_a: self.mass_a_body - self.density * paid,
             mass_b: self.mass_b,
         }
     }
 
-    /// Lumped node masses at `t` (kg), into `m` (length N + 2; `m[0]` unused).
-    pub fn node_masses(&self, t: f64, m: &mut [f64]) {
-        let masses = self.masses_at(t);
+    /// Lumped node masses at `(t, q)` (kg), into `m` (length N + 2; `m[0]`
+    /// unused).
+    pub fn node_masses(&self, t: f64, q: &[Vec3], p: &[Vec3], m: &mut [f64]) {
+        let masses = self.masses(t, q, p);
         m[0] = 0.0;
         for (i, mi) in m.iter_mut().enumerate().skip(1) {
             *mi = masses.at(i);
@@ -308,6 +423,14 @@ impl NodeMasses<'_> {
         }
     }
 
+    /// Mass of the body at `end` without any tether node share (kg).
+    pub fn body(&self, end: End) -> f64 {
+        match end {
+            End::A => self.mass_a,
+            End::B => self.mass_b,
+        }
+    }
+
     /// Total mass (kg).
     pub fn total(&self) -> f64 {
         (1..=self.seg_len.len() + 1).map(|i| self.at(i)).sum()
@@ -316,7 +439,7 @@ impl NodeMasses<'_> {
 
 impl SecondOrderSystem for TetherSystem {
     fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
-        self.acceleration_with(t, q, p, a, &self.masses_at(t))
+        self.acceleration_with(t, q, p, a, &self.masses(t, q, p))
     }
 
     fn jacobian(
@@ -324,16 +447,17 @@ impl SecondOrderSystem for TetherSystem {
         t: f64,
         q: &[Vec3],
         p: &[Vec3],
-        da_dq: &mut BlockTridiagonal,
-        da_dp: &mut BlockTridiagonal,
+        da_dq: &mut BorderedMatrix,
+        da_dp: &mut BorderedMatrix,
     ) {
-        self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses_at(t))
+        self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses(t, q, p))
     }
 
     fn error_norm(&self, q: &[Vec3], p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64 {
         let l = self.length_scale;
         let w = self.omega_ref;
         let w_seg = self.omega_wave.max(w);
+        let n = self.segments();
         let mut sum = 0.0;
         let mut count = 0usize;
         let mut add = |e: &Vec3, scale: f64| {
@@ -341,11 +465,28 @@ impl SecondOrderSystem for TetherSystem {
             count += 3;
         };
         let first = if self.a_prescribed { 2 } else { 0 };
-        for i in first..q.len() {
+        for i in first..=n + 1 {
             add(&eq[i], q[i].norm() + l);
             add(&ep[i], p[i].norm() + w * l);
         }
-        for s in 0..self.segments() {
+        let x = self.extras();
+        // Attitudes: radians, and rates against the orbit rate.
+        for k in [x.attitude_a, x.attitude_b].into_iter().flatten() {
+            add(&eq[k], 1.0);
+            add(&ep[k], p[k].norm() + w);
+        }
+        // The reel payout changes segment 0's strain: measured like the
+        // segments' axial errors below.
+        let reel_scale = |l0: f64| {
+            let roundoff = self.roundoff_floor * (q[0].norm() + q[1].norm() + q[2].norm() + l0);
+            l0 * self.strain_scale + roundoff
+        };
+        if let Some(r) = x.reel {
+            let l0 = self.seg_len[0];
+            add(&eq[r], reel_scale(l0));
+            add(&ep[r], p[r].norm() + w_seg * l0 * self.strain_scale.sqrt());
+        }
+        for s in 0..n {
             let (i, j) = (s + 1, s + 2);
             let l_s = self.seg_len[s];
             let d = q[j] - q[i];
@@ -464,12 +605,14 @@ impl TetherSystem {
 
     fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &NodeMasses) {
         let n = self.segments();
-        let rate = self.reel_rate;
+        let (_, rate) = self.payout(t, q, p);
         let rho = self.density;
         for ai in a.iter_mut() {
             *ai = Vec3::zeros();
         }
+        // Forces on the nodes (N), then accelerations.
         let mut u0 = Vec3::zeros();
+        let mut t0 = 0.0;
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
             let seg = self.segment_state(s, t, q, p);
@@ -478,6 +621,7 @@ impl TetherSystem {
             a[j] -= f;
             if s == 0 {
                 u0 = seg.direction;
+                t0 = seg.tension;
             }
         }
         if rate != 0.0 {
@@ -486,48 +630,122 @@ impl TetherSystem {
         }
         let f = self.reference.frame_at(t);
         // External forces on the bodies, from the CM's orbital frame (the
-        // reference point follows the CM) to this frame's components.
+        // reference point follows the CM) to this frame's components. They
+        // act at the bodies' centres of mass.
         let mut external = Vec3::zeros();
+        let mut at_centre = [Vec3::zeros(); 2];
         if self.thrust_a != Vec3::zeros() || self.thrust_b != Vec3::zeros() {
             let basis = f.orbital_basis(&q[0], &p[0]);
             let (fa, fb) = (basis * self.thrust_a, basis * self.thrust_b);
             a[n + 1] += fb;
+            at_centre[1] += fb;
             external += fb;
             if !self.a_prescribed {
                 a[1] += fa;
+                at_centre[0] += fa;
                 external += fa;
             }
         }
         if self.environment.active() {
-            external += self.environment_forces(t, &f, q, p, a).total();
+            let sums = self.environment_forces(t, &f, q, p, a);
+            at_centre[0] += sums.drag_a;
+            at_centre[1] += sums.drag_b;
+            external += sums.total();
         }
+        // Accelerations in the non-rotating frame of the reference point,
+        // and the mass-weighted mean gravity difference.
+        let mut mean = external;
         for i in 1..=n + 1 {
-            a[i] /= m.at(i);
+            let g = self.gravity_difference(&f, &q[0], &q[i]);
+            mean += g * m.at(i);
+            a[i] = a[i] / m.at(i) + g;
+        }
+        for (end, centre_force) in [(End::A, at_centre[0]), (End::B, at_centre[1])] {
+            if let Some(g_shift) = self.rigid_response(end, &f, q, p, a, m, &centre_force) {
+                mean += g_shift;
+            }
+        }
+        let x = self.extras();
+        if let (Some(reel), Some(r)) = (self.tension_reel, x.reel) {
+            a[r] = if reel.locked {
+                Vec3::zeros()
+            } else {
+                Vec3::new((t0 - reel.command) / reel.inertia, 0.0, 0.0)
+            };
         }
         if self.a_prescribed {
             a[0] = Vec3::zeros();
             a[1] = Vec3::zeros();
             for i in 2..=n + 1 {
-                a[i] += self.gravity_difference(&f, &q[0], &q[i]) + f.fictitious(&q[i], &p[i]);
+                a[i] += f.fictitious(&q[i], &p[i]);
             }
         } else {
             // The reference point moves with the centre of mass: its
             // acceleration is the mass-weighted mean gravity difference plus
             // the external forces over the total mass.
-            let mut total = 0.0;
-            let mut mean = external;
-            for i in 1..=n + 1 {
-                let g = self.gravity_difference(&f, &q[0], &q[i]);
-                mean += g * m.at(i);
-                total += m.at(i);
-                a[i] += g;
-            }
-            mean /= total;
+            mean /= m.total();
             for i in 1..=n + 1 {
                 a[i] += f.fictitious(&q[i], &p[i]) - mean;
             }
             a[0] = mean + f.fictitious(&q[0], &p[0]);
         }
+    }
+
+    /// Replace the point-mass acceleration of the rigid body's node at `end`
+    /// (in `a`, with its node's gravity already added) by the rigid-body
+    /// response, and set its attitude acceleration. `centre_force` (N) is
+    /// the part of the node's force that acts at the centre of mass. Returns
+    /// the change of the node's term in the mass-weighted gravity sum (the
+    /// body's mass sits at its centre, not at the node); `None` for a point
+    /// mass.
+    #[allow(clippy::too_many_arguments)]
+    fn rigid_response(
+        &self,
+        end: End,
+        f: &FrameState,
+        q: &[Vec3],
+        p: &[Vec3],
+        a: &mut [Vec3],
+        m: &NodeMasses,
+        centre_force: &Vec3,
+    ) -> Option<Vec3> {
+        let (body, k, kin) = self.body_kinematics(end, f, q, p)?;
+        let i = self.node_of(end);
+        let body_mass = m.body(end);
+        let node_mass = m.at(i) - body_mass;
+        let g_node = self.gravity_difference(f, &q[0], &q[i]);
+        let centre = q[i] - kin.rot * body.attachment;
+        let g_centre = self.gravity_difference(f, &q[0], &centre);
+        // a[i] holds F/m + g_node with F all forces on the node.
+        let force = (a[i] - g_node) * m.at(i);
+        let mut torque = body.torque;
+        if let Gravity::Central { mu, .. } = self.gravity {
+            let r = f.k + q[0] + centre;
+            let radial = kin.rot.transpose() * r.normalize();
+            torque += rigid_body::gravity_gradient_torque(body, mu, r.norm(), &radial);
+        }
+        let loads = Loads {
+            at_attachment: force - centre_force + g_node * node_mass,
+            at_centre: centre_force + g_centre * body_mass,
+            torque,
+            body_mass,
+            node_mass,
+        };
+        let Some(resp) = rigid_body::respond(body, &kin, &loads) else {
+            a[i] = Vec3::repeat(f64::NAN);
+            a[k] = Vec3::repeat(f64::NAN);
+            return Some(Vec3::zeros());
+        };
+        a[i] = resp.attachment;
+        a[k] = rigid_body::phi_acceleration(
+            &kin,
+            &q[k],
+            &p[k],
+            &resp.omega_dot,
+            &f.omega_vec(),
+            &Vec3::new(0.0, 0.0, f.omega_dot),
+        );
+        Some((g_centre - g_node) * body_mass)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -536,34 +754,55 @@ impl TetherSystem {
         t: f64,
         q: &[Vec3],
         p: &[Vec3],
-        da_dq: &mut BlockTridiagonal,
-        da_dp: &mut BlockTridiagonal,
+        da_dq: &mut BorderedMatrix,
+        da_dp: &mut BorderedMatrix,
         m: &NodeMasses,
     ) {
         let n = self.segments();
         let nb = n + 2;
-        da_dq.resize_zeroed(nb);
-        da_dp.resize_zeroed(nb);
+        let x = self.extras();
+        da_dq.resize_zeroed(nb, x.count);
+        da_dp.resize_zeroed(nb, x.count);
+        // Force Jacobians (N/m, N s/m) of the node rows first.
+        let (_, rate) = self.payout(t, q, p);
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
             let seg = self.segment_state(s, t, q, p);
             let (k, c) = self
                 .material
-                .segment_jacobian(&seg, self.segment_length(s, t));
-            let (mi, mj) = (m.at(i), m.at(j));
+                .segment_jacobian(&seg, self.segment_length(s, t, q, p));
             for (jac, blk) in [(&mut *da_dq, k), (&mut *da_dp, c)] {
-                jac.upper[i] += blk / mi;
-                jac.diag[i] -= blk / mi;
-                jac.lower[j] += blk / mj;
-                jac.diag[j] -= blk / mj;
+                *jac.block_mut(i, j) += blk;
+                *jac.block_mut(i, i) -= blk;
+                *jac.block_mut(j, i) += blk;
+                *jac.block_mut(j, j) -= blk;
             }
         }
-        if self.reel_rate != 0.0 {
-            let f = 0.5 * self.density * self.reel_rate / m.at(2);
-            da_dp.diag[2] -= Mat3::identity() * f;
-            da_dp.lower[2] += Mat3::identity() * f;
+        if rate != 0.0 {
+            let f = Mat3::identity() * (0.5 * self.density * rate);
+            *da_dp.block_mut(2, 2) -= f;
+            *da_dp.block_mut(2, 1) += f;
         }
+        let reel_row = self.reel_jacobian(t, q, p, da_dq, da_dp);
+        // Accelerations: divide by the node masses, or map through the
+        // rigid bodies' mobility.
         let f = self.reference.frame_at(t);
+        for i in 1..=n + 1 {
+            let scale = Mat3::identity() / m.at(i);
+            da_dq.left_multiply_row(i, &scale);
+            da_dp.left_multiply_row(i, &scale);
+        }
+        for end in [End::A, End::B] {
+            self.rigid_jacobian(end, t, &f, q, p, m, da_dq, da_dp);
+        }
+        if let Some((r, dq_row, dp_row)) = reel_row {
+            for (c, blk) in dq_row {
+                *da_dq.block_mut(r, c) += blk;
+            }
+            for (c, blk) in dp_row {
+                *da_dp.block_mut(r, c) += blk;
+            }
+        }
         let w = f.omega;
         let wd = f.omega_dot;
         // Fictitious terms: d/dq of -wd x x - w x (w x x), d/dp of -2 w x v.
@@ -571,39 +810,172 @@ impl TetherSystem {
         let coriolis = Mat3::new(0.0, 2.0 * w, 0.0, -2.0 * w, 0.0, 0.0, 0.0, 0.0, 0.0);
         for i in 0..=n + 1 {
             let rho = if i == 0 { q[0] } else { q[0] + q[i] };
-            da_dq.diag[i] += self.gravity.gradient(&(f.k + rho)) + centrifugal;
-            da_dp.diag[i] += coriolis;
+            *da_dq.block_mut(i, i) += self.gravity.gradient(&(f.k + rho)) + centrifugal;
+            *da_dp.block_mut(i, i) += coriolis;
         }
         if self.a_prescribed {
             for jac in [da_dq, da_dp] {
-                for b in 0..2 {
-                    jac.diag[b] = Mat3::zeros();
-                    jac.upper[b] = Mat3::zeros();
-                    jac.lower[b] = Mat3::zeros();
+                for r in 0..2 {
+                    let zero = Mat3::identity() * 0.0;
+                    jac.left_multiply_row(r, &zero);
                 }
             }
         }
     }
 
-    /// Move the reference point onto the nodes' centre of mass (positions and
-    /// velocities), without changing any absolute position. A free system only.
-    pub fn recentre(&self, t: f64, q: &mut [Vec3], p: &mut [Vec3]) {
-        if self.a_prescribed {
-            return;
+    /// The tension-mode reel's part of the Jacobian: its column in the
+    /// force rows of nodes 1 and 2 is added to `da_dq`, `da_dp` (N/m, N s/m);
+    /// its own row (acceleration units) is returned with its index, to be
+    /// added after the node rows are scaled.
+    #[allow(clippy::type_complexity)]
+    fn reel_jacobian(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        da_dq: &mut BorderedMatrix,
+        da_dp: &mut BorderedMatrix,
+    ) -> Option<(usize, Vec<(usize, Mat3)>, Vec<(usize, Mat3)>)> {
+        let reel = self.tension_reel?;
+        let r = self.extras().reel?;
+        if reel.locked {
+            return None;
         }
+        let seg = self.segment_state(0, t, q, p);
+        let l0 = self.segment_length(0, t, q, p);
+        let u = seg.direction;
+        // The reel's payout s only enters through l0 = l_ref + s: dT/ds =
+        // -(dT/de) |d| / l0^2, and the damping term through l0' = s'.
+        let (dt_ds, dt_du) = if seg.tension > 0.0 {
+            let de_ds = -seg.length / (l0 * l0);
+            (seg.stiffness * de_ds, self.material.damping * de_ds)
+        } else {
+            (0.0, 0.0)
+        };
+        let e1 = Vec3::x();
+        // Column: the force T u on node 1 and -T u on node 2; the payout
+        // thrust on node 1 and momentum flux into node 2 change with s'.
+        let rho = self.density;
+        let rate = p[r].x;
+        let thrust_1 = -u * (rho * rate);
+        let flux_2 = (p[1] + u * (2.0 * rate) - p[2]) * (0.5 * rho);
+        *da_dq.block_mut(1, r) += u * e1.transpose() * dt_ds;
+        *da_dq.block_mut(2, r) -= u * e1.transpose() * dt_ds;
+        *da_dp.block_mut(1, r) += (u * dt_du + thrust_1) * e1.transpose();
+        *da_dp.block_mut(2, r) += (-u * dt_du + flux_2) * e1.transpose();
+        // Row: s'' = (T_0 - T_cmd) / m_r.
+        let (k, c) = self.material.segment_jacobian(&seg, l0);
+        let inv = 1.0 / reel.inertia;
+        // dT/dx_2 = u^T K (the axial part of the segment's Jacobian).
+        let dk = e1 * (u.transpose() * k) * inv;
+        let dc = e1 * (u.transpose() * c) * inv;
+        let corner = e1 * e1.transpose() * inv;
+        Some((
+            r,
+            vec![(1, -dk), (2, dk), (r, corner * dt_ds)],
+            vec![(1, -dc), (2, dc), (r, corner * dt_du)],
+        ))
+    }
+
+    /// The rigid body's part of the Jacobian: its node row (which holds the
+    /// force Jacobian divided by the node's mass on entry) is mapped
+    /// through the body's mobility, and its attitude row and column are
+    /// filled (module `rigid_body`; the small terms of the attitude
+    /// kinematics are left out, as a simplified Newton iteration allows).
+    #[allow(clippy::too_many_arguments)]
+    fn rigid_jacobian(
+        &self,
+        end: End,
+        t: f64,
+        f: &FrameState,
+        q: &[Vec3],
+        p: &[Vec3],
+        m: &NodeMasses,
+        da_dq: &mut BorderedMatrix,
+        da_dp: &mut BorderedMatrix,
+    ) {
+        let Some((body, k, kin)) = self.body_kinematics(end, f, q, p) else {
+            return;
+        };
+        let i = self.node_of(end);
+        let total = m.at(i);
+        let mb = m.body(end);
+        let mt = total - mb;
+        let d = body.attachment;
+        let dx = rigid_body::skew(&d);
+        let rt = kin.rot.transpose();
+        let mu = mb * mt / total;
+        let inertia_eff =
+            body.inertia + (Mat3::identity() * d.norm_squared() - d * d.transpose()) * mu;
+        let Some(ie_inv) = inertia_eff.try_inverse() else {
+            return;
+        };
+        // Force on the node -> w' and a_k (the rows hold F / M now).
+        let to_omega = ie_inv * dx * rt * mb; // per unit of F / M
+        let mobility = Mat3::identity() - kin.rot * dx * to_omega * (mb / total);
+        let to_phi = kin.jr_inv * to_omega;
+        for jac in [&mut *da_dq, &mut *da_dp] {
+            let row = jac.row_entries(i);
+            for (c, blk) in row {
+                *jac.block_mut(i, c) = mobility * blk;
+                *jac.block_mut(k, c) += to_phi * blk;
+            }
+        }
+        // Attitude: the tether's force turning with the body, the
+        // gravity gradient and the gyroscopic terms.
+        let seg_index = if end == End::A { 0 } else { self.segments() - 1 };
+        let seg = self.segment_state(seg_index, t, q, p);
+        let sign = if end == End::A { 1.0 } else { -1.0 };
+        let f_t = rt * seg.direction * (seg.tension * sign);
+        let mut stiff = dx * rigid_body::skew(&f_t) * (mb / total);
+        if let Gravity::Central { mu, .. } = self.gravity {
+            let r = f.k + q[0] + q[i] - kin.rot * d;
+            let radial = rt * r.normalize();
+            stiff += rigid_body::gravity_gradient_stiffness(body, mu, r.norm(), &radial);
+        }
+        let w = kin.omega;
+        let gyro = rigid_body::skew(&(body.inertia * w)) - rigid_body::skew(&w) * body.inertia;
+        let d_omega_d_theta = ie_inv * stiff;
+        let d_omega_d_w = ie_inv * gyro - rigid_body::skew(&(rt * f.omega_vec()));
+        *da_dq.block_mut(k, k) += kin.jr_inv * d_omega_d_theta * kin.jr;
+        *da_dp.block_mut(k, k) += kin.jr_inv * d_omega_d_w * kin.jr;
+        let lever = -(kin.rot * dx) * (mb / total);
+        *da_dq.block_mut(i, k) += lever * d_omega_d_theta * kin.jr;
+        *da_dp.block_mut(i, k) += lever * ie_inv * gyro * kin.jr;
+    }
+
+    /// Centre of mass of the system (m) and its velocity (m/s) relative to
+    /// the reference point `q[0]`, frame components; rigid bodies count at
+    /// their centres of mass.
+    pub fn centre_of_mass(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> (Vec3, Vec3) {
         let n = self.segments();
-        let m = self.masses_at(t);
-        let total = m.total();
+        let m = self.masses(t, q, p);
+        let f = self.reference.frame_at(t);
         let mut cq = Vec3::zeros();
         let mut cp = Vec3::zeros();
         for i in 1..=n + 1 {
             cq += q[i] * m.at(i);
             cp += p[i] * m.at(i);
         }
-        let (cq, cp) = (cq / total, cp / total);
+        for end in [End::A, End::B] {
+            let (dx, dv) = self.body_offset(end, &f, q, p);
+            cq += dx * m.body(end);
+            cp += dv * m.body(end);
+        }
+        let total = m.total();
+        (cq / total, cp / total)
+    }
+
+    /// Move the reference point onto the centre of mass (positions and
+    /// velocities), without changing any absolute position. A free system only.
+    pub fn recentre(&self, t: f64, q: &mut [Vec3], p: &mut [Vec3]) {
+        if self.a_prescribed {
+            return;
+        }
+        let (cq, cp) = self.centre_of_mass(t, q, p);
         q[0] += cq;
         p[0] += cp;
-        for i in 1..=n + 1 {
+        for i in 1..=self.segments() + 1 {
             q[i] -= cq;
             p[i] -= cp;
         }

@@ -8,6 +8,7 @@
 //! needed. Each 3x3 pivot block is inverted by nalgebra's fixed-size inverse.
 
 use super::{Mat3, Vec3};
+use nalgebra::SMatrix;
 
 /// A block-tridiagonal matrix of `n` block rows. `lower[0]` and
 /// `upper[n-1]` are unused and kept zero.
@@ -126,6 +127,12 @@ impl BlockThomas {
 
     /// Solve in place: `rhs <- M^{-1} rhs`.
     pub fn solve(&self, rhs: &mut [Vec3]) {
+        self.solve_blocks(rhs);
+    }
+
+    /// Solve in place for a block right-hand side of `C` columns (a vector
+    /// for `C = 1`, a block column of a matrix for `C = 3`).
+    pub fn solve_blocks<const C: usize>(&self, rhs: &mut [SMatrix<f64, 3, C>]) {
         let n = self.pivot_inv.len();
         for i in 1..n {
             let prev = rhs[i - 1];

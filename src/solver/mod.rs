@@ -10,11 +10,13 @@
 //! - [`step_control`]: step-size selection shared by both.
 
 pub mod block_tridiagonal;
+pub mod bordered;
 pub mod dopri5;
 pub mod sdirk4;
 pub mod step_control;
 
-pub use block_tridiagonal::{BlockThomas, BlockTridiagonal};
+pub use block_tridiagonal::{BlockThomas, BlockTridiagonal, SingularBlock};
+pub use bordered::{BorderedLu, BorderedMatrix};
 
 /// A 3-vector of the state (position in m, velocity in m/s).
 pub type Vec3 = nalgebra::Vector3<f64>;
@@ -22,22 +24,24 @@ pub type Vec3 = nalgebra::Vector3<f64>;
 pub type Mat3 = nalgebra::Matrix3<f64>;
 
 /// A second-order ODE `q'' = a(t, q, q')` whose unknowns are 3-vectors
-/// ("blocks") coupled only to their neighbours, so that `da/dq` and `da/dp`
-/// are block tridiagonal.
+/// ("blocks"): a chain of blocks coupled only to their neighbours, then a
+/// few extra blocks coupled to anything, so that `da/dq` and `da/dp` are
+/// block tridiagonal with a dense border.
 pub trait SecondOrderSystem {
     /// Accelerations `a(t, q, p)` (m/s^2) into `a`.
     fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]);
 
-    /// `da/dq` (1/s^2) and `da/dp` (1/s) at `(t, q, p)`. Approximations are
-    /// allowed (the Newton iteration is a simplified one), but the closer the
-    /// better.
+    /// `da/dq` (1/s^2) and `da/dp` (1/s) at `(t, q, p)`, each resized by the
+    /// system to its chain and border ([`BorderedMatrix::resize_zeroed`]).
+    /// Approximations are allowed (the Newton iteration is a simplified
+    /// one), but the closer the better.
     fn jacobian(
         &self,
         t: f64,
         q: &[Vec3],
         p: &[Vec3],
-        da_dq: &mut BlockTridiagonal,
-        da_dp: &mut BlockTridiagonal,
+        da_dq: &mut BorderedMatrix,
+        da_dp: &mut BorderedMatrix,
     );
 
     /// Weighted RMS size of a perturbation `(eq, ep)` of the state `(q, p)`,

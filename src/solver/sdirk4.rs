@@ -19,7 +19,7 @@
 //! components do not force tiny steps.
 
 use super::{
-    add_scaled, fit, Attempt, BlockThomas, BlockTridiagonal, OneStepMethod, SecondOrderSystem,
+    add_scaled, fit, Attempt, BorderedLu, BorderedMatrix, OneStepMethod, SecondOrderSystem,
     SolverStats, Step, Vec3,
 };
 
@@ -49,10 +49,10 @@ const NEWTON_MAX_ITER: usize = 8;
 /// Workspace and settings of the SDIRK4 integrator.
 #[derive(Clone, Debug, Default)]
 pub struct Sdirk4 {
-    da_dq: BlockTridiagonal,
-    da_dp: BlockTridiagonal,
-    newton: BlockTridiagonal,
-    lu: BlockThomas,
+    da_dq: BorderedMatrix,
+    da_dp: BorderedMatrix,
+    newton: BorderedMatrix,
+    lu: BorderedLu,
     xt: Vec<Vec3>,
     vt: Vec<Vec3>,
     /// Stage position increment `X - xt` (m): the Newton unknown. Solving for
@@ -91,10 +91,6 @@ impl Sdirk4 {
         }
         for w in self.stage_v.iter_mut().chain(self.stage_a.iter_mut()) {
             fit(w, n);
-        }
-        if self.da_dq.len() != n {
-            self.da_dq.resize_zeroed(n);
-            self.da_dp.resize_zeroed(n);
         }
     }
 
@@ -365,14 +361,14 @@ mod convergence {
             _t: f64,
             q: &[Vec3],
             _p: &[Vec3],
-            dq: &mut BlockTridiagonal,
-            dp: &mut BlockTridiagonal,
+            dq: &mut BorderedMatrix,
+            dp: &mut BorderedMatrix,
         ) {
-            dq.resize_zeroed(q.len());
-            dp.resize_zeroed(q.len());
+            dq.resize_zeroed(q.len(), 0);
+            dp.resize_zeroed(q.len(), 0);
             for i in 0..q.len() {
-                dq.diag[i] = -Mat3::identity() * (self.w * self.w);
-                dp.diag[i] = -Mat3::identity() * (2.0 * self.z * self.w);
+                *dq.block_mut(i, i) = -Mat3::identity() * (self.w * self.w);
+                *dp.block_mut(i, i) = -Mat3::identity() * (2.0 * self.z * self.w);
             }
         }
         fn error_norm(&self, _q: &[Vec3], _p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64 {

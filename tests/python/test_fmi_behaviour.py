@@ -717,8 +717,11 @@ def test_hostile_input_values(hostile):
     for r in lines:
         if "case" not in r or r.get("begin") or not r["case"].startswith("input"):
             continue
-        value = float(r["case"].split("=")[1])
-        if not math.isfinite(value):
+        name, value = r["case"].removeprefix("input ").split("=")
+        value = float(value)
+        # Refused: non-finite values, and a negative braking tension (a reel
+        # cannot push the tether).
+        if not math.isfinite(value) or (name == "reel.tensionCommand" and value < 0):
             assert r["set"] == ERROR and r["errors"], r
             assert r["step"] == OK, r  # the refused value changed nothing
         else:

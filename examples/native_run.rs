@@ -1,5 +1,5 @@
 //! Run a scenario directly on the model (no FMI), printing outputs and
-//! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H]`.
+//! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H] [--rate R] [--tension T] [--every K]`.
 
 use std::time::Instant;
 use tether_fmu::model::params::{Kind, Value};
@@ -11,6 +11,7 @@ fn main() {
     let mut dt = 10.0;
     let mut rate = 0.0;
     let mut every = 50usize;
+    let mut tension = 0.0;
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut i = 0;
     while i < args.len() {
@@ -27,6 +28,11 @@ fn main() {
             }
             "--rate" => {
                 rate = args[i + 1].parse().expect("rate");
+                i += 2;
+                continue;
+            }
+            "--tension" => {
+                tension = args[i + 1].parse().expect("tension");
                 i += 2;
                 continue;
             }
@@ -51,6 +57,7 @@ fn main() {
     let t0 = Instant::now();
     let mut sim = Simulation::new(&params, 0.0, rate, params.solver_rel_tol)
         .unwrap_or_else(|e| panic!("{e}"));
+    sim.set_reel_tension(tension);
     let mut k = 0usize;
     let e0 = sim.outputs().energy_total;
     let print = |sim: &mut Simulation| {
@@ -60,6 +67,14 @@ fn main() {
             "t={:9.1} TA={:9.4} TB={:9.4} elong={:8.4} pitch={:8.4}deg roll={:8.4}deg L={:9.2} E={:.9e} M={:.12e} seg={} steps={} rej={}",
             sim.t, o.tension_a, o.tension_b, o.elongation, o.pitch.to_degrees(), o.roll.to_degrees(),
             o.length_unstretched, o.energy_total, o.mass_total, o.segments, sim.stats.steps, sim.stats.rejected
+        );
+        println!(
+            "    reel.speed={:+.5} qA={:?} wA={:?} qB={:?} wB={:?}",
+            o.reel_speed,
+            o.attitude_a,
+            o.rate_a.as_slice(),
+            o.attitude_b,
+            o.rate_b.as_slice()
         );
     };
     print(&mut sim);

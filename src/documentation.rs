@@ -32,6 +32,12 @@ pub const VALIDATION: &[(&str, &str, &str, &str)] = &[
     ("tether drag at 300 km", "seed 001: 1e-6 to 1e-5 N/m", "range", "3.0e-6 N/m"),
     ("electrodynamic force", "seed 001: ~2e-5 N/m per A; upward current de-orbits", "1e-5 to 5e-5", "2.3-2.7e-5 N/m/A; +10 A: -441 m per orbit"),
     ("break by a thrust pulse, then free flight of B", "two-body orbit of B's state", "0.05 m", "7e-6 m over 1050 s"),
+    ("10: subsatellite attitude pendulum, I = 125 kg m^2, d = 0.75 m", "2 pi sqrt(I / (T d)) = 12.81 s", "2%", "0.77% (20 segments), 0.02% (200); 4e-4 against the bead model's lumped node mass"),
+    ("rigid-body gravity-gradient pitch libration", "Omega sqrt(3 (Iy - Ix) / Iz): 4957.96 s", "2e-4", "3.8e-5"),
+    ("13 with rigid bodies at both ends (full tensors, offsets, rates)", "energy constant (rotational and gravity-gradient terms included)", "1e-5 of the exchanged 8e3 J", "0.009 J (round-off of the 3e12 J total)"),
+    ("tension-mode reel, first 10 ms", "reel.speed = (T_A - T_cmd) dt / m_r", "2e-3", "2.7e-4"),
+    ("tension-mode reel, brake at 0.7 and 1.3 T_gg", "pays out / reels in", "sign", "+4.7 km / -2.3 km in 600 s"),
+    ("Rupp-type deployment 100 m to 20 km, 2 orbits", "within 4 deg of the vertical, below 0.1 m/s (SEDS-2: 4 deg, 0.02 m/s)", "4 deg, 0.1 m/s", "-2.05 deg, 0.003 m/s, L = 20007.6 m"),
 ];
 
 /// The validation table as Markdown (README).

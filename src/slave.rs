@@ -4,8 +4,8 @@
 
 use crate::model::outputs::{Outputs, PROFILE_POINTS};
 use crate::model::params::{check_value, describe_value, Kind, Value, PARAMETERS};
-use crate::model::{Params, Simulation};
 use crate::model::system::End;
+use crate::model::{Params, Simulation};
 use crate::solver::Vec3;
 use fmi2::slave::{Experiment, InstanceContext, Slave, StepOutcome};
 use fmi2::variables::{
@@ -267,7 +267,11 @@ fn output_specs() -> Vec<OutputSpec> {
         ),
     ]);
     for (end, attitude, rate) in [
-        ("endA", (|o: &Outputs| o.attitude_a) as fn(&Outputs) -> [f64; 4], (|o: &Outputs| o.rate_a) as fn(&Outputs) -> Vec3),
+        (
+            "endA",
+            (|o: &Outputs| o.attitude_a) as fn(&Outputs) -> [f64; 4],
+            (|o: &Outputs| o.rate_a) as fn(&Outputs) -> Vec3,
+        ),
         ("endB", |o: &Outputs| o.attitude_b, |o: &Outputs| o.rate_b),
     ] {
         for (k, c) in ["w", "x", "y", "z"].into_iter().enumerate() {
@@ -392,14 +396,8 @@ fn solver_counts(s: &crate::solver::SolverStats) -> String {
 /// Hand the input values to a simulation.
 fn apply_inputs(sim: &mut Simulation, inputs: &[f64; INPUTS.len()]) {
     sim.set_reel_rate(inputs[0]);
-    sim.set_thrust(
-        false,
-        Vec3::new(inputs[1], inputs[2], inputs[3]),
-    );
-    sim.set_thrust(
-        true,
-        Vec3::new(inputs[4], inputs[5], inputs[6]),
-    );
+    sim.set_thrust(false, Vec3::new(inputs[1], inputs[2], inputs[3]));
+    sim.set_thrust(true, Vec3::new(inputs[4], inputs[5], inputs[6]));
     sim.set_current(inputs[7]);
     sim.set_reel_tension(inputs[TENSION_COMMAND]);
     sim.set_torque(End::A, Vec3::new(inputs[9], inputs[10], inputs[11]));

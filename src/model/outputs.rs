@@ -182,15 +182,17 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
         out.drag_b = env.drag_b.norm();
         out.electrodynamic = env.electrodynamic.norm();
     }
-    let to_orbital = Mat3::from_columns(&[frame.radial, frame.along_track, frame.normal]).transpose()
-        * f.rot;
+    let to_orbital =
+        Mat3::from_columns(&[frame.radial, frame.along_track, frame.normal]).transpose() * f.rot;
     for (end, attitude, rate) in [
         (End::A, &mut out.attitude_a, &mut out.rate_a),
         (End::B, &mut out.attitude_b, &mut out.rate_b),
     ] {
         if let Some((_, _, kin)) = sys.body_kinematics(end, &f, q, p) {
             let rot = Rotation3::from_matrix_unchecked(to_orbital * kin.rot);
-            let c = UnitQuaternion::from_rotation_matrix(&rot).into_inner().coords;
+            let c = UnitQuaternion::from_rotation_matrix(&rot)
+                .into_inner()
+                .coords;
             // The sign with w >= 0 (q and -q are the same attitude).
             let sign = if c.w < 0.0 { -1.0 } else { 1.0 };
             *attitude = [c.w * sign, c.x * sign, c.y * sign, c.z * sign];

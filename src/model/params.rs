@@ -150,7 +150,7 @@ impl BodyParams {
             format_real(xz),
             format_real(yz)
         );
-        if !(a > 0.0) {
+        if a.is_nan() || a <= 0.0 {
             Some(format!("{listed} is not positive definite (principal moments {a:e}, {b:e}, {c:e}); allowed: a positive definite tensor"))
         } else if c > (a + b) * (1.0 + 1e-9) {
             Some(format!("{listed} has principal moments {a:e}, {b:e}, {c:e}: the largest exceeds the sum of the other two, which no mass distribution gives; allowed: I3 <= I1 + I2"))
@@ -685,6 +685,29 @@ mod tests {
             ..Default::default()
         };
         assert!(p.validate().unwrap_err().contains("tether.EA = NaN"));
+    }
+
+    #[test]
+    fn unphysical_inertia_tensors_are_named_with_their_moments() {
+        let mut p = Params::default();
+        p.end_b_body.rigid = true;
+        p.end_b_body.inertia = [100.0, 100.0, 300.0, 0.0, 0.0, 0.0];
+        let msg = p.validate().unwrap_err();
+        assert!(
+            msg.contains("endB.inertia.xx = 100") && msg.contains("I3 <= I1 + I2"),
+            "{msg}"
+        );
+        p.end_b_body.inertia = [100.0, 100.0, 100.0, 150.0, 0.0, 0.0];
+        let msg = p.validate().unwrap_err();
+        assert!(msg.contains("not positive definite"), "{msg}");
+        p.end_b_body.rigid = false;
+        p.validate().expect("ignored for a point mass");
+        p.end_a_body.rigid = true;
+        p.end_a_fixed = true;
+        assert!(p
+            .validate()
+            .unwrap_err()
+            .contains("endA.rigid = true with endA.fixed = true"));
     }
 
     #[test]

@@ -195,8 +195,7 @@ pub fn respond(body: &RigidBody, k: &Kinematics, loads: &Loads) -> Option<Respon
     let f_t = rt * loads.at_attachment;
     let f_c = rt * loads.at_centre;
     let centripetal = w.cross(&w.cross(&d));
-    let inertia_eff =
-        body.inertia + (Mat3::identity() * d.norm_squared() - d * d.transpose()) * mu;
+    let inertia_eff = body.inertia + (Mat3::identity() * d.norm_squared() - d * d.transpose()) * mu;
     let inertia_eff_inv = inertia_eff.try_inverse()?;
     let lever = f_t * (mb / total) - (f_c + centripetal * mb) * (mt / total);
     let rhs = -w.cross(&(body.inertia * w)) + d.cross(&lever) + loads.torque;
@@ -235,6 +234,21 @@ pub fn gravity_gradient_torque(body: &RigidBody, mu: f64, r: f64, radial: &Vec3)
 pub fn gravity_gradient_stiffness(body: &RigidBody, mu: f64, r: f64, radial: &Vec3) -> Mat3 {
     let u = skew(radial);
     (u * body.inertia - skew(&(body.inertia * radial))) * u * (3.0 * mu / r.powi(3))
+}
+
+/// The force (N, frame components) of a central field on the body's
+/// inertia beyond the point-mass term: minus the gradient with respect to
+/// the position `r` (frame components, m) of [`gravity_gradient_energy`],
+/// `-(3 mu / r^4) [(tr I / 2 - 5/2 u.J u) u + J u]` with `u = r / |r|` and
+/// `J = R I R^T` the inertia in frame components. It is tiny (1e-7 N for
+/// 1e6 kg m^2 in low orbit) but it is what makes the energy with the
+/// gravity-gradient potential exactly conserved.
+pub fn gravity_gradient_force(body: &RigidBody, rot: &Mat3, mu: f64, r: &Vec3) -> Vec3 {
+    let rn = r.norm();
+    let u = r / rn;
+    let j = rot * body.inertia * rot.transpose();
+    let ju = j * u;
+    -(u * (0.5 * body.inertia.trace() - 2.5 * u.dot(&ju)) + ju) * (3.0 * mu / rn.powi(4))
 }
 
 /// Rotational kinetic energy `w . I w / 2` (J).
@@ -332,6 +346,36 @@ mod tests {
         assert!((r.omega_dot - Vec3::new(0.0, 0.0, wd)).norm() < 1e-15);
         let a = 10.0 / 500.0 + wd * 0.75;
         assert!((r.attachment - Vec3::new(0.0, a, 0.0)).norm() < 1e-15);
+    }
+
+    /// The force is minus the positional gradient of the same energy.
+    #[test]
+    fn gravity_gradient_force_is_the_positional_gradient_of_its_energy() {
+        let body = RigidBody {
+            inertia: Mat3::new(120.0, 5.0, -3.0, 5.0, 90.0, 2.0, -3.0, 2.0, 60.0),
+            attachment: Vec3::zeros(),
+            reference: UnitQuaternion::identity(),
+            torque: Vec3::zeros(),
+        };
+        let rot = exp(&Vec3::new(0.3, -0.2, 0.5));
+        let mu = 3.986e14;
+        let r = Vec3::new(6.0e6, 2.0e6, 1.0e6);
+        let energy = |r: &Vec3| {
+            let radial = rot.transpose() * r.normalize();
+            gravity_gradient_energy(&body, mu, r.norm(), &radial)
+        };
+        let f = gravity_gradient_force(&body, &rot, mu, &r);
+        let h = 10.0;
+        for axis in 0..3 {
+            let mut dr = Vec3::zeros();
+            dr[axis] = h;
+            let grad = (energy(&(r + dr)) - energy(&(r - dr))) / (2.0 * h);
+            assert!(
+                (grad + f[axis]).abs() < 1e-6 * f.norm(),
+                "{axis}: {grad} vs {}",
+                f[axis]
+            );
+        }
     }
 
     /// The torque is minus the gradient of the gravity-gradient energy:

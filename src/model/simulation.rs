@@ -6,8 +6,8 @@ use super::orbit::KeplerOrbit;
 use super::outputs::{self, Outputs};
 use super::params::{Params, SolverMethod, Value, PARAMETERS};
 use super::reel;
-use super::snapshot::{Reader, Writer};
 use super::rigid_body::{self, REBASE_ANGLE};
+use super::snapshot::{Reader, Writer};
 use super::system::{End, FrameState, Reference, TetherSystem};
 use crate::solver::dopri5::Dopri5;
 use crate::solver::sdirk4::Sdirk4;
@@ -391,15 +391,15 @@ impl Simulation {
         let floor = self.params.reel_min_length;
         if retrieving && length <= floor + 1e-9 * floor.max(self.nominal_length()) {
             let reel_block = self.system.extras().reel;
-            let mode = if let (Some(reel), Some(r)) = (self.system.tension_reel.as_mut(), reel_block)
-            {
-                reel.locked = true;
-                self.p[r].x = 0.0;
-                changed = true;
-                "the reel holds while reel.tensionCommand exceeds tension.A"
-            } else {
-                "reel.rate < 0 is ignored while the deployed length is at the minimum"
-            };
+            let mode =
+                if let (Some(reel), Some(r)) = (self.system.tension_reel.as_mut(), reel_block) {
+                    reel.locked = true;
+                    self.p[r].x = 0.0;
+                    changed = true;
+                    "the reel holds while reel.tensionCommand exceeds tension.A"
+                } else {
+                    "reel.rate < 0 is ignored while the deployed length is at the minimum"
+                };
             if !self.min_length_warned {
                 self.min_length_warned = true;
                 report.warnings.push(format!(
@@ -446,7 +446,12 @@ impl Simulation {
         let Some(reel) = self.system.tension_reel else {
             return;
         };
-        if reel.locked && self.system.segment_state(0, self.t, &self.q, &self.p).tension > reel.command
+        if reel.locked
+            && self
+                .system
+                .segment_state(0, self.t, &self.q, &self.p)
+                .tension
+                > reel.command
         {
             if let Some(reel) = self.system.tension_reel.as_mut() {
                 reel.locked = false;
@@ -704,7 +709,8 @@ impl Simulation {
                     return Err("saved state holds a malformed attitude".to_string());
                 };
                 let quat = Quaternion::new(w, x, y, z);
-                if !(quat.norm() > 0.5 && quat.norm() < 2.0 && torque.iter().all(|v| v.is_finite())) {
+                if !(quat.norm() > 0.5 && quat.norm() < 2.0 && torque.iter().all(|v| v.is_finite()))
+                {
                     return Err("saved state holds a non-finite attitude or torque".to_string());
                 }
                 bodies.push((torque, UnitQuaternion::from_quaternion(quat)));
@@ -772,7 +778,10 @@ impl Simulation {
             state.locked = locked;
         }
         let mut saved = bodies.into_iter();
-        for body in [sys.rigid_a.as_mut(), sys.rigid_b.as_mut()].into_iter().flatten() {
+        for body in [sys.rigid_a.as_mut(), sys.rigid_b.as_mut()]
+            .into_iter()
+            .flatten()
+        {
             if let Some((torque, reference)) = saved.next() {
                 body.torque = torque;
                 body.reference = reference;

@@ -316,10 +316,9 @@ impl TetherSystem {
     /// Payout since `t_ref` (m) and payout rate (m/s) at `(t, q, p)`.
     pub fn payout(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> (f64, f64) {
         match (self.tension_reel, self.extras().reel) {
-            (Some(reel), Some(r)) if !reel.locked => (
-                q.get(r).map_or(0.0, |x| x.x),
-                p.get(r).map_or(0.0, |v| v.x),
-            ),
+            (Some(reel), Some(r)) if !reel.locked => {
+                (q.get(r).map_or(0.0, |x| x.x), p.get(r).map_or(0.0, |v| v.x))
+            }
             (Some(_), _) => (0.0, 0.0),
             (None, _) => (self.reel_rate * (t - self.t_ref), self.reel_rate),
         }
@@ -695,9 +694,9 @@ impl TetherSystem {
     /// (in `a`, with its node's gravity already added) by the rigid-body
     /// response, and set its attitude acceleration. `centre_force` (N) is
     /// the part of the node's force that acts at the centre of mass. Returns
-    /// the change of the node's term in the mass-weighted gravity sum (the
-    /// body's mass sits at its centre, not at the node); `None` for a point
-    /// mass.
+    /// the change of the node's term in the sum of gravity forces (the
+    /// body's mass sits at its centre, not at the node, and its inertia adds
+    /// the gravity-gradient force); `None` for a point mass.
     #[allow(clippy::too_many_arguments)]
     fn rigid_response(
         &self,
@@ -719,14 +718,16 @@ impl TetherSystem {
         // a[i] holds F/m + g_node with F all forces on the node.
         let force = (a[i] - g_node) * m.at(i);
         let mut torque = body.torque;
+        let mut inertia_force = Vec3::zeros();
         if let Gravity::Central { mu, .. } = self.gravity {
             let r = f.k + q[0] + centre;
             let radial = kin.rot.transpose() * r.normalize();
             torque += rigid_body::gravity_gradient_torque(body, mu, r.norm(), &radial);
+            inertia_force = rigid_body::gravity_gradient_force(body, &kin.rot, mu, &r);
         }
         let loads = Loads {
             at_attachment: force - centre_force + g_node * node_mass,
-            at_centre: centre_force + g_centre * body_mass,
+            at_centre: centre_force + g_centre * body_mass + inertia_force,
             torque,
             body_mass,
             node_mass,
@@ -745,7 +746,7 @@ impl TetherSystem {
             &f.omega_vec(),
             &Vec3::new(0.0, 0.0, f.omega_dot),
         );
-        Some((g_centre - g_node) * body_mass)
+        Some((g_centre - g_node) * body_mass + inertia_force)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -923,7 +924,11 @@ impl TetherSystem {
         }
         // Attitude: the tether's force turning with the body, the
         // gravity gradient and the gyroscopic terms.
-        let seg_index = if end == End::A { 0 } else { self.segments() - 1 };
+        let seg_index = if end == End::A {
+            0
+        } else {
+            self.segments() - 1
+        };
         let seg = self.segment_state(seg_index, t, q, p);
         let sign = if end == End::A { 1.0 } else { -1.0 };
         let f_t = rt * seg.direction * (seg.tension * sign);

@@ -106,9 +106,7 @@ impl BorderedMatrix {
             (0..n).collect()
         };
         cols.extend(n..n + self.n_extra);
-        cols.into_iter()
-            .map(|c| (c, *self.block(r, c)))
-            .collect()
+        cols.into_iter().map(|c| (c, *self.block(r, c))).collect()
     }
 
     /// The block coupling row block `r` to column block `c`.

@@ -471,6 +471,37 @@ def test_state_round_trip_with_reel_change_and_across_instances(method):
         assert continuation(other) == first
 
 
+@pytest.mark.parametrize("method", [1, 2])
+def test_state_round_trip_with_rigid_ends_and_a_tension_reel(method):
+    """The extra state blocks (reel payout, attitudes) and what goes with
+    them (reference attitudes, torques, the reel command) are part of the
+    FMU state: a continuation after a restore, here and in a fresh
+    instance, is bit-identical, also across an input change."""
+    values = {"solver.method": method, "reel.mode": 2, "endA.rigid": True, "endA.attachment.x": 10.0,
+              "endB.rigid": True, "endB.attachment.x": -0.75, "endB.initialRate.y": 0.05,
+              "reel.tensionCommand": 35.0, "endB.torque.z": 0.01}
+
+    def continuation(inst):
+        a = inst.run(2.0, 3)
+        assert inst.set("reel.tensionCommand", 50.0) == OK
+        assert inst.set("endA.torque.x", 5.0) == OK
+        return a + inst.run(2.0, 4)
+
+    with Instance() as s:
+        s.initialize(values)
+        s.run(2.0, 10, read=False)
+        st = s.get_state()
+        blob = s.serialize(st)
+        first = continuation(s)
+        assert s.set_state(st) == OK
+        s.t = 20.0
+        assert continuation(s) == first
+    with Instance() as other:
+        assert other.set_state(other.deserialize(blob)) == OK
+        other.t = 20.0
+        assert continuation(other) == first
+
+
 def test_state_from_before_a_discard_restores_and_continues():
     with Instance() as s:
         s.initialize()

@@ -150,6 +150,7 @@ def test_rupp_law_deploys_to_20_km_and_settles_on_the_vertical(record):
         f"max |pitch| {np.abs(pitch).max():.1f} deg, peak speed {rows[:, 2].max():.2f} m/s, {int(end[6])} segments, "
         f"{int(end[7])} steps",
     )
+    helpers.RESULTS.mkdir(parents=True, exist_ok=True)
     np.savetxt(helpers.RESULTS / "rupp_deployment.csv", rows, delimiter=",",
                header="t," + ",".join(names), comments="")
     assert abs(pitch[-1]) < 4.0 and abs(np.degrees(end[4])) < 4.0

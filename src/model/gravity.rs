@@ -29,7 +29,7 @@ pub enum Gravity {
 
 /// `(1 + q)^(3/2) - 1` without cancellation for small `q` (Battin's f(q)).
 fn encke_f(q: f64) -> f64 {
-    let s = (1.0 + q).powf(1.5);
+    let s = (1.0 + q) * (1.0 + q).sqrt();
     q * (3.0 + 3.0 * q + q * q) / (1.0 + s)
 }
 

@@ -452,38 +452,36 @@ impl SecondOrderSystem for TetherSystem {
         self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses(t, q, p))
     }
 
-    fn error_norm(&self, q: &[Vec3], p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+    /// Weights, in order: two per block (position, velocity; zero for a
+    /// prescribed block), then six per segment (its unit direction, and the
+    /// inverse scales of its axial, transverse and velocity errors).
+    fn error_weights(&self, q: &[Vec3], p: &[Vec3], w: &mut Vec<f64>) {
         let l = self.length_scale;
-        let w = self.omega_ref;
-        let w_seg = self.omega_wave.max(w);
+        let om = self.omega_ref;
+        let w_seg = self.omega_wave.max(om);
         let n = self.segments();
-        let mut sum = 0.0;
-        let mut count = 0usize;
-        let mut add = |e: &Vec3, scale: f64| {
-            sum += e.norm_squared() / (scale * scale);
-            count += 3;
-        };
+        w.clear();
         let first = if self.a_prescribed { 2 } else { 0 };
-        for i in first..=n + 1 {
-            add(&eq[i], q[i].norm() + l);
-            add(&ep[i], p[i].norm() + w * l);
+        for i in 0..=n + 1 {
+            if i < first {
+                w.extend([0.0, 0.0]);
+            } else {
+                w.extend([1.0 / (q[i].norm() + l), 1.0 / (p[i].norm() + om * l)]);
+            }
         }
         let x = self.extras();
-        // Attitudes: radians, and rates against the orbit rate.
-        for k in [x.attitude_a, x.attitude_b].into_iter().flatten() {
-            add(&eq[k], 1.0);
-            add(&ep[k], p[k].norm() + w);
-        }
-        // The reel payout changes segment 0's strain: measured like the
-        // segments' axial errors below.
-        let reel_scale = |l0: f64| {
-            let roundoff = self.roundoff_floor * (q[0].norm() + q[1].norm() + q[2].norm() + l0);
-            l0 * self.strain_scale + roundoff
-        };
-        if let Some(r) = x.reel {
-            let l0 = self.seg_len[0];
-            add(&eq[r], reel_scale(l0));
-            add(&ep[r], p[r].norm() + w_seg * l0 * self.strain_scale.sqrt());
+        for b in n + 2..q.len() {
+            if Some(b) == x.reel {
+                // The reel payout changes segment 0's strain: measured like
+                // the segments' axial errors below.
+                let l0 = self.seg_len[0];
+                let roundoff = self.roundoff_floor * (q[0].norm() + q[1].norm() + q[2].norm() + l0);
+                let v_scale = p[b].norm() + w_seg * l0 * self.strain_scale.sqrt();
+                w.extend([1.0 / (l0 * self.strain_scale + roundoff), 1.0 / v_scale]);
+            } else {
+                // Attitudes: radians, and rates against the orbit rate.
+                w.extend([1.0, 1.0 / (p[b].norm() + om)]);
+            }
         }
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
@@ -513,14 +511,39 @@ impl SecondOrderSystem for TetherSystem {
             // the positions it is computed from (a very stiff tether has
             // strains of 1e-11, below what doubles can resolve at 1e4 m).
             let roundoff = self.roundoff_floor * (q[0].norm() + q[i].norm() + q[j].norm() + l_s);
+            let v_scale = d_dot.norm() + w_seg * scale;
+            w.extend([
+                u.x,
+                u.y,
+                u.z,
+                1.0 / (l_s * strain + roundoff),
+                1.0 / scale,
+                1.0 / v_scale,
+            ]);
+        }
+    }
+
+    fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+        let n = self.segments();
+        let blocks = eq.len();
+        let mut sum = 0.0;
+        for b in 0..blocks {
+            let (wq, wp) = (w[2 * b], w[2 * b + 1]);
+            sum += eq[b].norm_squared() * (wq * wq) + ep[b].norm_squared() * (wp * wp);
+        }
+        let segments = &w[2 * blocks..];
+        for s in 0..n {
+            let ws = &segments[6 * s..6 * s + 6];
+            let u = Vec3::new(ws[0], ws[1], ws[2]);
+            let (i, j) = (s + 1, s + 2);
             let de = eq[j] - eq[i];
             let de_axial = u.dot(&de);
-            sum += (de_axial / (l_s * strain + roundoff)).powi(2);
-            sum += (de - u * de_axial).norm_squared() / (scale * scale);
-            let v_scale = d_dot.norm() + w_seg * scale;
-            sum += (ep[j] - ep[i]).norm_squared() / (v_scale * v_scale);
-            count += 6;
+            sum += (de_axial * ws[3]).powi(2);
+            sum += (de - u * de_axial).norm_squared() * (ws[4] * ws[4]);
+            sum += (ep[j] - ep[i]).norm_squared() * (ws[5] * ws[5]);
         }
+        let prescribed = if self.a_prescribed { 2 } else { 0 };
+        let count = 6 * (blocks - prescribed) + 6 * n;
         (sum / count.max(1) as f64).sqrt()
     }
 }

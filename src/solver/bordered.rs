@@ -130,8 +130,18 @@ impl BorderedMatrix {
 
     /// Replace every block `X` of row `r` by `m X`.
     pub fn left_multiply_row(&mut self, r: usize, m: &Mat3) {
-        for (c, blk) in self.row_entries(r) {
-            *self.block_mut(r, c) = m * blk;
+        let n = self.n_chain();
+        let k = self.n_extra;
+        let scale = |b: &mut Mat3| *b = m * *b;
+        if r < n {
+            scale(&mut self.chain.lower[r]);
+            scale(&mut self.chain.diag[r]);
+            scale(&mut self.chain.upper[r]);
+            self.col[r * k..(r + 1) * k].iter_mut().for_each(scale);
+        } else {
+            let e = r - n;
+            self.row[e * n..(e + 1) * n].iter_mut().for_each(scale);
+            self.corner[e * k..(e + 1) * k].iter_mut().for_each(scale);
         }
     }
 

@@ -70,6 +70,8 @@ pub struct Sdirk4 {
     eq: Vec<Vec3>,
     ep: Vec<Vec3>,
     tmp: Vec<Vec3>,
+    /// Error-norm weights at the start of the step.
+    weights: Vec<f64>,
 }
 
 impl Sdirk4 {
@@ -120,13 +122,11 @@ impl Sdirk4 {
         sys: &S,
         t_stage: f64,
         h: f64,
-        q0: &[Vec3],
-        p0: &[Vec3],
+        n: usize,
         rtol: f64,
         stats: &mut SolverStats,
     ) -> bool {
         let hg = h * GAMMA;
-        let n = q0.len();
         let mut refreshed = false;
         'restart: loop {
             let mut eta_prev = f64::INFINITY;
@@ -149,7 +149,7 @@ impl Sdirk4 {
                     self.z[k] += self.dx[k];
                     self.dv[k] = self.dx[k] / hg;
                 }
-                let eta = sys.error_norm(q0, p0, &self.dx, &self.dv) / rtol;
+                let eta = sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol;
                 if !eta.is_finite() {
                     break;
                 }
@@ -217,6 +217,7 @@ impl OneStepMethod for Sdirk4 {
         let Step { t, h, rtol } = step;
         let n = q.len();
         self.fit_all(n);
+        sys.error_weights(q, p, &mut self.weights);
         if !self.factor_at(sys, t, h, q, p, stats) {
             stats.newton_failures += 1;
             return Attempt::NewtonFailed;
@@ -241,7 +242,7 @@ impl OneStepMethod for Sdirk4 {
             for k in 0..n {
                 self.z[k] = (self.vt[k] + a_guess[k] * hg) * hg;
             }
-            if !self.solve_stage(sys, t + C[i] * h, h, q, p, rtol, stats) {
+            if !self.solve_stage(sys, t + C[i] * h, h, n, rtol, stats) {
                 stats.newton_failures += 1;
                 return Attempt::NewtonFailed;
             }
@@ -268,7 +269,7 @@ impl OneStepMethod for Sdirk4 {
             self.dv[k] = (self.dx[k] - self.eq[k]) / hg;
         }
         // The state at t + h is the last stage (stiffly accurate).
-        let error = sys.error_norm(q, p, &self.dx, &self.dv) / rtol;
+        let error = sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol;
         if !error.is_finite() || error > 1.0 {
             return Attempt::Rejected { error };
         }
@@ -371,7 +372,8 @@ mod convergence {
                 *dp.block_mut(i, i) = -Mat3::identity() * (2.0 * self.z * self.w);
             }
         }
-        fn error_norm(&self, _q: &[Vec3], _p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+        fn error_weights(&self, _q: &[Vec3], _p: &[Vec3], _w: &mut Vec<f64>) {}
+        fn weighted_norm(&self, _w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
             let s: f64 = eq.iter().chain(ep.iter()).map(|e| e.norm_squared()).sum();
             (s / (6.0 * eq.len() as f64)).sqrt()
         }

@@ -149,6 +149,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         }),
         rigid_a: None,
         rigid_b: None,
+        frame_cache: Default::default(),
     };
     let mut masses = vec![0.0; n + 2];
     system.node_masses(t0, &[], &[], &mut masses);

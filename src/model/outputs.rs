@@ -81,7 +81,7 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
     let n = sys.segments();
     let mut m = vec![0.0; n + 2];
     sys.node_masses(t, q, p, &mut m);
-    let f = sys.reference.frame_at(t);
+    let f = sys.frame(t);
     // Absolute positions and velocities of every node.
     let absolute: Vec<(Vec3, Vec3)> = (1..=n + 1)
         .map(|i| f.to_inertial(&(q[0] + q[i]), &(p[0] + p[i])))

@@ -179,7 +179,7 @@ impl Simulation {
     pub fn advance(&mut self, t_end: f64) -> Result<AdvanceReport, SolverFailure> {
         let mut report = AdvanceReport::default();
         let start_stats = self.stats;
-        self.dopri.reset_history();
+        self.reset_integrators();
         let mut steps_here = 0u64;
         let mut break_tries = 0u32;
         self.system.roundoff_floor = 64.0 * f64::EPSILON / self.rel_tol;
@@ -296,7 +296,7 @@ impl Simulation {
                         let (tension, segment) = self.max_tension(self.t);
                         if tension >= self.params.tether_breaking_tension {
                             self.system.broken_segment = Some(segment);
-                            self.dopri.reset_history();
+                            self.reset_integrators();
                             break_tries = 0;
                             report.events.push(format!(
                                 "tether broke at segment {} of {} (1 = at A) at t = {} s: tension {tension:.6} N >= tether.breakingTension = {} N",
@@ -436,8 +436,17 @@ impl Simulation {
             }
         }
         if changed {
-            self.dopri.reset_history();
+            self.reset_integrators();
         }
+    }
+
+    /// Forget what the integrators carry from step to step (FSAL values,
+    /// the implicit method's Jacobian): at every communication point, so
+    /// that a run restored from a saved state repeats the original bit for
+    /// bit, and whenever the system changes under them.
+    fn reset_integrators(&mut self) {
+        self.dopri.reset_history();
+        self.sdirk.reset_history();
     }
 
     /// A reel held at `reel.minLength` lets go when the tether pulls harder
@@ -456,7 +465,7 @@ impl Simulation {
             if let Some(reel) = self.system.tension_reel.as_mut() {
                 reel.locked = false;
             }
-            self.dopri.reset_history();
+            self.reset_integrators();
         }
     }
 

@@ -40,6 +40,7 @@ use super::orbit::KeplerOrbit;
 use super::rigid_body::{self, Kinematics, Loads, RigidBody};
 use super::tether::{Material, SegmentForce};
 use crate::solver::{BorderedMatrix, Mat3, SecondOrderSystem, Vec3};
+use std::cell::Cell;
 
 /// The trajectory the state is measured from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -213,6 +214,10 @@ pub struct TetherSystem {
     /// Rigid end bodies (`endA.rigid`, `endB.rigid`); `None`: point masses.
     pub rigid_a: Option<RigidBody>,
     pub rigid_b: Option<RigidBody>,
+    /// The last frame computed, with its time and reference: the Newton
+    /// iterations of a stage, and the Jacobian and outputs, ask for the same
+    /// instant several times, and each frame costs a Kepler solve.
+    pub frame_cache: Cell<Option<(f64, Reference, FrameState)>>,
 }
 
 /// A reel driven by a braking (or, reeling in, pulling) tension: its payout
@@ -251,6 +256,18 @@ pub enum End {
 }
 
 impl TetherSystem {
+    /// The reference frame at `t` (s), from the cache when it holds `t`.
+    pub fn frame(&self, t: f64) -> FrameState {
+        if let Some((tc, reference, f)) = self.frame_cache.get() {
+            if tc == t && reference == self.reference {
+                return f;
+            }
+        }
+        let f = self.reference.frame_at(t);
+        self.frame_cache.set(Some((t, self.reference, f)));
+        f
+    }
+
     /// The extra blocks of this system's state.
     pub fn extras(&self) -> ExtraBlocks {
         let mut next = self.segments() + 2;
@@ -344,14 +361,17 @@ impl TetherSystem {
     /// The force state of segment `s` at `t`: its tension law, or no force at
     /// all once the tether has broken there.
     pub fn segment_state(&self, s: usize, t: f64, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
-        let (i, j) = (s + 1, s + 2);
         let l_dot = if s == 0 { self.payout(t, q, p).1 } else { 0.0 };
-        let mut seg = self.material.segment(
-            &(q[j] - q[i]),
-            &(p[j] - p[i]),
-            self.segment_length(s, t, q, p),
-            l_dot,
-        );
+        self.segment_with(s, self.segment_length(s, t, q, p), l_dot, q, p)
+    }
+
+    /// [`Self::segment_state`] for a known unstretched length `l` (m) and
+    /// its rate `l_dot` (m/s).
+    fn segment_with(&self, s: usize, l: f64, l_dot: f64, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
+        let (i, j) = (s + 1, s + 2);
+        let mut seg = self
+            .material
+            .segment(&(q[j] - q[i]), &(p[j] - p[i]), l, l_dot);
         if self.broken_segment == Some(s) {
             seg.tension = 0.0;
             seg.stiffness = 0.0;
@@ -628,6 +648,7 @@ impl TetherSystem {
     fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &NodeMasses) {
         let n = self.segments();
         let (_, rate) = self.payout(t, q, p);
+        let l0 = self.segment_length(0, t, q, p);
         let rho = self.density;
         for ai in a.iter_mut() {
             *ai = Vec3::zeros();
@@ -637,7 +658,11 @@ impl TetherSystem {
         let mut t0 = 0.0;
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
-            let seg = self.segment_state(s, t, q, p);
+            let seg = if s == 0 {
+                self.segment_with(0, l0, rate, q, p)
+            } else {
+                self.segment_with(s, self.seg_len[s], 0.0, q, p)
+            };
             let f = seg.direction * seg.tension;
             a[i] += f;
             a[j] -= f;
@@ -650,7 +675,7 @@ impl TetherSystem {
             a[1] -= u0 * (0.5 * rho * rate * rate);
             a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
         }
-        let f = self.reference.frame_at(t);
+        let f = self.frame(t);
         // External forces on the bodies, from the CM's orbital frame (the
         // reference point follows the CM) to this frame's components. They
         // act at the bodies' centres of mass.
@@ -810,7 +835,7 @@ impl TetherSystem {
         let reel_row = self.reel_jacobian(t, q, p, da_dq, da_dp);
         // Accelerations: divide by the node masses, or map through the
         // rigid bodies' mobility.
-        let f = self.reference.frame_at(t);
+        let f = self.frame(t);
         for i in 1..=n + 1 {
             let scale = Mat3::identity() / m.at(i);
             da_dq.left_multiply_row(i, &scale);
@@ -978,7 +1003,7 @@ impl TetherSystem {
     pub fn centre_of_mass(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> (Vec3, Vec3) {
         let n = self.segments();
         let m = self.masses(t, q, p);
-        let f = self.reference.frame_at(t);
+        let f = self.frame(t);
         let mut cq = Vec3::zeros();
         let mut cp = Vec3::zeros();
         for i in 1..=n + 1 {

@@ -17,6 +17,14 @@
 //! The local error estimate `h sum (b_i - bhat_i) k_i` is filtered through
 //! `(I - h g J)^{-1}` (Shampine's device) so that stiff, fast-decaying
 //! components do not force tiny steps.
+//!
+//! Reuse. Within one run of steps (until `reset_history`, which the caller
+//! issues at every communication point and whenever it changes the system),
+//! the Jacobian is kept while Newton converges fast (refactored only when
+//! the step size changes), and the last stage's acceleration, which is that
+//! of the new state, predicts the next step's first stage. Resetting at
+//! communication points keeps a run restored from a saved state bit-identical
+//! to the original.
 
 use super::{
     add_scaled, fit, Attempt, BorderedLu, BorderedMatrix, OneStepMethod, SecondOrderSystem,
@@ -72,7 +80,32 @@ pub struct Sdirk4 {
     tmp: Vec<Vec3>,
     /// Error-norm weights at the start of the step.
     weights: Vec<f64>,
+    /// What may be carried to the next attempt (module docs, "Reuse").
+    carry: Carry,
 }
+
+/// State carried between attempts until [`OneStepMethod::reset_history`]:
+/// the Jacobian while Newton converges fast, and the acceleration at the end
+/// of an accepted step (stiffly accurate: the last stage), as the next
+/// step's first predictor.
+#[derive(Clone, Debug, Default)]
+struct Carry {
+    /// `da_dq`, `da_dp` may be used for the next attempt (of `blocks`
+    /// blocks).
+    jacobian: bool,
+    blocks: usize,
+    /// Step size of the current factorisation (s).
+    factored_h: f64,
+    /// Largest Newton contraction of the last attempt.
+    theta_max: f64,
+    /// `tmp` holds the acceleration at the start of the next step.
+    start_acceleration: bool,
+}
+
+/// The Jacobian is kept for the next attempt when every stage's Newton
+/// iteration contracted at least this fast (Hairer and Wanner's RADAU5 uses
+/// 1e-3 with its more expensive factorisation).
+const THETA_REUSE: f64 = 0.02;
 
 impl Sdirk4 {
     fn fit_all(&mut self, n: usize) {
@@ -96,6 +129,15 @@ impl Sdirk4 {
         }
     }
 
+    /// The Newton matrix for step `h` from the current Jacobian, factored.
+    fn refactor(&mut self, h: f64) -> bool {
+        let hg = h * GAMMA;
+        self.newton
+            .set_identity_minus(hg, &self.da_dp, hg * hg, &self.da_dq);
+        self.carry.factored_h = h;
+        self.lu.factor(&self.newton).is_ok()
+    }
+
     /// Jacobian at `(t, q, p)` and the Newton matrix for step `h`.
     fn factor_at<S: SecondOrderSystem>(
         &mut self,
@@ -108,10 +150,8 @@ impl Sdirk4 {
     ) -> bool {
         sys.jacobian(t, q, p, &mut self.da_dq, &mut self.da_dp);
         stats.jacobians += 1;
-        let hg = h * GAMMA;
-        self.newton
-            .set_identity_minus(hg, &self.da_dp, hg * hg, &self.da_dq);
-        self.lu.factor(&self.newton).is_ok()
+        self.carry.blocks = q.len();
+        self.refactor(h)
     }
 
     /// Solve stage `i` by simplified Newton; on success `x`, `v` hold the
@@ -158,6 +198,7 @@ impl Sdirk4 {
                 }
                 if iter > 0 {
                     let theta = eta / eta_prev;
+                    self.carry.theta_max = self.carry.theta_max.max(theta);
                     if theta >= 0.9 {
                         break;
                     }
@@ -170,6 +211,7 @@ impl Sdirk4 {
             // Not converging: once per stage, take the Jacobian at the
             // current iterate (a slack segment may have become taut, or the
             // reverse), then give up and let the caller shrink the step.
+            self.carry.theta_max = f64::INFINITY;
             if refreshed {
                 return false;
             }
@@ -218,13 +260,26 @@ impl OneStepMethod for Sdirk4 {
         let n = q.len();
         self.fit_all(n);
         sys.error_weights(q, p, &mut self.weights);
-        if !self.factor_at(sys, t, h, q, p, stats) {
+        let keep = self.carry.jacobian && self.carry.blocks == n;
+        let factored = if !keep {
+            self.factor_at(sys, t, h, q, p, stats)
+        } else if h != self.carry.factored_h {
+            self.refactor(h)
+        } else {
+            true
+        };
+        self.carry.theta_max = 0.0;
+        if !factored {
+            self.carry.jacobian = false;
             stats.newton_failures += 1;
             return Attempt::NewtonFailed;
         }
         // Acceleration at the start, for the first stage's predictor.
-        sys.acceleration(t, q, p, &mut self.tmp);
-        stats.rhs_evaluations += 1;
+        if !self.carry.start_acceleration {
+            sys.acceleration(t, q, p, &mut self.tmp);
+            stats.rhs_evaluations += 1;
+        }
+        self.carry.start_acceleration = false;
         let hg = h * GAMMA;
         for i in 0..5 {
             self.xt.copy_from_slice(q);
@@ -270,15 +325,20 @@ impl OneStepMethod for Sdirk4 {
         }
         // The state at t + h is the last stage (stiffly accurate).
         let error = sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol;
+        self.carry.jacobian = self.carry.theta_max <= THETA_REUSE;
         if !error.is_finite() || error > 1.0 {
             return Attempt::Rejected { error };
         }
         q.copy_from_slice(&self.x);
         p.copy_from_slice(&self.v);
+        self.tmp.copy_from_slice(&self.stage_a[4]);
+        self.carry.start_acceleration = true;
         Attempt::Accepted { error }
     }
 
-    fn reset_history(&mut self) {}
+    fn reset_history(&mut self) {
+        self.carry = Carry::default();
+    }
 }
 
 #[cfg(test)]

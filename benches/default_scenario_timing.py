@@ -18,6 +18,7 @@ OUTPUTS = ["tension.A", "tension.B", "elongation", "libration.pitch", "libration
 
 
 def run(start_values, repeat):
+    """Best of `repeat` fmpy.simulate_fmu runs (unpacking included)."""
     best = float("inf")
     result = None
     for _ in range(repeat):
@@ -26,6 +27,43 @@ def run(start_values, repeat):
                                    start_values=start_values, output=OUTPUTS)
         best = min(best, time.perf_counter() - t0)
     return best, result
+
+
+def loop(repeat):
+    """Best of `repeat` in-process runs of the default scenario, one orbit:
+    fmpy's FMU2Slave from instantiate to the last doStep, with a getReal of
+    the five outputs after every 10 s step (the issue's measure: no
+    interpreter start-up, imports or unpacking)."""
+    import sys
+
+    sys.path.insert(0, str(FMU.parents[2] / "tests" / "python"))
+    import helpers
+    from fmpy.fmi2 import FMU2Slave
+
+    md = helpers.model_description()
+    variables = helpers.variables()
+    vrs = [variables[n].valueReference for n in OUTPUTS]
+    stop = md.defaultExperiment.stopTime and float(md.defaultExperiment.stopTime)
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(helpers.unzipdir()),
+                        modelIdentifier="Tether", instanceName="loop")
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        t = 0.0
+        while t < stop - 1e-9:
+            h = min(10.0, stop - t)
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+            fmu.getReal(vrs)
+        fmu.terminate()
+        fmu.freeInstance()
+        best = min(best, time.perf_counter() - t0)
+        fmu.freeLibrary()
+    return best, stop
 
 
 def main():
@@ -39,7 +77,10 @@ def main():
         ("implicit", 200, {"tether.segments": 200}),
         ("explicit", 200, {"solver.method": 2, "tether.segments": 200}),
     ]
-    print(f"{'method':<9} {'segments':>8} {'wall [s]':>10} {'x real time':>12} {'tension.B end [N]':>18}")
+    wall, stop = loop(max(args.repeat, 5))
+    print(f"default scenario, one orbit ({stop:.0f} s), FMU2Slave loop instantiate..last doStep: "
+          f"{wall * 1e3:.1f} ms (target <= 50 ms), {stop / wall:.0f}x real time")
+    print(f"{'method':<9} {'segments':>8} {'wall [s]':>10} {'x real time':>12} {'tension.B end [N]':>18}   (fmpy.simulate_fmu, unpacking included)")
     for method, n, sv in cases:
         if args.skip_slow and method == "explicit" and n == 200:
             continue

@@ -21,6 +21,8 @@ Runs (all sampled every 1 s from 0 to the horizon):
   one of a naive ECI code. The same runs with an analytic sparse Jacobian
   (jac=, same pattern) follow; they are faster, so they are the fairer
   baseline (--no-analytic-jac skips them).
+- context: the same ECI equations by DOP853 (explicit) at rtol 1e-6 and
+  1e-8, same atol (--no-explicit skips them).
 - FMU: Tether.fmu in-process through fmpy's FMU2Slave at solver.relTol 1e-6
   (its default) and 1e-8; the timed span is instantiate .. the last doStep,
   including the getReal of `elongation` after every 1 s step.
@@ -81,16 +83,6 @@ def run_scipy(p, t_grid, method, rtol, atol, **options):
         raise RuntimeError(f"{method} rtol {rtol:g} failed: {sol.message}")
     rec = {"wall": wall, "steps": cls.last.n_steps, "nfev": int(sol.nfev), "njev": int(sol.njev), "nlu": int(sol.nlu)}
     return rec, lm.outputs(sol.y, p)["elongation"]
-
-
-def best_of(repeat, fn):
-    walls, rec, hist = [], None, None
-    for _ in range(repeat):
-        rec, hist = fn()
-        walls.append(rec["wall"])
-    rec["wall"] = min(walls)
-    rec["walls"] = walls
-    return rec, hist
 
 
 # ---------------------------------------------------------------------------
@@ -218,6 +210,7 @@ def main():
     ap.add_argument("--t-end", type=float, default=None, help="horizon [s] (default 5000, 150 with --smoke)")
     ap.add_argument("--repeat", type=int, default=None, help="timed repeats, best kept (default 3, 1 with --smoke)")
     ap.add_argument("--no-analytic-jac", action="store_true", help="skip the BDF runs with the analytic sparse Jacobian")
+    ap.add_argument("--no-explicit", action="store_true", help="skip the DOP853 rtol 1e-6 / 1e-8 context runs")
     ap.add_argument("--no-ref-check", action="store_true", help="skip the rtol 1e-11 check of the reference")
     args = ap.parse_args()
     t_end = args.t_end if args.t_end is not None else (150.0 if args.smoke else 5000.0)
@@ -237,33 +230,45 @@ def main():
               f"energy {ivp['energy_diff_J']:.3g} J; elongation {ivp['rows']['elongation'][0]:.3g} m, tension.max {ivp['rows']['tension.max'][0]:.3g} N, "
               f"mass {ivp['rows']['mass.total'][0]:.6g} kg, cm.altitude diff {ivp['rows']['cm.altitude'][2]:.2e} m", flush=True)
 
-        runs = {}  # name -> (record, history)
+        ref_rec, ref = run_scipy(p, t_grid, "DOP853", REF_RTOL, atol_vector(p, *REF_ATOL))
+        print(f"  reference DOP853 rtol {REF_RTOL:g}: {ref_rec['wall']:.1f} s, {ref_rec['steps']} steps", flush=True)
+        peak = float(np.max(ref))
+        ref_info = {"method": "DOP853", "rtol": REF_RTOL, "atol_m": REF_ATOL[0], "atol_m_s": REF_ATOL[1], "peak_elongation_m": peak,
+                    "t_peak_s": float(t_grid[np.argmax(ref)]), **ref_rec}
+        if ref_check:
+            chk_rec, chk = run_scipy(p, t_grid, "DOP853", 1e-11, atol_vector(p, 1e-6, 1e-9))
+            ref_info["check_rtol_1e-11_error"] = float(np.max(np.abs(chk - ref)) / peak)
+            print(f"  reference check DOP853 rtol 1e-11: {chk_rec['wall']:.1f} s, error vs 1e-12 {ref_info['check_rtol_1e-11_error']:.1e}", flush=True)
+
+        sparsity = lm.jac_sparsity(p)
+        atol = atol_vector(p, *BDF_ATOL)
+        specs = []  # (name, callable returning (record, history))
         for tol in (1e-6, 1e-8):
-            name = f"FMU relTol {tol:g}"
-            runs[name] = best_of(repeat, lambda: fmu.run({**sv, "solver.relTol": tol}, t_end))
-            print(f"  {name}: {runs[name][0]['wall']:.3f} s", flush=True)
+            specs.append((f"FMU relTol {tol:g}", lambda tol=tol: fmu.run({**sv, "solver.relTol": tol}, t_end)))
+        for tol in (1e-6, 1e-8):
+            specs.append((f"BDF rtol {tol:g}, jac_sparsity", lambda tol=tol: run_scipy(p, t_grid, "BDF", tol, atol, jac_sparsity=sparsity)))
+            if not args.no_analytic_jac:
+                specs.append((f"BDF rtol {tol:g}, analytic jac", lambda tol=tol: run_scipy(p, t_grid, "BDF", tol, atol, jac=lm.make_jac(p))))
+        if not args.no_explicit:
+            # Context, not the baseline: scipy's explicit DOP853 at the
+            # same tolerances and atol. Its step is bounded by the fastest
+            # axial mode (PHYSICS.md section 3).
+            for tol in (1e-6, 1e-8):
+                specs.append((f"DOP853 rtol {tol:g} (context)", lambda tol=tol: run_scipy(p, t_grid, "DOP853", tol, atol)))
+
+        # Rounds: every run once per round, so that load from other work on
+        # the machine hits the FMU and the baselines alike; best of the rounds.
+        runs = {}  # name -> (record, history)
+        for k in range(repeat):
+            for name, fn in specs:
+                rec, hist = fn()
+                walls = runs[name][0]["walls"] + [rec["wall"]] if name in runs else [rec["wall"]]
+                rec["walls"] = walls
+                rec["wall"] = min(walls)
+                runs[name] = (rec, hist)
+                print(f"  round {k + 1}: {name}: {walls[-1]:.3f} s", flush=True)
     finally:
         fmu.close()
-
-    ref_rec, ref = run_scipy(p, t_grid, "DOP853", REF_RTOL, atol_vector(p, *REF_ATOL))
-    print(f"  reference DOP853 rtol {REF_RTOL:g}: {ref_rec['wall']:.1f} s, {ref_rec['steps']} steps", flush=True)
-    peak = float(np.max(ref))
-    ref_info = {"method": "DOP853", "rtol": REF_RTOL, "atol_m": REF_ATOL[0], "atol_m_s": REF_ATOL[1], "peak_elongation_m": peak,
-                "t_peak_s": float(t_grid[np.argmax(ref)]), **ref_rec}
-    if ref_check:
-        chk_rec, chk = run_scipy(p, t_grid, "DOP853", 1e-11, atol_vector(p, 1e-6, 1e-9))
-        ref_info["check_rtol_1e-11_error"] = float(np.max(np.abs(chk - ref)) / peak)
-        print(f"  reference check DOP853 rtol 1e-11: {chk_rec['wall']:.1f} s, error vs 1e-12 {ref_info['check_rtol_1e-11_error']:.1e}", flush=True)
-
-    sparsity = lm.jac_sparsity(p)
-    for tol in (1e-6, 1e-8):
-        name = f"BDF rtol {tol:g}, jac_sparsity"
-        runs[name] = best_of(repeat, lambda: run_scipy(p, t_grid, "BDF", tol, atol_vector(p, *BDF_ATOL), jac_sparsity=sparsity))
-        print(f"  {name}: {runs[name][0]['wall']:.2f} s", flush=True)
-        if not args.no_analytic_jac:
-            name = f"BDF rtol {tol:g}, analytic jac"
-            runs[name] = best_of(repeat, lambda: run_scipy(p, t_grid, "BDF", tol, atol_vector(p, *BDF_ATOL), jac=lm.make_jac(p)))
-            print(f"  {name}: {runs[name][0]['wall']:.2f} s", flush=True)
 
     fmu_default = runs["FMU relTol 1e-06"][0]["wall"]
     fmu_tight = runs["FMU relTol 1e-08"][0]["wall"]
@@ -273,18 +278,18 @@ def main():
         row = {"run": name, "wall_s": rec["wall"], "walls_s": rec["walls"], "steps": rec["steps"], "elongation_error": err,
                "peak_elongation_m": float(np.max(hist))}
         row.update({k: rec[k] for k in ("nfev", "njev", "nlu", "rejected") if k in rec})
-        if name.startswith("BDF"):
+        if not name.startswith("FMU"):
             row["ratio_vs_fmu_1e-6"] = rec["wall"] / fmu_default
             row["ratio_vs_fmu_1e-8"] = rec["wall"] / fmu_tight
         table.append(row)
 
     print()
-    print(f"{'run':<30} {'wall [s]':>9} {'steps':>7} {'nfev/njev/nlu':>17} {'elong. err':>10} {'/FMU 1e-6':>9} {'/FMU 1e-8':>9}")
+    print(f"{'run':<32} {'wall [s]':>9} {'steps':>7} {'nfev/njev/nlu':>17} {'elong. err':>10} {'/FMU 1e-6':>9} {'/FMU 1e-8':>9}")
     for row in table:
         fev = f"{row['nfev']}/{row['njev']}/{row['nlu']}" if "nfev" in row else f"rej {row['rejected']}"
         ratios = f"{row['ratio_vs_fmu_1e-6']:>9.0f} {row['ratio_vs_fmu_1e-8']:>9.0f}" if "ratio_vs_fmu_1e-6" in row else f"{'':>9} {'':>9}"
-        print(f"{row['run']:<30} {row['wall_s']:>9.3f} {row['steps']:>7} {fev:>17} {row['elongation_error']:>10.1e} {ratios}")
-    print(f"{'reference DOP853 rtol 1e-12':<30} {ref_rec['wall']:>9.3f} {ref_rec['steps']:>7} {ref_rec['nfev']:>17} {'0':>10}   "
+        print(f"{row['run']:<32} {row['wall_s']:>9.3f} {row['steps']:>7} {fev:>17} {row['elongation_error']:>10.1e} {ratios}")
+    print(f"{'reference DOP853 rtol 1e-12':<32} {ref_rec['wall']:>9.3f} {ref_rec['steps']:>7} {ref_rec['nfev']:>17} {'0':>10}   "
           f"peak elongation {peak:.4f} m at {ref_info['t_peak_s']:g} s")
     if "check_rtol_1e-11_error" in ref_info:
         print(f"reference rtol 1e-11 vs 1e-12: {ref_info['check_rtol_1e-11_error']:.1e} of the peak")

@@ -3,7 +3,7 @@ for both integrators over a range of tolerances, on three cases:
 
 - the default scenario (INTERFACE.md defaults, 20 segments), one orbit;
 - the same tether with 100 segments (stiffer: its fastest axial mode is
-  5x faster), 1000 s;
+  5x faster), started at 0.1 rad of pitch so that it librates, 1000 s;
 - the seed-002 Kevlar case (PHYSICS.md section 6), 5000 s.
 
 Each run drives the packaged FMU in-process through fmpy (instantiate to the
@@ -41,7 +41,7 @@ SEED002 = {
 }
 CASES = {
     "default, 20 segments, 1 orbit": ({}, 5431.0, 10.0),
-    "default, 100 segments, 1000 s": ({"tether.segments": 100}, 1000.0, 10.0),
+    "100 segments, pitch 0.1 rad, 1000 s": ({"tether.segments": 100, "init.pitch": 0.1}, 1000.0, 10.0),
     "seed-002 Kevlar, 5000 s": (SEED002, 5000.0, 1.0),
 }
 
@@ -133,6 +133,7 @@ def plot(results: dict, path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     fig, axes = plt.subplots(2, len(results), figsize=(5 * len(results), 8), squeeze=False)
     for col, (case, data) in enumerate(results.items()):
@@ -144,6 +145,7 @@ def plot(results: dict, path: Path) -> None:
                 for e in pts:
                     ax.annotate(f"{e['relTol']:.0e}", (e["wall"], max(e[key], 1e-16)), fontsize=7,
                                 textcoords="offset points", xytext=(3, 3))
+            ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
             ax.set_xlabel("wall time [s] (in-process fmpy run)")
             ax.set_ylabel(f"max {label} error / max {label}")
             ax.set_title(f"{case}: {label}", fontsize=10)

@@ -245,6 +245,10 @@ def main():
         specs = []  # (name, callable returning (record, history))
         for tol in (1e-6, 1e-8):
             specs.append((f"FMU relTol {tol:g}", lambda tol=tol: fmu.run({**sv, "solver.relTol": tol}, t_end)))
+        # The FMU's own explicit integrator at its default tolerance: twenty
+        # 10 km segments are not stiff (fastest mode 6.3 rad/s), which is
+        # where the README says to choose it.
+        specs.append(("FMU explicit relTol 1e-06", lambda: fmu.run({**sv, "solver.method": 2}, t_end)))
         for tol in (1e-6, 1e-8):
             specs.append((f"BDF rtol {tol:g}, jac_sparsity", lambda tol=tol: run_scipy(p, t_grid, "BDF", tol, atol, jac_sparsity=sparsity)))
             if not args.no_analytic_jac:

@@ -35,3 +35,6 @@ echo "Tether.fmu sha256 $first (identical after a rebuild)"
 
 step "pytest: the packaged FMU through fmpy"
 .venv/bin/python -m pytest -q tests/python
+
+step "benchmark smoke run (keeps the bench scripts working; asserts nothing about time)"
+benches/run-all.sh --smoke

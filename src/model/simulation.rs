@@ -17,7 +17,7 @@ use nalgebra::{Quaternion, UnitQuaternion};
 
 /// Tag and layout version of the saved simulation state; bump the number
 /// whenever `save` writes something different.
-const STATE_TAG: &[u8; 8] = b"TSIM0005";
+const STATE_TAG: &[u8; 8] = b"TSIM0006";
 
 /// Internal steps allowed in one communication step before giving up, so a
 /// hopeless case ends with an error instead of hanging the host.
@@ -179,7 +179,9 @@ impl Simulation {
     pub fn advance(&mut self, t_end: f64) -> Result<AdvanceReport, SolverFailure> {
         let mut report = AdvanceReport::default();
         let start_stats = self.stats;
-        self.reset_integrators();
+        // The explicit method's FSAL value is not part of the saved state;
+        // the implicit method's carry is (Sdirk4::carried).
+        self.dopri.reset_history();
         let mut steps_here = 0u64;
         let mut break_tries = 0u32;
         self.system.roundoff_floor = 64.0 * f64::EPSILON / self.rel_tol;
@@ -441,9 +443,7 @@ impl Simulation {
     }
 
     /// Forget what the integrators carry from step to step (FSAL values,
-    /// the implicit method's Jacobian): at every communication point, so
-    /// that a run restored from a saved state repeats the original bit for
-    /// bit, and whenever the system changes under them.
+    /// the implicit method's Jacobian) when the system changes under them.
     fn reset_integrators(&mut self) {
         self.dopri.reset_history();
         self.sdirk.reset_history();
@@ -652,6 +652,7 @@ impl Simulation {
         }
         w.vec3s(&self.q);
         w.vec3s(&self.p);
+        w.f64s(&self.sdirk.carried());
     }
 
     /// Restore a state written by [`Simulation::save`].
@@ -727,6 +728,7 @@ impl Simulation {
         }
         let q = r.vec3s()?;
         let p = r.vec3s()?;
+        let carried = r.f64s()?;
         r.finish()?;
         let n = seg_len.len();
         let blocks = n + 2 + reel.iter().count() + bodies.len();
@@ -796,6 +798,7 @@ impl Simulation {
                 body.reference = reference;
             }
         }
+        sim.sdirk.restore_carried(&carried, q.len())?;
         sim.t = t;
         sim.q = q;
         sim.p = p;

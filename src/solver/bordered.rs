@@ -145,6 +145,50 @@ impl BorderedMatrix {
         }
     }
 
+    /// Every entry, for a saved state: the chain's lower, diagonal and upper
+    /// blocks, then `B`, `C` and `D`, each block column-major.
+    pub fn to_flat(&self) -> Vec<f64> {
+        let c = &self.chain;
+        [
+            &c.lower,
+            &c.diag,
+            &c.upper,
+            &self.col,
+            &self.row,
+            &self.corner,
+        ]
+        .into_iter()
+        .flat_map(|blocks| blocks.iter().flat_map(|b| b.iter().copied()))
+        .collect()
+    }
+
+    /// The matrix of `n_chain + n_extra` blocks written by [`Self::to_flat`];
+    /// `None` when `data` has the wrong length.
+    pub fn from_flat(n_chain: usize, n_extra: usize, data: &[f64]) -> Option<Self> {
+        let sizes = [
+            n_chain,
+            n_chain,
+            n_chain,
+            n_chain * n_extra,
+            n_chain * n_extra,
+            n_extra * n_extra,
+        ];
+        if data.len() != 9 * sizes.iter().sum::<usize>() {
+            return None;
+        }
+        let mut blocks = data.chunks_exact(9).map(Mat3::from_column_slice);
+        let mut take = |k: usize| -> Vec<Mat3> { blocks.by_ref().take(k).collect() };
+        let (lower, diag, upper) = (take(sizes[0]), take(sizes[1]), take(sizes[2]));
+        let (col, row, corner) = (take(sizes[3]), take(sizes[4]), take(sizes[5]));
+        Some(BorderedMatrix {
+            chain: BlockTridiagonal { lower, diag, upper },
+            n_extra,
+            col,
+            row,
+            corner,
+        })
+    }
+
     /// `out = self * x`.
     pub fn mul_vec(&self, x: &[Vec3], out: &mut [Vec3]) {
         let n = self.n_chain();

@@ -18,13 +18,13 @@
 //! `(I - h g J)^{-1}` (Shampine's device) so that stiff, fast-decaying
 //! components do not force tiny steps.
 //!
-//! Reuse. Within one run of steps (until `reset_history`, which the caller
-//! issues at every communication point and whenever it changes the system),
-//! the Jacobian is kept while Newton converges fast (refactored only when
-//! the step size changes), and the last stage's acceleration, which is that
-//! of the new state, predicts the next step's first stage. Resetting at
-//! communication points keeps a run restored from a saved state bit-identical
-//! to the original.
+//! Reuse. Until `reset_history` (which the caller issues whenever it changes
+//! the system under the integrator), the Jacobian is kept while Newton
+//! converges fast (refactored only when the step size changes), and the last
+//! stage's acceleration, which is that of the new state, predicts the next
+//! step's first stage. [`Sdirk4::carried`] and [`Sdirk4::restore_carried`]
+//! put both in a saved state, so that a restored run repeats the original
+//! bit for bit.
 
 use super::{
     add_scaled, fit, Attempt, BorderedLu, BorderedMatrix, OneStepMethod, SecondOrderSystem,
@@ -240,6 +240,83 @@ impl Sdirk4 {
             self.acc[k] = (self.z[k] - self.vt[k] * hg) / (hg * hg);
         }
         true
+    }
+}
+
+impl Sdirk4 {
+    /// What this integrator carries to its next step, as numbers for a
+    /// saved state (empty when nothing is carried).
+    pub fn carried(&self) -> Vec<f64> {
+        let c = &self.carry;
+        if !c.jacobian && !c.start_acceleration {
+            return Vec::new();
+        }
+        let mut v = vec![
+            f64::from(u8::from(c.jacobian)),
+            f64::from(u8::from(c.start_acceleration)),
+            c.blocks as f64,
+            c.factored_h,
+            c.theta_max,
+            self.da_dq.n_chain() as f64,
+            self.da_dq.n_extra() as f64,
+        ];
+        if c.start_acceleration {
+            v.extend(self.tmp.iter().flat_map(|x| x.iter().copied()));
+        }
+        if c.jacobian {
+            v.extend(self.da_dq.to_flat());
+            v.extend(self.da_dp.to_flat());
+        }
+        v
+    }
+
+    /// Restore what [`Self::carried`] wrote, for a state of `blocks` blocks.
+    /// Anything inconsistent is an error (the bytes come from the host).
+    pub fn restore_carried(&mut self, data: &[f64], blocks: usize) -> Result<(), String> {
+        self.carry = Carry::default();
+        if data.is_empty() {
+            return Ok(());
+        }
+        let bad = || "saved integrator state is inconsistent".to_string();
+        if data.len() < 7 || !data.iter().all(|x| x.is_finite()) {
+            return Err(bad());
+        }
+        let (jacobian, start) = (data[0] == 1.0, data[1] == 1.0);
+        let (n_chain, n_extra) = (data[5] as usize, data[6] as usize);
+        if data[2] as usize != blocks || n_chain + n_extra != blocks || data[3] <= 0.0 {
+            return Err(bad());
+        }
+        let mut rest = &data[7..];
+        self.fit_all(blocks);
+        if start {
+            let (acc, tail) = rest.split_at_checked(3 * blocks).ok_or_else(bad)?;
+            for (t, a) in self.tmp.iter_mut().zip(acc.chunks_exact(3)) {
+                *t = Vec3::new(a[0], a[1], a[2]);
+            }
+            rest = tail;
+        }
+        if jacobian {
+            let half = rest.len() / 2;
+            self.da_dq =
+                BorderedMatrix::from_flat(n_chain, n_extra, &rest[..half]).ok_or_else(bad)?;
+            self.da_dp =
+                BorderedMatrix::from_flat(n_chain, n_extra, &rest[half..]).ok_or_else(bad)?;
+            rest = &[];
+        }
+        if !rest.is_empty() {
+            return Err(bad());
+        }
+        self.carry = Carry {
+            jacobian,
+            blocks,
+            factored_h: data[3],
+            theta_max: data[4],
+            start_acceleration: start,
+        };
+        if jacobian && !self.refactor(data[3]) {
+            self.carry.jacobian = false;
+        }
+        Ok(())
     }
 }
 

@@ -547,20 +547,21 @@ impl SecondOrderSystem for TetherSystem {
         let n = self.segments();
         let blocks = eq.len();
         let mut sum = 0.0;
-        for b in 0..blocks {
-            let (wq, wp) = (w[2 * b], w[2 * b + 1]);
-            sum += eq[b].norm_squared() * (wq * wq) + ep[b].norm_squared() * (wp * wp);
+        let (block_w, segment_w) = w.split_at(2 * blocks);
+        for ((wb, e), f) in block_w.chunks_exact(2).zip(eq).zip(ep) {
+            sum += e.norm_squared() * (wb[0] * wb[0]) + f.norm_squared() * (wb[1] * wb[1]);
         }
-        let segments = &w[2 * blocks..];
-        for s in 0..n {
-            let ws = &segments[6 * s..6 * s + 6];
+        let pairs = eq[1..]
+            .iter()
+            .zip(&eq[2..])
+            .zip(ep[1..].iter().zip(&ep[2..]));
+        for (ws, ((ei, ej), (fi, fj))) in segment_w.chunks_exact(6).zip(pairs).take(n) {
             let u = Vec3::new(ws[0], ws[1], ws[2]);
-            let (i, j) = (s + 1, s + 2);
-            let de = eq[j] - eq[i];
+            let de = ej - ei;
             let de_axial = u.dot(&de);
             sum += (de_axial * ws[3]).powi(2);
             sum += (de - u * de_axial).norm_squared() * (ws[4] * ws[4]);
-            sum += (ep[j] - ep[i]).norm_squared() * (ws[5] * ws[5]);
+            sum += (fj - fi).norm_squared() * (ws[5] * ws[5]);
         }
         let prescribed = if self.a_prescribed { 2 } else { 0 };
         let count = 6 * (blocks - prescribed) + 6 * n;

@@ -134,17 +134,27 @@ impl BlockThomas {
     /// for `C = 1`, a block column of a matrix for `C = 3`).
     pub fn solve_blocks<const C: usize>(&self, rhs: &mut [SMatrix<f64, 3, C>]) {
         let n = self.pivot_inv.len();
-        for i in 1..n {
-            let prev = rhs[i - 1];
-            rhs[i] -= self.multiplier[i] * prev;
-        }
         if n == 0 {
             return;
         }
-        rhs[n - 1] = self.pivot_inv[n - 1] * rhs[n - 1];
-        for i in (0..n - 1).rev() {
-            let next = rhs[i + 1];
-            rhs[i] = self.pivot_inv[i] * (rhs[i] - self.upper[i] * next);
+        let rhs = &mut rhs[..n];
+        // Forward elimination, then back substitution, each with the
+        // previous result carried in a local (no bounds checks).
+        let mut prev = rhs[0];
+        for (r, w) in rhs[1..].iter_mut().zip(&self.multiplier[1..]) {
+            *r -= w * prev;
+            prev = *r;
+        }
+        let mut next = self.pivot_inv[n - 1] * rhs[n - 1];
+        rhs[n - 1] = next;
+        let back = rhs[..n - 1]
+            .iter_mut()
+            .zip(&self.pivot_inv[..n - 1])
+            .zip(&self.upper[..n - 1])
+            .rev();
+        for ((r, inv), up) in back {
+            *r = inv * (*r - up * next);
+            next = *r;
         }
     }
 }

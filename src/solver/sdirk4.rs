@@ -167,27 +167,38 @@ impl Sdirk4 {
         stats: &mut SolverStats,
     ) -> bool {
         let hg = h * GAMMA;
+        let hg2 = hg * hg;
         let mut refreshed = false;
         'restart: loop {
             let mut eta_prev = f64::INFINITY;
             for iter in 0..NEWTON_MAX_ITER {
-                for k in 0..n {
-                    self.x[k] = self.xt[k] + self.z[k];
-                    self.v[k] = self.z[k] / hg;
+                // Iterators rather than indices: no bounds checks in the
+                // loops every Newton iteration runs.
+                let (x, v) = (&mut self.x[..n], &mut self.v[..n]);
+                for (((x, v), xt), z) in x.iter_mut().zip(v.iter_mut()).zip(&self.xt).zip(&self.z) {
+                    *x = xt + z;
+                    *v = z / hg;
                 }
                 sys.acceleration(t_stage, &self.x, &self.v, &mut self.acc);
                 stats.rhs_evaluations += 1;
                 stats.newton_iterations += 1;
-                for k in 0..n {
-                    self.dx[k] = self.vt[k] * hg + self.acc[k] * (hg * hg) - self.z[k];
+                let mut finite = true;
+                for (((d, vt), a), z) in self.dx[..n]
+                    .iter_mut()
+                    .zip(&self.vt)
+                    .zip(&self.acc)
+                    .zip(&self.z)
+                {
+                    *d = vt * hg + a * hg2 - z;
+                    finite &= d.iter().all(|c| c.is_finite());
                 }
-                if !self.dx.iter().all(|d| d.iter().all(|c| c.is_finite())) {
+                if !finite {
                     break;
                 }
                 self.lu.solve(&mut self.dx);
-                for k in 0..n {
-                    self.z[k] += self.dx[k];
-                    self.dv[k] = self.dx[k] / hg;
+                for ((z, dv), d) in self.z[..n].iter_mut().zip(self.dv.iter_mut()).zip(&self.dx) {
+                    *z += d;
+                    *dv = d / hg;
                 }
                 let eta = sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol;
                 if !eta.is_finite() {

@@ -37,7 +37,7 @@ pub const VALIDATION: &[(&str, &str, &str, &str)] = &[
     ("13 with rigid bodies at both ends (full tensors, offsets, rates)", "energy constant (rotational and gravity-gradient terms included)", "1e-5 of the exchanged 8e3 J", "0.009 J (round-off of the 3e12 J total)"),
     ("tension-mode reel, first 10 ms", "reel.speed = (T_A - T_cmd) dt / m_r", "2e-3", "2.7e-4"),
     ("tension-mode reel, brake at 0.7 and 1.3 T_gg", "pays out / reels in", "sign", "+4.7 km / -2.3 km in 600 s"),
-    ("Rupp-type deployment 100 m to 20 km, 2 orbits", "within 4 deg of the vertical, below 0.1 m/s (SEDS-2: 4 deg, 0.02 m/s)", "4 deg, 0.1 m/s", "-2.05 deg, 0.003 m/s, L = 20007.6 m"),
+    ("Rupp-type deployment 100 m to 20 km, 2 orbits", "within 4 deg of the vertical, below 0.1 m/s (SEDS-2: 4 deg, 0.02 m/s)", "4 deg, 0.1 m/s", "-2.06 deg, 0.017 m/s, L = 20008.0 m"),
 ];
 
 /// The validation table as Markdown (README).

@@ -163,13 +163,7 @@ impl BlockThomas {
 mod tests {
     use super::*;
 
-    /// A reproducible pseudo-random number in [-1, 1).
-    fn lcg(state: &mut u64) -> f64 {
-        *state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((*state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
+    use crate::solver::test_support::lcg;
 
     #[test]
     fn block_thomas_solves_a_diagonally_dominant_system() {

@@ -332,13 +332,7 @@ impl BorderedLu {
 mod tests {
     use super::*;
 
-    /// A reproducible pseudo-random number in [-1, 1).
-    fn lcg(state: &mut u64) -> f64 {
-        *state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((*state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
+    use crate::solver::test_support::lcg;
 
     fn random_block(s: &mut u64, scale: f64) -> Mat3 {
         Mat3::from_fn(|_, _| lcg(s) * scale)

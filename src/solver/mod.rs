@@ -161,3 +161,15 @@ pub(crate) fn add_scaled(out: &mut [Vec3], s: f64, y: &[Vec3]) {
 pub(crate) fn fit(v: &mut Vec<Vec3>, n: usize) {
     v.resize(n, Vec3::zeros());
 }
+
+/// Test support shared by the solver's unit tests.
+#[cfg(test)]
+pub(crate) mod test_support {
+    /// A reproducible pseudo-random number in [-1, 1) (a 64-bit LCG).
+    pub fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+}

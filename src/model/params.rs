@@ -136,6 +136,11 @@ impl BodyParams {
     /// Physical-inertia check: positive definite, and each principal
     /// moment at most the sum of the other two (a real mass distribution).
     fn check(&self, end: &str) -> Option<String> {
+        if !self.inertia.iter().all(|x| x.is_finite()) {
+            // Already reported by the range check; an eigen-decomposition of
+            // non-finite entries would not converge.
+            return None;
+        }
         let m = self.inertia_matrix();
         let mut eig: Vec<f64> = m.symmetric_eigenvalues().iter().copied().collect();
         eig.sort_by(f64::total_cmp);
@@ -700,6 +705,10 @@ mod tests {
         p.end_b_body.inertia = [100.0, 100.0, 100.0, 150.0, 0.0, 0.0];
         let msg = p.validate().unwrap_err();
         assert!(msg.contains("not positive definite"), "{msg}");
+        p.end_b_body.inertia = [f64::NAN, 100.0, 100.0, 0.0, 0.0, f64::INFINITY];
+        let msg = p.validate().unwrap_err();
+        assert!(msg.contains("endB.inertia.xx = NaN"), "{msg}");
+        p.end_b_body.inertia = [100.0, 100.0, 300.0, 0.0, 0.0, 0.0];
         p.end_b_body.rigid = false;
         p.validate().expect("ignored for a point mass");
         p.end_a_body.rigid = true;

@@ -315,9 +315,24 @@ def test_corrupted_serialized_state_is_an_error(serialized, kind):
 # --------------------------------------------------------------------------
 
 
-def test_two_instances_in_two_threads_match_sequential():
+def test_eight_instances_in_eight_threads_match_sequential():
+    """Eight instances with different configurations (point and rigid ends,
+    rate and tension reels, both integrators) run at once in eight threads
+    (ctypes releases the GIL in every FMI call, so they really overlap) and
+    give bit-identical results to the same runs one after another:
+    instances share nothing mutable."""
     outs = _outputs()
-    params = [{**RUN, "init.pitch": 0.05}, {**RUN, "init.pitch": -0.08, "endB.mass": 700.0}]
+    params = [
+        {**RUN, "init.pitch": 0.05},
+        {**RUN, "init.pitch": -0.08, "endB.mass": 700.0},
+        {**RUN, "solver.method": 2, "init.roll": 0.03},
+        {**RUN, "endB.rigid": True, "endB.attachment.x": -0.75, "endB.initialRate.z": 0.01},
+        {**RUN, "reel.mode": 2, "reel.tensionCommand": 35.0},
+        {**RUN, "reel.rate": 2.0},
+        {**RUN, "endA.rigid": True, "endA.attachment.x": 10.0, "tether.kappa": 0.5},
+        {**RUN, "tether.segments": 40, "atmosphere.model": 2, "endB.dragArea": 1.0},
+    ]
+    n = len(params)
 
     def job(slave, sv, out, i):
         try:
@@ -326,16 +341,16 @@ def test_two_instances_in_two_threads_match_sequential():
         except BaseException as exc:  # reported in the main thread
             out[i] = exc
 
-    sequential = [None, None]
+    sequential = [None] * n
     for i, sv in enumerate(params):
         with Slave(instance_name=f"seq{i}") as s:
             job(s, sv, sequential, i)
     # FMU2Slave construction changes the working directory while loading the
     # library, so the instances are created here and run in the threads.
-    slaves = [Slave(instance_name=f"thr{i}") for i in range(2)]
-    threaded = [None, None]
+    slaves = [Slave(instance_name=f"thr{i}") for i in range(n)]
+    threaded = [None] * n
     try:
-        threads = [threading.Thread(target=job, args=(slaves[i], params[i], threaded, i)) for i in range(2)]
+        threads = [threading.Thread(target=job, args=(slaves[i], params[i], threaded, i)) for i in range(n)]
         for th in threads:
             th.start()
         for th in threads:
@@ -343,8 +358,8 @@ def test_two_instances_in_two_threads_match_sequential():
     finally:
         for s in slaves:
             s.free()
-    for i in range(2):
+    for i in range(n):
         assert not isinstance(sequential[i], BaseException), sequential[i]
         assert not isinstance(threaded[i], BaseException), threaded[i]
         assert sequential[i].tobytes() == threaded[i].tobytes(), f"instance {i}: threaded run differs"
-    assert sequential[0].tobytes() != sequential[1].tobytes()  # the two runs are different
+    assert len({r.tobytes() for r in sequential}) == n  # the runs are all different

@@ -30,40 +30,18 @@ def run(start_values, repeat):
 
 
 def loop(repeat):
-    """Best of `repeat` in-process runs of the default scenario, one orbit:
-    fmpy's FMU2Slave from instantiate to the last doStep, with a getReal of
-    the five outputs after every 10 s step (the issue's measure: no
-    interpreter start-up, imports or unpacking)."""
+    """Best of `repeat` in-process runs of the default scenario, one orbit
+    (benches/fmu_loop.py: the issue's measure, with a getReal of the five
+    outputs after every 10 s step)."""
     import sys
 
-    sys.path.insert(0, str(FMU.parents[2] / "tests" / "python"))
-    import helpers
-    from fmpy.fmi2 import FMU2Slave
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+    import fmu_loop
 
-    md = helpers.model_description()
-    variables = helpers.variables()
-    vrs = [variables[n].valueReference for n in OUTPUTS]
-    stop = md.defaultExperiment.stopTime and float(md.defaultExperiment.stopTime)
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(helpers.unzipdir()),
-                        modelIdentifier="Tether", instanceName="loop")
-        fmu.instantiate()
-        fmu.setupExperiment(startTime=0.0)
-        fmu.enterInitializationMode()
-        fmu.exitInitializationMode()
-        t = 0.0
-        while t < stop - 1e-9:
-            h = min(10.0, stop - t)
-            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-            t += h
-            fmu.getReal(vrs)
-        fmu.terminate()
-        fmu.freeInstance()
-        best = min(best, time.perf_counter() - t0)
-        fmu.freeLibrary()
-    return best, stop
+    md = fmu_loop.helpers.model_description()
+    stop = float(md.defaultExperiment.stopTime)
+    wall, _, _ = fmu_loop.best_of(repeat, {}, stop, 10.0, OUTPUTS)
+    return wall, stop
 
 
 def main():

@@ -5,8 +5,8 @@ peak memory of each run.
 
 Each case runs in its own Python process, so that its peak resident set
 (getrusage of the child) is its own: FMU, fmpy and interpreter together.
-The time is measured inside that process from instantiate to the last
-doStep (imports and unpacking excluded).
+The time is measured inside that process by benches/fmu_loop.py, from
+instantiate to the last doStep (imports and unpacking excluded).
 
     .venv/bin/python benches/scaling.py [--smoke]
 
@@ -28,38 +28,18 @@ REPO = Path(__file__).resolve().parents[1]
 RESULTS = REPO / "target" / "results"
 
 CHILD = r"""
-import sys, time, json
-sys.path.insert(0, {tests!r})
-import helpers
-from fmpy.fmi2 import FMU2Slave
+import sys, json
+sys.path.insert(0, {benches!r})
+import fmu_loop
 segments, stop = int(sys.argv[1]), float(sys.argv[2])
-md = helpers.model_description()
-v = helpers.variables()
-vrs = [v[n].valueReference for n in ("tension.A", "tension.B", "elongation")]
-t0 = time.perf_counter()
-fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(helpers.unzipdir()), modelIdentifier="Tether", instanceName="s")
-fmu.instantiate()
-fmu.setupExperiment(startTime=0.0)
-fmu.setInteger([v["tether.segments"].valueReference], [segments])
-fmu.enterInitializationMode()
-fmu.exitInitializationMode()
-t = 0.0
-while t < stop - 1e-9:
-    h = min(10.0, stop - t)
-    fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-    t += h
-    out = fmu.getReal(vrs)
-steps = fmu.getInteger([v["solver.steps"].valueReference])[0]
-wall = time.perf_counter() - t0
-fmu.terminate()
-fmu.freeInstance()
-print(json.dumps({{"wall": wall, "steps": steps, "tension_b": out[1]}}))
+wall, rows, steps = fmu_loop.run({{"tether.segments": segments}}, stop, 10.0,
+                                 ["tension.A", "tension.B", "elongation"])
+print(json.dumps({{"wall": wall, "steps": steps, "tension_b": rows[-1][1]}}))
 """
-
 
 def run_case(segments: int, stop: float) -> dict:
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    code = CHILD.format(tests=str(REPO / "tests" / "python"))
+    code = CHILD.format(benches=str(REPO / "benches"))
     proc = subprocess.run([sys.executable, "-c", code, str(segments), str(stop)],
                           capture_output=True, text=True, check=True)
     after = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss

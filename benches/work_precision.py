@@ -22,14 +22,14 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "tests" / "python"))
-import helpers  # noqa: E402
+sys.path.insert(0, str(REPO / "benches"))
+import fmu_loop  # noqa: E402
+from fmu_loop import helpers  # noqa: E402
 
 RESULTS = REPO / "target" / "results"
 OUTPUTS = ["tension.A", "tension.B", "elongation"]
@@ -47,45 +47,9 @@ CASES = {
 
 
 def run(start_values: dict, stop: float, dt: float, repeat: int):
-    """One in-process fmpy run: (best wall time, outputs array, internal
-    steps)."""
-    from fmpy.fmi2 import FMU2Slave
-
-    md = helpers.model_description()
-    variables = helpers.variables()
-    vrs = [variables[n].valueReference for n in OUTPUTS]
-    steps_vr = [variables["solver.steps"].valueReference]
-    best, rows = float("inf"), None
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(helpers.unzipdir()),
-                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName="wp")
-        fmu.instantiate()
-        fmu.setupExperiment(startTime=0.0)
-        for name, value in start_values.items():
-            v = variables[name]
-            if v.type == "Real":
-                fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Boolean":
-                fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                fmu.setInteger([v.valueReference], [int(value)])
-        fmu.enterInitializationMode()
-        fmu.exitInitializationMode()
-        out = []
-        t = 0.0
-        while t < stop - 1e-9:
-            h = min(dt, stop - t)
-            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-            t += h
-            out.append(fmu.getReal(vrs))
-        steps = fmu.getInteger(steps_vr)[0]
-        fmu.terminate()
-        fmu.freeInstance()
-        best = min(best, time.perf_counter() - t0)
-        fmu.freeLibrary()
-        rows = np.array(out)
-    return best, rows, steps
+    """The best of `repeat` in-process runs (benches/fmu_loop.py): wall
+    time, outputs array, internal steps."""
+    return fmu_loop.best_of(repeat, start_values, stop, dt, OUTPUTS)
 
 
 def errors(rows: np.ndarray, ref: np.ndarray) -> tuple[float, float]:

@@ -58,11 +58,6 @@ pub struct RigidBody {
     pub torque: Vec3,
 }
 
-/// `[v]x`, the cross-product matrix: `[v]x w = v x w`.
-pub fn skew(v: &Vec3) -> Mat3 {
-    v.cross_matrix()
-}
-
 /// Coefficients `a = (1 - cos t) / t^2`, `b = (t - sin t) / t^3` of the
 /// right Jacobian and `a'(t) / t`, `b'(t) / t`, for `t = |phi|`; series
 /// below 1e-2 rad, where the closed forms lose digits.
@@ -89,7 +84,7 @@ fn coefficients(theta: f64) -> [f64; 4] {
 /// `R = R_ref exp([phi]x)`.
 pub fn right_jacobian(phi: &Vec3) -> Mat3 {
     let [a, b, _, _] = coefficients(phi.norm());
-    let k = skew(phi);
+    let k = phi.cross_matrix();
     Mat3::identity() - k * a + k * k * b
 }
 
@@ -102,7 +97,7 @@ pub fn right_jacobian_inverse(phi: &Vec3) -> Mat3 {
     } else {
         1.0 / (theta * theta) - 1.0 / (2.0 * theta * (0.5 * theta).tan())
     };
-    let k = skew(phi);
+    let k = phi.cross_matrix();
     Mat3::identity() + k * 0.5 + k * k * c
 }
 
@@ -180,8 +175,15 @@ pub struct Response {
     pub attachment: Vec3,
     /// Absolute angular acceleration, body axes (rad/s^2).
     pub omega_dot: Vec3,
-    /// `I_eff^-1` of the combined body (1/(kg m^2)).
-    pub inertia_eff_inv: Mat3,
+}
+
+/// The inverse of the inertia of the body and its node's lumped mass about
+/// their common centre, `I + m_b m_t / (m_b + m_t) (|d|^2 1 - d d^T)`
+/// (1/(kg m^2)); `None` if singular.
+pub fn combined_inertia_inverse(body: &RigidBody, body_mass: f64, node_mass: f64) -> Option<Mat3> {
+    let d = body.attachment;
+    let mu = body_mass * node_mass / (body_mass + node_mass);
+    (body.inertia + (Mat3::identity() * d.norm_squared() - d * d.transpose()) * mu).try_inverse()
 }
 
 /// Solve the coupled translation and rotation of the body (module docs).
@@ -189,14 +191,12 @@ pub fn respond(body: &RigidBody, k: &Kinematics, loads: &Loads) -> Option<Respon
     let d = body.attachment;
     let (mb, mt) = (loads.body_mass, loads.node_mass);
     let total = mb + mt;
-    let mu = mb * mt / total;
     let w = k.omega;
     let rt = k.rot.transpose();
     let f_t = rt * loads.at_attachment;
     let f_c = rt * loads.at_centre;
     let centripetal = w.cross(&w.cross(&d));
-    let inertia_eff = body.inertia + (Mat3::identity() * d.norm_squared() - d * d.transpose()) * mu;
-    let inertia_eff_inv = inertia_eff.try_inverse()?;
+    let inertia_eff_inv = combined_inertia_inverse(body, mb, mt)?;
     let lever = f_t * (mb / total) - (f_c + centripetal * mb) * (mt / total);
     let rhs = -w.cross(&(body.inertia * w)) + d.cross(&lever) + loads.torque;
     let omega_dot = inertia_eff_inv * rhs;
@@ -204,7 +204,6 @@ pub fn respond(body: &RigidBody, k: &Kinematics, loads: &Loads) -> Option<Respon
     Some(Response {
         attachment: k.rot * a_body,
         omega_dot,
-        inertia_eff_inv,
     })
 }
 
@@ -232,8 +231,8 @@ pub fn gravity_gradient_torque(body: &RigidBody, mu: f64, r: f64, radial: &Vec3)
 
 /// `d tau_gg / d theta` (N m/rad) for a small body rotation `theta`.
 pub fn gravity_gradient_stiffness(body: &RigidBody, mu: f64, r: f64, radial: &Vec3) -> Mat3 {
-    let u = skew(radial);
-    (u * body.inertia - skew(&(body.inertia * radial))) * u * (3.0 * mu / r.powi(3))
+    let u = radial.cross_matrix();
+    (u * body.inertia - (body.inertia * radial).cross_matrix()) * u * (3.0 * mu / r.powi(3))
 }
 
 /// The force (N, frame components) of a central field on the body's

@@ -701,17 +701,26 @@ impl TetherSystem {
             external += sums.total();
         }
         // Accelerations in the non-rotating frame of the reference point,
-        // and the mass-weighted mean gravity difference.
+        // and the mass-weighted mean gravity difference. `a` holds forces
+        // (N) until here; rigid ends turn theirs into accelerations first.
         let mut mean = external;
+        let mut rigid_node = [None; 2];
+        for (slot, (end, centre_force)) in [(End::A, at_centre[0]), (End::B, at_centre[1])]
+            .into_iter()
+            .enumerate()
+        {
+            if let Some(gravity) = self.rigid_response(end, &f, q, p, a, m, &centre_force) {
+                mean += gravity;
+                rigid_node[slot] = Some(self.node_of(end));
+            }
+        }
         for i in 1..=n + 1 {
+            if rigid_node.contains(&Some(i)) {
+                continue;
+            }
             let g = self.gravity_difference(&f, &q[0], &q[i]);
             mean += g * m.at(i);
             a[i] = a[i] / m.at(i) + g;
-        }
-        for (end, centre_force) in [(End::A, at_centre[0]), (End::B, at_centre[1])] {
-            if let Some(g_shift) = self.rigid_response(end, &f, q, p, a, m, &centre_force) {
-                mean += g_shift;
-            }
         }
         let x = self.extras();
         if let (Some(reel), Some(r)) = (self.tension_reel, x.reel) {
@@ -739,13 +748,13 @@ impl TetherSystem {
         }
     }
 
-    /// Replace the point-mass acceleration of the rigid body's node at `end`
-    /// (in `a`, with its node's gravity already added) by the rigid-body
-    /// response, and set its attitude acceleration. `centre_force` (N) is
-    /// the part of the node's force that acts at the centre of mass. Returns
-    /// the change of the node's term in the sum of gravity forces (the
-    /// body's mass sits at its centre, not at the node, and its inertia adds
-    /// the gravity-gradient force); `None` for a point mass.
+    /// Replace the force on the rigid body's node at `end` (in `a`, N) by
+    /// the rigid-body response (its acceleration), and set its attitude
+    /// acceleration. `centre_force` (N) is the part of the node's force that
+    /// acts at the centre of mass. Returns the gravity forces on body and
+    /// node for the reference point's mean (the body's mass sits at its
+    /// centre, and its inertia adds the gravity-gradient force); `None` for a
+    /// point mass.
     #[allow(clippy::too_many_arguments)]
     fn rigid_response(
         &self,
@@ -764,8 +773,7 @@ impl TetherSystem {
         let g_node = self.gravity_difference(f, &q[0], &q[i]);
         let centre = q[i] - kin.rot * body.attachment;
         let g_centre = self.gravity_difference(f, &q[0], &centre);
-        // a[i] holds F/m + g_node with F all forces on the node.
-        let force = (a[i] - g_node) * m.at(i);
+        let force = a[i];
         let mut torque = body.torque;
         let mut inertia_force = Vec3::zeros();
         if let Gravity::Central { mu, .. } = self.gravity {
@@ -786,6 +794,7 @@ impl TetherSystem {
             a[k] = Vec3::repeat(f64::NAN);
             return Some(Vec3::zeros());
         };
+        let gravity = g_node * node_mass + g_centre * body_mass + inertia_force;
         a[i] = resp.attachment;
         a[k] = rigid_body::phi_acceleration(
             &kin,
@@ -795,7 +804,7 @@ impl TetherSystem {
             &f.omega_vec(),
             &Vec3::new(0.0, 0.0, f.omega_dot),
         );
-        Some((g_centre - g_node) * body_mass + inertia_force)
+        Some(gravity)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -834,24 +843,17 @@ impl TetherSystem {
             *da_dp.block_mut(2, 1) += f;
         }
         let reel_row = self.reel_jacobian(t, q, p, da_dq, da_dp);
-        // Accelerations: divide by the node masses, or map through the
-        // rigid bodies' mobility.
+        // Accelerations: divide by the node masses (the reel's by its
+        // inertia), or map through the rigid bodies' mobility.
         let f = self.frame(t);
-        for i in 1..=n + 1 {
-            let scale = Mat3::identity() / m.at(i);
+        let rows = (1..=n + 1).map(|i| (i, m.at(i))).chain(reel_row);
+        for (i, mass) in rows {
+            let scale = Mat3::identity() / mass;
             da_dq.left_multiply_row(i, &scale);
             da_dp.left_multiply_row(i, &scale);
         }
         for end in [End::A, End::B] {
             self.rigid_jacobian(end, t, &f, q, p, m, da_dq, da_dp);
-        }
-        if let Some((r, dq_row, dp_row)) = reel_row {
-            for (c, blk) in dq_row {
-                *da_dq.block_mut(r, c) += blk;
-            }
-            for (c, blk) in dp_row {
-                *da_dp.block_mut(r, c) += blk;
-            }
         }
         let w = f.omega;
         let wd = f.omega_dot;
@@ -873,11 +875,10 @@ impl TetherSystem {
         }
     }
 
-    /// The tension-mode reel's part of the Jacobian: its column in the
-    /// force rows of nodes 1 and 2 is added to `da_dq`, `da_dp` (N/m, N s/m);
-    /// its own row (acceleration units) is returned with its index, to be
-    /// added after the node rows are scaled.
-    #[allow(clippy::type_complexity)]
+    /// The tension-mode reel's part of the Jacobian, as forces (N/m, N s/m):
+    /// its column in the rows of nodes 1 and 2, and its own row, that of
+    /// `m_r s'' = T_0 - T_cmd`. Returns the reel's row and inertia, by which
+    /// that row is to be divided like the nodes' by their masses.
     fn reel_jacobian(
         &self,
         t: f64,
@@ -885,7 +886,7 @@ impl TetherSystem {
         p: &[Vec3],
         da_dq: &mut BorderedMatrix,
         da_dp: &mut BorderedMatrix,
-    ) -> Option<(usize, Vec<(usize, Mat3)>, Vec<(usize, Mat3)>)> {
+    ) -> Option<(usize, f64)> {
         let reel = self.tension_reel?;
         let r = self.extras().reel?;
         if reel.locked {
@@ -913,18 +914,19 @@ impl TetherSystem {
         *da_dq.block_mut(2, r) -= u * e1.transpose() * dt_ds;
         *da_dp.block_mut(1, r) += (u * dt_du + thrust_1) * e1.transpose();
         *da_dp.block_mut(2, r) += (-u * dt_du + flux_2) * e1.transpose();
-        // Row: s'' = (T_0 - T_cmd) / m_r.
+        // Row: the tension T_0 at the reel; dT/dx_2 = u^T K (the axial part
+        // of the segment's Jacobian).
         let (k, c) = self.material.segment_jacobian(&seg, l0);
-        let inv = 1.0 / reel.inertia;
-        // dT/dx_2 = u^T K (the axial part of the segment's Jacobian).
-        let dk = e1 * (u.transpose() * k) * inv;
-        let dc = e1 * (u.transpose() * c) * inv;
-        let corner = e1 * e1.transpose() * inv;
-        Some((
-            r,
-            vec![(1, -dk), (2, dk), (r, corner * dt_ds)],
-            vec![(1, -dc), (2, dc), (r, corner * dt_du)],
-        ))
+        let dk = e1 * (u.transpose() * k);
+        let dc = e1 * (u.transpose() * c);
+        let corner = e1 * e1.transpose();
+        *da_dq.block_mut(r, 1) -= dk;
+        *da_dq.block_mut(r, 2) += dk;
+        *da_dq.block_mut(r, r) += corner * dt_ds;
+        *da_dp.block_mut(r, 1) -= dc;
+        *da_dp.block_mut(r, 2) += dc;
+        *da_dp.block_mut(r, r) += corner * dt_du;
+        Some((r, reel.inertia))
     }
 
     /// The rigid body's part of the Jacobian: its node row (which holds the
@@ -952,12 +954,9 @@ impl TetherSystem {
         let mb = m.body(end);
         let mt = total - mb;
         let d = body.attachment;
-        let dx = rigid_body::skew(&d);
+        let dx = d.cross_matrix();
         let rt = kin.rot.transpose();
-        let mu = mb * mt / total;
-        let inertia_eff =
-            body.inertia + (Mat3::identity() * d.norm_squared() - d * d.transpose()) * mu;
-        let Some(ie_inv) = inertia_eff.try_inverse() else {
+        let Some(ie_inv) = rigid_body::combined_inertia_inverse(body, mb, mt) else {
             return;
         };
         // Force on the node -> w' and a_k (the rows hold F / M now).
@@ -981,16 +980,16 @@ impl TetherSystem {
         let seg = self.segment_state(seg_index, t, q, p);
         let sign = if end == End::A { 1.0 } else { -1.0 };
         let f_t = rt * seg.direction * (seg.tension * sign);
-        let mut stiff = dx * rigid_body::skew(&f_t) * (mb / total);
+        let mut stiff = dx * f_t.cross_matrix() * (mb / total);
         if let Gravity::Central { mu, .. } = self.gravity {
             let r = f.k + q[0] + q[i] - kin.rot * d;
             let radial = rt * r.normalize();
             stiff += rigid_body::gravity_gradient_stiffness(body, mu, r.norm(), &radial);
         }
         let w = kin.omega;
-        let gyro = rigid_body::skew(&(body.inertia * w)) - rigid_body::skew(&w) * body.inertia;
+        let gyro = (body.inertia * w).cross_matrix() - w.cross_matrix() * body.inertia;
         let d_omega_d_theta = ie_inv * stiff;
-        let d_omega_d_w = ie_inv * gyro - rigid_body::skew(&(rt * f.omega_vec()));
+        let d_omega_d_w = ie_inv * gyro - (rt * f.omega_vec()).cross_matrix();
         *da_dq.block_mut(k, k) += kin.jr_inv * d_omega_d_theta * kin.jr;
         *da_dp.block_mut(k, k) += kin.jr_inv * d_omega_d_w * kin.jr;
         let lever = -(kin.rot * dx) * (mb / total);

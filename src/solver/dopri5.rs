@@ -57,6 +57,8 @@ pub struct Dopri5 {
     ps: Vec<Vec3>,
     eq: Vec<Vec3>,
     ep: Vec<Vec3>,
+    /// Error-norm weights at the start of the step.
+    weights: Vec<f64>,
     /// `Some(t)` when `kp[0]` holds the acceleration at the start state of
     /// time `t` (first same as last).
     fsal_at: Option<f64>,
@@ -113,7 +115,8 @@ impl OneStepMethod for Dopri5 {
                 add_scaled(&mut self.ep, h * E[i], &self.kp[i]);
             }
         }
-        let error = sys.error_norm(q, p, &self.eq, &self.ep) / rtol;
+        sys.error_weights(q, p, &mut self.weights);
+        let error = sys.weighted_norm(&self.weights, &self.eq, &self.ep) / rtol;
         if !error.is_finite() || error > 1.0 {
             return Attempt::Rejected { error };
         }

@@ -44,24 +44,16 @@ pub trait SecondOrderSystem {
         da_dp: &mut BorderedMatrix,
     );
 
-    /// The weights of the error norm at the state `(q, p)`, into `w`: the
-    /// part of [`Self::error_norm`] that depends on the state only, computed
-    /// once per step and used by every Newton iteration of it.
+    /// The weights of the error norm at the state `(q, p)`, into `w`,
+    /// for [`Self::weighted_norm`]: the part of the norm that depends on the
+    /// state only, computed once per step (and per Newton iteration reused).
     fn error_weights(&self, q: &[Vec3], p: &[Vec3], w: &mut Vec<f64>);
 
-    /// The error norm of a perturbation `(eq, ep)` with weights from
-    /// [`Self::error_weights`].
+    /// Weighted RMS size of a perturbation `(eq, ep)` of the state whose
+    /// weights are `w`, relative to the system's natural scales
+    /// (dimensionless). The solver accepts a step when this norm of the
+    /// local error is below the relative tolerance.
     fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64;
-
-    /// Weighted RMS size of a perturbation `(eq, ep)` of the state `(q, p)`,
-    /// relative to the system's natural scales (dimensionless). The solver
-    /// accepts a step when this norm of the local error is below the relative
-    /// tolerance.
-    fn error_norm(&self, q: &[Vec3], p: &[Vec3], eq: &[Vec3], ep: &[Vec3]) -> f64 {
-        let mut w = Vec::new();
-        self.error_weights(q, p, &mut w);
-        self.weighted_norm(&w, eq, ep)
-    }
 }
 
 /// Counters of one integration, cumulative.

@@ -96,7 +96,8 @@ struct Carry {
     blocks: usize,
     /// Step size of the current factorisation (s).
     factored_h: f64,
-    /// Largest Newton contraction of the last attempt.
+    /// Largest Newton contraction of the attempt in progress (reset at the
+    /// start of each).
     theta_max: f64,
     /// `tmp` holds the acceleration at the start of the next step.
     start_acceleration: bool,
@@ -267,7 +268,6 @@ impl Sdirk4 {
             f64::from(u8::from(c.start_acceleration)),
             c.blocks as f64,
             c.factored_h,
-            c.theta_max,
             self.da_dq.n_chain() as f64,
             self.da_dq.n_extra() as f64,
         ];
@@ -289,15 +289,15 @@ impl Sdirk4 {
             return Ok(());
         }
         let bad = || "saved integrator state is inconsistent".to_string();
-        if data.len() < 7 || !data.iter().all(|x| x.is_finite()) {
+        if data.len() < 6 || !data.iter().all(|x| x.is_finite()) {
             return Err(bad());
         }
         let (jacobian, start) = (data[0] == 1.0, data[1] == 1.0);
-        let (n_chain, n_extra) = (data[5] as usize, data[6] as usize);
+        let (n_chain, n_extra) = (data[4] as usize, data[5] as usize);
         if data[2] as usize != blocks || n_chain + n_extra != blocks || data[3] <= 0.0 {
             return Err(bad());
         }
-        let mut rest = &data[7..];
+        let mut rest = &data[6..];
         self.fit_all(blocks);
         if start {
             let (acc, tail) = rest.split_at_checked(3 * blocks).ok_or_else(bad)?;
@@ -321,7 +321,7 @@ impl Sdirk4 {
             jacobian,
             blocks,
             factored_h: data[3],
-            theta_max: data[4],
+            theta_max: 0.0,
             start_acceleration: start,
         };
         if jacobian && !self.refactor(data[3]) {

@@ -86,8 +86,10 @@ pub fn starting_step<S: SecondOrderSystem>(
     }
     let [a0, q1, p1, a1, dq, dp] = work;
     sys.acceleration(t, q, p, a0);
-    let d0 = sys.error_norm(q, p, q, p) / rtol;
-    let d1 = sys.error_norm(q, p, p, a0) / rtol;
+    let mut w = Vec::new();
+    sys.error_weights(q, p, &mut w);
+    let d0 = sys.weighted_norm(&w, q, p) / rtol;
+    let d1 = sys.weighted_norm(&w, p, a0) / rtol;
     let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
         1e-6
     } else {
@@ -101,7 +103,7 @@ pub fn starting_step<S: SecondOrderSystem>(
         dq[i] = (p1[i] - p[i]) / h0;
         dp[i] = (a1[i] - a0[i]) / h0;
     }
-    let d2 = sys.error_norm(q, p, dq, dp) / rtol;
+    let d2 = sys.weighted_norm(&w, dq, dp) / rtol;
     let h1 = if d1.max(d2) <= 1e-15 {
         (h0 * 1e-3).max(1e-6)
     } else {

@@ -20,7 +20,8 @@
 //!
 //! Reuse. Until `reset_history` (which the caller issues whenever it changes
 //! the system under the integrator), the Jacobian is kept while Newton
-//! converges fast (refactored only when the step size changes), and the last
+//! converges fast, for at most `MAX_AGE` attempts (refactored only when the
+//! step size changes), and the last
 //! stage's acceleration, which is that of the new state, predicts the next
 //! step's first stage. [`Sdirk4::carried`] and [`Sdirk4::restore_carried`]
 //! put both in a saved state, so that a restored run repeats the original
@@ -96,6 +97,8 @@ struct Carry {
     blocks: usize,
     /// Step size of the current factorisation (s).
     factored_h: f64,
+    /// Attempts since the Jacobian was evaluated.
+    age: usize,
     /// Largest Newton contraction of the attempt in progress (reset at the
     /// start of each).
     theta_max: f64,
@@ -107,6 +110,15 @@ struct Carry {
 /// iteration contracted at least this fast (Hairer and Wanner's RADAU5 uses
 /// 1e-3 with its more expensive factorisation).
 const THETA_REUSE: f64 = 0.02;
+
+/// A kept Jacobian is re-evaluated after this many attempts even while
+/// Newton converges (as CVODE does every 50 steps): fast contraction says
+/// the Jacobian is good enough for Newton, not for the error estimate's
+/// filter `(I - h g J)^-1`. Measured on case 13 with rigid bodies at both
+/// ends (relTol 1e-9): Jacobians kept for hundreds of steps let the energy
+/// drift by 0.059 J, every 10 steps by 0.009 J, as with a fresh one each
+/// step; on the seed-002 case that costs 1221 Jacobians instead of 22.
+const MAX_AGE: usize = 10;
 
 impl Sdirk4 {
     fn fit_all(&mut self, n: usize) {
@@ -151,6 +163,7 @@ impl Sdirk4 {
     ) -> bool {
         sys.jacobian(t, q, p, &mut self.da_dq, &mut self.da_dp);
         stats.jacobians += 1;
+        self.carry.age = 0;
         self.carry.blocks = q.len();
         self.refactor(h)
     }
@@ -268,6 +281,7 @@ impl Sdirk4 {
             f64::from(u8::from(c.start_acceleration)),
             c.blocks as f64,
             c.factored_h,
+            c.age as f64,
             self.da_dq.n_chain() as f64,
             self.da_dq.n_extra() as f64,
         ];
@@ -289,15 +303,16 @@ impl Sdirk4 {
             return Ok(());
         }
         let bad = || "saved integrator state is inconsistent".to_string();
-        if data.len() < 6 || !data.iter().all(|x| x.is_finite()) {
+        if data.len() < 7 || !data.iter().all(|x| x.is_finite()) {
             return Err(bad());
         }
         let (jacobian, start) = (data[0] == 1.0, data[1] == 1.0);
-        let (n_chain, n_extra) = (data[4] as usize, data[5] as usize);
+        let age = data[4] as usize;
+        let (n_chain, n_extra) = (data[5] as usize, data[6] as usize);
         if data[2] as usize != blocks || n_chain + n_extra != blocks || data[3] <= 0.0 {
             return Err(bad());
         }
-        let mut rest = &data[6..];
+        let mut rest = &data[7..];
         self.fit_all(blocks);
         if start {
             let (acc, tail) = rest.split_at_checked(3 * blocks).ok_or_else(bad)?;
@@ -321,6 +336,7 @@ impl Sdirk4 {
             jacobian,
             blocks,
             factored_h: data[3],
+            age,
             theta_max: 0.0,
             start_acceleration: start,
         };
@@ -348,7 +364,7 @@ impl OneStepMethod for Sdirk4 {
         let n = q.len();
         self.fit_all(n);
         sys.error_weights(q, p, &mut self.weights);
-        let keep = self.carry.jacobian && self.carry.blocks == n;
+        let keep = self.carry.jacobian && self.carry.blocks == n && self.carry.age < MAX_AGE;
         let factored = if !keep {
             self.factor_at(sys, t, h, q, p, stats)
         } else if h != self.carry.factored_h {
@@ -414,6 +430,7 @@ impl OneStepMethod for Sdirk4 {
         // The state at t + h is the last stage (stiffly accurate).
         let error = sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol;
         self.carry.jacobian = self.carry.theta_max <= THETA_REUSE;
+        self.carry.age += 1;
         if !error.is_finite() || error > 1.0 {
             return Attempt::Rejected { error };
         }

@@ -28,6 +28,7 @@ pub enum Gravity {
 }
 
 /// `(1 + q)^(3/2) - 1` without cancellation for small `q` (Battin's f(q)).
+#[inline]
 fn encke_f(q: f64) -> f64 {
     let s = (1.0 + q) * (1.0 + q).sqrt();
     q * (3.0 + 3.0 * q + q * q) / (1.0 + s)
@@ -52,6 +53,7 @@ impl Gravity {
     /// be in any frame whose axes are rotated from the planet's: `axis` is
     /// the planet's spin axis in that frame (for J2; z for uniform gravity's
     /// "up").
+    #[inline]
     pub fn difference(&self, k: &Vec3, rho: &Vec3, axis: &Vec3) -> Vec3 {
         match *self {
             Gravity::Central { mu, radius, j2 } => {

@@ -19,6 +19,21 @@ use nalgebra::{Quaternion, UnitQuaternion};
 /// whenever `save` writes something different.
 const STATE_TAG: &[u8; 8] = b"TSIM0006";
 
+/// The step to take when `remaining` (s) to the communication point is a
+/// few steps `h` (s) away: the same number of steps, of equal size, rather
+/// than full steps and a short last one. Equal steps keep the Newton
+/// matrix factored for the rest of the way (it depends on the step size),
+/// and a short last step is no cheaper than a full one.
+fn spread_to_communication_point(h: f64, remaining: f64) -> f64 {
+    const LOOKAHEAD: f64 = 4.0;
+    let steps = (remaining / h).ceil();
+    if steps <= LOOKAHEAD {
+        remaining / steps
+    } else {
+        h
+    }
+}
+
 /// Internal steps allowed in one communication step before giving up, so a
 /// hopeless case ends with an error instead of hanging the host.
 pub const MAX_STEPS_PER_ADVANCE: u64 = 5_000_000;
@@ -207,6 +222,8 @@ impl Simulation {
             if h >= remaining * (1.0 - 1e-12) {
                 h = remaining;
                 last = true;
+            } else {
+                h = spread_to_communication_point(h, remaining);
             }
             let h_min = 64.0 * f64::EPSILON * self.t.abs().max(1.0);
             if h.is_nan() || h <= h_min {

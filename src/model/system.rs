@@ -367,6 +367,7 @@ impl TetherSystem {
 
     /// [`Self::segment_state`] for a known unstretched length `l` (m) and
     /// its rate `l_dot` (m/s).
+    #[inline]
     fn segment_with(&self, s: usize, l: f64, l_dot: f64, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
         let (i, j) = (s + 1, s + 2);
         let mut seg = self
@@ -473,8 +474,10 @@ impl SecondOrderSystem for TetherSystem {
     }
 
     /// Weights, in order: two per block (position, velocity; zero for a
-    /// prescribed block), then six per segment (its unit direction, and the
-    /// inverse scales of its axial, transverse and velocity errors).
+    /// prescribed block), then six per segment (its unit direction times
+    /// the axial weight, the axial correction `1 - (w_t/w_a)^2`, and the
+    /// squared transverse and velocity weights; the weights are the inverse
+    /// scales of the axial, transverse and velocity errors).
     fn error_weights(&self, q: &[Vec3], p: &[Vec3], w: &mut Vec<f64>) {
         let l = self.length_scale;
         let om = self.omega_ref;
@@ -532,13 +535,19 @@ impl SecondOrderSystem for TetherSystem {
             // strains of 1e-11, below what doubles can resolve at 1e4 m).
             let roundoff = self.roundoff_floor * (q[0].norm() + q[i].norm() + q[j].norm() + l_s);
             let v_scale = d_dot.norm() + w_seg * scale;
+            // Stored for `weighted_norm`: the axial weight along the
+            // direction, then the squared transverse and velocity weights
+            // and the axial correction (see there).
+            let w_axial = 1.0 / (l_s * strain + roundoff);
+            let w_transverse = 1.0 / scale;
+            let ua = u * w_axial;
             w.extend([
-                u.x,
-                u.y,
-                u.z,
-                1.0 / (l_s * strain + roundoff),
-                1.0 / scale,
-                1.0 / v_scale,
+                ua.x,
+                ua.y,
+                ua.z,
+                1.0 - (w_transverse / w_axial).powi(2),
+                w_transverse * w_transverse,
+                1.0 / (v_scale * v_scale),
             ]);
         }
     }
@@ -555,13 +564,17 @@ impl SecondOrderSystem for TetherSystem {
             .iter()
             .zip(&eq[2..])
             .zip(ep[1..].iter().zip(&ep[2..]));
+        // Per segment: the axial part of the relative error weighted by w_a,
+        // the transverse part by w_t, the relative velocity error by w_v:
+        // (w_a e_a)^2 + w_t^2 (|e|^2 - e_a^2) + w_v^2 |f|^2, with the first
+        // two written as (1 - (w_t/w_a)^2) (w_a e_a)^2 + w_t^2 |e|^2 so that
+        // neither a projection nor a division is needed here.
         for (ws, ((ei, ej), (fi, fj))) in segment_w.chunks_exact(6).zip(pairs).take(n) {
-            let u = Vec3::new(ws[0], ws[1], ws[2]);
+            let ua = Vec3::new(ws[0], ws[1], ws[2]);
             let de = ej - ei;
-            let de_axial = u.dot(&de);
-            sum += (de_axial * ws[3]).powi(2);
-            sum += (de - u * de_axial).norm_squared() * (ws[4] * ws[4]);
-            sum += (fj - fi).norm_squared() * (ws[5] * ws[5]);
+            let axial = ua.dot(&de);
+            sum += ws[3] * axial * axial + ws[4] * de.norm_squared();
+            sum += ws[5] * (fj - fi).norm_squared();
         }
         let prescribed = if self.a_prescribed { 2 } else { 0 };
         let count = 6 * (blocks - prescribed) + 6 * n;
@@ -719,8 +732,9 @@ impl TetherSystem {
                 continue;
             }
             let g = self.gravity_difference(&f, &q[0], &q[i]);
-            mean += g * m.at(i);
-            a[i] = a[i] / m.at(i) + g;
+            let mass = m.at(i);
+            mean += g * mass;
+            a[i] = a[i] * (1.0 / mass) + g;
         }
         let x = self.extras();
         if let (Some(reel), Some(r)) = (self.tension_reel, x.reel) {

@@ -65,6 +65,7 @@ impl Material {
     }
 
     /// Static tension (N) at strain `e`, and its stiffness dT/de (N).
+    #[inline]
     pub fn static_tension(&self, e: f64) -> (f64, f64) {
         if self.kappa <= 0.0 {
             return if e > 0.0 {
@@ -108,6 +109,7 @@ impl Material {
 
     /// Tension (N) at strain `e` and strain rate `e_dot` (1/s), with its
     /// stiffness dT/de (N).
+    #[inline]
     pub fn tension(&self, e: f64, e_dot: f64) -> (f64, f64) {
         let (t, k) = self.static_tension(e);
         if t <= 0.0 {
@@ -140,6 +142,7 @@ impl Material {
 
     /// Force state of a segment with end-to-end vector `d` (m), its rate
     /// `d_dot` (m/s), unstretched length `l` (m) changing at `l_dot` (m/s).
+    #[inline]
     pub fn segment(&self, d: &Vec3, d_dot: &Vec3, l: f64, l_dot: f64) -> SegmentForce {
         let length = d.norm();
         if length <= 1e-12 * l {
@@ -151,9 +154,13 @@ impl Material {
                 length,
             };
         }
-        let u = d / length;
-        let strain = length / l - 1.0;
-        let strain_rate = u.dot(d_dot) / l - length * l_dot / (l * l);
+        // Two divisions rather than six: they dominate the cost of the
+        // right-hand side's inner loop.
+        let inv_length = 1.0 / length;
+        let inv_l = 1.0 / l;
+        let u = d * inv_length;
+        let strain = length * inv_l - 1.0;
+        let strain_rate = (u.dot(d_dot) - length * l_dot * inv_l) * inv_l;
         let (tension, stiffness) = self.tension(strain, strain_rate);
         SegmentForce {
             tension,

@@ -367,7 +367,8 @@ impl OneStepMethod for Sdirk4 {
         let keep = self.carry.jacobian && self.carry.blocks == n && self.carry.age < MAX_AGE;
         let factored = if !keep {
             self.factor_at(sys, t, h, q, p, stats)
-        } else if h != self.carry.factored_h {
+        } else if (h - self.carry.factored_h).abs() > 1e-12 * h {
+            // (Equal steps to a communication point differ in the last bits.)
             self.refactor(h)
         } else {
             true

@@ -371,6 +371,7 @@ impl TetherSlave {
             let tol = self.rel_tol();
             if let Some(sim) = self.sim.as_mut() {
                 sim.rel_tol = tol;
+                sim.params.solver_max_steps = self.params.solver_max_steps;
             }
         } else {
             self.sim = None;

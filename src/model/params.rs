@@ -94,6 +94,9 @@ pub struct Params {
     pub init_deploy_up: bool,
     pub init_equilibrium_stretch: bool,
     pub solver_method: SolverMethod,
+    /// Internal step attempts allowed in one communication step; 0: automatic
+    /// ([`automatic_max_steps`]). Tunable.
+    pub solver_max_steps: i32,
     /// Relative tolerance (1); tunable.
     pub solver_rel_tol: f64,
     /// Retrieval stops at this deployed length (m).
@@ -340,6 +343,20 @@ macro_rules! body_param {
     };
 }
 
+/// The automatic budget of `solver.maxSteps`: internal step attempts
+/// (accepted or not) per communication step for a state of `blocks`
+/// 3-vector blocks: 2e6 node-attempts, never fewer than 500 attempts
+/// (90 909 for the default 20 segments, 1996 for 1000). A communication
+/// step of hundreds of seconds needs a few hundred at the default
+/// tolerance. Measured (2 shared cores) until a hopeless step gives up:
+/// about 1 s for the explicit integrator on a tether too stiff for it (200
+/// segments, EA 1e13 N), 3 s for the implicit one stuck at microsecond
+/// steps (1000 segments, EA 1e13 N), up to 17 s with the low-tension law,
+/// whose every tension is a Newton solve.
+pub fn automatic_max_steps(blocks: usize) -> u64 {
+    (2_000_000 / blocks.max(1) as u64).max(500)
+}
+
 /// Largest supported segment count at t = 0.
 pub const MAX_SEGMENTS: i32 = 100_000;
 
@@ -497,6 +514,17 @@ pub static PARAMETERS: &[ParamSpec] = &[
     body_param!("endB.initialRate.x", end_b_body, initial_rate, 0, "rad/s", 0.0, Range::closed(-10.0, 10.0), "Initial angular rate of endB relative to the orbital frame, body axis x; the body starts aligned with the CM's orbital frame (x radial, y along-track, z normal)"),
     body_param!("endB.initialRate.y", end_b_body, initial_rate, 1, "rad/s", 0.0, Range::closed(-10.0, 10.0), "Initial angular rate of endB relative to the orbital frame, body axis y; the body starts aligned with the CM's orbital frame (x radial, y along-track, z normal)"),
     body_param!("endB.initialRate.z", end_b_body, initial_rate, 2, "rad/s", 0.0, Range::closed(-10.0, 10.0), "Initial angular rate of endB relative to the orbital frame, body axis z; the body starts aligned with the CM's orbital frame (x radial, y along-track, z normal)"),
+    ParamSpec {
+        name: "solver.maxSteps",
+        kind: Kind::Integer,
+        unit: "",
+        default: Value::Integer(0),
+        range: Range::closed(0.0, 1e9),
+        tunable: true,
+        description: "Internal step attempts (accepted or rejected) allowed in one communication step before fmi2DoStep gives up with fmi2Discard; 0: automatic, 2e6 / (number of nodes) but at least 500 (90 909 for 20 segments), which bounds a hopeless step to seconds of CPU at any mesh size",
+        get: |p| Value::Integer(p.solver_max_steps),
+        set: |p, v| p.solver_max_steps = int(v),
+    },
 ];
 
 impl Default for Params {
@@ -541,6 +569,7 @@ impl Default for Params {
             init_deploy_up: false,
             init_equilibrium_stretch: false,
             solver_method: SolverMethod::Implicit,
+            solver_max_steps: 0,
             solver_rel_tol: 0.0,
             reel_min_length: 0.0,
             reel_segment_length: 0.0,

@@ -4,7 +4,7 @@
 use super::init::initial_state;
 use super::orbit::KeplerOrbit;
 use super::outputs::{self, Outputs};
-use super::params::{Params, SolverMethod, Value, PARAMETERS};
+use super::params::{automatic_max_steps, Params, SolverMethod, Value, PARAMETERS};
 use super::reel;
 use super::rigid_body::{self, REBASE_ANGLE};
 use super::snapshot::{Reader, Writer};
@@ -33,10 +33,6 @@ fn spread_to_communication_point(h: f64, remaining: f64) -> f64 {
         h
     }
 }
-
-/// Internal steps allowed in one communication step before giving up, so a
-/// hopeless case ends with an error instead of hanging the host.
-pub const MAX_STEPS_PER_ADVANCE: u64 = 5_000_000;
 
 /// The reference point is re-based on the osculating orbit of the centre of
 /// mass when it drifts this far from its Kepler reference (m).
@@ -197,7 +193,8 @@ impl Simulation {
         // The explicit method's FSAL value is not part of the saved state;
         // the implicit method's carry is (Sdirk4::carried).
         self.dopri.reset_history();
-        let mut steps_here = 0u64;
+        let mut attempts_here = 0u64;
+        let max_steps = self.max_steps();
         let mut break_tries = 0u32;
         self.system.roundoff_floor = 64.0 * f64::EPSILON / self.rel_tol;
         while self.t < t_end {
@@ -236,9 +233,13 @@ impl Simulation {
                     &mut report,
                 ));
             }
-            if steps_here >= MAX_STEPS_PER_ADVANCE {
-                return Err(self.failure(format!("more than {MAX_STEPS_PER_ADVANCE} internal steps in one communication step (t = {} s)", self.t), start_stats, &mut report));
+            // Every attempt counts, rejected ones too: a step size stuck
+            // between acceptance and failure is the costly way to hang.
+            if attempts_here >= max_steps {
+                let message = self.too_many_steps(max_steps, t_end);
+                return Err(self.failure(message, start_stats, &mut report));
             }
+            attempts_here += 1;
             let step = Step {
                 t: self.t,
                 h,
@@ -303,7 +304,6 @@ impl Simulation {
                     self.stats.rejected += 1;
                 }
                 Attempt::Accepted { error } => {
-                    steps_here += 1;
                     self.stats.steps += 1;
                     let next = self.control.accepted(h, error, order);
                     if h < h_wanted {
@@ -354,6 +354,39 @@ impl Simulation {
         self.refresh_outputs();
         report.stats = self.stats.since(&start);
         SolverFailure { t: self.t, message }
+    }
+
+    /// Internal step attempts allowed in one communication step
+    /// (`solver.maxSteps`).
+    pub fn max_steps(&self) -> u64 {
+        match self.params.solver_max_steps {
+            n if n > 0 => n as u64,
+            _ => automatic_max_steps(self.q.len()),
+        }
+    }
+
+    /// Why a communication step ran out of steps, and what to do about it.
+    fn too_many_steps(&self, max_steps: u64, t_end: f64) -> String {
+        let limit = if self.params.solver_max_steps > 0 {
+            format!("solver.maxSteps = {max_steps}")
+        } else {
+            format!(
+                "solver.maxSteps = 0: automatic, {max_steps} for {} nodes",
+                self.q.len()
+            )
+        };
+        let advice = match self.params.solver_method {
+            SolverMethod::Explicit => {
+                "; the explicit integrator's step is bounded by the tether's fastest axial mode: \
+                 solver.method = implicit (1) is not"
+            }
+            SolverMethod::Implicit => "",
+        };
+        format!(
+            "{max_steps} internal step attempts ({limit}) reached t = {} s of the step to {t_end} s; \
+             raise solver.maxSteps or take shorter communication steps{advice}",
+            self.t
+        )
     }
 
     fn starting_step(&self) -> f64 {

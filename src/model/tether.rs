@@ -83,6 +83,7 @@ impl Material {
         };
         // Newton on x = ln T: g'(x) = T (1/EA + 2 kappa^2 / T^3).
         let mut t = (lo * hi).sqrt();
+        let mut last_change = f64::INFINITY;
         for _ in 0..60 {
             let g = self.strain_at(t) - e;
             if g > 0.0 {
@@ -95,7 +96,12 @@ impl Material {
             if !(next > lo && next < hi) {
                 next = (lo * hi).sqrt();
             }
-            let done = (next - t).abs() <= 1e-15 * t;
+            let change = (next - t).abs();
+            // Converged, or stalled at round-off (Newton no longer halves
+            // its change: at extreme EA and kappa the strain's rounding
+            // exceeds 1e-15 of T).
+            let done = change <= 1e-15 * t || (change <= 1e-12 * t && change >= 0.5 * last_change);
+            last_change = change;
             t = next;
             if done || hi - lo <= 1e-15 * hi {
                 break;

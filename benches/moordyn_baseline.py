@@ -202,6 +202,11 @@ def fmu_start_values(n_seg, rel_tol):
         "tether.damping": DAMPING,
         "solver.method": 1,
         "solver.relTol": rel_tol,
+        # The unstretched release sends a slack front down the line; at 1000
+        # segments its first 0.2 s need ~5000 step attempts per 0.1 s
+        # communication step (half of them Newton failures at slack/taut
+        # kinks), above the automatic budget of 1996.
+        "solver.maxSteps": 100_000,
     }
 
 

@@ -1118,8 +1118,14 @@ pub unsafe fn get_real_output_derivatives<M: Slave>(
 }
 
 /// `fmi2DoStep`. Rejects (fmi2Error, state unchanged) a step that is not
-/// finite and positive and a `current_communication_point` that is not the
-/// current time within `1e-9 * max(1, |t|)`. Complete: fmi2OK; Discard:
+/// finite and positive, longer than [`Slave::MAX_COMMUNICATION_STEP`] or
+/// too short to change the time (`t + h == t`, a silent no-op otherwise), a
+/// `current_communication_point` that is not the current time within
+/// `1e-9 * max(1, |t|)`, and a step that would end after the stop time of
+/// `fmi2SetupExperiment` (stopTimeDefined; FMI 2.0 section 2.1.6: "if the
+/// environment tries to compute past stopTime the FMU has to return
+/// fmi2Error"), beyond `1e-8 * max(1, |stopTime|)` so that an importer's
+/// rounding of the last step (fmpy's isclose, 1e-9) passes. Complete: fmi2OK; Discard:
 /// fmi2Discard, state StepFailed, Terminated true and LastSuccessfulTime
 /// set; Error: fmi2Error, state Error.
 ///
@@ -1143,6 +1149,13 @@ pub unsafe fn do_step<M: Slave>(
                 ));
                 return Status::Error;
             }
+            if h > M::MAX_COMMUNICATION_STEP {
+                inst.logger.error(&format!(
+                    "{F}: communicationStepSize = {h:e} s is longer than {:e} s, the longest communication step this FMU accepts; split it into shorter steps",
+                    M::MAX_COMMUNICATION_STEP
+                ));
+                return Status::Error;
+            }
             let tol = 1e-9 * inst.time.abs().max(1.0);
             if !t.is_finite() || (t - inst.time).abs() > tol {
                 inst.logger.error(&format!(
@@ -1150,6 +1163,21 @@ pub unsafe fn do_step<M: Slave>(
                     inst.time
                 ));
                 return Status::Error;
+            }
+            if t + h == t {
+                inst.logger.error(&format!(
+                    "{F}: communicationStepSize = {h:e} s is below the resolution of the time {t:e} s (t + h == t): the step would not advance the time"
+                ));
+                return Status::Error;
+            }
+            if let Some(stop) = inst.experiment.and_then(|e| e.stop_time) {
+                if t + h > stop + 1e-8 * stop.abs().max(1.0) {
+                    inst.logger.error(&format!(
+                        "{F}: the step from {t:?} s over {h:?} s ends at {:?} s, past stopTime = {stop:?} s set in fmi2SetupExperiment",
+                        t + h
+                    ));
+                    return Status::Error;
+                }
             }
             if inst.logger.debug_enabled(crate::variables::LOG_EVENTS) {
                 inst.logger.event(&format!("{F}: t = {t:?}, h = {h:?}"));

@@ -393,17 +393,31 @@ pub(crate) fn decode_state<'a>(
             String::from_utf8_lossy(guid)
         ));
     }
+    // Neither Fatal nor StepCanceled (no asynchronous steps) is ever saved.
     let state = FmiState::from_u8(state)
-        .filter(|s| *s != FmiState::Fatal)
+        .filter(|s| !matches!(s, FmiState::Fatal | FmiState::StepCanceled))
         .ok_or_else(|| format!("FMU state has an invalid FMI state {state}"))?;
     if terminated > 1 || flags > 7 || (flags & 1 == 0 && flags != 0) {
         return Err("FMU state has invalid flag values".into());
+    }
+    if !(time.is_finite() && last_successful_time.is_finite()) {
+        return Err(format!(
+            "FMU state has a non-finite time ({time:?} s, last successful time {last_successful_time:?} s)"
+        ));
     }
     let experiment = (flags & 1 == 1).then_some(Experiment {
         tolerance: (flags & 2 != 0).then_some(tol),
         start_time: start,
         stop_time: (flags & 4 != 0).then_some(stop),
     });
+    if let Some(e) = experiment {
+        // What fmi2SetupExperiment accepts.
+        let tol_ok = e.tolerance.is_none_or(|t| t.is_finite() && t > 0.0);
+        let stop_ok = e.stop_time.is_none_or(|t| t >= e.start_time);
+        if !(e.start_time.is_finite() && tol_ok && stop_ok) {
+            return Err(format!("FMU state has an invalid experiment {e:?}"));
+        }
+    }
     Ok((
         LayerState {
             time,
@@ -702,5 +716,54 @@ mod tests {
         let mut m = blob;
         m[0] = b'X';
         assert!(decode_state(&m, "{g}").unwrap_err().contains("magic"));
+        // Well framed, but holding what no instance saves.
+        let bad = |l: LayerState| decode_state(&encode_state(&l, "{g}", b"p"), "{g}").unwrap_err();
+        for state in [FmiState::StepCanceled, FmiState::Fatal] {
+            assert!(bad(LayerState {
+                state,
+                ..layer.clone()
+            })
+            .contains("invalid FMI state"));
+        }
+        for time in [f64::NAN, f64::INFINITY] {
+            assert!(bad(LayerState {
+                time,
+                ..layer.clone()
+            })
+            .contains("non-finite time"));
+            let l = LayerState {
+                last_successful_time: time,
+                ..layer.clone()
+            };
+            assert!(bad(l).contains("non-finite time"));
+        }
+        for e in [
+            Experiment {
+                tolerance: Some(f64::NAN),
+                start_time: 0.0,
+                stop_time: None,
+            },
+            Experiment {
+                tolerance: Some(-1.0),
+                start_time: 0.0,
+                stop_time: None,
+            },
+            Experiment {
+                tolerance: None,
+                start_time: f64::NAN,
+                stop_time: None,
+            },
+            Experiment {
+                tolerance: None,
+                start_time: 2.0,
+                stop_time: Some(1.0),
+            },
+        ] {
+            let l = LayerState {
+                experiment: Some(e),
+                ..layer.clone()
+            };
+            assert!(bad(l).contains("invalid experiment"));
+        }
     }
 }

@@ -56,6 +56,12 @@ pub enum StepOutcome {
 /// The model checks the *value* (NaN, range) and answers with a message that
 /// names the variable, the value and the allowed range.
 pub trait Slave: Sized + Send + 'static {
+    /// The longest communication step (s) `fmi2DoStep` accepts; a longer one
+    /// is refused with fmi2Error (the instance stays usable). A host that
+    /// passes an absurd step (1e300 s, an uninitialised double) would
+    /// otherwise wait for as long as the model takes to integrate it.
+    const MAX_COMMUNICATION_STEP: f64 = f64::INFINITY;
+
     /// The interface: identifiers, units, types, variables, log categories,
     /// default experiment. Must be deterministic: the GUID is a hash of the
     /// modelDescription.xml generated from it.

@@ -448,6 +448,37 @@ fn do_step_argument_checks_keep_state() {
 }
 
 #[test]
+fn do_step_refuses_too_long_steps_and_steps_past_the_stop_time() {
+    let h = Host::initialized();
+    assert_eq!(h.do_step(0.0, 1e300), Status::Error);
+    assert!(h.last().contains("longer than 1e6 s"), "{}", h.last());
+    assert_eq!(h.do_step(0.0, 1e6 * (1.0 + 1e-15)), Status::Error);
+    assert_eq!(h.state(), Some(FmiState::StepComplete));
+    assert_eq!(h.do_step(0.0, 0.5), Status::Ok);
+    assert_eq!(h.do_step(0.5, 1e-17), Status::Error);
+    assert!(h.last().contains("below the resolution"), "{}", h.last());
+
+    let h = Host::new(false);
+    let s = unsafe { ffi::setup_experiment::<Mock>(h.c, 0, 0.0, 0.0, 1, 1.0) };
+    assert_eq!(s, Status::Ok);
+    assert_eq!(
+        unsafe { ffi::enter_initialization_mode::<Mock>(h.c) },
+        Status::Ok
+    );
+    assert_eq!(
+        unsafe { ffi::exit_initialization_mode::<Mock>(h.c) },
+        Status::Ok
+    );
+    assert_eq!(h.do_step(0.0, 1.5), Status::Error);
+    assert!(h.last().contains("past stopTime = 1.0 s"), "{}", h.last());
+    assert_eq!(h.state(), Some(FmiState::StepComplete));
+    assert_eq!(h.do_step(0.0, 0.6), Status::Ok);
+    // Rounding of the last step (1e-9 relative, fmpy's isclose) is accepted.
+    assert_eq!(h.do_step(0.6, 0.4 * (1.0 + 1e-9)), Status::Ok);
+    assert_eq!(h.do_step(1.0, 0.1), Status::Error);
+}
+
+#[test]
 fn setup_experiment_sets_start_time() {
     let h = Host::new(false);
     assert_eq!(h.setup(5.0), Status::Ok);

@@ -51,6 +51,8 @@ pub struct Mock {
 }
 
 impl Slave for Mock {
+    const MAX_COMMUNICATION_STEP: f64 = 1e6;
+
     fn model_info() -> ModelInfo {
         ModelInfo {
             model_name: "Mock".into(),

@@ -515,6 +515,11 @@ pub fn model_info() -> ModelInfo {
 }
 
 impl Slave for TetherSlave {
+    /// About 116 days (some 1800 low orbits): beyond any communication step
+    /// a co-simulation uses, and one that the default system integrates in
+    /// seconds. A step of 1e8 s takes a minute, 1e300 s would take forever.
+    const MAX_COMMUNICATION_STEP: f64 = 1e7;
+
     fn model_info() -> ModelInfo {
         model_info()
     }
@@ -613,8 +618,12 @@ impl Slave for TetherSlave {
         if let Some(k) = input_index(vr) {
             let (name, unit, _) = INPUTS[k];
             if !value.is_finite() {
+                let allowed = match input_allowed(name) {
+                    "finite" => format!("any finite value, in {unit}"),
+                    range => format!("{range} {unit}"),
+                };
                 return Err(format!(
-                    "{name} = {value} is not a finite number; allowed: any finite value in {unit}"
+                    "{name} = {value} is not a finite number; allowed: {allowed}"
                 ));
             }
             if k == TENSION_COMMAND && value < 0.0 {

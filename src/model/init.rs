@@ -13,12 +13,11 @@
 use super::environment::Environment;
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
-use super::params::{GravityModel, Params};
-use super::rigid_body::RigidBody;
+use super::params::{format_real, GravityModel, Params};
+use super::rigid_body::{rotation_from_matrix, RigidBody};
 use super::system::{Reference, TensionReel, TetherSystem};
 use super::tether::Material;
 use crate::solver::Vec3;
-use nalgebra::UnitQuaternion;
 
 /// The orbital frame at the reference point: radial, along-track and normal
 /// unit vectors (ground frame: z, x, y) and the frame's angular velocity.
@@ -186,7 +185,13 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         q.push(Vec3::zeros());
         p.push(Vec3::new(reel_rate, 0.0, 0.0));
     }
-    let aligned = UnitQuaternion::from_matrix(&f.orbital_basis(&Vec3::zeros(), &Vec3::zeros()));
+    let aligned = rotation_from_matrix(&f.orbital_basis(&Vec3::zeros(), &Vec3::zeros()))
+        .ok_or_else(|| {
+            format!(
+                "the orbital frame at t = 0 is not finite; {}",
+                orbit_summary(params)
+            )
+        })?;
     for (body, slot) in [
         (&params.end_a_body, &mut system.rigid_a),
         (&params.end_b_body, &mut system.rigid_b),
@@ -213,18 +218,52 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         q[0] = Vec3::zeros();
         p[0] = Vec3::zeros();
     }
+    if !q
+        .iter()
+        .chain(p.iter())
+        .all(|v| v.iter().all(|x| x.is_finite()))
+    {
+        return Err(format!(
+            "the initial state is not finite; {}",
+            orbit_summary(params)
+        ));
+    }
     if let Gravity::Central { .. } = system.gravity {
         for (i, x) in q.iter().enumerate().skip(1) {
             let r = (f.k + x).norm();
             if r <= params.planet_radius {
+                let stretched: f64 = strains.iter().map(|e| l * (1.0 + e)).sum();
                 return Err(format!(
-                    "the initial tether reaches below the planet surface: node {i} at radius {r:e} m < planet.radius = {:e} m; allowed: orbit.altitude and tether.length such that the whole tether is above the surface",
-                    params.planet_radius
+                    "the initial tether reaches below the planet surface: node {i} at radius {r:e} m < planet.radius = {} m, with orbit.altitude = {} m, tether.length = {} m ({} m stretched; tether.EA = {} N, tether.linearDensity = {} kg/m), endA.mass = {} kg, endB.mass = {} kg; allowed: parameters that keep the whole initial tether above the surface",
+                    format_real(params.planet_radius),
+                    format_real(params.orbit_altitude),
+                    format_real(params.tether_length),
+                    format_real(stretched),
+                    format_real(params.tether_ea),
+                    format_real(params.tether_linear_density),
+                    format_real(params.end_a_mass),
+                    format_real(params.end_b_mass),
                 ));
             }
         }
     }
     Ok(InitialState { system, q, p })
+}
+
+/// The parameters that shape the initial state, for messages.
+fn orbit_summary(params: &Params) -> String {
+    format!(
+        "planet.mu = {} m3/s2, planet.radius = {} m, orbit.altitude = {} m, orbit.eccentricity = {}, tether.length = {} m, tether.EA = {} N, tether.linearDensity = {} kg/m, endA.mass = {} kg, endB.mass = {} kg",
+        format_real(params.planet_mu),
+        format_real(params.planet_radius),
+        format_real(params.orbit_altitude),
+        format_real(params.orbit_eccentricity),
+        format_real(params.tether_length),
+        format_real(params.tether_ea),
+        format_real(params.tether_linear_density),
+        format_real(params.end_a_mass),
+        format_real(params.end_b_mass),
+    )
 }
 
 /// The environment from the parameters, with tether current `current` (A).

@@ -115,6 +115,27 @@ pub fn attitude(reference: &UnitQuaternion<f64>, phi: &Vec3) -> UnitQuaternion<f
     reference * UnitQuaternion::from_scaled_axis(*phi)
 }
 
+/// Iterations allowed to [`rotation_from_matrix`]; an orthonormal matrix
+/// needs a handful.
+const ROTATION_ITERATIONS: usize = 1000;
+
+/// The rotation nearest to `m` (Mueller et al.'s iteration, as
+/// `UnitQuaternion::from_matrix`, which gives the same result whenever it
+/// converges), or `None` when `m` is not finite. nalgebra's `from_matrix`
+/// iterates without bound: on a matrix with a NaN it never returns.
+pub fn rotation_from_matrix(m: &Mat3) -> Option<UnitQuaternion<f64>> {
+    if !m.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    let r = nalgebra::Rotation3::from_matrix_eps(
+        m,
+        f64::EPSILON,
+        ROTATION_ITERATIONS,
+        nalgebra::Rotation3::identity(),
+    );
+    Some(UnitQuaternion::from_rotation_matrix(&r))
+}
+
 /// Forces and masses acting on one rigid end body at one instant.
 #[derive(Clone, Copy, Debug)]
 pub struct Loads {
@@ -275,6 +296,17 @@ mod tests {
 
     /// `R^T dR/dt = [J_r phi']x` by central differences of the exponential
     /// map, at small and large angles (each side of the series switch).
+    #[test]
+    fn rotation_from_a_non_finite_matrix_returns() {
+        assert!(rotation_from_matrix(&Mat3::from_element(f64::NAN)).is_none());
+        let mut m = Mat3::identity();
+        m[(1, 2)] = f64::INFINITY;
+        assert!(rotation_from_matrix(&m).is_none());
+        let r = nalgebra::Rotation3::from_euler_angles(0.3, -1.2, 2.9);
+        let q = rotation_from_matrix(r.matrix()).unwrap();
+        assert_eq!(q, UnitQuaternion::from_matrix(r.matrix()));
+    }
+
     #[test]
     fn right_jacobian_maps_phi_rate_to_body_rate() {
         for phi in [

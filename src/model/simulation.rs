@@ -509,7 +509,10 @@ impl Simulation {
     /// re-based): same absolute attitude and absolute body rate.
     fn reframe_attitudes(&mut self, old: &FrameState, new: &FrameState) {
         self.rebase_attitudes(true);
-        let turn = UnitQuaternion::from_matrix(&(new.rot.transpose() * old.rot));
+        // A non-finite frame leaves the attitudes as they are; the step then
+        // fails on the non-finite state that made it.
+        let turn = rigid_body::rotation_from_matrix(&(new.rot.transpose() * old.rot))
+            .unwrap_or_else(UnitQuaternion::identity);
         for end in [End::A, End::B] {
             let Some((body, k)) = self.system.rigid(end) else {
                 continue;

@@ -36,5 +36,8 @@ echo "Tether.fmu sha256 $first (identical after a rebuild)"
 step "pytest: the packaged FMU through fmpy"
 .venv/bin/python -m pytest -q tests/python
 
+step "AddressSanitizer: the misuse suite on an ASan build (needs nightly Rust; skipped without it)"
+tests/asan.sh
+
 step "benchmark smoke run (keeps the bench scripts working; asserts nothing about time)"
 benches/run-all.sh --smoke

@@ -3,7 +3,7 @@
 //! step. Everything unsafe lives in the `fmi2` crate.
 
 use crate::model::outputs::{Outputs, PROFILE_POINTS};
-use crate::model::params::{check_value, describe_value, Kind, Value, PARAMETERS};
+use crate::model::params::{check_value, describe_value, format_real, Kind, Value, PARAMETERS};
 use crate::model::system::End;
 use crate::model::{Params, Simulation};
 use crate::solver::Vec3;
@@ -42,12 +42,19 @@ const INPUTS: [(&str, &str, &str); 15] = [
 /// lower bound (0 N: a reel cannot push the tether).
 const TENSION_COMMAND: usize = 8;
 
-/// The values an input accepts, for the documentation.
+/// The largest magnitude of any input (m/s, N, A, N.m). Far beyond every
+/// physical value (and beyond the 1e12 m/s of reel.rate with which tests
+/// provoke a discard), yet small enough that the state and outputs such as
+/// energy.total (m v^2) stay finite: at reel.rate = 1e154 m/s the initial
+/// kinetic energy was infinite.
+const INPUT_LIMIT: f64 = 1e12;
+
+/// The values an input accepts, for the documentation and the messages.
 pub fn input_allowed(name: &str) -> &'static str {
     if name == INPUTS[TENSION_COMMAND].0 {
-        "[0, inf)"
+        "[0, 1e12]"
     } else {
-        "finite"
+        "[-1e12, 1e12]"
     }
 }
 
@@ -378,6 +385,21 @@ impl TetherSlave {
         Ok(())
     }
 
+    /// `name = value` of every Real output that is not finite.
+    fn non_finite_outputs(&mut self) -> Vec<String> {
+        let Some(sim) = self.sim.as_mut() else {
+            return Vec::new();
+        };
+        let o = sim.outputs();
+        self.outputs
+            .iter()
+            .filter_map(|spec| match (spec.get)(o) {
+                Out::Real(x) if !x.is_finite() => Some(format!("{} = {x}", spec.name)),
+                _ => None,
+            })
+            .collect()
+    }
+
     fn get_param(&self, vr: u32) -> Result<Value, String> {
         Self::param_spec(vr)
             .map(|s| (s.get)(&self.params))
@@ -558,6 +580,14 @@ impl Slave for TetherSlave {
         }
         self.sim = None;
         self.simulation()?;
+        let bad = self.non_finite_outputs();
+        if !bad.is_empty() {
+            self.sim = None;
+            return Err(format!(
+                "the initial state gives non-finite outputs ({}): the parameters and inputs are beyond what the model can represent",
+                bad.join(", ")
+            ));
+        }
         self.initialized = true;
         if log.debug_enabled("logEvents") {
             if let Some(sim) = self.sim.as_mut() {
@@ -617,18 +647,22 @@ impl Slave for TetherSlave {
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
         if let Some(k) = input_index(vr) {
             let (name, unit, _) = INPUTS[k];
+            let allowed = input_allowed(name);
             if !value.is_finite() {
-                let allowed = match input_allowed(name) {
-                    "finite" => format!("any finite value, in {unit}"),
-                    range => format!("{range} {unit}"),
-                };
                 return Err(format!(
-                    "{name} = {value} is not a finite number; allowed: {allowed}"
+                    "{name} = {value} is not a finite number; allowed range {allowed} {unit}"
                 ));
             }
             if k == TENSION_COMMAND && value < 0.0 {
                 return Err(format!(
-                    "{name} = {value} N is negative: a reel cannot push the tether; allowed: [0, inf) N"
+                    "{name} = {} N is negative: a reel cannot push the tether; allowed range {allowed} N",
+                    format_real(value)
+                ));
+            }
+            if value.abs() > INPUT_LIMIT {
+                return Err(format!(
+                    "{name} = {} {unit} is outside the allowed range {allowed} {unit}",
+                    format_real(value)
                 ));
             }
             self.inputs[k] = value;
@@ -774,8 +808,14 @@ impl Slave for TetherSlave {
             };
             (spec.set)(&mut params, v);
         }
-        if !inputs.iter().all(|x| x.is_finite()) || !start_time.is_finite() {
-            return Err("saved state holds a non-finite input or start time".into());
+        if !inputs.iter().all(|x| x.abs() <= INPUT_LIMIT)
+            || inputs[TENSION_COMMAND] < 0.0
+            || !start_time.is_finite()
+        {
+            return Err(
+                "saved state holds an input outside its allowed range or a non-finite start time"
+                    .into(),
+            );
         }
         let initialized = match bytes[head - 2] {
             0 => false,
@@ -868,6 +908,28 @@ mod tests {
         j.set_real(VR_REEL_RATE, 0.0).unwrap();
         assert_eq!(velocity_b_x(&mut j), at_rest);
         assert!(j.load_state(&saved[..saved.len() - 1]).is_err());
+    }
+
+    /// Inputs beyond [-1e12, 1e12] are refused with the range; and should
+    /// an initial state still give a non-finite output (reel.rate = 1e154
+    /// made energy.total infinite), initialization fails naming it.
+    #[test]
+    fn absurd_inputs_are_refused_and_non_finite_initial_outputs_fail() {
+        let log = Logger::null();
+        let mut s = TetherSlave::instantiate(&InstanceContext::default());
+        let e = s.set_real(VR_REEL_RATE, 1e154).unwrap_err();
+        assert!(
+            e.contains("reel.rate = 1e154 m/s is outside the allowed range [-1e12, 1e12] m/s"),
+            "{e}"
+        );
+        assert!(s.set_real(VR_REEL_RATE, -1e12).is_ok());
+        s.inputs[0] = 1e154; // past every check
+        let e = s.exit_initialization_mode(&log).unwrap_err();
+        assert!(
+            e.contains("non-finite outputs") && e.contains("energy.total = "),
+            "{e}"
+        );
+        assert!(!s.initialized);
     }
 
     /// The checked-in modelDescription.xml is the one generated from the table.

@@ -1182,38 +1182,43 @@ class Cases:
         check(inst.step(1.0) == OK, inst.text())
 
     def gen_input_values(self):
-        """Every input with non-finite, huge, zero and negative values at a
-        communication point and non-finite ones before initialization:
-        refused values give fmi2Error naming the input, the value and the
-        allowed values and change nothing; accepted ones step to fmi2OK or
-        to fmi2Discard with a message."""
-        values = [("nan", math.nan), ("+inf", math.inf), ("-inf", -math.inf), ("1e300", 1e300),
-                  ("-1e300", -1e300), ("0", 0.0), ("-1", -1.0), ("1e12", 1e12)]
+        """Every input with non-finite, huge, zero, negative and boundary
+        values, before initialization (the initial state depends on them)
+        and at a communication point: a value outside the documented range
+        gives fmi2Error naming the input, the value and the range, and
+        changes nothing; one inside initializes to finite outputs and steps
+        to fmi2OK with finite outputs or to fmi2Discard with a message."""
         for v in self.m.of("input"):
-            for label, x in values:
-                self.add(f"input/{v['name']}={label}@StepComplete",
-                         lambda h, v=v, x=x: self._input_value(h, v, x, "StepComplete"))
-            for label, x in values[:3]:
-                self.add(f"input/{v['name']}={label}@Instantiated",
-                         lambda h, v=v, x=x: self._input_value(h, v, x, "Instantiated"))
+            iv = parse_interval(self.m.ranges[v["name"]])
+            assert iv, f"no supported range for {v['name']} in the README table"
+            lo_b, lo, hi, hi_b = iv
+            values = [("nan", math.nan), ("+inf", math.inf), ("-inf", -math.inf), ("1e300", 1e300),
+                      ("-1e300", -1e300), ("0", 0.0), ("-1", -1.0),
+                      ("below-min", lo if lo_b == "(" else math.nextafter(lo, -math.inf)),
+                      ("above-max", hi if hi_b == ")" else math.nextafter(hi, math.inf)),
+                      ("min", lo), ("max", hi)]
+            for label, x, inside in _dedupe([(k, x, in_interval(x, iv)) for k, x in values]):
+                for state in ("Instantiated", "StepComplete"):
+                    self.add(f"input/{v['name']}={label}@{state}",
+                             lambda h, v=v, x=x, inside=inside, state=state:
+                             self._input_value(h, v, x, inside, state))
 
-    def _input_value(self, h, v, x, state):
+    def _input_value(self, h, v, x, inside, state):
         inst = h.new()
         name, allowed = v["name"], self.m.ranges[v["name"]]
         inst.to_state(state)
         st = inst.set(name, x)
-        ok = math.isfinite(x) and not (allowed == "[0, inf)" and x < 0)
-        if not ok:
+        if not inside:
             expect_named_value(inst, st, ERROR, name, x, allowed)
-            check(inst.get(name) == (OK, 0.0) if state != "Instantiated" else True,
-                  f"the refused value changed {name}: {inst.get(name)}")
             if state == "Instantiated":
                 inst.initialize()
+            check(inst.get(name) == (OK, 0.0), f"the refused value changed {name}: {inst.get(name)}")
             check(inst.step(1.0) == OK, f"step after a refused input: {inst.text()}")
             return
         inst.expect(st, OK, fn="fmi2SetReal")
         if state == "Instantiated":
             inst.initialize()
+            inst.assert_finite_outputs(f"after initialization with {name} = {x!r}")
         st = inst.step(1.0)
         inst.expect(st, (OK, DISCARD), fn="fmi2DoStep")
         if st == OK:

@@ -750,9 +750,9 @@ def test_hostile_input_values(hostile):
             continue
         name, value = r["case"].removeprefix("input ").split("=")
         value = float(value)
-        # Refused: non-finite values, and a negative braking tension (a reel
-        # cannot push the tether).
-        if not math.isfinite(value) or (name == "reel.tensionCommand" and value < 0):
+        # Refused: values outside [-1e12, 1e12] (non-finite ones too), and a
+        # negative braking tension (a reel cannot push the tether).
+        if not abs(value) <= 1e12 or (name == "reel.tensionCommand" and value < 0):
             assert r["set"] == ERROR and r["errors"], r
             assert r["step"] == OK, r  # the refused value changed nothing
         else:

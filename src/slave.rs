@@ -726,6 +726,16 @@ impl Slave for TetherSlave {
                 if log.debug_enabled("logSolver") {
                     log.solver(&format!("t = {t_end} s: {}", solver_counts(&report.stats)));
                 }
+                // Never fmi2OK with outputs that are not numbers: the state
+                // is beyond repair (it can only come from a forged FMU
+                // state or a model bug), so fmi2Error, state Error.
+                let bad = self.non_finite_outputs();
+                if !bad.is_empty() {
+                    return StepOutcome::Error(format!(
+                        "the state at t = {t_end} s gives non-finite outputs ({})",
+                        bad.join(", ")
+                    ));
+                }
                 StepOutcome::Complete
             }
             Err(f) => {

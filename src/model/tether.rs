@@ -59,6 +59,14 @@ impl Material {
         (self.kappa * self.kappa * self.ea).cbrt()
     }
 
+    /// Whether the low-tension law applies: `kappa > 0` and large enough
+    /// that its zero-strain tension is a positive number. A kappa whose
+    /// square underflows (below about 1e-154 N) is the bilinear law to
+    /// every digit, and the low-tension formulas would divide 0 by 0.
+    fn low_tension(&self) -> bool {
+        self.kappa > 0.0 && self.zero_strain_tension() > 0.0
+    }
+
     /// Strain of the static law at tension `t` > 0 (1): seed 001 eq. 1.
     pub fn strain_at(&self, t: f64) -> f64 {
         t / self.ea - (self.kappa / t).powi(2)
@@ -66,7 +74,7 @@ impl Material {
 
     /// Static tension (N) at strain `e`, and its stiffness dT/de (N).
     pub fn static_tension(&self, e: f64) -> (f64, f64) {
-        if self.kappa <= 0.0 {
+        if !self.low_tension() {
             return if e > 0.0 {
                 (self.ea * e, self.ea)
             } else {
@@ -126,7 +134,7 @@ impl Material {
     /// `l [T^2/(2 EA) - 2 kappa^2/T]` from `T(0)` to `T(e)` for the
     /// low-tension law.
     pub fn strain_energy(&self, e: f64, l: f64) -> f64 {
-        if self.kappa <= 0.0 {
+        if !self.low_tension() {
             return if e > 0.0 {
                 0.5 * self.ea * e * e * l
             } else {
@@ -224,6 +232,33 @@ mod tests {
         }
         // The bilinear limit.
         assert_eq!(Material { kappa: 0.0, ..m }.static_tension(1e-3).0, 100.0);
+        // A kappa whose square underflows is the bilinear law, not 0/0.
+        let bilinear = Material { kappa: 0.0, ..m };
+        for kappa in [5e-324, 1e-300, 1e-170] {
+            let tiny = Material { kappa, ..m };
+            assert_eq!(tiny.static_tension(1e-3).0, 100.0);
+            assert_eq!(tiny.static_tension(-1e-3), (0.0, 0.0));
+            assert_eq!(
+                tiny.strain_energy(1e-3, 2.0),
+                bilinear.strain_energy(1e-3, 2.0)
+            );
+        }
+        // Just above the underflow: finite, and the bilinear law to rounding.
+        for kappa in [1e-150, 1e-100] {
+            let tiny = Material { kappa, ..m };
+            for e in [-1e-3, 0.0, 1e-3] {
+                let (t, k) = tiny.static_tension(e);
+                let w = tiny.strain_energy(e, 2.0);
+                assert!(
+                    t.is_finite() && k.is_finite() && w.is_finite(),
+                    "kappa {kappa}, e {e}"
+                );
+                assert!(
+                    (t - bilinear.static_tension(e).0).abs() <= 1e-9,
+                    "kappa {kappa}, e {e}: {t}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -243,6 +243,7 @@ GETTER = {t: f"fmi2Get{'Integer' if t == 'Enumeration' else t}" for t in ELEM}
 SETTER = {t: f"fmi2Set{'Integer' if t == 'Enumeration' else t}" for t in ELEM}
 TYPES = ["Real", "Integer", "Boolean", "String"]
 BODY_SAMPLES = 24  # sampled positions in the model data of a serialized state
+SEALED_CHUNKS = 32  # chunks of the model data, every byte flipped behind a new checksum
 
 
 def start_value(v):
@@ -1078,7 +1079,7 @@ class Cases:
                     "below-min": int(lo) - 1, "above-max": int(hi) + 1, "min": int(lo), "max": int(hi)}
             return _dedupe([(k, x, in_interval(float(x), iv)) for k, x in vals.items()])
         vals = {"nan": math.nan, "+inf": math.inf, "-inf": -math.inf, "1e300": 1e300, "-1e300": -1e300,
-                "0": 0.0, "-1": -1.0}
+                "0": 0.0, "-1": -1.0, "tiny": 5e-324, "-tiny": -5e-324, "1e-300": 1e-300}
         vals["below-min"] = lo if lo_b == "(" else math.nextafter(lo, -math.inf)
         vals["above-max"] = hi if hi_b == ")" else math.nextafter(hi, math.inf)
         vals["min-inside"] = math.nextafter(lo, math.inf) if lo_b == "(" else lo
@@ -1444,8 +1445,8 @@ class Cases:
             self.add(f"fmu-state/truncated@{i}", lambda h, i=i: self._blob_case(h, "truncate", i))
         for k in range(BODY_SAMPLES):
             self.add(f"fmu-state/body-flip@{k}/{BODY_SAMPLES}", lambda h, k=k: self._blob_case(h, "body-flip", k))
-            self.add(f"fmu-state/sealed-body-flip@{k}/{BODY_SAMPLES}",
-                     lambda h, k=k: self._blob_case(h, "sealed-flip", k))
+        for k in range(SEALED_CHUNKS):
+            self.add(f"fmu-state/sealed-body-flips@{k}/{SEALED_CHUNKS}", lambda h, k=k: self._sealed_flips(h, k))
         for k in range(8):
             self.add(f"fmu-state/sealed-body-truncated@{k}/8", lambda h, k=k: self._blob_case(h, "sealed-cut", k))
         self.add("fmu-state/checksum-flip", lambda h: self._blob_case(h, "checksum", 0))
@@ -1466,7 +1467,6 @@ class Cases:
         lay = StateLayout(blob)
         total, hdr, plen = len(blob), lay.header_len, lay.payload_len
         body = lambda k: hdr + (k * plen) // BODY_SAMPLES  # noqa: E731
-        sealed_ok = False  # a re-sealed change may still be a valid state
         if kind == "size":
             n = {"header-1": hdr - 1, "header": hdr, "total-1": total - 1, "total+1": total + 1,
                  "2total": 2 * total}.get(arg)
@@ -1478,14 +1478,12 @@ class Cases:
             bad = bytes(rnd.randrange(256) for _ in range(len(blob)))
             if arg == 0:  # random bytes behind the right magic
                 bad = blob[:8] + bad[8:]
-        elif kind in ("flip", "body-flip", "sealed-flip", "checksum"):
+        elif kind in ("flip", "body-flip", "checksum"):
             i = {"flip": arg, "checksum": total - 1}.get(kind)
             i = body(arg) if i is None else i
             b = bytearray(blob)
             b[i] ^= 0xFF
             bad = bytes(b)
-            if kind == "sealed-flip":
-                bad, sealed_ok = reseal(bad), True
         elif kind == "truncate":
             bad = blob[:arg]
         elif kind == "sealed-cut":
@@ -1499,19 +1497,44 @@ class Cases:
         inst = h.new()
         inst.to_state("StepComplete")
         st, state = inst.deserialize(bad)
-        if sealed_ok and st == OK:
-            # the flip hit a number: a valid state; restoring and stepping it
-            # must not crash or hang, and fail with a message if it fails
-            st = inst("fmi2SetFMUstate", state)
-            inst.expect(st, (OK, ERROR), fn="fmi2SetFMUstate")
-            if st == OK:
-                inst.t = struct.unpack_from("<d", bad, StateLayout.TIME)[0]
-                st = inst.step(1.0)
-                inst.expect(st, (OK, DISCARD, ERROR), fn="fmi2DoStep")
-            return
         inst.expect(st, ERROR, "fmi2DeSerializeFMUstate", fn="fmi2DeSerializeFMUstate")
         check(not state.value, "a rejected fmi2DeSerializeFMUstate returned a state")
         check(inst.step(1.0) == OK, f"the instance is unusable after a rejected state: {inst.text()}")
+
+    def _sealed_flips(self, h, k):
+        """Bit 6 flipped in every byte of chunk k of the model data, behind a
+        recomputed checksum: the model's loader sees it. Rejected with a
+        message, or (the bit was in a number) a valid state that restores
+        and steps to fmi2OK with finite outputs, or to fmi2Discard or
+        fmi2Error with a message; never a crash, a hang or an fmi2Fatal."""
+        blob = h.valid_blob()
+        lay = StateLayout(blob)
+        lo = lay.payload + (k * lay.payload_len) // SEALED_CHUNKS
+        hi = lay.payload + ((k + 1) * lay.payload_len) // SEALED_CHUNKS
+        inst = h.new()
+        inst.to_state("StepComplete")
+        home = inst.get_state()
+        for i in range(lo, hi):
+            b = bytearray(blob)
+            b[i] ^= 0x40
+            bad = reseal(bytes(b))
+            where = f"model-data byte {i - lay.payload} of {lay.payload_len}"
+            st, state = inst.deserialize(bad)
+            if st == ERROR:
+                inst.expect(st, ERROR, "fmi2DeSerializeFMUstate", fn=f"fmi2DeSerializeFMUstate ({where})")
+                check(not state.value, f"a rejected state was returned ({where})")
+                continue
+            inst.expect(st, OK, fn=f"fmi2DeSerializeFMUstate ({where})")
+            st = inst("fmi2SetFMUstate", state)
+            inst.expect(st, (OK, ERROR), fn=f"fmi2SetFMUstate ({where})")
+            if st == OK:
+                inst.t = struct.unpack_from("<d", bad, StateLayout.TIME)[0]
+                st = inst.step(1.0)
+                inst.expect(st, (OK, DISCARD, ERROR), fn=f"fmi2DoStep ({where})")
+                if st == OK:
+                    inst.assert_finite_outputs(f"after restoring {where} and a step")
+            inst.must("fmi2FreeFMUstate", byref(state))
+            inst.must("fmi2SetFMUstate", home)  # back to a sound state for the next byte
 
     def _handle_case(self, h, label):
         a, b = h.new(), h.new()

@@ -631,7 +631,7 @@ class Cases:
         for gen in (self.gen_state, self.gen_null_component, self.gen_null_args, self.gen_nvr_zero,
                     self.gen_value_references, self.gen_causality, self.gen_parameter_values, self.gen_relations,
                     self.gen_input_values, self.gen_step, self.gen_experiment, self.gen_instantiate,
-                    self.gen_debug_logging, self.gen_fmu_state, self.gen_life_cycle):
+                    self.gen_debug_logging, self.gen_fmu_state, self.gen_life_cycle, self.gen_status_kinds):
             gen()
         if os.environ.get("MISUSE_SELFTEST"):  # the runner's own test: a crash, a hang, a failure
             self.add("self-test/segfault", lambda h: ctypes.string_at(0))
@@ -1599,6 +1599,35 @@ class Cases:
             a.must("fmi2FreeFMUstate", byref(sa))
         else:
             raise ValueError(label)
+
+    # -- status kinds ------------------------------------------------------------------
+    def gen_status_kinds(self):
+        """fmi2StatusKind values that do not exist (or that a function does
+        not answer): fmi2Discard, 'not available', with a message naming the
+        function and the kind; the output is left alone."""
+        answered = {"fmi2GetStatus": DO_STEP_STATUS, "fmi2GetRealStatus": LAST_SUCCESSFUL_TIME,
+                    "fmi2GetBooleanStatus": TERMINATED}
+        for fn in ("fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus",
+                   "fmi2GetStringStatus"):
+            for label, kind in (("-1", -1), ("4", 4), ("99", 99), ("int-max", INT_MAX), ("int-min", INT_MIN),
+                                ("other-kinds", None)):
+                if kind is None:
+                    for k in range(4):
+                        if answered.get(fn) != k:
+                            self.add(f"status-kind/{fn}@{k}", lambda h, fn=fn, k=k: self._status_kind(h, fn, k))
+                    continue
+                self.add(f"status-kind/{fn}@{label}", lambda h, fn=fn, kind=kind: self._status_kind(h, fn, kind))
+
+    def _status_kind(self, h, fn, kind):
+        inst = h.new()
+        inst.to_state("StepComplete")
+        ctype = {"fmi2GetRealStatus": c_double, "fmi2GetStringStatus": c_char_p}.get(fn, c_int)
+        out = hbuf(ctype)
+        marker = {c_double: -7.5, c_int: -7, c_char_p: None}[ctype]
+        out[0] = marker
+        st = inst(fn, kind, out)
+        inst.expect(st, DISCARD, fn, str(kind), fn=fn)
+        check(out[0] == marker, f"{fn} wrote {out[0]!r} for an unavailable status kind")
 
     # -- life cycle ------------------------------------------------------------------
     def gen_life_cycle(self):

@@ -1459,7 +1459,8 @@ class Cases:
         for label in ("set-foreign", "free-foreign", "size-foreign", "get-into-foreign", "set-freed",
                       "free-twice", "serialize-freed", "deserialize-into-freed", "set-bogus",
                       "serialize-small-buffer", "serialize-zero-buffer", "deserialize-into-own",
-                      "get-into-own", "deserialize-SIZE_MAX", "state-survives-reset", "free-after-reset"):
+                      "get-into-own", "deserialize-SIZE_MAX", "state-survives-reset", "free-after-reset",
+                      "deserialize-invalid-into-own"):
             self.add(f"fmu-state/handle:{label}", lambda h, label=label: self._handle_case(h, label))
 
     def _blob_case(self, h, kind, arg):
@@ -1586,6 +1587,12 @@ class Cases:
             out = hbuf(c_double)
             a.must("fmi2GetRealStatus", LAST_SUCCESSFUL_TIME, out)
             check(out[0] == 2.0, f"the reused state holds time {out[0]}, not 2")
+        elif label == "deserialize-invalid-into-own":  # a rejected state leaves the host's one alone
+            blob = a.serialize(sa)
+            st, _ = a.deserialize(blob[:-1], sa)
+            a.expect(st, ERROR, "fmi2DeSerializeFMUstate")
+            a.must("fmi2SetFMUstate", sa)
+            check(a.step(1.0, t=1.0) == OK, a.text())
         elif label == "deserialize-SIZE_MAX":
             buf = raw_zeroed(64)
             st = a("fmi2DeSerializeFMUstate", buf, SIZE_MAX, byref(c_void_p()))
@@ -1769,7 +1776,7 @@ def main(argv):
     for name in names[start:]:
         out.write(json.dumps({"begin": name}) + "\n")
         out.flush()
-        ok, detail = True, ""
+        ok, detail, t0 = True, "", time.perf_counter()
         try:
             fn = cases.get(name)
             if fn is None:
@@ -1784,7 +1791,8 @@ def main(argv):
                 host.end_case()
             except Exception:
                 ok, detail = False, detail + "\nfreeing the instances failed: " + traceback.format_exc()[-2000:]
-        out.write(json.dumps({"case": name, "ok": ok, "detail": detail}) + "\n")
+        seconds = round(time.perf_counter() - t0, 4)
+        out.write(json.dumps({"case": name, "ok": ok, "detail": detail, "seconds": seconds}) + "\n")
         out.flush()
     out.write(json.dumps({"done": True}) + "\n")
     out.flush()

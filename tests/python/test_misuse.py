@@ -77,7 +77,8 @@ def run_cases(names, so, md, readme, env, timeout=TIMEOUT):
                             current = rec["begin"]
                             deadline = time.monotonic() + timeout
                         elif "case" in rec:
-                            results[rec["case"]] = {"outcome": "ok" if rec["ok"] else "failed", "detail": rec["detail"]}
+                            results[rec["case"]] = {"outcome": "ok" if rec["ok"] else "failed", "detail": rec["detail"],
+                                                    "seconds": rec["seconds"]}
                             current = None
                             start = names.index(rec["case"]) + 1
                         elif rec.get("done"):
@@ -103,7 +104,7 @@ def run_cases(names, so, md, readme, env, timeout=TIMEOUT):
             name = current if current is not None else names[start]
             detail = (f"worker {'timed out after ' + str(timeout) + ' s' if outcome == 'hang' else 'died'} "
                       f"(exit {proc.returncode}) in this case; stderr:\n{stderr}")
-            results[name] = {"outcome": outcome, "detail": detail}
+            results[name] = {"outcome": outcome, "detail": detail, "seconds": None}
             start = names.index(name) + 1
     return results
 
@@ -130,11 +131,14 @@ def outcomes(unzipped):
         "crashes": sorted(n for n, r in results.items() if r["outcome"] == "crash"),
         "hangs": sorted(n for n, r in results.items() if r["outcome"] == "hang"),
         "failed": sorted(n for n, r in results.items() if r["outcome"] == "failed"),
+        "slowest": sorted(((r["seconds"], n) for n, r in results.items() if r["seconds"] is not None),
+                          reverse=True)[:5],
     }
     lines = [f"misuse suite: {len(CASE_NAMES)} cases in {seconds:.1f} s on {so}"]
     for c, n in sorted(by_cat.items()):
         lines.append(f"  {c:<18} {sum(n.values()):>5}  " + ", ".join(f"{k} {v}" for k, v in sorted(n.items())))
     lines.append(f"  crashes {len(summary['crashes'])}, hangs {len(summary['hangs'])}, failed {len(summary['failed'])}")
+    lines.append("  slowest: " + ", ".join(f"{n} {t:.2f} s" for t, n in summary["slowest"]))
     print("\n".join(lines))
     helpers.RESULTS.mkdir(parents=True, exist_ok=True)
     (helpers.RESULTS / "misuse_summary.json").write_text(json.dumps(summary, indent=1) + "\n")
@@ -151,6 +155,7 @@ def test_no_crash_no_hang_and_enough_cases(outcomes, record):
     record("hangs", len(summary["hangs"]))
     record("failed", len(summary["failed"]))
     record("seconds", summary["seconds"])
+    record("slowest case", f"{summary['slowest'][0][1]} {summary['slowest'][0][0]:.2f} s")
     assert len(CASE_NAMES) >= 200, f"only {len(CASE_NAMES)} cases"
     assert set(results) == set(CASE_NAMES), f"cases not run: {sorted(set(CASE_NAMES) - set(results))[:20]}"
     assert not summary["crashes"], f"{len(summary['crashes'])} cases crashed the host: {summary['crashes'][:20]}"

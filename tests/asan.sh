@@ -21,8 +21,10 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-if ! cargo +nightly --version >/dev/null 2>&1; then
-    echo "asan: SKIPPED: no nightly Rust toolchain ('cargo +nightly' fails); -Zsanitizer=address needs one" >&2
+# Ask rustup what is installed first, so that `cargo +nightly` never tries to
+# fetch a toolchain.
+if ! rustup toolchain list 2>/dev/null | grep -q '^nightly-' || ! cargo +nightly --version >/dev/null 2>&1; then
+    echo "asan: SKIPPED: no nightly Rust toolchain installed (rustup toolchain list); -Zsanitizer=address needs one" >&2
     exit 0
 fi
 runtime="$(gcc -print-file-name=libasan.so 2>/dev/null || true)"

@@ -7,7 +7,7 @@ failing step restores and continues exactly as an instance that never
 failed.
 
 Each case here would, without its bound, run for hours (the explicit one)
-or forever (a 1e9 s step of a librating tether): that they return at all
+or for minutes (a 1e7 s step of a librating tether): that they return at all
 is the "no hang" half of the test; the other half is what they return.
 """
 
@@ -60,15 +60,16 @@ def test_explicit_integrator_on_an_absurdly_stiff_tether_gives_up_within_the_aut
     assert all(math.isfinite(x) for row in after_restore for x in row)
 
 
-def test_a_huge_communication_step_is_discarded_at_the_step_budget_and_resumes_after_raising_it():
-    # One fmi2DoStep of 1e9 s (30 years of libration) at solver.maxSteps = 50.
+def test_a_long_communication_step_is_discarded_at_the_step_budget_and_resumes_after_raising_it():
+    # One fmi2DoStep of 1e7 s (the longest the FMU accepts: four months of
+    # libration) at solver.maxSteps = 50.
     with Instance() as s:
         s.initialize({"solver.maxSteps": 50, "init.pitch": 0.3})
         s.run(10.0, 2, read=False)
         st = s.get_state()
-        assert s.step(1e9) == DISCARD
-        last = assert_discarded(s, 20.0, 1e9, "50 internal step attempts", "solver.maxSteps = 50", "shorter communication steps")
-        assert 20.0 < last < 1e9
+        assert s.step(1e7) == DISCARD
+        last = assert_discarded(s, 20.0, 1e7, "50 internal step attempts", "solver.maxSteps = 50", "shorter communication steps")
+        assert 20.0 < last < 1e7
         # The tunable budget is raised on the restored state, then a
         # one-orbit step (several hundred internal steps) goes through and
         # matches an instance that had the larger budget all along.

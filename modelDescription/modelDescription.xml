@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{be8ccfb6-3972-076b-31de-f327af6e39d8}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{e6a5d400-0446-598b-bf2c-e52def27cda1}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -687,6 +687,138 @@
     <ScalarVariable name="endB.rate.z" valueReference="262" description="Absolute angular velocity of endB, body axis z (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="shape.radial[1]" valueReference="263" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="shape.radial[2]" valueReference="264" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 10% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="shape.radial[3]" valueReference="265" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 20% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="shape.radial[4]" valueReference="266" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 30% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="shape.radial[5]" valueReference="267" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 40% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="shape.radial[6]" valueReference="268" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 50% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="shape.radial[7]" valueReference="269" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 60% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="shape.radial[8]" valueReference="270" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 70% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="shape.radial[9]" valueReference="271" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 80% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="shape.radial[10]" valueReference="272" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 90% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="shape.radial[11]" valueReference="273" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 100% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="shape.alongTrack[1]" valueReference="274" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="shape.alongTrack[2]" valueReference="275" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 10% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="shape.alongTrack[3]" valueReference="276" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 20% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="shape.alongTrack[4]" valueReference="277" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 30% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="shape.alongTrack[5]" valueReference="278" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 40% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="shape.alongTrack[6]" valueReference="279" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 50% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="shape.alongTrack[7]" valueReference="280" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 60% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="shape.alongTrack[8]" valueReference="281" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 70% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="shape.alongTrack[9]" valueReference="282" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 80% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="shape.alongTrack[10]" valueReference="283" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 90% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="shape.alongTrack[11]" valueReference="284" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 100% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="shape.normal[1]" valueReference="285" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="shape.normal[2]" valueReference="286" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 10% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="shape.normal[3]" valueReference="287" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 20% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="shape.normal[4]" valueReference="288" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 30% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="shape.normal[5]" valueReference="289" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 40% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="shape.normal[6]" valueReference="290" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 50% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="shape.normal[7]" valueReference="291" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 60% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="shape.normal[8]" valueReference="292" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 70% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="shape.normal[9]" valueReference="293" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 80% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="shape.normal[10]" valueReference="294" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 90% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="shape.normal[11]" valueReference="295" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 100% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -753,6 +885,39 @@
       <Unknown index="147" dependencies=""/>
       <Unknown index="148" dependencies=""/>
       <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="87"/>
@@ -818,6 +983,39 @@
       <Unknown index="147"/>
       <Unknown index="148"/>
       <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

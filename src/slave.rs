@@ -298,6 +298,16 @@ fn output_specs() -> Vec<OutputSpec> {
             ));
         }
     }
+    for (c, axis) in ["radial", "alongTrack", "normal"].into_iter().enumerate() {
+        for k in 0..PROFILE_POINTS {
+            v.push(real(
+                &format!("shape.{axis}[{}]", k + 1),
+                "m",
+                &format!("Tether shape: {axis} position, in the CM's orbital frame, of the point at {}% of the unstretched arc length from A, relative to the tether's end at A (piecewise linear between nodes)", 10 * k),
+                move |o| o.shape[k][c],
+            ));
+        }
+    }
     v
 }
 

@@ -71,6 +71,10 @@ pub struct Outputs {
     /// a point mass.
     pub rate_a: Vec3,
     pub rate_b: Vec3,
+    /// The tether's shape: positions at 0, 10%, ..., 100% of the
+    /// unstretched arc length from A, relative to the tether's end at A, in
+    /// the CM orbital frame (m): radial, along-track, normal.
+    pub shape: [Vec3; PROFILE_POINTS],
     /// Accepted and rejected internal steps since initialization.
     pub solver_steps: i32,
     pub solver_rejected: i32,
@@ -98,6 +102,8 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
     // Segments: tension, strain, lengths, energy.
     let mut tensions = Vec::with_capacity(n);
     let mut mid_arc = Vec::with_capacity(n);
+    let mut node_arc = Vec::with_capacity(n + 1);
+    node_arc.push(0.0);
     let mut arc = 0.0;
     let mut elastic = 0.0;
     out.strain_max = f64::NEG_INFINITY;
@@ -107,6 +113,7 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
         tensions.push(seg.tension);
         mid_arc.push(arc + 0.5 * l);
         arc += l;
+        node_arc.push(arc);
         out.length_stretched += seg.length;
         out.strain_max = out.strain_max.max(seg.strain);
         out.tension_max = out.tension_max.max(seg.tension);
@@ -199,6 +206,7 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
             *rate = kin.omega;
         }
     }
+    out.shape = shape(&frame, &node_arc, &absolute);
     let ab = absolute[n].0 - absolute[0].0;
     out.distance = ab.norm();
     out.relative = Vec3::new(
@@ -215,6 +223,32 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
         out.roll = u.dot(&frame.normal).clamp(-1.0, 1.0).asin();
     }
     out
+}
+
+/// The points at 0, 10%, ..., 100% of the unstretched arc length, from the
+/// nodes' arc coordinates `node_arc` (m, from A) and absolute positions, as
+/// positions relative to the first node in `frame` (m): piecewise linear
+/// between nodes, the ends exact.
+fn shape(
+    frame: &OrbitalFrame,
+    node_arc: &[f64],
+    absolute: &[(Vec3, Vec3)],
+) -> [Vec3; PROFILE_POINTS] {
+    let origin = absolute[0].0;
+    let axes = [frame.radial, frame.along_track, frame.normal];
+    let total = node_arc[node_arc.len() - 1];
+    let mut points = [Vec3::zeros(); PROFILE_POINTS];
+    let mut component = vec![0.0; absolute.len()];
+    for (c, axis) in axes.iter().enumerate() {
+        for (y, (r, _)) in component.iter_mut().zip(absolute) {
+            *y = (r - origin).dot(axis);
+        }
+        for (k, point) in points.iter_mut().enumerate() {
+            let s = total * k as f64 / (PROFILE_POINTS - 1) as f64;
+            point[c] = interpolate(node_arc, &component, s);
+        }
+    }
+    points
 }
 
 /// Piecewise-linear interpolation through `(xs, ys)`, constant beyond the ends.

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{e6a5d400-0446-598b-bf2c-e52def27cda1}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{e3521e8f-1ad0-642d-deb3-2955ab82d128}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -68,18 +68,6 @@
       <Enumeration>
         <Item name="implicit" value="1" description="SDIRK4, L-stable, block-tridiagonal Newton"/>
         <Item name="explicit" value="2" description="Dormand-Prince 5(4)"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ReelMode">
-      <Enumeration>
-        <Item name="rate" value="1" description="The payout follows the reel.rate input"/>
-        <Item name="tension" value="2" description="reel.tensionCommand brakes the payout, whose speed is a state with the reel&apos;s inertia"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="AtmosphereModel">
-      <Enumeration>
-        <Item name="none" value="1" description="No aerodynamic drag"/>
-        <Item name="exponential" value="2" description="Piecewise-exponential density, Vallado table 8-4 (CIRA-72), co-rotating"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -216,8 +204,8 @@
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="atmosphere.model" valueReference="32" description="Atmosphere for aerodynamic drag: none (1) or exponential (2, Vallado table 8-4 after CIRA-72, co-rotating)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="AtmosphereModel" start="1"/>
+    <ScalarVariable name="atmosphere.model" valueReference="32" description="Atmosphere for aerodynamic drag: none (1) or exponential (2, Vallado table 8-4 after CIRA-72, co-rotating). An Integer rather than an FMI Enumeration so that every importer can set it (OSP libcosim ignores Enumeration variables)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="tether.dragCoefficient" valueReference="33" description="Drag coefficient of the tether, on the velocity component normal to it (free-molecular cylinder: 2.2)" causality="parameter" variability="fixed">
@@ -260,8 +248,8 @@
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="reel.mode" valueReference="43" description="Reel drive: rate (1, the payout follows reel.rate) or tension (2, reel.tensionCommand brakes the payout, whose speed is a state; the initial speed is reel.rate&apos;s value at initialization)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ReelMode" start="1"/>
+    <ScalarVariable name="reel.mode" valueReference="43" description="Reel drive: rate (1, the payout follows reel.rate) or tension (2, reel.tensionCommand brakes the payout, whose speed is a state; the initial speed is reel.rate&apos;s value at initialization). An Integer rather than an FMI Enumeration so that every importer can set it (OSP libcosim ignores Enumeration variables)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="reel.inertia" valueReference="44" description="Equivalent inertia of the reel referred to the tether exit, I_reel / r_reel^2 (tension mode): inertia * d(reel.speed)/dt = tension.A - reel.tensionCommand" causality="parameter" variability="fixed">

@@ -540,8 +540,6 @@ pub fn model_info() -> ModelInfo {
         type_definitions: vec![
             EnumerationType::new("GravityModel", &[("central", 1, "Point-mass planet with optional J2"), ("uniform", 2, "Constant g along -z of a ground frame")]),
             EnumerationType::new("SolverMethod", &[("implicit", 1, "SDIRK4, L-stable, block-tridiagonal Newton"), ("explicit", 2, "Dormand-Prince 5(4)")]),
-            EnumerationType::new("ReelMode", &[("rate", 1, "The payout follows the reel.rate input"), ("tension", 2, "reel.tensionCommand brakes the payout, whose speed is a state with the reel's inertia")]),
-            EnumerationType::new("AtmosphereModel", &[("none", 1, "No aerodynamic drag"), ("exponential", 2, "Piecewise-exponential density, Vallado table 8-4 (CIRA-72), co-rotating")]),
         ],
         variables,
     }
@@ -696,12 +694,17 @@ impl Slave for TetherSlave {
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
         let spec = Self::param_spec(vr)
             .ok_or_else(|| format!("value reference {vr} is not an Integer parameter"))?;
+        // Checked when set: a mode stored as a flag (reel.mode,
+        // atmosphere.model) would otherwise lose an out-of-range value.
         match spec.kind {
             Kind::Enumeration(_) => {
                 check_value(spec, Value::Enumeration(value))?;
                 self.set_param(vr, Value::Enumeration(value))
             }
-            _ => self.set_param(vr, Value::Integer(value)),
+            _ => {
+                check_value(spec, Value::Integer(value))?;
+                self.set_param(vr, Value::Integer(value))
+            }
         }
     }
 

@@ -1,60 +1,74 @@
 #!/usr/bin/env bash
-# Build Tether.fmu: compile the cdylib, package it with modelDescription.xml
-# (src/bin/package.rs -> fmi2::package::write_fmu), then check the binary's
-# dynamic dependencies and exported FMI symbols.
+# Build the FMUs of the workspace: Tether.fmu (the root crate) and
+# ReelController.fmu (crates/reel-controller). Compile the cdylibs, package
+# each with its modelDescription.xml (each crate's src/bin/package.rs ->
+# fmi2::package::packer_main, the same code for both), then check each
+# binary's dynamic dependencies and exported FMI symbols.
 #
 # Usage: ./fmu-build.sh            (works from any directory)
-# Output: target/fmu/Tether.fmu (path printed on the last line)
+# Output: target/fmu/Tether.fmu and target/fmu/ReelController.fmu (paths
+# printed on the last two lines)
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")"
 ROOT="$PWD"
 TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target}"
-SO="$TARGET_DIR/release/libtether_fmu.so"
-OUT="$ROOT/target/fmu/Tether.fmu"
 
 for tool in cargo readelf nm; do
     command -v "$tool" >/dev/null 2>&1 || { echo "fmu-build: '$tool' not found" >&2; exit 1; }
 done
 
-cargo build --release --lib -p tether-fmu
-[ -f "$SO" ] || { echo "fmu-build: $SO was not built" >&2; exit 1; }
+cargo build --release --lib -p tether-fmu -p reel-controller
 
-mkdir -p "$(dirname "$OUT")"
-cargo run --release -p tether-fmu --bin package -- --so "$SO" --out "$OUT"
-[ -f "$OUT" ] || { echo "fmu-build: the packer did not write $OUT" >&2; exit 1; }
-
-# Only libc, libm, libgcc_s and the dynamic loader may be needed.
-needed="$(readelf -d "$SO" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')"
-bad=""
-while IFS= read -r lib; do
-    [ -z "$lib" ] && continue
-    if ! [[ "$lib" =~ ^(libc|libm|libgcc_s)\.so\.[0-9]+$ || "$lib" =~ ^ld-linux[-a-z0-9_]*\.so\.[0-9]+$ ]]; then
-        bad="$bad $lib"
+# check_so <lib.so>: only libc, libm, libgcc_s and the dynamic loader may be
+# needed, and every FMI 2.0 common and co-simulation function is exported.
+check_so() {
+    local so="$1"
+    # Only libc, libm, libgcc_s and the dynamic loader may be needed.
+    needed="$(readelf -d "$so" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')"
+    bad=""
+    while IFS= read -r lib; do
+        [ -z "$lib" ] && continue
+        if ! [[ "$lib" =~ ^(libc|libm|libgcc_s)\.so\.[0-9]+$ || "$lib" =~ ^ld-linux[-a-z0-9_]*\.so\.[0-9]+$ ]]; then
+            bad="$bad $lib"
+        fi
+    done <<< "$needed"
+    if [ -n "$bad" ]; then
+        echo "fmu-build: $so needs libraries besides libc/libm/libgcc_s/ld-linux:$bad" >&2
+        exit 1
     fi
-done <<< "$needed"
-if [ -n "$bad" ]; then
-    echo "fmu-build: $SO needs libraries besides libc/libm/libgcc_s/ld-linux:$bad" >&2
-    exit 1
-fi
 
-# Every FMI 2.0 common and co-simulation function must be exported.
-defined="$(nm -D --defined-only "$SO" | awk '{print $NF}')"
-missing=""
-for sym in fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate \
-    fmi2FreeInstance fmi2SetupExperiment fmi2EnterInitializationMode \
-    fmi2ExitInitializationMode fmi2Terminate fmi2Reset fmi2GetReal fmi2GetInteger \
-    fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean fmi2SetString \
-    fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize \
-    fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative \
-    fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep \
-    fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus \
-    fmi2GetStringStatus; do
-    grep -qx "$sym" <<< "$defined" || missing="$missing $sym"
-done
-if [ -n "$missing" ]; then
-    echo "fmu-build: $SO does not export:$missing" >&2
-    exit 1
-fi
+    # Every FMI 2.0 common and co-simulation function must be exported.
+    defined="$(nm -D --defined-only "$so" | awk '{print $NF}')"
+    missing=""
+    for sym in fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate \
+        fmi2FreeInstance fmi2SetupExperiment fmi2EnterInitializationMode \
+        fmi2ExitInitializationMode fmi2Terminate fmi2Reset fmi2GetReal fmi2GetInteger \
+        fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean fmi2SetString \
+        fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize \
+        fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative \
+        fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep \
+        fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus \
+        fmi2GetStringStatus; do
+        grep -qx "$sym" <<< "$defined" || missing="$missing $sym"
+    done
+    if [ -n "$missing" ]; then
+        echo "fmu-build: $so does not export:$missing" >&2
+        exit 1
+    fi
 
-echo "$OUT"
+}
+
+# package <crate> <lib name> <FMU name>
+package() {
+    local crate="$1" so="$TARGET_DIR/release/lib$2.so" out="$ROOT/target/fmu/$3.fmu"
+    [ -f "$so" ] || { echo "fmu-build: $so was not built" >&2; exit 1; }
+    mkdir -p "$(dirname "$out")"
+    cargo run -q --release -p "$crate" --bin package -- --so "$so" --out "$out"
+    [ -f "$out" ] || { echo "fmu-build: the packer did not write $out" >&2; exit 1; }
+    check_so "$so"
+    echo "$out"
+}
+
+package tether-fmu tether_fmu Tether
+package reel-controller reel_controller ReelController

@@ -22,16 +22,17 @@ cargo test --workspace --release
 step "build and package the FMU"
 ./fmu-build.sh
 
-step "reproducible packaging: a rebuild from the same sources gives a byte-identical FMU"
-first="$(sha256sum target/fmu/Tether.fmu | cut -d' ' -f1)"
-touch src/lib.rs            # force the crate (cdylib and packer) to recompile
+step "reproducible packaging: a rebuild from the same sources gives byte-identical FMUs"
+fmus=(target/fmu/Tether.fmu target/fmu/ReelController.fmu)
+first="$(sha256sum "${fmus[@]}" | cut -d' ' -f1)"
+touch src/lib.rs crates/reel-controller/src/lib.rs   # force both crates (cdylibs and packers) to recompile
 ./fmu-build.sh >/dev/null
-second="$(sha256sum target/fmu/Tether.fmu | cut -d' ' -f1)"
+second="$(sha256sum "${fmus[@]}" | cut -d' ' -f1)"
 if [[ "$first" != "$second" ]]; then
-    echo "run-all: two builds of Tether.fmu differ ($first vs $second)" >&2
+    echo "run-all: two builds differ: $(echo $first) vs $(echo $second)" >&2
     exit 1
 fi
-echo "Tether.fmu sha256 $first (identical after a rebuild)"
+paste <(printf '%s\n' "${fmus[@]}") <(echo "$first") | sed 's/^/sha256 (identical after a rebuild): /'
 
 step "pytest: the packaged FMU through fmpy"
 .venv/bin/python -m pytest -q tests/python

@@ -132,13 +132,33 @@ def check(cond, msg):
 # --------------------------------------------------------------------------
 
 
+# The variables each FMU's cases use for a role (the cases are otherwise
+# generated from the model description and the README table), by
+# modelIdentifier. fail_init / fail_set: start values, and values set after
+# a first 1 s step, after which the next 1 s step ends in fmi2Discard.
+ROLES = {
+    "Tether": dict(real_out="tension.A", int_out="segments", bool_out="slack", real_in="reel.rate",
+                   fixed_real="tether.EA", int_param="tether.segments", int_value=20, bool_param="endA.fixed",
+                   fail_init={}, fail_set={"reel.rate": 1e12}, small=lambda i: {"tether.segments": 2 + i},
+                   relations=True),
+    "ReelController": dict(real_out="reel.tensionCommand", int_out="program.phase", bool_out="command.saturated",
+                           real_in="reel.speed", fixed_real="program.initialLength", int_param="controller.mode",
+                           int_value=2, bool_param="program.retrieve",
+                           fail_init={"program.initialSpeed": -60.0}, fail_set={}, small=lambda i: {},
+                           relations=False),
+}
+
+
 class Model:
-    """Variables (name -> dict) and GUID of the model description, and the
-    supported range of each parameter and input from the README table."""
+    """Variables (name -> dict) and GUID of the model description, the
+    supported range of each parameter and input from the README table, and
+    the variables of the roles the cases use (ROLES)."""
 
     def __init__(self, md_path: Path, readme_path: Path):
         root = ET.parse(md_path).getroot()
         self.guid = root.get("guid")
+        self.identifier = root.find("CoSimulation").get("modelIdentifier")
+        self.roles = ROLES[self.identifier]
         self.vars: dict[str, dict] = {}
         for sv in root.iter("ScalarVariable"):
             elem = next(iter(sv))
@@ -459,12 +479,15 @@ class Instance:
         if state == "Instantiated":
             return
         if state == "Error":
-            check(self.set("tether.EA", -5.0) == OK, self.text())
+            check(self.set(self.h.model.roles["fixed_real"], -5.0) == OK, self.text())
             self.must("fmi2SetupExperiment", 0, 0.0, 0.0, 0, 0.0)
             self.must("fmi2EnterInitializationMode")
             self.must("fmi2ExitInitializationMode", want=ERROR)
             return
         self.must("fmi2SetupExperiment", 0, 0.0, 0.0, 0, 0.0)
+        if state == "StepFailed":
+            for k, x in self.h.model.roles["fail_init"].items():
+                check(self.set(k, x) == OK, self.text())
         self.must("fmi2EnterInitializationMode")
         if state == "InitializationMode":
             return
@@ -473,8 +496,9 @@ class Instance:
         if state == "StepComplete":
             return
         if state == "StepFailed":
-            check(self.set("reel.rate", 1e12) == OK, self.text())
-            check(self.step(1.0) == DISCARD, f"no fmi2Discard for reel.rate 1e12:\n{self.text()}")
+            for k, x in self.h.model.roles["fail_set"].items():
+                check(self.set(k, x) == OK, self.text())
+            check(self.step(1.0) == DISCARD, f"no fmi2Discard for {self.h.model.roles}:\n{self.text()}")
             return
         if state == "Terminated":
             self.must("fmi2Terminate")
@@ -580,7 +604,7 @@ class Host:
         default parameters, tether.segments = 4 for a short blob)."""
         if "blob" not in self._cache:
             inst = self.new()
-            inst.initialize({"tether.segments": 4})
+            inst.initialize(self.model.roles["small"](2))
             check(inst.step(1.0) == OK, inst.text())
             self._cache["blob"] = inst.serialize(inst.get_state())
         return self._cache["blob"]
@@ -658,15 +682,17 @@ class Cases:
                   "fmi2Reset", "fmi2CancelStep"):
             return inst(fn)
         if fn.startswith("fmi2Get") and fn[7:] in ("Real", "Integer", "Boolean", "String"):
-            var = {"Real": "tether.EA", "Integer": "tether.segments", "Boolean": "endA.fixed"}.get(fn[7:])
+            r = self.m.roles
+            var = {"Real": r["fixed_real"], "Integer": r["int_param"], "Boolean": r["bool_param"]}.get(fn[7:])
             if var is None:
                 return inst(fn, None, 0, None)
             out = hbuf(ELEM[fn[7:]])
             return inst(fn, vrs(vr(var)), 1, out)
         if fn == "fmi2SetReal":
-            return inst(fn, vrs(vr("reel.rate")), 1, arr(c_double, [0.0]))
+            return inst(fn, vrs(vr(self.m.roles["real_in"])), 1, arr(c_double, [0.0]))
         if fn in ("fmi2SetInteger", "fmi2SetBoolean"):
-            var, x = ("tether.segments", 20) if fn == "fmi2SetInteger" else ("endA.fixed", 0)
+            r = self.m.roles
+            var, x = (r["int_param"], r["int_value"]) if fn == "fmi2SetInteger" else (r["bool_param"], 0)
             if state == "StepComplete":  # no input or tunable variable of this type
                 return inst(fn, None, 0, None)
             return inst(fn, vrs(vr(var)), 1, arr(c_int, [x]))
@@ -692,12 +718,13 @@ class Cases:
             return inst.deserialize(blob)[0]
         if fn == "fmi2GetDirectionalDerivative":
             out = hbuf(c_double)
-            return inst(fn, vrs(vr("tension.A")), 1, vrs(vr("reel.rate")), 1, arr(c_double, [1.0]), out)
+            return inst(fn, vrs(vr(self.m.roles["real_out"])), 1, vrs(vr(self.m.roles["real_in"])), 1,
+                        arr(c_double, [1.0]), out)
         if fn == "fmi2SetRealInputDerivatives":
-            return inst(fn, vrs(vr("reel.rate")), 1, arr(c_int, [1]), arr(c_double, [0.0]))
+            return inst(fn, vrs(vr(self.m.roles["real_in"])), 1, arr(c_int, [1]), arr(c_double, [0.0]))
         if fn == "fmi2GetRealOutputDerivatives":
             out = hbuf(c_double)
-            return inst(fn, vrs(vr("tension.A")), 1, arr(c_int, [1]), out)
+            return inst(fn, vrs(vr(self.m.roles["real_out"])), 1, arr(c_int, [1]), out)
         if fn == "fmi2DoStep":
             return inst(fn, inst.t, 1.0, 1)
         if fn.startswith("fmi2Get") and fn.endswith("Status"):
@@ -737,7 +764,7 @@ class Cases:
     def _call_with_component(self, h, fn, c):
         """Call `fn` on component `c` with otherwise valid (non-NULL)
         arguments; the component is never a live instance here."""
-        one_vr = vrs(self.vr("tension.A"))
+        one_vr = vrs(self.vr(self.m.roles["real_out"]))
         real, integer, string = hbuf(c_double), hbuf(c_int), hbuf(c_char_p)
         st = c_void_p()
         size = c_size_t()
@@ -798,8 +825,9 @@ class Cases:
         """NULL in every pointer argument of every function (with a count
         that makes it a real array): fmi2Error and a message naming the
         function, or the documented fmi2OK where NULL is allowed."""
-        real_out = {"Real": "tension.A", "Integer": "segments", "Boolean": "slack", "String": None}
-        settable = {"Real": "reel.rate", "Integer": "tether.segments", "Boolean": "endA.fixed", "String": None}
+        r = self.m.roles
+        real_out = {"Real": r["real_out"], "Integer": r["int_out"], "Boolean": r["bool_out"], "String": None}
+        settable = {"Real": r["real_in"], "Integer": r["int_param"], "Boolean": r["bool_param"], "String": None}
         for t in TYPES:
             for op, table, state in (("Get", real_out, "StepComplete"), ("Set", settable, "Instantiated")):
                 fn = f"fmi2{op}{t}"
@@ -837,7 +865,7 @@ class Cases:
     def _null_array(self, h, fn, name, which, t, state):
         inst = h.new()
         inst.to_state(state)
-        ref = self.vr(name) if name else self.vr("tension.A")
+        ref = self.vr(name) if name else self.vr(self.m.roles["real_out"])
         vr_arg = None if which in ("vr", "both") else vrs(ref)
         val_arg = None if which in ("value", "both") else hbuf(ELEM[t])
         st = inst(fn, vr_arg, 1, val_arg)
@@ -845,7 +873,7 @@ class Cases:
 
     def _null_string_element(self, h):
         inst = h.new()
-        st = inst("fmi2SetString", vrs(self.vr("tension.A")), 1, (c_char_p * 1)(None))
+        st = inst("fmi2SetString", vrs(self.vr(self.m.roles["real_out"])), 1, (c_char_p * 1)(None))
         inst.expect(st, ERROR, "fmi2SetString", fn="fmi2SetString")
 
     def _null_status(self, h, fn, kind):
@@ -938,9 +966,12 @@ class Cases:
         inst = h.adopt(c, cb, logger=field == "allocateMemory+freeMemory")
         # errors and a discard without a logger must not crash
         check(inst("fmi2DoStep", 0.0, 1.0, 1) == ERROR, "fmi2DoStep in Instantiated")
-        inst.initialize()
-        check(inst.set("tether.EA", 1.0) == ERROR, "set a fixed parameter after initialization")
-        check(inst.set("reel.rate", 1e12) == OK, "set reel.rate")
+        roles = self.m.roles
+        inst.initialize(roles["fail_init"])
+        check(inst.set(roles["fixed_real"], 1.0) == ERROR, "set a fixed parameter after initialization")
+        check(inst.step(1.0) == OK, "first step")
+        for k, x in roles["fail_set"].items():
+            check(inst.set(k, x) == OK, f"set {k}")
         check(inst.step(1.0) == DISCARD, "no discard")
 
     # -- nvr = 0 ---------------------------------------------------------------
@@ -966,7 +997,8 @@ class Cases:
         function and the reference; a set changes nothing."""
         m = self.m
         unknown = [("0", 0), ("max+1", m.max_vr + 1), ("99", 99), ("uint-max", 2**32 - 1)]
-        other = {"Real": "segments", "Integer": "tension.A", "Boolean": "tether.EA", "String": "tension.A"}
+        r = self.m.roles
+        other = {"Real": r["int_out"], "Integer": r["real_out"], "Boolean": r["fixed_real"], "String": r["real_out"]}
         for t in TYPES:
             for op in ("Get", "Set"):
                 fn = f"fmi2{op}{t}"
@@ -977,8 +1009,8 @@ class Cases:
                 self.add(f"vr/{fn}@wrong-type",
                          lambda h, fn=fn, t=t, state=state:
                          self._bad_vr(h, fn, t, [self.vr(other[t])], state, other[t]))
-                valid = {"Get": {"Real": "tension.A", "Integer": "segments", "Boolean": "slack"},
-                         "Set": {"Real": "reel.rate", "Integer": "tether.segments", "Boolean": "endA.fixed"}}[op].get(t)
+                valid = {"Get": {"Real": r["real_out"], "Integer": r["int_out"], "Boolean": r["bool_out"]},
+                         "Set": {"Real": r["real_in"], "Integer": r["int_param"], "Boolean": r["bool_param"]}}[op].get(t)
                 if valid:
                     self.add(f"vr/{fn}@valid-then-unknown",
                              lambda h, fn=fn, t=t, state=state, valid=valid:
@@ -1009,7 +1041,7 @@ class Cases:
         inst = h.new()
         inst.to_state("StepComplete")
         t = fn[7:]
-        st = inst(fn, vrs(self.vr("tension.A")), SIZE_MAX, hbuf(ELEM[t]))
+        st = inst(fn, vrs(self.vr(self.m.roles["real_out"])), SIZE_MAX, hbuf(ELEM[t]))
         inst.expect(st, ERROR, fn, fn=fn)
 
     # -- causality and variability ---------------------------------------------
@@ -1151,7 +1183,10 @@ class Cases:
     def gen_relations(self):
         """Parameters valid one by one but not together: fmi2Error at
         fmi2ExitInitializationMode with a message naming the variables
-        involved and their values; the instance then resets and runs."""
+        involved and their values; the instance then resets and runs
+        (Tether's relations; the controller has none)."""
+        if not self.m.roles["relations"]:
+            return
         for label, values, words in (
             ("below-surface:low-orbit", {"orbit.altitude": 50.0},
              ["planet surface", "orbit.altitude = 50 m", "tether.length = 20000 m"]),
@@ -1394,7 +1429,7 @@ class Cases:
     def _many_instances(self, h):
         insts = [h.new(logging_on=0) for _ in range(20)]
         for i, inst in enumerate(insts):
-            inst.initialize({"tether.segments": 2 + i})
+            inst.initialize(self.m.roles["small"](i))
         for inst in insts:
             check(inst.step(1.0) == OK, inst.text())
 
@@ -1667,7 +1702,7 @@ class Cases:
             inst.expect(inst.setup(), ERROR, "fmi2SetupExperiment", "InitializationMode")
         elif label == "reset-then-reuse-thrice":
             for _ in range(3):
-                inst.initialize({"tether.segments": 3})
+                inst.initialize(self.m.roles["small"](1))
                 check(inst.step(1.0) == OK, inst.text())
                 inst.must("fmi2Reset")
         elif label == "free-in-init-mode":
@@ -1677,7 +1712,7 @@ class Cases:
             inst.assert_finite_outputs("after fmi2Terminate")
         elif label == "set-after-terminate":
             inst.to_state("Terminated")
-            inst.expect(inst.set("reel.rate", 1.0), ERROR, "fmi2SetReal", "Terminated")
+            inst.expect(inst.set(self.m.roles["real_in"], 1.0), ERROR, "fmi2SetReal", "Terminated")
         elif label == "restore-after-error":
             inst.to_state("InitializationMode")
             st = inst.get_state()
@@ -1745,7 +1780,7 @@ def _sealed_variant(blob, lay, label):
         put("<d", lay.START, 10.0)
         put("<d", lay.STOP, 1.0)
     elif label == "model-tag":  # the model's own layout tag, a later version
-        tag = bytes(b).find(b"TSIM", lay.payload)
+        tag = max(bytes(b).find(t, lay.payload) for t in (b"TSIM", b"RCTL"))  # Tether's, the controller's
         check(tag >= 0, "no model layout tag in the model data")
         b[tag + 7] = ord("9") if b[tag + 7] != ord("9") else ord("8")
     elif label == "model-empty":

@@ -98,6 +98,111 @@ pub fn write_fmu(
     std::fs::rename(&tmp, out_path)
 }
 
+/// What an FMU's packer binary was asked to do (see [`packer_main`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum PackerCommand {
+    /// `--so <lib.so> --out <Model.fmu>`: package the FMU.
+    Package {
+        /// The cdylib built by cargo.
+        so: std::path::PathBuf,
+        /// The FMU to write.
+        out: std::path::PathBuf,
+    },
+    /// `--write-model-description`: refresh the checked-in
+    /// `modelDescription.xml`.
+    WriteModelDescription,
+    /// `--markdown-table`: print the README variable table.
+    MarkdownTable,
+    /// Any other single flag, for the model's own documentation commands.
+    Other(String),
+}
+
+/// Parse the packer's command line (without the program name).
+pub fn parse_packer_args(args: &[String]) -> Result<PackerCommand, String> {
+    let (mut so, mut out) = (None, None);
+    let mut i = 0;
+    while i < args.len() {
+        match args[i].as_str() {
+            "--so" if i + 1 < args.len() => {
+                so = Some(std::path::PathBuf::from(&args[i + 1]));
+                i += 2;
+            }
+            "--out" if i + 1 < args.len() => {
+                out = Some(std::path::PathBuf::from(&args[i + 1]));
+                i += 2;
+            }
+            "--write-model-description" if args.len() == 1 => {
+                return Ok(PackerCommand::WriteModelDescription)
+            }
+            "--markdown-table" if args.len() == 1 => return Ok(PackerCommand::MarkdownTable),
+            other if args.len() == 1 && other.starts_with("--") => {
+                return Ok(PackerCommand::Other(other.to_string()))
+            }
+            other => return Err(format!("unexpected argument {other:?}")),
+        }
+    }
+    match (so, out) {
+        (Some(so), Some(out)) => Ok(PackerCommand::Package { so, out }),
+        _ => Err("usage: package --so <lib.so> --out <Model.fmu> | --write-model-description | --markdown-table".into()),
+    }
+}
+
+/// The documentation an FMU's packer adds to the interface.
+pub struct PackerDocs<'a> {
+    /// Path of the checked-in `modelDescription.xml` to refresh.
+    pub checked_in_model_description: &'a Path,
+    /// The README variable table (Markdown).
+    pub markdown_table: &'a dyn Fn() -> String,
+    /// Extra files of the FMU, `(path in the zip, bytes)`, e.g.
+    /// `documentation/index.html`.
+    pub extra_files: &'a dyn Fn() -> Vec<(String, Vec<u8>)>,
+    /// The model's own flags (`Other`): the text to print, or `None` for an
+    /// unknown flag.
+    pub other: &'a dyn Fn(&str) -> Option<String>,
+}
+
+/// The whole packer of one FMU: parse `args` (without the program name) and
+/// do it. Both `Tether.fmu` and `ReelController.fmu` are packaged by this
+/// function: the model passes its [`ModelInfo`](crate::ModelInfo) and docs.
+/// Returns a message for the user on failure.
+pub fn packer_main(
+    args: &[String],
+    info: &crate::ModelInfo,
+    docs: &PackerDocs<'_>,
+) -> Result<(), String> {
+    match parse_packer_args(args)? {
+        PackerCommand::WriteModelDescription => {
+            let path = docs.checked_in_model_description;
+            std::fs::write(path, crate::xml::model_description(info))
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            println!("{}", path.display());
+        }
+        PackerCommand::MarkdownTable => print!("{}", (docs.markdown_table)()),
+        PackerCommand::Other(flag) => match (docs.other)(&flag) {
+            Some(text) => print!("{text}"),
+            None => return Err(format!("unexpected argument {flag:?}")),
+        },
+        PackerCommand::Package { so, out } => {
+            let binary =
+                std::fs::read(&so).map_err(|e| format!("cannot read {}: {e}", so.display()))?;
+            let extra = (docs.extra_files)();
+            let files: Vec<(&str, &[u8])> = extra
+                .iter()
+                .map(|(p, b)| (p.as_str(), b.as_slice()))
+                .collect();
+            write_fmu(
+                &out,
+                &crate::xml::model_description(info),
+                &linux64_binary_path(&info.model_identifier),
+                &binary,
+                &files,
+            )
+            .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -139,6 +244,29 @@ mod tests {
         let f = zip.by_name("resources/b.txt").unwrap();
         assert_eq!(f.compression(), CompressionMethod::Deflated);
         assert_eq!(f.unix_mode(), Some(0o100644));
+    }
+
+    #[test]
+    fn packer_arguments() {
+        let a =
+            |v: &[&str]| parse_packer_args(&v.iter().map(|s| s.to_string()).collect::<Vec<_>>());
+        assert_eq!(
+            a(&["--so", "x.so", "--out", "X.fmu"]),
+            Ok(PackerCommand::Package {
+                so: "x.so".into(),
+                out: "X.fmu".into()
+            })
+        );
+        assert_eq!(
+            a(&["--write-model-description"]),
+            Ok(PackerCommand::WriteModelDescription)
+        );
+        assert_eq!(
+            a(&["--markdown-validation"]),
+            Ok(PackerCommand::Other("--markdown-validation".into()))
+        );
+        assert!(a(&["--so", "x.so"]).is_err());
+        assert!(a(&["stray"]).is_err());
     }
 
     #[test]

@@ -40,7 +40,7 @@ SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 
 MU, RADIUS, ALTITUDE = 3.986004418e14, 6378137.0, 300e3  # Tether.fmu's default orbit
 PERIOD = 2 * math.pi * math.sqrt((RADIUS + ALTITUDE) ** 3 / MU)
-STEP = 1.0  # s: the controller samples and holds every second
+STEP = float(__import__("os").environ.get("COSIM_STEP", "1.0"))  # s
 
 # (from element, from connector, to element, to connector), all Real.
 CONNECTIONS = [

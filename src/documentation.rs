@@ -1,8 +1,11 @@
 //! Human documentation generated from the variable table: the README's
 //! variable table and the FMU's `documentation/index.html`.
 
+mod plot;
+
 use crate::model::params::{describe_value, Kind, PARAMETERS};
 use fmi2::variables::{Causality, ModelInfo, ScalarVariable};
+pub use plot::default_experiment_svg;
 
 /// Validation cases: (case, reference, tolerance, measured), as measured by
 /// tests/python/test_physics.py and test_deployment.py (their printed
@@ -140,7 +143,7 @@ pub fn index_html() -> String {
         }
         h.push_str("</tr>\n");
     }
-    h.push_str("</table>\n<h2>Validation</h2>\n<table><tr><th>case</th><th>reference</th><th>tolerance</th><th>measured</th></tr>\n");
+    h.push_str("</table>\n<h2>Default experiment</h2>\n<p>One orbit of the default scenario, computed by this build when it was packaged (<code>default_experiment.svg</code>).</p>\n<img src=\"default_experiment.svg\" alt=\"tension at both ends, elongation, pitch and roll over one orbit of the default experiment\" width=\"760\">\n<h2>Validation</h2>\n<table><tr><th>case</th><th>reference</th><th>tolerance</th><th>measured</th></tr>\n");
     for (case, reference, tol, measured) in VALIDATION {
         h.push_str(&format!(
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",

@@ -21,10 +21,21 @@ fn main() -> ExitCode {
         )),
         markdown_table: &documentation::markdown_variable_table,
         extra_files: &|| {
-            vec![(
-                "documentation/index.html".to_string(),
-                documentation::index_html().into_bytes(),
-            )]
+            vec![
+                (
+                    "documentation/index.html".to_string(),
+                    documentation::index_html().into_bytes(),
+                ),
+                (
+                    "documentation/default_experiment.svg".to_string(),
+                    documentation::default_experiment_svg().into_bytes(),
+                ),
+                // FMI 2.0's icon at the FMU's root (drawn by assets/make_icon.py).
+                (
+                    "model.png".to_string(),
+                    include_bytes!("../../assets/model.png").to_vec(),
+                ),
+            ]
         },
         other: &|flag| {
             (flag == "--markdown-validation").then(documentation::markdown_validation_table)

@@ -1,0 +1,176 @@
+//! The default experiment's plot for `documentation/index.html`: a native
+//! run of the model (no FMI) drawn as an SVG, so the FMU's documentation
+//! always shows what this build computes, and two builds give the same bytes.
+
+use crate::model::{Params, Simulation};
+use std::fmt::Write;
+
+/// One orbit of the default scenario (s), as the default experiment.
+const STOP: f64 = 5431.2;
+/// Sample interval (s), the default experiment's step.
+const STEP: f64 = 10.0;
+
+/// One panel: a title with units and its curves `(label, colour, values)`.
+struct Panel {
+    title: &'static str,
+    curves: Vec<(&'static str, &'static str, Vec<f64>)>,
+}
+
+/// The default experiment sampled every `STEP`: times (s) and the panels
+/// (tensions, elongation, libration), or the solver's message.
+fn run() -> Result<(Vec<f64>, Vec<Panel>), String> {
+    let params = Params::default();
+    let mut sim = Simulation::new(&params, 0.0, 0.0, params.solver_rel_tol)?;
+    let (mut t, mut ta, mut tb, mut el, mut pitch, mut roll) =
+        (vec![], vec![], vec![], vec![], vec![], vec![]);
+    let mut k = 0usize;
+    loop {
+        let now = sim.t;
+        let o = sim.outputs();
+        t.push(now / 60.0);
+        ta.push(o.tension_a);
+        tb.push(o.tension_b);
+        el.push(o.elongation);
+        pitch.push(o.pitch.to_degrees());
+        roll.push(o.roll.to_degrees());
+        if now >= STOP - 1e-9 {
+            break;
+        }
+        k += 1;
+        let next = (k as f64 * STEP).min(STOP);
+        sim.advance(next).map_err(|f| f.message)?;
+    }
+    Ok((
+        t,
+        vec![
+            Panel {
+                title: "tension [N]",
+                curves: vec![("tension.A", "#1f77b4", ta), ("tension.B", "#ff7f0e", tb)],
+            },
+            Panel {
+                title: "elongation [m]",
+                curves: vec![("elongation", "#2ca02c", el)],
+            },
+            Panel {
+                title: "libration [deg]",
+                curves: vec![
+                    ("libration.pitch", "#1f77b4", pitch),
+                    ("libration.roll", "#ff7f0e", roll),
+                ],
+            },
+        ],
+    ))
+}
+
+/// The SVG document (or a one-line SVG with the error, should the run fail).
+pub fn default_experiment_svg() -> String {
+    match run() {
+        Ok((t, panels)) => draw(&t, &panels),
+        Err(e) => format!(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"600\" height=\"40\"><text x=\"5\" y=\"25\">default experiment failed: {}</text></svg>\n",
+            super::escape(&e)
+        ),
+    }
+}
+
+fn draw(t: &[f64], panels: &[Panel]) -> String {
+    let (width, panel_h, left, right, top) = (760.0, 170.0, 70.0, 20.0, 40.0);
+    let plot_w = width - left - right;
+    let height = top + panel_h * panels.len() as f64 + 40.0;
+    let t_max = t.last().copied().unwrap_or(1.0).max(1e-9);
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" font-family=\"sans-serif\" font-size=\"11\">"
+    );
+    let _ = writeln!(
+        s,
+        "<rect width=\"100%\" height=\"100%\" fill=\"white\"/><text x=\"{}\" y=\"22\" font-size=\"14\" text-anchor=\"middle\">Default experiment: 20 km TSS-like tether, 300 km orbit, J2, one orbit (native run of this build)</text>",
+        width / 2.0
+    );
+    for (p, panel) in panels.iter().enumerate() {
+        let y0 = top + p as f64 * panel_h;
+        let (h, pad) = (panel_h - 30.0, 5.0);
+        let all = panel.curves.iter().flat_map(|c| c.2.iter().copied());
+        let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+        let (lo, hi) = if hi > lo {
+            (lo, hi)
+        } else {
+            (lo - 1.0, hi + 1.0)
+        };
+        let y_of = |v: f64| y0 + pad + (hi - v) / (hi - lo) * (h - 2.0 * pad);
+        let x_of = |tv: f64| left + tv / t_max * plot_w;
+        let _ = writeln!(
+            s,
+            "<rect x=\"{left}\" y=\"{y0}\" width=\"{plot_w}\" height=\"{h}\" fill=\"none\" stroke=\"#888\"/><text x=\"{}\" y=\"{}\" transform=\"rotate(-90 {} {})\" text-anchor=\"middle\">{}</text>",
+            left - 50.0,
+            y0 + h / 2.0,
+            left - 50.0,
+            y0 + h / 2.0,
+            panel.title
+        );
+        for v in [lo, (lo + hi) / 2.0, hi] {
+            let _ = writeln!(
+                s,
+                "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>",
+                left - 4.0,
+                y_of(v) + 4.0,
+                tick(v, hi - lo)
+            );
+        }
+        for (c, (label, colour, values)) in panel.curves.iter().enumerate() {
+            let points: Vec<String> = t
+                .iter()
+                .zip(values)
+                .map(|(&tv, &v)| format!("{:.1},{:.1}", x_of(tv), y_of(v)))
+                .collect();
+            let _ = writeln!(
+                s,
+                "<polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\" points=\"{}\"/><text x=\"{}\" y=\"{}\" fill=\"{colour}\">{label}</text>",
+                points.join(" "),
+                left + 8.0 + 130.0 * c as f64,
+                y0 + 14.0
+            );
+        }
+    }
+    let axis_y = top + panel_h * panels.len() as f64 - 30.0;
+    for k in 0..=9 {
+        let tv = t_max * k as f64 / 9.0;
+        let _ = writeln!(
+            s,
+            "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{:.0}</text>",
+            left + tv / t_max * plot_w,
+            axis_y + 14.0,
+            tv
+        );
+    }
+    let _ = writeln!(
+        s,
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">time [min]</text></svg>",
+        left + plot_w / 2.0,
+        axis_y + 30.0
+    );
+    s
+}
+
+/// A tick label with as many decimals as the panel's range needs.
+fn tick(v: f64, range: f64) -> String {
+    let decimals = (2.0 - range.log10().floor()).clamp(0.0, 6.0) as usize;
+    format!("{v:.decimals$}")
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_plot_shows_the_default_experiment() {
+        let svg = super::default_experiment_svg();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        assert_eq!(svg.matches("<polyline").count(), 5, "five curves");
+        // 544 samples (0 to 5431.2 s every 10 s) per curve.
+        let first = svg.split("points=\"").nth(1).unwrap_or("");
+        let n = first.split('"').next().unwrap_or("").split(' ').count();
+        assert_eq!(n, 545);
+    }
+}

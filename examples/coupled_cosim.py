@@ -25,12 +25,14 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 import time
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "examples"))
 FMU_DIR = REPO / "target" / "fmu"
 OUT = REPO / "target" / "results"
 
@@ -40,7 +42,13 @@ SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 
 MU, RADIUS, ALTITUDE = 3.986004418e14, 6378137.0, 300e3  # Tether.fmu's default orbit
 PERIOD = 2 * math.pi * math.sqrt((RADIUS + ALTITUDE) ** 3 / MU)
-STEP = float(__import__("os").environ.get("COSIM_STEP", "1.0"))  # s
+# libcosim's fixed-step algorithm is a Jacobi scheme: every FMU steps from t
+# with the others' outputs at t, so the controller's command lags the tether
+# by one step. At 1 s that lag undamps the reel on its elastic tether (the
+# payout speed swings by +-10 m/s after two orbits, measured); at 0.25 s the
+# deployment settles as with the plain loop's 1 s Gauss-Seidel order
+# (examples/coupled_deployment.py).
+STEP = 0.25  # s
 
 # (from element, from connector, to element, to connector), all Real.
 CONNECTIONS = [
@@ -144,6 +152,39 @@ def run_libcosim(ssp: Path, stop_time: float, outputs: dict[str, list[str]]):
 
 TETHER_OUT = ["length.unstretched", "reel.speed", "libration.pitch", "libration.roll", "tension.A"]
 CONTROLLER_OUT = ["reel.tensionCommand"]
+
+
+def run_fmpy_jacobi(stop_time: float, outputs: dict[str, list[str]]):
+    """The same system and scheme as libcosim's, in a plain fmpy loop: both
+    FMUs step from t with the connected values of t (the initial exchange
+    included), then their outputs are read. Returns what run_libcosim does."""
+    from coupled_deployment import Unit
+
+    units = {name: Unit(FMU_DIR / fmu, name) for name, fmu in COMPONENTS.items()}
+    for name, unit in units.items():
+        unit.start(**{k.replace(".", "__"): v for k, (_, v) in PARAMETERS[name].items()})
+
+    def exchange():
+        values = {(a, ca): units[a].get(ca)[0] for a, ca, _, _ in CONNECTIONS}
+        for a, ca, b, cb in CONNECTIONS:
+            units[b].set(**{cb.replace(".", "__"): values[(a, ca)]})
+
+    exchange()  # the initial exchange, as libcosim's initialization does
+    steps = int(round(stop_time / STEP))
+    times, series = [], {name: {n: [] for n in names} for name, names in outputs.items()}
+    t0 = time.perf_counter()
+    for k in range(steps):
+        for unit in units.values():
+            unit.fmu.doStep(currentCommunicationPoint=k * STEP, communicationStepSize=STEP)
+        times.append((k + 1) * STEP)
+        for name, names in outputs.items():
+            for n, v in zip(names, units[name].get(*names)):
+                series[name][n].append(v)
+        exchange()
+    wall = time.perf_counter() - t0
+    for unit in units.values():
+        unit.close()
+    return times, series, wall
 
 
 def main():

@@ -3,7 +3,7 @@
 //! step. Everything unsafe lives in the `fmi2` crate.
 
 use crate::model::outputs::{Outputs, PROFILE_POINTS};
-use crate::model::params::{check_value, describe_value, Kind, Value, PARAMETERS};
+use crate::model::params::{check_value, describe_value, format_real, Kind, Value, PARAMETERS};
 use crate::model::system::End;
 use crate::model::{Params, Simulation};
 use crate::solver::Vec3;
@@ -337,6 +337,12 @@ impl TetherSlave {
                 self.rel_tol(),
             )?;
             apply_inputs(&mut sim, &self.inputs);
+            if let Some(bad) = non_finite_output(&self.outputs, sim.outputs()) {
+                return Err(format!(
+                    "the initial state is not finite ({bad}): the parameters and inputs (reel.rate = {} m/s) are beyond what the model's numbers can represent",
+                    format_real(self.inputs[0])
+                ));
+            }
             self.sim = Some(sim);
         }
         self.sim.as_ref().ok_or_else(|| "no simulation".to_string())
@@ -383,6 +389,16 @@ impl TetherSlave {
             .map(|s| (s.get)(&self.params))
             .ok_or_else(|| format!("value reference {vr} is not a parameter"))
     }
+}
+
+/// The first Real output that is not finite, as `name = value`: such a
+/// state is refused rather than reported with fmi2OK (found by fuzzing: a
+/// `reel.rate` of 1.8e308 m/s at initialization gave NaN libration angles).
+fn non_finite_output(specs: &[OutputSpec], o: &Outputs) -> Option<String> {
+    specs.iter().find_map(|s| match (s.get)(o) {
+        Out::Real(x) if !x.is_finite() => Some(format!("{} = {x}", s.name)),
+        _ => None,
+    })
 }
 
 /// The solver counters of one communication step, for `logSolver`.
@@ -656,6 +672,7 @@ impl Slave for TetherSlave {
     }
 
     fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> StepOutcome {
+        let specs = &self.outputs;
         let sim = match self.sim.as_mut() {
             Some(sim) => sim,
             None => return StepOutcome::Error("the model was not initialized".into()),
@@ -682,6 +699,11 @@ impl Slave for TetherSlave {
                 }
                 if log.debug_enabled("logSolver") {
                     log.solver(&format!("t = {t_end} s: {}", solver_counts(&report.stats)));
+                }
+                if let Some(bad) = non_finite_output(specs, sim.outputs()) {
+                    return StepOutcome::Error(format!(
+                        "the state at t = {t_end} s is not finite ({bad}): the inputs or parameters drove the model beyond what its numbers can represent"
+                    ));
                 }
                 StepOutcome::Complete
             }

@@ -14,11 +14,10 @@ use super::environment::Environment;
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
 use super::params::{GravityModel, Params};
-use super::rigid_body::RigidBody;
+use super::rigid_body::{self, RigidBody};
 use super::system::{Reference, TensionReel, TetherSystem};
 use super::tether::Material;
 use crate::solver::Vec3;
-use nalgebra::UnitQuaternion;
 
 /// The orbital frame at the reference point: radial, along-track and normal
 /// unit vectors (ground frame: z, x, y) and the frame's angular velocity.
@@ -186,7 +185,13 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         q.push(Vec3::zeros());
         p.push(Vec3::new(reel_rate, 0.0, 0.0));
     }
-    let aligned = UnitQuaternion::from_matrix(&f.orbital_basis(&Vec3::zeros(), &Vec3::zeros()));
+    let basis = f.orbital_basis(&Vec3::zeros(), &Vec3::zeros());
+    let Some(aligned) = rigid_body::nearest_rotation(&basis) else {
+        return Err(format!(
+            "the orbital frame at t = {t0} s is degenerate (its basis is {basis:?}, not a rotation): planet.mu = {:e} m3/s2 and the orbit give no usable radial and orbit-normal directions",
+            params.planet_mu
+        ));
+    };
     for (body, slot) in [
         (&params.end_a_body, &mut system.rigid_a),
         (&params.end_b_body, &mut system.rigid_b),

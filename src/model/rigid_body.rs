@@ -110,6 +110,26 @@ pub fn right_jacobian_rate(phi: &Vec3, phi_dot: &Vec3) -> Vec3 {
     -pxv * (da * s) + phi.cross(&pxv) * (db * s) + phi_dot.cross(&pxv) * b
 }
 
+/// The rotation nearest to `m`, which must be a rotation matrix up to
+/// round-off: nalgebra's iterative extraction (`UnitQuaternion::from_matrix`,
+/// same tolerance and starting guess, so the same result) with at most 100
+/// iterations instead of no bound. `None` for a matrix that is not finite or
+/// not orthonormal to 1e-6: on those the unbounded iteration never ends
+/// (found by fuzzing: `planet.mu` = 2.2e-308 gives a NaN orbital frame, and
+/// fmi2ExitInitializationMode hung).
+pub fn nearest_rotation(m: &Mat3) -> Option<UnitQuaternion<f64>> {
+    let orthonormal = (m.transpose() * m - Mat3::identity()).amax() < 1e-6;
+    if !(m.iter().all(|x| x.is_finite()) && orthonormal) {
+        return None;
+    }
+    Some(UnitQuaternion::from_matrix_eps(
+        m,
+        f64::EPSILON,
+        100,
+        UnitQuaternion::identity(),
+    ))
+}
+
 /// The attitude (body to frame) at rotation vector `phi` from `reference`.
 pub fn attitude(reference: &UnitQuaternion<f64>, phi: &Vec3) -> UnitQuaternion<f64> {
     reference * UnitQuaternion::from_scaled_axis(*phi)

@@ -23,6 +23,17 @@ const STATE_TAG: &[u8; 8] = b"TSIM0006";
 /// hopeless case ends with an error instead of hanging the host.
 pub const MAX_STEPS_PER_ADVANCE: u64 = 5_000_000;
 
+/// From this many internal steps in one communication step on, the pace
+/// so far must let the step finish within 10 times
+/// [`MAX_STEPS_PER_ADVANCE`]; a step that cannot is given up at once
+/// rather than after millions of steps. Found by fuzzing: an input thrust
+/// of 3e19 N held the integrator at 6e-12 s steps, so a 1 ms communication
+/// step ground on for minutes towards the 5e6-step limit. A step whose pace
+/// predicts 10 times the limit would reach the limit anyway unless it sped
+/// up more than tenfold; it now ends the same way (fmi2Discard at the time
+/// reached) within about a second.
+const PACE_CHECK_STEPS: u64 = 20_000;
+
 /// The reference point is re-based on the osculating orbit of the centre of
 /// mass when it drifts this far from its Kepler reference (m).
 const RECTIFY_DISTANCE: f64 = 1000.0;
@@ -183,6 +194,7 @@ impl Simulation {
         // the implicit method's carry is (Sdirk4::carried).
         self.dopri.reset_history();
         let mut steps_here = 0u64;
+        let t_start = self.t;
         let mut break_tries = 0u32;
         self.system.roundoff_floor = 64.0 * f64::EPSILON / self.rel_tol;
         while self.t < t_end {
@@ -218,6 +230,20 @@ impl Simulation {
                     start_stats,
                     &mut report,
                 ));
+            }
+            if steps_here >= PACE_CHECK_STEPS && steps_here.is_multiple_of(1000) {
+                let done = (self.t - t_start) / (t_end - t_start);
+                let predicted = steps_here as f64 / done;
+                if predicted.is_nan() || predicted > 10.0 * MAX_STEPS_PER_ADVANCE as f64 {
+                    return Err(self.failure(
+                        format!(
+                            "after {steps_here} internal steps only {:.3e} of the communication step from t = {t_start} s to {t_end} s is done (t = {:e} s, step {h:e} s): at this pace it needs about {predicted:.1e} steps, beyond the limit of {MAX_STEPS_PER_ADVANCE}",
+                            done, self.t
+                        ),
+                        start_stats,
+                        &mut report,
+                    ));
+                }
             }
             if steps_here >= MAX_STEPS_PER_ADVANCE {
                 return Err(self.failure(format!("more than {MAX_STEPS_PER_ADVANCE} internal steps in one communication step (t = {} s)", self.t), start_stats, &mut report));
@@ -509,7 +535,12 @@ impl Simulation {
     /// re-based): same absolute attitude and absolute body rate.
     fn reframe_attitudes(&mut self, old: &FrameState, new: &FrameState) {
         self.rebase_attitudes(true);
-        let turn = UnitQuaternion::from_matrix(&(new.rot.transpose() * old.rot));
+        let m = new.rot.transpose() * old.rot;
+        // Not iterative when the product is not a rotation (NaN frames):
+        // the NaN then reaches the outputs, which the FMI adapter refuses.
+        let turn = rigid_body::nearest_rotation(&m).unwrap_or_else(|| {
+            UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(m))
+        });
         for end in [End::A, End::B] {
             let Some((body, k)) = self.system.rigid(end) else {
                 continue;

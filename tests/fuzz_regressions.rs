@@ -1,0 +1,225 @@
+//! Regression tests for what the fuzz targets (fuzz/, see the README's
+//! "Fuzzing" section) found. Each replays the minimised input's calls
+//! through the FMI functions the exported C symbols forward to
+//! (`fmi2::ffi::*::<TetherSlave>`, one line each in `export_fmi2!`), with a
+//! logger that records, and checks the fixed behaviour.
+
+use std::cell::RefCell;
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+
+use fmi2::ffi;
+use fmi2::types::*;
+use tether_fmu::model::params::PARAMETERS;
+use tether_fmu::slave::{TetherSlave, VR_REEL_RATE};
+
+type M = TetherSlave;
+
+#[derive(Default)]
+struct Sink {
+    messages: RefCell<Vec<(c_int, String)>>,
+}
+
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    _instance: *const c_char,
+    status: c_int,
+    _category: *const c_char,
+    message: *const c_char,
+) {
+    // SAFETY: env is the Sink of the test that instantiated; message is a
+    // NUL-terminated string from the FMU.
+    let sink = unsafe { &*(env as *const Sink) };
+    let msg = unsafe { CStr::from_ptr(message) }
+        .to_string_lossy()
+        .into_owned();
+    sink.messages.borrow_mut().push((status, msg));
+}
+
+/// The recording logger; Rust cannot define a C-variadic function on
+/// stable, and the FMU never passes variadic arguments (it escapes `%`).
+fn logger() -> fmi2CallbackLogger {
+    type Fixed =
+        unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
+    // SAFETY: on the C ABIs Rust supports, a variadic call without variadic
+    // arguments is an ordinary call.
+    unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(record) }
+}
+
+/// One instance with a recording logger; freed on drop.
+struct Host {
+    c: fmi2Component,
+    sink: Box<Sink>,
+}
+
+impl Host {
+    fn new() -> Host {
+        let sink = Box::<Sink>::default();
+        let cbs = fmi2CallbackFunctions {
+            logger: Some(logger()),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: &*sink as *const Sink as *mut c_void,
+        };
+        let guid = CString::new(fmi2::xml::guid(&tether_fmu::slave::model_info())).unwrap();
+        // SAFETY: valid strings and callbacks; the sink outlives the instance.
+        let c = unsafe {
+            ffi::instantiate::<M>(
+                c"regression".as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                c"".as_ptr(),
+                &cbs,
+                FMI2_FALSE,
+                FMI2_FALSE,
+            )
+        };
+        assert!(!c.is_null());
+        Host { c, sink }
+    }
+
+    fn last_error(&self) -> String {
+        self.sink
+            .messages
+            .borrow()
+            .iter()
+            .rev()
+            .find(|(s, _)| *s >= Status::Error as c_int)
+            .map(|(_, m)| m.clone())
+            .unwrap_or_default()
+    }
+
+    fn set_real(&self, vr: u32, x: f64) -> Status {
+        // SAFETY: one-element arrays.
+        unsafe { ffi::set_real::<M>(self.c, [vr].as_ptr(), 1, [x].as_ptr()) }
+    }
+
+    fn set_param(&self, name: &str, x: f64) -> Status {
+        let i = PARAMETERS.iter().position(|p| p.name == name).unwrap();
+        self.set_real(1 + i as u32, x)
+    }
+
+    fn get_real(&self, vr: u32) -> (Status, f64) {
+        let mut x = [f64::NAN];
+        // SAFETY: one-element arrays.
+        let s = unsafe { ffi::get_real::<M>(self.c, [vr].as_ptr(), 1, x.as_mut_ptr()) };
+        (s, x[0])
+    }
+
+    fn enter(&self) -> Status {
+        // SAFETY: a live instance.
+        unsafe { ffi::enter_initialization_mode::<M>(self.c) }
+    }
+
+    fn exit(&self) -> Status {
+        // SAFETY: a live instance.
+        unsafe { ffi::exit_initialization_mode::<M>(self.c) }
+    }
+
+    fn do_step(&self, t: f64, h: f64) -> Status {
+        // SAFETY: a live instance.
+        unsafe { ffi::do_step::<M>(self.c, t, h, FMI2_TRUE) }
+    }
+}
+
+impl Drop for Host {
+    fn drop(&mut self) {
+        // SAFETY: created by instantiate, freed once.
+        unsafe { ffi::free_instance::<M>(self.c) };
+    }
+}
+
+/// Value reference of `libration.pitch` (an output).
+fn vr_of(name: &str) -> u32 {
+    tether_fmu::slave::model_info()
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .map(|v| v.value_reference)
+        .unwrap()
+}
+
+/// fuzz/parameters, finding 1: `reel.rate` = f64::MAX (a finite value, so
+/// accepted) at initialization made B start at 1.8e308 m/s, and
+/// fmi2ExitInitializationMode returned fmi2OK with NaN libration angles and
+/// an infinite energy. Now initialization (and the outputs read in
+/// initialization mode) fail with fmi2Error and a message naming the
+/// output and the reel rate.
+#[test]
+fn huge_reel_rate_at_initialization_is_an_error_not_nan() {
+    let h = Host::new();
+    assert_eq!(h.set_real(VR_REEL_RATE, f64::MAX), Status::Ok);
+    assert_eq!(h.enter(), Status::Ok);
+    let (s, _) = h.get_real(vr_of("libration.pitch"));
+    assert_eq!(s, Status::Error);
+    assert!(h.last_error().contains("not finite"), "{}", h.last_error());
+    assert_eq!(h.exit(), Status::Error);
+    let msg = h.last_error();
+    assert!(
+        msg.contains("not finite") && msg.contains("reel.rate = 1.7976931348623157e308"),
+        "{msg}"
+    );
+
+    // A large but representable rate still initializes, with finite outputs.
+    let h = Host::new();
+    assert_eq!(h.set_real(VR_REEL_RATE, 100.0), Status::Ok);
+    assert_eq!(h.enter(), Status::Ok);
+    assert_eq!(h.exit(), Status::Ok);
+    let (s, pitch) = h.get_real(vr_of("libration.pitch"));
+    assert_eq!(s, Status::Ok);
+    assert!(pitch.is_finite());
+    assert!(matches!(h.do_step(0.0, 1e-3), Status::Ok | Status::Discard));
+}
+
+/// fuzz/parameters, finding 2: `planet.mu` = 2.2e-308 (inside its range
+/// (0, 1e22]) makes the CM's velocity underflow, the orbital frame NaN, and
+/// nalgebra's unbounded iterative rotation extraction never returned:
+/// fmi2ExitInitializationMode hung. Now it is fmi2Error with a message.
+#[test]
+fn tiny_planet_mu_is_an_error_not_a_hang() {
+    for mu in [f64::MIN_POSITIVE, 5e-324, 1.26e-321] {
+        let h = Host::new();
+        assert_eq!(h.set_param("planet.mu", mu), Status::Ok);
+        assert_eq!(h.enter(), Status::Ok);
+        let s = h.exit();
+        if s == Status::Ok {
+            // If some tiny mu still gives a usable frame, it must step.
+            let (s, x) = h.get_real(vr_of("libration.pitch"));
+            assert_eq!(s, Status::Ok);
+            assert!(x.is_finite());
+        } else {
+            assert_eq!(s, Status::Error);
+            assert!(h.last_error().contains("degenerate"), "{}", h.last_error());
+        }
+    }
+}
+
+/// fuzz/parameters, finding 3: an input thrust of 3.1e19 N on A (finite,
+/// so accepted) held the implicit integrator at 6e-12 s steps, so one 1 ms
+/// fmi2DoStep ground on for minutes towards the 5e6-step limit: a hang for
+/// the host. Now the step is given up once its pace predicts 10 times the
+/// limit (after 20 000 steps, about a second), with fmi2Discard and a
+/// message, and the instance still answers.
+#[test]
+fn absurd_thrust_step_is_discarded_quickly_not_a_hang() {
+    let h = Host::new();
+    assert_eq!(h.set_real(VR_REEL_RATE + 3, 3.1354e19), Status::Ok);
+    assert_eq!(h.enter(), Status::Ok);
+    assert_eq!(h.exit(), Status::Ok);
+    let start = std::time::Instant::now();
+    assert_eq!(h.do_step(0.0, 1e-3), Status::Discard);
+    let msgs = h.sink.messages.borrow();
+    let discard = msgs
+        .iter()
+        .find(|(s, _)| *s == Status::Discard as c_int)
+        .map(|(_, m)| m.as_str())
+        .unwrap_or("");
+    assert!(discard.contains("at this pace"), "{discard}");
+    eprintln!("discarded after {:.2} s", start.elapsed().as_secs_f64());
+    drop(msgs);
+    let mut t = f64::NAN;
+    // SAFETY: live instance, writable value.
+    let s = unsafe { ffi::get_real_status::<M>(h.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) };
+    assert_eq!(s, Status::Ok);
+    assert!(t > 0.0 && t < 1e-3, "{t}");
+}

@@ -223,3 +223,42 @@ fn absurd_thrust_step_is_discarded_quickly_not_a_hang() {
     assert_eq!(s, Status::Ok);
     assert!(t > 0.0 && t < 1e-3, "{t}");
 }
+
+/// fuzz/state_bytes, finding 4: a serialized state (checksum recomputed,
+/// so it passes the framing) whose carried SDIRK4 data gives the Jacobian's
+/// block counts as 1e300: `as usize` saturates and `n_chain + n_extra`
+/// overflowed, a panic in a build with overflow checks (fmi2Fatal) and a
+/// wrapped sum in a release build. Now the sum (and the matrix sizes in
+/// `BorderedMatrix::from_flat`) are checked, and the state is refused with
+/// fmi2Error. The file is the fuzzer's input: a mode byte (bit 0: fix the
+/// checksum), then the state.
+#[test]
+fn saved_state_with_huge_block_counts_is_refused() {
+    let data = include_bytes!("fuzz_regressions/state_bytes-carried-count-overflow");
+    let (mode, blob) = data.split_first().unwrap();
+    let mut blob = blob.to_vec();
+    if mode & 1 == 1 {
+        let n = blob.len() - 8;
+        let sum = fmi2::instance::fnv1a64(&blob[..n]);
+        blob[n..].copy_from_slice(&sum.to_le_bytes());
+    }
+    let h = Host::new();
+    if mode & 2 == 2 {
+        assert_eq!(h.enter(), Status::Ok);
+        assert_eq!(h.exit(), Status::Ok);
+    }
+    let mut st: fmi2FMUstate = std::ptr::null_mut();
+    // SAFETY: `blob` is readable for its length; `st` is writable.
+    let s = unsafe {
+        ffi::de_serialize_fmu_state::<M>(h.c, blob.as_ptr() as *const fmi2Byte, blob.len(), &mut st)
+    };
+    assert_eq!(s, Status::Error);
+    assert!(st.is_null());
+    assert!(
+        h.last_error().contains("integrator state is inconsistent"),
+        "{}",
+        h.last_error()
+    );
+    // The instance is still usable.
+    assert_eq!(h.enter(), Status::Ok);
+}

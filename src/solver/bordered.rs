@@ -165,15 +165,21 @@ impl BorderedMatrix {
     /// The matrix of `n_chain + n_extra` blocks written by [`Self::to_flat`];
     /// `None` when `data` has the wrong length.
     pub fn from_flat(n_chain: usize, n_extra: usize, data: &[f64]) -> Option<Self> {
+        // Checked arithmetic: the sizes may come from a host's saved state.
+        let border = n_chain.checked_mul(n_extra)?;
         let sizes = [
             n_chain,
             n_chain,
             n_chain,
-            n_chain * n_extra,
-            n_chain * n_extra,
-            n_extra * n_extra,
+            border,
+            border,
+            n_extra.checked_mul(n_extra)?,
         ];
-        if data.len() != 9 * sizes.iter().sum::<usize>() {
+        let total = sizes
+            .iter()
+            .try_fold(0usize, |acc, &k| acc.checked_add(k))
+            .and_then(|n| n.checked_mul(9))?;
+        if data.len() != total {
             return None;
         }
         let mut blocks = data.chunks_exact(9).map(Mat3::from_column_slice);

@@ -309,7 +309,12 @@ impl Sdirk4 {
         let (jacobian, start) = (data[0] == 1.0, data[1] == 1.0);
         let age = data[4] as usize;
         let (n_chain, n_extra) = (data[5] as usize, data[6] as usize);
-        if data[2] as usize != blocks || n_chain + n_extra != blocks || data[3] <= 0.0 {
+        // Checked: the counts come from the host's bytes, and `as usize`
+        // saturates (found by fuzzing: 1e300 + 1 overflowed).
+        if data[2] as usize != blocks
+            || n_chain.checked_add(n_extra) != Some(blocks)
+            || data[3] <= 0.0
+        {
             return Err(bad());
         }
         let mut rest = &data[7..];

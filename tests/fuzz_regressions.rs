@@ -197,9 +197,9 @@ fn tiny_planet_mu_is_an_error_not_a_hang() {
 /// fuzz/parameters, finding 3: an input thrust of 3.1e19 N on A (finite,
 /// so accepted) held the implicit integrator at 6e-12 s steps, so one 1 ms
 /// fmi2DoStep ground on for minutes towards the 5e6-step limit: a hang for
-/// the host. Now the step is given up once its pace predicts 10 times the
-/// limit (after 20 000 steps, about a second), with fmi2Discard and a
-/// message, and the instance still answers.
+/// the host. Now the step is given up once its pace predicts more than the
+/// limit (checked from 20 000 steps on, about a second here), with
+/// fmi2Discard and a message, and the instance still answers.
 #[test]
 fn absurd_thrust_step_is_discarded_quickly_not_a_hang() {
     let h = Host::new();

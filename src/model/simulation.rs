@@ -24,14 +24,15 @@ const STATE_TAG: &[u8; 8] = b"TSIM0006";
 pub const MAX_STEPS_PER_ADVANCE: u64 = 5_000_000;
 
 /// From this many internal steps in one communication step on, the pace
-/// so far must let the step finish within 10 times
-/// [`MAX_STEPS_PER_ADVANCE`]; a step that cannot is given up at once
-/// rather than after millions of steps. Found by fuzzing: an input thrust
-/// of 3e19 N held the integrator at 6e-12 s steps, so a 1 ms communication
-/// step ground on for minutes towards the 5e6-step limit. A step whose pace
-/// predicts 10 times the limit would reach the limit anyway unless it sped
-/// up more than tenfold; it now ends the same way (fmi2Discard at the time
-/// reached) within about a second.
+/// so far must let the step finish within [`MAX_STEPS_PER_ADVANCE`]; a step
+/// that cannot is given up at once (fmi2Discard at the time reached) rather
+/// than after millions of steps, which for 64 implicit segments is minutes.
+/// Found by fuzzing: an input thrust of 3e19 N held the integrator at
+/// 6e-12 s steps, so a 1 ms communication step ground on for minutes. Such
+/// a step reached the limit before unless its pace improved later; a step
+/// that starts slowly and would have sped up enough to finish within the
+/// limit is now refused instead (the price of never grinding). A step whose
+/// pace predicts fewer steps than the limit still runs, however slowly.
 const PACE_CHECK_STEPS: u64 = 20_000;
 
 /// The reference point is re-based on the osculating orbit of the centre of
@@ -234,7 +235,7 @@ impl Simulation {
             if steps_here >= PACE_CHECK_STEPS && steps_here.is_multiple_of(1000) {
                 let done = (self.t - t_start) / (t_end - t_start);
                 let predicted = steps_here as f64 / done;
-                if predicted.is_nan() || predicted > 10.0 * MAX_STEPS_PER_ADVANCE as f64 {
+                if predicted.is_nan() || predicted > MAX_STEPS_PER_ADVANCE as f64 {
                     return Err(self.failure(
                         format!(
                             "after {steps_here} internal steps only {:.3e} of the communication step from t = {t_start} s to {t_end} s is done (t = {:e} s, step {h:e} s): at this pace it needs about {predicted:.1e} steps, beyond the limit of {MAX_STEPS_PER_ADVANCE}",

@@ -38,3 +38,6 @@ step "pytest: the packaged FMU through fmpy"
 
 step "benchmark smoke run (keeps the bench scripts working; asserts nothing about time)"
 benches/run-all.sh --smoke
+
+step "fuzz smoke: each cargo-fuzz target for 20 s on its committed corpus (fuzz/smoke.sh)"
+fuzz/smoke.sh

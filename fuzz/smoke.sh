@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# CI smoke run of the fuzz targets (see the README's "Fuzzing" section):
+# installs cargo-fuzz if it is missing, builds the targets, and runs each one
+# for FUZZ_SMOKE_SECONDS (default 20) on a scratch copy of its committed
+# corpus (fuzz/corpus/<target>, left untouched). Fails on any crash, panic,
+# timeout (hang: an input running over 60 s; the campaigns use 10-30 s, but
+# a loaded CI machine must not fail on a slow-but-bounded input) or leak.
+#
+#   fuzz/smoke.sh                       # all targets, 20 s each
+#   FUZZ_SMOKE_SECONDS=5 fuzz/smoke.sh parameters
+#
+# Toolchain: `cargo +nightly` when rustup has a nightly toolchain, with
+# AddressSanitizer. Without one (this project's CI machines have a single
+# stable toolchain and cannot download another), it builds with the stable
+# toolchain, RUSTC_BOOTSTRAP=1 (cargo-fuzz passes flags that stable rustc
+# accepts only so) and no sanitizer (`-s none`): the coverage-guided search
+# and every Rust check (panics, overflow checks, bounds) stay; only ASan's
+# checks of the unsafe FFI code are lost.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+
+seconds="${FUZZ_SMOKE_SECONDS:-20}"
+targets=("$@")
+if ((${#targets[@]} == 0)); then
+    targets=(fmi_calls state_bytes parameters)
+fi
+
+now() { date +%s; }
+t0="$(now)"
+
+if ! cargo fuzz --version >/dev/null 2>&1; then
+    echo "fuzz/smoke.sh: installing cargo-fuzz" >&2
+    cargo install --locked cargo-fuzz --version 0.13.2
+fi
+t_install="$(now)"
+
+if rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
+    toolchain=(+nightly)
+    sanitizer=()
+    target_dir=(--target-dir target/smoke-asan)
+else
+    echo "fuzz/smoke.sh: no nightly toolchain; stable with RUSTC_BOOTSTRAP=1, no sanitizer" >&2
+    toolchain=()
+    sanitizer=(-s none)
+    target_dir=(--target-dir target/smoke-nosan)
+    export RUSTC_BOOTSTRAP=1
+fi
+
+if (($# == 0)); then
+    # Every target in one cargo invocation.
+    cargo "${toolchain[@]}" fuzz build "${sanitizer[@]}" "${target_dir[@]}"
+else
+    for t in "${targets[@]}"; do
+        cargo "${toolchain[@]}" fuzz build "${sanitizer[@]}" "${target_dir[@]}" "$t"
+    done
+fi
+t_build="$(now)"
+
+scratch="$(mktemp -d)"
+trap 'rm -rf "$scratch"' EXIT
+for t in "${targets[@]}"; do
+    mkdir -p "$scratch/$t" "$scratch/artifacts/$t"
+    if [[ -d "corpus/$t" ]]; then
+        cp -r "corpus/$t/." "$scratch/$t/"
+    fi
+    # Structured targets: long inputs at once (a full parameter set is a few
+    # hundred bytes); state_bytes keeps libFuzzer's default (its inputs are
+    # whole states of up to 8 kB).
+    len_opts=()
+    if [[ "$t" != state_bytes ]]; then
+        len_opts=(-len_control=0 -max_len=1024)
+    fi
+    echo "==> fuzz $t for ${seconds} s on $(ls "$scratch/$t" | wc -l) corpus inputs"
+    if ! cargo "${toolchain[@]}" fuzz run "${sanitizer[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
+        -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 "${len_opts[@]}" \
+        -artifact_prefix="$scratch/artifacts/$t/" -print_final_stats=1 \
+        >"$scratch/$t.log" 2>&1; then
+        tail -n 60 "$scratch/$t.log" >&2
+        mkdir -p artifacts/"$t"
+        cp "$scratch/artifacts/$t/"* artifacts/"$t"/ 2>/dev/null || true
+        echo "fuzz/smoke.sh: $t FAILED; the input is in fuzz/artifacts/$t/" >&2
+        exit 1
+    fi
+    grep -E '^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::average_exec_per_sec)' "$scratch/$t.log" || true
+done
+t_run="$(now)"
+echo "fuzz smoke: install $((t_install - t0)) s, build $((t_build - t_install)) s, run $((t_run - t_build)) s"

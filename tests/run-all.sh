@@ -42,3 +42,6 @@ tests/asan.sh
 
 step "benchmark smoke run (keeps the bench scripts working; asserts nothing about time)"
 benches/run-all.sh --smoke
+
+step "fuzz smoke: each cargo-fuzz target for 20 s on its committed corpus (fuzz/smoke.sh)"
+fuzz/smoke.sh

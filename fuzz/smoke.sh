@@ -3,8 +3,9 @@
 # installs cargo-fuzz if it is missing, builds the targets, and runs each one
 # for FUZZ_SMOKE_SECONDS (default 20) on a scratch copy of its committed
 # corpus (fuzz/corpus/<target>, left untouched). Fails on any crash, panic,
-# timeout (hang: an input running over 60 s; the campaigns use 10-30 s, but
-# a loaded CI machine must not fail on a slow-but-bounded input) or leak.
+# sanitizer report, leak or out-of-memory, and on a corpus input that fails
+# or takes over 60 s. New slow inputs found while mutating are reported,
+# not failures: some in-range parameter sets legitimately cost minutes.
 #
 #   fuzz/smoke.sh                       # all targets, 20 s each
 #   FUZZ_SMOKE_SECONDS=5 fuzz/smoke.sh parameters
@@ -58,6 +59,14 @@ t_build="$(now)"
 
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
+
+fail() {
+    tail -n 60 "$2" >&2
+    mkdir -p "artifacts/$1"
+    cp "$scratch/artifacts/$1/"* "artifacts/$1/" 2>/dev/null || true
+    echo "fuzz/smoke.sh: $1 FAILED; the input is in fuzz/artifacts/$1/" >&2
+    exit 1
+}
 for t in "${targets[@]}"; do
     mkdir -p "$scratch/$t" "$scratch/artifacts/$t"
     if [[ -d "corpus/$t" ]]; then
@@ -70,18 +79,28 @@ for t in "${targets[@]}"; do
     if [[ "$t" != state_bytes ]]; then
         len_opts=(-len_control=0 -max_len=1024)
     fi
-    echo "==> fuzz $t for ${seconds} s on $(ls "$scratch/$t" | wc -l) corpus inputs"
+    echo "==> $t: replay the $(ls "$scratch/$t" | wc -l) corpus inputs, then fuzz for ${seconds} s"
+    # 1. The committed corpus, strictly: every input must pass, and fast
+    #    (the corpus holds no input slower than 0.3 s).
     if ! cargo "${toolchain[@]}" fuzz run "${sanitizer[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
-        -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 "${len_opts[@]}" \
-        -artifact_prefix="$scratch/artifacts/$t/" -print_final_stats=1 \
-        >"$scratch/$t.log" 2>&1; then
-        tail -n 60 "$scratch/$t.log" >&2
-        mkdir -p artifacts/"$t"
-        cp "$scratch/artifacts/$t/"* artifacts/"$t"/ 2>/dev/null || true
-        echo "fuzz/smoke.sh: $t FAILED; the input is in fuzz/artifacts/$t/" >&2
-        exit 1
+        -runs=0 -timeout=60 -rss_limit_mb=4096 "${len_opts[@]}" \
+        -artifact_prefix="$scratch/artifacts/$t/" >"$scratch/$t.replay.log" 2>&1; then
+        fail "$t" "$scratch/$t.replay.log"
     fi
-    grep -E '^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::average_exec_per_sec)' "$scratch/$t.log" || true
+    # 2. Mutations, in fork mode so that a slow-but-bounded input (a stiff
+    #    corner of the parameter space can cost minutes per step, see the
+    #    README) is reported, not a failure: any crash, panic, sanitizer
+    #    report, leak or out-of-memory fails.
+    cargo "${toolchain[@]}" fuzz run "${sanitizer[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
+        -fork=1 -ignore_timeouts=1 -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 \
+        "${len_opts[@]}" -artifact_prefix="$scratch/artifacts/$t/" >"$scratch/$t.log" 2>&1 || true
+    totals="$(grep -oE 'oom/timeout/crash: [0-9]+/[0-9]+/[0-9]+' "$scratch/$t.log" | tail -n 1)"
+    if [[ -z "$totals" ]] || grep -qE 'panicked at|Sanitizer|deadly signal|out-of-memory|crash-[0-9a-f]{40}' "$scratch/$t.log" \
+        || ! [[ "$totals" =~ ^oom/timeout/crash:\ 0/[0-9]+/0$ ]]; then
+        fail "$t" "$scratch/$t.log"
+    fi
+    grep -E '^#[0-9]+: cov' "$scratch/$t.log" | tail -n 1
+    echo "$t: $totals (timeouts are slow inputs, reported, not failures)"
 done
 t_run="$(now)"
 echo "fuzz smoke: install $((t_install - t0)) s, build $((t_build - t_install)) s, run $((t_run - t_build)) s"

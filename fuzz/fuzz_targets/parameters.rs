@@ -15,8 +15,10 @@
 //! damping time of years) are so stiff that the implicit integrator takes
 //! nanosecond steps, and one 1 s step then runs for many minutes (bounded
 //! by the model's step limit; see the README's fuzzing section). With at
-//! most 16 segments and 1 s such an input costs seconds, not minutes.
-//! These slow-but-bounded inputs are the physics asked for, not hangs.
+//! most 16 segments and 1 s most such inputs cost seconds, not minutes
+//! (a few still take minutes: see the README). These slow-but-bounded
+//! inputs are the physics asked for, not hangs; run with -fork=1
+//! -ignore_timeouts=1 to keep fuzzing past them.
 
 #![no_main]
 

@@ -364,7 +364,16 @@ impl TetherSlave {
         self.simulation()?;
         let sim = self.sim.as_mut().ok_or("no simulation")?;
         let spec = &self.outputs[spec_index as usize];
-        Ok((spec.get)(sim.outputs()))
+        match (spec.get)(sim.outputs()) {
+            // Never fmi2OK with a value that is not a number (found by
+            // fuzz/parameters: in initialization mode, parameters at the
+            // edge of their ranges gave an infinite elongation).
+            Out::Real(x) if !x.is_finite() => Err(format!(
+                "{} = {x} is not finite: the parameters and inputs are beyond what the model can represent",
+                spec.name
+            )),
+            out => Ok(out),
+        }
     }
 
     fn set_param(&mut self, vr: u32, v: Value) -> Result<(), String> {
@@ -948,6 +957,18 @@ mod tests {
         );
         assert!(s.set_real(VR_REEL_RATE, -1e12).is_ok());
         s.inputs[0] = 1e154; // past every check
+                             // Reading it in initialization mode is an error too, never a value
+                             // that is not a number (fuzz/parameters found an infinite
+                             // elongation read with fmi2OK there).
+        let energy = s
+            .outputs
+            .iter()
+            .position(|o| o.name == "energy.total")
+            .unwrap();
+        let Err(e) = s.read_output(VR_OUTPUTS + energy as u32) else {
+            panic!("a non-finite output was read");
+        };
+        assert!(e.contains("energy.total = inf is not finite"), "{e}");
         let e = s.exit_initialization_mode(&log).unwrap_err();
         assert!(
             e.contains("non-finite outputs") && e.contains("energy.total = "),

@@ -77,7 +77,7 @@ for t in "${targets[@]}"; do
     # whole states of up to 8 kB).
     len_opts=()
     if [[ "$t" != state_bytes ]]; then
-        len_opts=(-len_control=0 -max_len=1024)
+        len_opts=(-len_control=0 -max_len=2048)
     fi
     echo "==> $t: replay the $(ls "$scratch/$t" | wc -l) corpus inputs, then fuzz for ${seconds} s"
     # 1. The committed corpus, strictly: every input must pass, and fast

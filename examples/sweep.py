@@ -27,8 +27,10 @@ from __future__ import annotations
 import argparse
 import csv
 import hashlib
+import io
 import math
 import tempfile
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -49,8 +51,6 @@ class TetherRunner:
     def __init__(self, fmu_bytes: bytes):
         from fmpy import read_model_description
         from fmpy.fmi2 import FMU2Slave
-        import zipfile
-        import io
 
         self.dir = tempfile.mkdtemp(prefix="tether-sweep-")
         with zipfile.ZipFile(io.BytesIO(fmu_bytes)) as zf:

@@ -4,6 +4,7 @@
 mod plot;
 
 use crate::model::params::{describe_value, Kind, PARAMETERS};
+use fmi2::package::html_escape as escape;
 use fmi2::variables::{Causality, ModelInfo, ScalarVariable};
 pub use plot::default_experiment_svg;
 
@@ -99,27 +100,7 @@ fn rows(info: &ModelInfo) -> Vec<[String; 7]> {
 
 /// The variable table as Markdown (README), one row per variable.
 pub fn markdown_variable_table() -> String {
-    let info = crate::slave::model_info();
-    let mut s = String::from("| name | causality | type | unit | default | supported range | meaning |\n|---|---|---|---|---|---|---|\n");
-    for r in rows(&info) {
-        s.push_str(&format!(
-            "| `{}` | {} | {} | {} | {} | {} | {} |\n",
-            r[0],
-            r[1],
-            r[2],
-            r[3],
-            r[4],
-            r[5],
-            r[6].replace('|', "/")
-        ));
-    }
-    s
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+    fmi2::package::markdown_variable_table(&rows(&crate::slave::model_info()))
 }
 
 /// `documentation/index.html` of the FMU.

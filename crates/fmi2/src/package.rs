@@ -203,6 +203,48 @@ pub fn packer_main(
     Ok(())
 }
 
+/// Header of a variable table: the columns of the README and
+/// `documentation/index.html` tables every model's packer writes.
+pub const VARIABLE_TABLE_COLUMNS: [&str; 7] = [
+    "name",
+    "causality",
+    "type",
+    "unit",
+    "default",
+    "supported range",
+    "meaning",
+];
+
+/// A variable table as Markdown, one row per variable (the name in code
+/// font; a `|` inside the meaning would end its cell, so it becomes `/`).
+pub fn markdown_variable_table(rows: &[[String; 7]]) -> String {
+    let mut s = format!(
+        "| {} |\n|{}\n",
+        VARIABLE_TABLE_COLUMNS.join(" | "),
+        "---|".repeat(VARIABLE_TABLE_COLUMNS.len())
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| `{}` | {} | {} | {} | {} | {} | {} |\n",
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4],
+            r[5],
+            r[6].replace('|', "/")
+        ));
+    }
+    s
+}
+
+/// Text made safe inside HTML elements.
+pub fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,6 +3,7 @@
 
 use crate::params::{Kind, PARAMETERS};
 use crate::slave::{input_range, model_info, INPUTS};
+use fmi2::package::html_escape as escape;
 
 /// Rows `(name, causality, type, unit, default, range, description)`.
 fn rows() -> Vec<[String; 7]> {
@@ -63,28 +64,7 @@ fn rows() -> Vec<[String; 7]> {
 
 /// The variable table as Markdown (README), one row per variable.
 pub fn markdown_variable_table() -> String {
-    let mut s = String::from(
-        "| name | causality | type | unit | default | supported range | meaning |\n|---|---|---|---|---|---|---|\n",
-    );
-    for r in rows() {
-        s.push_str(&format!(
-            "| `{}` | {} | {} | {} | {} | {} | {} |\n",
-            r[0],
-            r[1],
-            r[2],
-            r[3],
-            r[4],
-            r[5],
-            r[6].replace('|', "/")
-        ));
-    }
-    s
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+    fmi2::package::markdown_variable_table(&rows())
 }
 
 /// `documentation/index.html` of the FMU.

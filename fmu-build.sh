@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Build the FMUs of the workspace: Tether.fmu (the root crate) and
-# ReelController.fmu (crates/reel-controller). Compile the cdylibs, package
-# each with its modelDescription.xml (each crate's src/bin/package.rs ->
-# fmi2::package::packer_main, the same code for both), then check each
-# binary's dynamic dependencies and exported FMI symbols.
+# Build the FMUs of the workspace: Tether.fmu (the model in the root crate)
+# and ReelController.fmu (crates/reel-controller). Compile their FMI 2.0
+# binaries (the cdylibs of crates/fmus/fmi2-*), package each with its
+# modelDescription.xml and documentation (crates/packer, the same code for
+# both), then check each binary's dynamic dependencies and exported FMI
+# symbols.
 #
 # Usage: ./fmu-build.sh            (works from any directory)
 # Output: target/fmu/Tether.fmu and target/fmu/ReelController.fmu (paths
@@ -18,7 +19,8 @@ for tool in cargo readelf nm; do
     command -v "$tool" >/dev/null 2>&1 || { echo "fmu-build: '$tool' not found" >&2; exit 1; }
 done
 
-cargo build --release --lib -p tether-fmu -p reel-controller
+cargo build --release --lib -p fmi2-tether -p fmi2-reel-controller
+cargo build --release -q -p packer
 
 # check_so <lib.so>: only libc, libm, libgcc_s and the dynamic loader may be
 # needed, and every FMI 2.0 common and co-simulation function is exported.
@@ -59,16 +61,16 @@ check_so() {
 
 }
 
-# package <crate> <lib name> <FMU name>
+# package <lib name> <FMU name>
 package() {
-    local crate="$1" so="$TARGET_DIR/release/lib$2.so" out="$ROOT/target/fmu/$3.fmu"
+    local so="$TARGET_DIR/release/lib$1.so" out="$ROOT/target/fmu/$2.fmu"
     [ -f "$so" ] || { echo "fmu-build: $so was not built" >&2; exit 1; }
     mkdir -p "$(dirname "$out")"
-    cargo run -q --release -p "$crate" --bin package -- --so "$so" --out "$out"
+    "$TARGET_DIR/release/packer" package "$2" --so "$so" --out "$out"
     [ -f "$out" ] || { echo "fmu-build: the packer did not write $out" >&2; exit 1; }
     check_so "$so"
     echo "$out"
 }
 
-package tether-fmu tether_fmu Tether
-package reel-controller reel_controller ReelController
+package tether_fmi2 Tether
+package reel_controller_fmi2 ReelController

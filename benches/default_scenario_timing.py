@@ -5,15 +5,17 @@ through fmpy, for both integrators and two mesh sizes. Prints a table.
 
 Times exclude interpreter start-up and imports; each case is the best of N
 runs of fmpy.simulate_fmu (which includes unpacking and instantiation).
+TETHER_FMU=/path/to/Tether.fmu times another build (default: target/fmu).
 """
 
 import argparse
+import os
 import pathlib
 import time
 
 import fmpy
 
-FMU = pathlib.Path(__file__).resolve().parents[1] / "target" / "fmu" / "Tether.fmu"
+FMU = pathlib.Path(os.environ.get("TETHER_FMU") or pathlib.Path(__file__).resolve().parents[1] / "target" / "fmu" / "Tether.fmu")
 OUTPUTS = ["tension.A", "tension.B", "elongation", "libration.pitch", "libration.roll"]
 
 

@@ -53,7 +53,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import lumped_mass_eci as lm  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
-FMU = REPO / "target" / "fmu" / "Tether.fmu"
+# TETHER_FMU=/path/to/Tether.fmu runs another build (benches/compare_builds.py)
+FMU = Path(os.environ.get("TETHER_FMU") or REPO / "target" / "fmu" / "Tether.fmu")
 RESULTS = REPO / "target" / "results"
 
 REF_RTOL = 1e-12
@@ -91,14 +92,15 @@ def run_scipy(p, t_grid, method, rtol, atol, **options):
 
 
 class FmuRunner:
-    def __init__(self):
+    def __init__(self, fmu=None):
         from fmpy import read_model_description
         from fmpy.fmi2 import FMU2Slave
 
-        if not FMU.is_file():
-            raise SystemExit(f"{FMU} is missing: build it with ./fmu-build.sh")
+        fmu = Path(fmu) if fmu is not None else FMU
+        if not fmu.is_file():
+            raise SystemExit(f"{fmu} is missing: build it with ./fmu-build.sh")
         self.dir = tempfile.mkdtemp(prefix="seed002-fmu-")
-        with zipfile.ZipFile(FMU) as zf:
+        with zipfile.ZipFile(fmu) as zf:
             zf.extractall(self.dir)
         self.md = read_model_description(self.dir)
         self.vars = {v.name: v for v in self.md.modelVariables}
@@ -247,7 +249,7 @@ def main():
             specs.append((f"FMU relTol {tol:g}", lambda tol=tol: fmu.run({**sv, "solver.relTol": tol}, t_end)))
         # The FMU's own explicit integrator at its default tolerance: twenty
         # 10 km segments are not stiff (fastest mode 6.3 rad/s), which is
-        # where the README says to choose it.
+        # where docs/integrators.md says to choose it.
         specs.append(("FMU explicit relTol 1e-06", lambda: fmu.run({**sv, "solver.method": 2}, t_end)))
         for tol in (1e-6, 1e-8):
             specs.append((f"BDF rtol {tol:g}, jac_sparsity", lambda tol=tol: run_scipy(p, t_grid, "BDF", tol, atol, jac_sparsity=sparsity)))

@@ -30,7 +30,7 @@ fn one_orbit(segments: i32) -> f64 {
         t = (t + 10.0).min(5431.0);
         sim.advance(t).expect("the default scenario integrates");
     }
-    sim.outputs().tension_b
+    sim.outputs().ends[tether_fmu::model::End::B].tension
 }
 
 fn orbit(c: &mut Criterion) {

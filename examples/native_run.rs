@@ -1,12 +1,15 @@
 //! Run a scenario directly on the model (no FMI), printing outputs and
 //! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H] [--rate R] [--tension T] [--every K]`.
 
+use fmu_core::table::{Access, Base};
+use fmu_core::Value;
 use std::time::Instant;
-use tether_fmu::model::params::{Kind, Value};
-use tether_fmu::model::{Params, Simulation};
+use tether_fmu::interface::{table, Settings};
+use tether_fmu::model::{End, Simulation};
 
 fn main() {
-    let mut params = Params::default();
+    let table = table();
+    let mut settings = Settings::default();
     let mut stop = 5431.0;
     let mut dt = 10.0;
     let mut rate = 0.0;
@@ -44,16 +47,21 @@ fn main() {
             _ => {}
         }
         let (name, value) = args[i].split_once('=').expect("name=value");
-        let spec = Params::spec(name).unwrap_or_else(|| panic!("unknown parameter {name}"));
-        let v = match spec.kind {
-            Kind::Real => Value::Real(value.parse().expect("real")),
-            Kind::Integer => Value::Integer(value.parse().expect("int")),
-            Kind::Enumeration(_) => Value::Enumeration(value.parse().expect("enum")),
-            Kind::Boolean => Value::Boolean(value == "true" || value == "1"),
+        let row = table
+            .named(name)
+            .unwrap_or_else(|| panic!("unknown variable {name}"));
+        let v = match row.base() {
+            Base::Real => Value::Real(value.parse().expect("real")),
+            Base::Integer => Value::Integer(value.parse().expect("int")),
+            Base::Boolean => Value::Boolean(value == "true" || value == "1"),
         };
-        (spec.set)(&mut params, v);
+        match row.access {
+            Access::Setting { set, .. } => set(&mut settings, row.index, v),
+            Access::Output(_) => panic!("{name} is an output"),
+        }
         i += 1;
     }
+    let params = settings.params.clone();
     let t0 = Instant::now();
     let mut sim = Simulation::new(&params, 0.0, rate, params.solver_rel_tol)
         .unwrap_or_else(|e| panic!("{e}"));
@@ -65,16 +73,16 @@ fn main() {
         print!("dE/E={:+.3e} ", (o.energy_total - e0) / e0.abs());
         println!(
             "t={:9.1} TA={:9.4} TB={:9.4} elong={:8.4} pitch={:8.4}deg roll={:8.4}deg L={:9.2} E={:.9e} M={:.12e} seg={} steps={} rej={}",
-            sim.t, o.tension_a, o.tension_b, o.elongation, o.pitch.to_degrees(), o.roll.to_degrees(),
+            sim.t, o.ends[End::A].tension, o.ends[End::B].tension, o.elongation, o.pitch.to_degrees(), o.roll.to_degrees(),
             o.length_unstretched, o.energy_total, o.mass_total, o.segments, sim.stats.steps, sim.stats.rejected
         );
         println!(
             "    reel.speed={:+.5} qA={:?} wA={:?} qB={:?} wB={:?}",
             o.reel_speed,
-            o.attitude_a,
-            o.rate_a.as_slice(),
-            o.attitude_b,
-            o.rate_b.as_slice()
+            o.ends[End::A].attitude,
+            o.ends[End::A].rate.as_slice(),
+            o.ends[End::B].attitude,
+            o.ends[End::B].rate.as_slice()
         );
     };
     print(&mut sim);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI smoke run of the fuzz targets (see the README's "Fuzzing" section):
+# CI smoke run of the fuzz targets (see docs/fuzzing.md):
 # installs cargo-fuzz if it is missing, builds the targets, and runs each one
 # for FUZZ_SMOKE_SECONDS (default 20) on a scratch copy of its committed
 # corpus (fuzz/corpus/<target>, left untouched). Fails on any crash, panic,
@@ -88,8 +88,8 @@ for t in "${targets[@]}"; do
         fail "$t" "$scratch/$t.replay.log"
     fi
     # 2. Mutations, in fork mode so that a slow-but-bounded input (a stiff
-    #    corner of the parameter space can cost minutes per step, see the
-    #    README) is reported, not a failure: any crash, panic, sanitizer
+    #    corner of the parameter space can cost minutes per step, see
+    #    docs/fuzzing.md) is reported, not a failure: any crash, panic, sanitizer
     #    report, leak or out-of-memory fails.
     cargo "${toolchain[@]}" fuzz run "${sanitizer[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
         -fork=1 -ignore_timeouts=1 -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 \

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{e3521e8f-1ad0-642d-deb3-2955ab82d128}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{e42eb06d-b118-253a-1f66-9496f0352fd0}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -637,15 +637,15 @@
     </ScalarVariable>
     <!-- index 140 -->
     <ScalarVariable name="endA.rate.x" valueReference="253" description="Absolute angular velocity of endA, body axis x (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 141 -->
     <ScalarVariable name="endA.rate.y" valueReference="254" description="Absolute angular velocity of endA, body axis y (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 142 -->
     <ScalarVariable name="endA.rate.z" valueReference="255" description="Absolute angular velocity of endA, body axis z (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 143 -->
     <ScalarVariable name="endB.attitude.w" valueReference="256" description="Attitude quaternion of endB, component w: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
@@ -665,15 +665,15 @@
     </ScalarVariable>
     <!-- index 147 -->
     <ScalarVariable name="endB.rate.x" valueReference="260" description="Absolute angular velocity of endB, body axis x (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 148 -->
     <ScalarVariable name="endB.rate.y" valueReference="261" description="Absolute angular velocity of endB, body axis y (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 149 -->
     <ScalarVariable name="endB.rate.z" valueReference="262" description="Absolute angular velocity of endB, body axis z (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 150 -->
     <ScalarVariable name="shape.radial[1]" valueReference="263" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">

@@ -1,7 +1,7 @@
-//! Regression tests for what the fuzz targets (fuzz/, see the README's
-//! "Fuzzing" section) found. Each replays the minimised input's calls
+//! Regression tests for what the fuzz targets (fuzz/, see
+//! docs/fuzzing.md) found. Each replays the minimised input's calls
 //! through the FMI functions the exported C symbols forward to
-//! (`fmi2::ffi::*::<TetherSlave>`, one line each in `export_fmi2!`), with a
+//! (`fmi2::ffi::*::<tether_fmu::Fmu>`, one line each in `export_fmi2!`), with a
 //! logger that records, and checks the fixed behaviour.
 
 use std::cell::RefCell;
@@ -9,10 +9,12 @@ use std::ffi::{c_char, c_int, c_void, CStr, CString};
 
 use fmi2::ffi;
 use fmi2::types::*;
-use tether_fmu::model::params::PARAMETERS;
-use tether_fmu::slave::{TetherSlave, VR_REEL_RATE};
+use fmu_core::CoSimulation;
 
-type M = TetherSlave;
+type M = tether_fmu::Fmu;
+
+/// Value reference of `reel.rate`.
+const VR_REEL_RATE: u32 = 100;
 
 #[derive(Default)]
 struct Sink {
@@ -61,7 +63,7 @@ impl Host {
             step_finished: None,
             component_environment: &*sink as *const Sink as *mut c_void,
         };
-        let guid = CString::new(fmi2::xml::guid(&tether_fmu::slave::model_info())).unwrap();
+        let guid = CString::new(fmi2::xml::guid(&M::model_info())).unwrap();
         // SAFETY: valid strings and callbacks; the sink outlives the instance.
         let c = unsafe {
             ffi::instantiate::<M>(
@@ -95,8 +97,7 @@ impl Host {
     }
 
     fn set_param(&self, name: &str, x: f64) -> Status {
-        let i = PARAMETERS.iter().position(|p| p.name == name).unwrap();
-        self.set_real(1 + i as u32, x)
+        self.set_real(vr_of(name), x)
     }
 
     fn get_real(&self, vr: u32) -> (Status, f64) {
@@ -129,9 +130,9 @@ impl Drop for Host {
     }
 }
 
-/// Value reference of `libration.pitch` (an output).
+/// Value reference of the variable `name`.
 fn vr_of(name: &str) -> u32 {
-    tether_fmu::slave::model_info()
+    M::model_info()
         .variables
         .iter()
         .find(|v| v.name == name)
@@ -144,7 +145,7 @@ fn vr_of(name: &str) -> u32 {
 /// fmi2ExitInitializationMode returned fmi2OK with NaN libration angles and
 /// an infinite energy. Now the input is refused with its range (and an
 /// initial state with non-finite outputs fails initialization, see
-/// `slave::tests`).
+/// `interface::tests`).
 #[test]
 fn huge_reel_rate_at_initialization_is_an_error_not_nan() {
     // Since the misuse suite's input ranges, such a rate is refused when set.
@@ -278,7 +279,7 @@ fn saved_state_with_huge_block_counts_is_refused() {
     assert_eq!(blob[chain..chain + 8], f(22.0));
     blob[chain..chain + 8].copy_from_slice(&f(1e300));
     let n = blob.len() - 8;
-    let sum = fmi2::instance::fnv1a64(&blob[..n]);
+    let sum = fmi2::snapshot::fnv1a64(&blob[..n]);
     blob[n..].copy_from_slice(&sum.to_le_bytes());
     let mut st: fmi2FMUstate = std::ptr::null_mut();
     // SAFETY: `blob` is readable for its length; `st` is writable.

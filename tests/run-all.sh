@@ -25,7 +25,7 @@ step "build and package the FMU"
 step "reproducible packaging: a rebuild from the same sources gives byte-identical FMUs"
 fmus=(target/fmu/Tether.fmu target/fmu/ReelController.fmu)
 first="$(sha256sum "${fmus[@]}" | cut -d' ' -f1)"
-touch src/lib.rs crates/reel-controller/src/lib.rs   # force both crates (cdylibs and packers) to recompile
+touch src/lib.rs crates/reel-controller/src/lib.rs crates/fmus/*/src/lib.rs crates/packer/src/main.rs   # force the models, binaries and packer to recompile
 ./fmu-build.sh >/dev/null
 second="$(sha256sum "${fmus[@]}" | cut -d' ' -f1)"
 if [[ "$first" != "$second" ]]; then

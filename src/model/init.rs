@@ -10,14 +10,16 @@
 //! the payout speed, as in steady deployment; otherwise the start would be
 //! an impulsive jerk of the reel.
 
+use super::end::End;
 use super::environment::Environment;
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
-use super::params::{format_real, GravityModel, Params};
+use super::params::{GravityModel, Params};
 use super::rigid_body::{rotation_from_matrix, RigidBody};
 use super::system::{Reference, TensionReel, TetherSystem};
 use super::tether::Material;
 use crate::solver::Vec3;
+use fmu_core::table::format_real;
 
 /// The orbital frame at the reference point: radial, along-track and normal
 /// unit vectors (ground frame: z, x, y) and the frame's angular velocity.
@@ -125,8 +127,8 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
             kappa: params.tether_kappa,
         },
         density: params.tether_linear_density,
-        mass_b: params.end_b_mass,
-        mass_a_body: params.end_a_mass,
+        mass_b: params.ends[End::B].mass,
+        mass_a_body: params.ends[End::A].mass,
         seg_len: vec![l; n],
         reference,
         a_prescribed: params.end_a_fixed,
@@ -193,8 +195,8 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
             )
         })?;
     for (body, slot) in [
-        (&params.end_a_body, &mut system.rigid_a),
-        (&params.end_b_body, &mut system.rigid_b),
+        (&params.ends[End::A].body, &mut system.rigid_a),
+        (&params.ends[End::B].body, &mut system.rigid_b),
     ] {
         if body.rigid {
             *slot = Some(RigidBody {
@@ -205,7 +207,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
             });
         }
     }
-    for body in [&params.end_a_body, &params.end_b_body] {
+    for body in [&params.ends[End::A].body, &params.ends[End::B].body] {
         if body.rigid {
             q.push(Vec3::zeros());
             p.push(Vec3::from(body.initial_rate));
@@ -241,8 +243,8 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
                     format_real(stretched),
                     format_real(params.tether_ea),
                     format_real(params.tether_linear_density),
-                    format_real(params.end_a_mass),
-                    format_real(params.end_b_mass),
+                    format_real(params.ends[End::A].mass),
+                    format_real(params.ends[End::B].mass),
                 ));
             }
         }
@@ -261,8 +263,8 @@ fn orbit_summary(params: &Params) -> String {
         format_real(params.tether_length),
         format_real(params.tether_ea),
         format_real(params.tether_linear_density),
-        format_real(params.end_a_mass),
-        format_real(params.end_b_mass),
+        format_real(params.ends[End::A].mass),
+        format_real(params.ends[End::B].mass),
     )
 }
 
@@ -274,8 +276,8 @@ pub fn environment(params: &Params, current: f64) -> Environment {
         rotation_rate: params.planet_rotation_rate,
         tether_cd: params.tether_drag_coefficient,
         tether_diameter: params.tether_diameter,
-        cd_area_a: params.end_a_drag_coefficient * params.end_a_drag_area,
-        cd_area_b: params.end_b_drag_coefficient * params.end_b_drag_area,
+        cd_area_a: params.ends[End::A].drag_coefficient * params.ends[End::A].drag_area,
+        cd_area_b: params.ends[End::B].drag_coefficient * params.ends[End::B].drag_area,
         b0: params.magnetic_b0,
         tilt: params.magnetic_tilt,
         tilt_longitude: params.magnetic_tilt_longitude,
@@ -287,7 +289,7 @@ pub fn environment(params: &Params, current: f64) -> Environment {
 /// `3 m_red Omega^2 L` of the end bodies in central gravity (PHYSICS.md case
 /// 2), the weight of B and the tether under uniform gravity; at least 1e-9.
 pub fn characteristic_strain(params: &Params, orbit_rate: f64) -> f64 {
-    let (ma, mb) = (params.end_a_mass, params.end_b_mass);
+    let (ma, mb) = (params.ends[End::A].mass, params.ends[End::B].mass);
     let m = if params.end_a_fixed {
         mb
     } else {
@@ -305,7 +307,7 @@ pub fn characteristic_strain(params: &Params, orbit_rate: f64) -> f64 {
 /// Elastic bounce rate of the end bodies on the tether (rad/s), with the
 /// reduced mass of the end bodies (B's mass alone when A is prescribed).
 pub fn bounce_rate(params: &Params) -> f64 {
-    let (ma, mb) = (params.end_a_mass, params.end_b_mass);
+    let (ma, mb) = (params.ends[End::A].mass, params.ends[End::B].mass);
     let m = if params.end_a_fixed {
         mb
     } else {

@@ -1,6 +1,8 @@
 //! The physics of the tether system, knowing nothing of FMI.
 //!
-//! - [`params`]: parameters with units, defaults and supported ranges;
+//! - [`params`]: parameters with units and defaults (their names and
+//!   supported ranges are the FMU's variable table, `crate::interface`);
+//! - [`end`]: the two ends of the tether, and data per end;
 //! - [`gravity`]: central (with J2) and uniform gravity;
 //! - [`environment`]: atmosphere and drag, magnetic field and the
 //!   electrodynamic force;
@@ -12,6 +14,7 @@
 //! - [`outputs`]: derived quantities;
 //! - [`simulation`]: one run, its integration loop and saved state.
 
+pub mod end;
 pub mod environment;
 pub mod gravity;
 pub mod init;
@@ -21,9 +24,9 @@ pub mod params;
 pub mod reel;
 pub mod rigid_body;
 pub mod simulation;
-pub mod snapshot;
 pub mod system;
 pub mod tether;
 
+pub use end::{End, Ends};
 pub use params::Params;
 pub use simulation::Simulation;

@@ -1,22 +1,53 @@
 //! Derived quantities: tensions, lengths, libration angles, energy
 //! (PHYSICS.md section 4, INTERFACE.md outputs).
 
+use super::end::{End, Ends};
 use super::gravity::Gravity;
 use super::init::OrbitalFrame;
 use super::rigid_body;
-use super::system::{End, TetherSystem};
+use super::system::{FrameState, TetherSystem};
 use crate::solver::{Mat3, Vec3};
 use nalgebra::{Rotation3, UnitQuaternion};
 
 /// Number of points of `tension.profile`.
 pub const PROFILE_POINTS: usize = 11;
 
+/// What the FMU reports about one end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EndOutputs {
+    /// Tension of the segment at this end's attachment, damping included (N).
+    pub tension: f64,
+    /// Absolute position (m) and velocity (m/s) of the body's centre of
+    /// mass (ECI or ground frame).
+    pub position: Vec3,
+    pub velocity: Vec3,
+    /// Magnitude of the aerodynamic drag on the body (N).
+    pub drag: f64,
+    /// Attitude quaternion (w, x, y, z), body axes to the CM's orbital
+    /// frame; `(1, 0, 0, 0)` for a point mass.
+    pub attitude: [f64; 4],
+    /// Absolute angular velocity in body axes (rad/s); zero for a point mass.
+    pub rate: Vec3,
+}
+
+impl Default for EndOutputs {
+    fn default() -> Self {
+        EndOutputs {
+            tension: 0.0,
+            position: Vec3::zeros(),
+            velocity: Vec3::zeros(),
+            drag: 0.0,
+            attitude: [1.0, 0.0, 0.0, 0.0],
+            rate: Vec3::zeros(),
+        }
+    }
+}
+
 /// Everything the FMU reports at a communication point.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Outputs {
-    /// Tension of the segment at A / at B, damping included (N).
-    pub tension_a: f64,
-    pub tension_b: f64,
+    /// What belongs to each end.
+    pub ends: Ends<EndOutputs>,
     /// Largest segment tension (N).
     pub tension_max: f64,
     /// Tension at 0, 10%, ..., 100% of the unstretched arc length from A (N).
@@ -45,32 +76,17 @@ pub struct Outputs {
     pub segments: i32,
     /// Some segment carries zero tension.
     pub slack: bool,
-    /// Absolute positions (m) and velocities (m/s) of A and B (ECI or ground).
-    pub pos_a: Vec3,
-    pub pos_b: Vec3,
-    pub vel_a: Vec3,
-    pub vel_b: Vec3,
     /// B relative to A in the CM orbital frame (m): radial, along-track, normal.
     pub relative: Vec3,
-    /// Magnitudes of the total aerodynamic drag on the tether, on A and on B,
-    /// and of the electrodynamic force on the tether (N).
+    /// Magnitudes of the total aerodynamic drag on the tether and of the
+    /// electrodynamic force on the tether (N).
     pub drag_tether: f64,
-    pub drag_a: f64,
-    pub drag_b: f64,
     pub electrodynamic: f64,
     /// The tether has severed.
     pub broken: bool,
     /// Payout speed at the reel (m/s): the effective `reel.rate`, or the
     /// state of a tension-mode reel.
     pub reel_speed: f64,
-    /// Attitude quaternions of A and B (w, x, y, z), body axes to the CM's
-    /// orbital frame; `(1, 0, 0, 0)` for a point mass.
-    pub attitude_a: [f64; 4],
-    pub attitude_b: [f64; 4],
-    /// Absolute angular velocities of A and B in body axes (rad/s); zero for
-    /// a point mass.
-    pub rate_a: Vec3,
-    pub rate_b: Vec3,
     /// The tether's shape: positions at 0, 10%, ..., 100% of the
     /// unstretched arc length from A, relative to the tether's end at A, in
     /// the CM orbital frame (m): radial, along-track, normal.
@@ -78,6 +94,145 @@ pub struct Outputs {
     /// Accepted and rejected internal steps since initialization.
     pub solver_steps: i32,
     pub solver_rejected: i32,
+}
+
+/// The segments' tensions, lengths and elastic energy.
+struct Segments {
+    /// Tension of each segment (N).
+    tensions: Vec<f64>,
+    /// Unstretched arc length from A of each segment's midpoint and of
+    /// each node (m).
+    mid_arc: Vec<f64>,
+    node_arc: Vec<f64>,
+    /// Sum of the segment lengths (m), largest strain (1) and tension (N),
+    /// some segment slack, elastic energy (J).
+    stretched: f64,
+    strain_max: f64,
+    tension_max: f64,
+    slack: bool,
+    elastic: f64,
+}
+
+fn segments(sys: &TetherSystem, t: f64, q: &[Vec3], p: &[Vec3]) -> Segments {
+    let n = sys.segments();
+    let mut s = Segments {
+        tensions: Vec::with_capacity(n),
+        mid_arc: Vec::with_capacity(n),
+        node_arc: Vec::with_capacity(n + 1),
+        stretched: 0.0,
+        strain_max: f64::NEG_INFINITY,
+        tension_max: 0.0,
+        slack: false,
+        elastic: 0.0,
+    };
+    s.node_arc.push(0.0);
+    let mut arc = 0.0;
+    for k in 0..n {
+        let l = sys.segment_length(k, t, q, p);
+        let seg = sys.segment_state(k, t, q, p);
+        s.tensions.push(seg.tension);
+        s.mid_arc.push(arc + 0.5 * l);
+        arc += l;
+        s.node_arc.push(arc);
+        s.stretched += seg.length;
+        s.strain_max = s.strain_max.max(seg.strain);
+        s.tension_max = s.tension_max.max(seg.tension);
+        s.slack |= seg.tension <= 0.0;
+        s.elastic += sys.material.strain_energy(seg.strain, l);
+    }
+    s
+}
+
+/// Kinetic, gravitational and rigid-body energy (J) of the bodies and
+/// nodes, and the absolute centres (m, m/s) of the end bodies. A rigid
+/// body's mass sits at its centre of mass, its node keeps the tether's
+/// share.
+fn energy_and_centres(
+    sys: &TetherSystem,
+    f: &FrameState,
+    t: f64,
+    q: &[Vec3],
+    p: &[Vec3],
+    m: &[f64],
+    absolute: &[(Vec3, Vec3)],
+) -> (f64, Ends<(Vec3, Vec3)>) {
+    let n = sys.segments();
+    let masses = sys.masses(t, q, p);
+    let mut kinetic = 0.0;
+    let mut potential = 0.0;
+    let mut point = |mass: f64, (r, v): (Vec3, Vec3)| {
+        kinetic += 0.5 * mass * v.norm_squared();
+        potential += mass * sys.gravity.potential(&r);
+    };
+    let mut attitude_energy = 0.0;
+    let mut node_mass = m.to_vec();
+    let mut centres = Ends::new(absolute[0], absolute[n]);
+    for end in End::BOTH {
+        if let Some((body, _, kin)) = sys.body_kinematics(end, f, q, p) {
+            let i = sys.node_of(end);
+            let mb = masses.body(end);
+            node_mass[i] -= mb;
+            let (dx, dv) = sys.body_offset(end, f, q, p);
+            let centre = f.to_inertial(&(q[0] + q[i] + dx), &(p[0] + p[i] + dv));
+            point(mb, centre);
+            centres[end] = centre;
+            attitude_energy += rigid_body::rotational_energy(body, &kin.omega);
+            if let Gravity::Central { mu, .. } = sys.gravity {
+                let radial = kin.rot.transpose() * f.rot.transpose() * centre.0.normalize();
+                attitude_energy +=
+                    rigid_body::gravity_gradient_energy(body, mu, centre.0.norm(), &radial);
+            }
+        }
+    }
+    for i in 1..=n + 1 {
+        point(node_mass[i], absolute[i - 1]);
+    }
+    (kinetic + potential + attitude_energy, centres)
+}
+
+/// Attitude quaternion (w >= 0) of each rigid end body in the orbital
+/// frame `frame`, and its body rate.
+fn attitudes(
+    sys: &TetherSystem,
+    f: &FrameState,
+    frame: &OrbitalFrame,
+    q: &[Vec3],
+    p: &[Vec3],
+    ends: &mut Ends<EndOutputs>,
+) {
+    let to_orbital =
+        Mat3::from_columns(&[frame.radial, frame.along_track, frame.normal]).transpose() * f.rot;
+    for (end, out) in ends.iter_mut() {
+        if let Some((_, _, kin)) = sys.body_kinematics(end, f, q, p) {
+            let rot = Rotation3::from_matrix_unchecked(to_orbital * kin.rot);
+            let c = UnitQuaternion::from_rotation_matrix(&rot)
+                .into_inner()
+                .coords;
+            // The sign with w >= 0 (q and -q are the same attitude).
+            let sign = if c.w < 0.0 { -1.0 } else { 1.0 };
+            out.attitude = [c.w * sign, c.x * sign, c.y * sign, c.z * sign];
+            out.rate = kin.omega;
+        }
+    }
+}
+
+/// Distance, relative position of B and libration angles from the
+/// straight line A to B in `frame`.
+fn line_of_sight(out: &mut Outputs, frame: &OrbitalFrame, ab: Vec3) {
+    out.distance = ab.norm();
+    out.relative = Vec3::new(
+        ab.dot(&frame.radial),
+        ab.dot(&frame.along_track),
+        ab.dot(&frame.normal),
+    );
+    if out.distance > 0.0 {
+        let mut u = ab / out.distance;
+        if u.dot(&frame.radial) < 0.0 {
+            u = -u;
+        }
+        out.pitch = u.dot(&frame.along_track).atan2(u.dot(&frame.radial));
+        out.roll = u.dot(&frame.normal).clamp(-1.0, 1.0).asin();
+    }
 }
 
 /// Compute the outputs at time `t` (s) from the state `(q, p)`.
@@ -94,82 +249,34 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
         broken: sys.broken_segment.is_some(),
         segments: n as i32,
         reel_speed: sys.payout(t, q, p).1,
-        attitude_a: [1.0, 0.0, 0.0, 0.0],
-        attitude_b: [1.0, 0.0, 0.0, 0.0],
         ..Default::default()
     };
-
-    // Segments: tension, strain, lengths, energy.
-    let mut tensions = Vec::with_capacity(n);
-    let mut mid_arc = Vec::with_capacity(n);
-    let mut node_arc = Vec::with_capacity(n + 1);
-    node_arc.push(0.0);
-    let mut arc = 0.0;
-    let mut elastic = 0.0;
-    out.strain_max = f64::NEG_INFINITY;
-    for s in 0..n {
-        let l = sys.segment_length(s, t, q, p);
-        let seg = sys.segment_state(s, t, q, p);
-        tensions.push(seg.tension);
-        mid_arc.push(arc + 0.5 * l);
-        arc += l;
-        node_arc.push(arc);
-        out.length_stretched += seg.length;
-        out.strain_max = out.strain_max.max(seg.strain);
-        out.tension_max = out.tension_max.max(seg.tension);
-        out.slack |= seg.tension <= 0.0;
-        elastic += sys.material.strain_energy(seg.strain, l);
-    }
+    let seg = segments(sys, t, q, p);
+    let arc = seg.node_arc[n];
+    out.length_stretched = seg.stretched;
+    out.strain_max = seg.strain_max;
+    out.tension_max = seg.tension_max;
+    out.slack = seg.slack;
     out.length_unstretched = arc;
     out.elongation = out.length_stretched - arc;
-    out.tension_a = tensions[0];
-    out.tension_b = tensions[n - 1];
+    out.ends[End::A].tension = seg.tensions[0];
+    out.ends[End::B].tension = seg.tensions[n - 1];
     for (k_pt, value) in out.tension_profile.iter_mut().enumerate() {
         let s = arc * k_pt as f64 / (PROFILE_POINTS - 1) as f64;
-        *value = interpolate(&mid_arc, &tensions, s);
+        *value = interpolate(&seg.mid_arc, &seg.tensions, s);
     }
-    out.tension_profile[0] = out.tension_a;
-    out.tension_profile[PROFILE_POINTS - 1] = out.tension_b;
+    out.tension_profile[0] = seg.tensions[0];
+    out.tension_profile[PROFILE_POINTS - 1] = seg.tensions[n - 1];
 
-    // Bodies and the centre of mass. A rigid body's mass sits at its centre
-    // of mass, its node keeps the tether's share.
     let total: f64 = m[1..].iter().sum();
-    let masses = sys.masses(t, q, p);
-    let mut kinetic = 0.0;
-    let mut potential = 0.0;
-    let mut point = |mass: f64, (r, v): (Vec3, Vec3)| {
-        kinetic += 0.5 * mass * v.norm_squared();
-        potential += mass * sys.gravity.potential(&r);
-    };
-    let mut attitude_energy = 0.0;
-    let mut node_mass = m.clone();
-    let mut centres = [absolute[0], absolute[n]];
-    for (slot, end) in [End::A, End::B].into_iter().enumerate() {
-        if let Some((body, _, kin)) = sys.body_kinematics(end, &f, q, p) {
-            let i = sys.node_of(end);
-            let mb = masses.body(end);
-            node_mass[i] -= mb;
-            let (dx, dv) = sys.body_offset(end, &f, q, p);
-            let centre = f.to_inertial(&(q[0] + q[i] + dx), &(p[0] + p[i] + dv));
-            point(mb, centre);
-            centres[slot] = centre;
-            attitude_energy += rigid_body::rotational_energy(body, &kin.omega);
-            if let Gravity::Central { mu, .. } = sys.gravity {
-                let radial = kin.rot.transpose() * f.rot.transpose() * centre.0.normalize();
-                attitude_energy +=
-                    rigid_body::gravity_gradient_energy(body, mu, centre.0.norm(), &radial);
-            }
-        }
-    }
-    for i in 1..=n + 1 {
-        point(node_mass[i], absolute[i - 1]);
-    }
+    let (mechanical, centres) = energy_and_centres(sys, &f, t, q, p, &m, &absolute);
     let (cm, cm_v) = sys.centre_of_mass(t, q, p);
     let (cm_abs, cm_vel) = f.to_inertial(&(q[0] + cm), &(p[0] + cm_v));
     out.mass_total = total;
-    out.energy_total = kinetic + potential + attitude_energy + elastic;
-    (out.pos_a, out.vel_a) = centres[0];
-    (out.pos_b, out.vel_b) = centres[1];
+    out.energy_total = mechanical + seg.elastic;
+    for (end, e) in out.ends.iter_mut() {
+        (e.position, e.velocity) = centres[end];
+    }
 
     let frame = match sys.gravity {
         Gravity::Central { .. } => {
@@ -185,43 +292,13 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
         let mut scratch = vec![Vec3::zeros(); q.len()];
         let env = sys.environment_forces(t, &f, q, p, &mut scratch);
         out.drag_tether = env.drag_tether.norm();
-        out.drag_a = env.drag_a.norm();
-        out.drag_b = env.drag_b.norm();
+        out.ends[End::A].drag = env.drag_a.norm();
+        out.ends[End::B].drag = env.drag_b.norm();
         out.electrodynamic = env.electrodynamic.norm();
     }
-    let to_orbital =
-        Mat3::from_columns(&[frame.radial, frame.along_track, frame.normal]).transpose() * f.rot;
-    for (end, attitude, rate) in [
-        (End::A, &mut out.attitude_a, &mut out.rate_a),
-        (End::B, &mut out.attitude_b, &mut out.rate_b),
-    ] {
-        if let Some((_, _, kin)) = sys.body_kinematics(end, &f, q, p) {
-            let rot = Rotation3::from_matrix_unchecked(to_orbital * kin.rot);
-            let c = UnitQuaternion::from_rotation_matrix(&rot)
-                .into_inner()
-                .coords;
-            // The sign with w >= 0 (q and -q are the same attitude).
-            let sign = if c.w < 0.0 { -1.0 } else { 1.0 };
-            *attitude = [c.w * sign, c.x * sign, c.y * sign, c.z * sign];
-            *rate = kin.omega;
-        }
-    }
-    out.shape = shape(&frame, &node_arc, &absolute);
-    let ab = absolute[n].0 - absolute[0].0;
-    out.distance = ab.norm();
-    out.relative = Vec3::new(
-        ab.dot(&frame.radial),
-        ab.dot(&frame.along_track),
-        ab.dot(&frame.normal),
-    );
-    if out.distance > 0.0 {
-        let mut u = ab / out.distance;
-        if u.dot(&frame.radial) < 0.0 {
-            u = -u;
-        }
-        out.pitch = u.dot(&frame.along_track).atan2(u.dot(&frame.radial));
-        out.roll = u.dot(&frame.normal).clamp(-1.0, 1.0).asin();
-    }
+    attitudes(sys, &f, &frame, q, p, &mut out.ends);
+    out.shape = shape(&frame, &seg.node_arc, &absolute);
+    line_of_sight(&mut out, &frame, absolute[n].0 - absolute[0].0);
     out
 }
 

@@ -1,23 +1,21 @@
 //! One simulation run: the state, the integrator and the loop of internal
-//! steps between communication points.
+//! steps between communication points. Its FMU-state encoding is in
+//! [`state`].
+
+mod state;
 
 use super::init::initial_state;
 use super::orbit::KeplerOrbit;
 use super::outputs::{self, Outputs};
-use super::params::{automatic_max_steps, Params, SolverMethod, Value, PARAMETERS};
+use super::params::{automatic_max_steps, Params, SolverMethod};
 use super::reel;
 use super::rigid_body::{self, REBASE_ANGLE};
-use super::snapshot::{Reader, Writer};
 use super::system::{End, FrameState, Reference, TetherSystem};
 use crate::solver::dopri5::Dopri5;
 use crate::solver::sdirk4::Sdirk4;
 use crate::solver::step_control::{starting_step, StepControl};
 use crate::solver::{Attempt, OneStepMethod, SolverStats, Step, Vec3};
-use nalgebra::{Quaternion, UnitQuaternion};
-
-/// Tag and layout version of the saved simulation state; bump the number
-/// whenever `save` writes something different.
-const STATE_TAG: &[u8; 8] = b"TSIM0006";
+use nalgebra::UnitQuaternion;
 
 /// The step to take when `remaining` (s) to the communication point is a
 /// few steps `h` (s) away: the same number of steps, of equal size, rather
@@ -600,13 +598,12 @@ impl Simulation {
         }
     }
 
-    /// Set the thrust on A and on B (N), components radial, along-track and
+    /// Set the thrust on an end (N), components radial, along-track and
     /// normal in the CM's orbital frame.
-    pub fn set_thrust(&mut self, on_b: bool, thrust: Vec3) {
-        if on_b {
-            self.system.thrust_b = thrust;
-        } else {
-            self.system.thrust_a = thrust;
+    pub fn set_thrust(&mut self, end: End, thrust: Vec3) {
+        match end {
+            End::A => self.system.thrust_a = thrust,
+            End::B => self.system.thrust_b = thrust,
         }
         self.outputs_stale = true;
     }
@@ -646,231 +643,5 @@ impl Simulation {
     /// Set the commanded reel rate (m/s).
     pub fn set_reel_rate(&mut self, rate: f64) {
         self.reel_rate_input = rate;
-    }
-
-    /// Serialize the complete state.
-    pub fn save(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(STATE_TAG);
-        let mut w = Writer { out };
-        for spec in PARAMETERS {
-            match (spec.get)(&self.params) {
-                Value::Real(x) => w.f64(x),
-                Value::Integer(i) | Value::Enumeration(i) => w.u64(i as i64 as u64),
-                Value::Boolean(b) => w.bool(b),
-            }
-        }
-        w.f64(self.t);
-        w.f64(self.reel_rate_input);
-        w.vec3(&self.system.thrust_a);
-        w.vec3(&self.system.thrust_b);
-        w.f64(self.system.environment.current);
-        w.u64(self.system.broken_segment.map_or(0, |s| s as u64 + 1));
-        w.f64(self.rel_tol);
-        w.bool(self.min_length_warned);
-        w.f64(self.control.next.unwrap_or(-1.0));
-        w.f64(self.control.last_error);
-        let s = &self.stats;
-        for c in [
-            s.steps,
-            s.rejected,
-            s.rhs_evaluations,
-            s.jacobians,
-            s.newton_iterations,
-            s.newton_failures,
-        ] {
-            w.u64(c);
-        }
-        let sys = &self.system;
-        w.f64(sys.mass_a_body);
-        w.f64(sys.t_ref);
-        w.f64(sys.reel_rate);
-        w.f64s(&sys.seg_len);
-        match sys.reference {
-            Reference::Kepler(k) => {
-                w.bool(true);
-                w.vec3(&k.r0);
-                w.vec3(&k.v0);
-                w.f64(k.epoch);
-            }
-            Reference::Fixed => w.bool(false),
-        }
-        if let Some(reel) = sys.tension_reel {
-            w.f64(reel.command);
-            w.bool(reel.locked);
-        }
-        for body in [&sys.rigid_a, &sys.rigid_b].into_iter().flatten() {
-            w.vec3(&body.torque);
-            let c = body.reference.quaternion().coords;
-            w.f64s(&[c.w, c.x, c.y, c.z]);
-        }
-        w.vec3s(&self.q);
-        w.vec3s(&self.p);
-        w.f64s(&self.sdirk.carried());
-    }
-
-    /// Restore a state written by [`Simulation::save`].
-    pub fn load(bytes: &[u8]) -> Result<Self, String> {
-        let Some(bytes) = bytes.strip_prefix(STATE_TAG) else {
-            return Err(format!(
-                "saved simulation state does not start with {:?}: it comes from another version of the model",
-                String::from_utf8_lossy(STATE_TAG)
-            ));
-        };
-        let mut r = Reader::new(bytes);
-        let mut params = Params::default();
-        for spec in PARAMETERS {
-            let v = match spec.default {
-                Value::Real(_) => Value::Real(r.f64()?),
-                Value::Integer(_) => Value::Integer(r.u64()? as i64 as i32),
-                Value::Enumeration(_) => Value::Enumeration(r.u64()? as i64 as i32),
-                Value::Boolean(_) => Value::Boolean(r.bool()?),
-            };
-            (spec.set)(&mut params, v);
-        }
-        params
-            .validate()
-            .map_err(|e| format!("saved state holds invalid parameters: {e}"))?;
-        let t = r.f64()?;
-        let reel_rate_input = r.f64()?;
-        let (thrust_a, thrust_b) = (r.vec3()?, r.vec3()?);
-        let current = r.f64()?;
-        let broken = r.u64()?;
-        let rel_tol = r.f64()?;
-        let min_length_warned = r.bool()?;
-        let next = r.f64()?;
-        let last_error = r.f64()?;
-        let mut counters = [0u64; 6];
-        for c in counters.iter_mut() {
-            *c = r.u64()?;
-        }
-        let mass_a_body = r.f64()?;
-        let t_ref = r.f64()?;
-        let reel_rate = r.f64()?;
-        let seg_len = r.f64s()?;
-        let reference = if r.bool()? {
-            let (r0, v0, epoch) = (r.vec3()?, r.vec3()?, r.f64()?);
-            Reference::Kepler(KeplerOrbit {
-                mu: params.planet_mu,
-                r0,
-                v0,
-                epoch,
-            })
-        } else {
-            Reference::Fixed
-        };
-        let reel = if params.reel_tension_mode {
-            Some((r.f64()?, r.bool()?))
-        } else {
-            None
-        };
-        let mut bodies = Vec::new();
-        for body in [&params.end_a_body, &params.end_b_body] {
-            if body.rigid {
-                let torque = r.vec3()?;
-                let c = r.f64s()?;
-                let [w, x, y, z] = c[..] else {
-                    return Err("saved state holds a malformed attitude".to_string());
-                };
-                let quat = Quaternion::new(w, x, y, z);
-                if !(quat.norm() > 0.5 && quat.norm() < 2.0 && torque.iter().all(|v| v.is_finite()))
-                {
-                    return Err("saved state holds a non-finite attitude or torque".to_string());
-                }
-                bodies.push((torque, UnitQuaternion::from_quaternion(quat)));
-            }
-        }
-        let q = r.vec3s()?;
-        let p = r.vec3s()?;
-        let carried = r.f64s()?;
-        r.finish()?;
-        let n = seg_len.len();
-        let blocks = n + 2 + reel.iter().count() + bodies.len();
-        if n == 0 || q.len() != blocks || p.len() != blocks {
-            return Err(format!(
-                "saved state is inconsistent: {n} segments but {} positions and {} velocities",
-                q.len(),
-                p.len()
-            ));
-        }
-        let finite = [
-            t,
-            reel_rate_input,
-            thrust_a.x,
-            thrust_a.y,
-            thrust_a.z,
-            thrust_b.x,
-            thrust_b.y,
-            thrust_b.z,
-            current,
-            rel_tol,
-            last_error,
-            mass_a_body,
-            t_ref,
-            reel_rate,
-            reel.map_or(0.0, |r| r.0),
-        ]
-        .iter()
-        .chain(seg_len.iter())
-        .chain(q.iter().chain(p.iter()).flat_map(|v| v.iter()))
-        .all(|x| x.is_finite());
-        if !finite
-            || seg_len.iter().any(|&l| l.is_nan() || l <= 0.0)
-            || rel_tol.is_nan()
-            || rel_tol <= 0.0
-        {
-            return Err("saved state holds non-finite or non-positive values".to_string());
-        }
-        let mut sim = Simulation::new(&params, 0.0, 0.0, rel_tol)
-            .map_err(|e| format!("saved state cannot be rebuilt: {e}"))?;
-        // Everything that does not follow from the parameters.
-        let sys = &mut sim.system;
-        sys.mass_a_body = mass_a_body;
-        sys.seg_len = seg_len;
-        sys.reference = reference;
-        sys.t_ref = t_ref;
-        sys.reel_rate = reel_rate;
-        sys.environment.current = current;
-        sys.broken_segment = if broken == 0 {
-            None
-        } else {
-            Some((broken - 1) as usize)
-        };
-        sys.thrust_a = thrust_a;
-        sys.thrust_b = thrust_b;
-        if let (Some(state), Some((command, locked))) = (sys.tension_reel.as_mut(), reel) {
-            state.command = command;
-            state.locked = locked;
-        }
-        let mut saved = bodies.into_iter();
-        for body in [sys.rigid_a.as_mut(), sys.rigid_b.as_mut()]
-            .into_iter()
-            .flatten()
-        {
-            if let Some((torque, reference)) = saved.next() {
-                body.torque = torque;
-                body.reference = reference;
-            }
-        }
-        sim.sdirk.restore_carried(&carried, q.len())?;
-        sim.t = t;
-        sim.q = q;
-        sim.p = p;
-        sim.reel_rate_input = reel_rate_input;
-        sim.min_length_warned = min_length_warned;
-        sim.control = StepControl {
-            next: if next > 0.0 { Some(next) } else { None },
-            last_error,
-        };
-        let [steps, rejected, rhs, jac, newton, nfail] = counters;
-        sim.stats = SolverStats {
-            steps,
-            rejected,
-            rhs_evaluations: rhs,
-            jacobians: jac,
-            newton_iterations: newton,
-            newton_failures: nfail,
-        };
-        sim.refresh_outputs();
-        Ok(sim)
     }
 }

@@ -248,12 +248,7 @@ pub struct ExtraBlocks {
     pub count: usize,
 }
 
-/// One end of the tether.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum End {
-    A,
-    B,
-}
+pub use super::end::End;
 
 impl TetherSystem {
     /// The reference frame at `t` (s), from the cache when it holds `t`.

@@ -12,6 +12,7 @@ import ctypes
 import itertools
 import json
 import math
+import os
 import shutil
 import sys
 import tempfile
@@ -21,7 +22,9 @@ from pathlib import Path
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
-FMU_PATH = REPO / "target" / "fmu" / "Tether.fmu"
+# TETHER_FMU=/path/to/Tether.fmu points the tests and benches at another build
+# (benches/compare_builds.py uses it); unset, the packaged FMU of this checkout.
+FMU_PATH = Path(os.environ.get("TETHER_FMU") or REPO / "target" / "fmu" / "Tether.fmu")
 CHECKED_IN_MD = REPO / "modelDescription" / "modelDescription.xml"
 SHARED = REPO.parent / "shared"
 RESULTS = REPO / "target" / "results"

@@ -3,7 +3,7 @@
 This module is both the case library and the worker process of
 tests/python/test_misuse.py (see there). As a worker it runs
 
-    python misuse_host.py SO MODEL_DESCRIPTION README CASE_FILE START
+    python misuse_host.py SO MODEL_DESCRIPTION VARIABLES_MD CASE_FILE START
 
 and executes the cases named in CASE_FILE (one per line) from line START on,
 printing {"begin": name} before and {"case": name, "ok": ..., "detail": ...}
@@ -20,9 +20,9 @@ the host gave a logger, a message through it that names the function or
 the variable (and, for a bad value, the value and the allowed range).
 
 Case names are `category/detail`; they are generated from the model
-description's variable list and the README's variable table (which holds
-the supported range of every parameter and input), so the parent can list
-them without loading the library.
+description's variable list and the FMU's section of docs/variables.md
+(which holds the supported range of every parameter and input), so the
+parent can list them without loading the library.
 """
 
 from __future__ import annotations
@@ -128,33 +128,35 @@ def check(cond, msg):
 
 
 # --------------------------------------------------------------------------
-# The interface, from modelDescription.xml and the README variable table
+# The interface, from modelDescription.xml and docs/variables.md
 # --------------------------------------------------------------------------
 
 
 # The variables each FMU's cases use for a role (the cases are otherwise
-# generated from the model description and the README table), by
+# generated from the model description and the variable table), by
 # modelIdentifier. fail_init / fail_set: start values, and values set after
 # a first 1 s step, after which the next 1 s step ends in fmi2Discard.
+# table: the marker name of the FMU's section of docs/variables.md
+# (`<!-- {table}:BEGIN -->` ... `<!-- {table}:END -->`).
 ROLES = {
     "Tether": dict(real_out="tension.A", int_out="segments", bool_out="slack", real_in="reel.rate",
                    fixed_real="tether.EA", int_param="tether.segments", int_value=20, bool_param="endA.fixed",
                    fail_init={}, fail_set={"reel.rate": 1e12}, small=lambda i: {"tether.segments": 2 + i},
-                   relations=True),
+                   relations=True, table="VARIABLES"),
     "ReelController": dict(real_out="reel.tensionCommand", int_out="program.phase", bool_out="command.saturated",
                            real_in="reel.speed", fixed_real="program.initialLength", int_param="controller.mode",
                            int_value=2, bool_param="program.retrieve",
                            fail_init={"program.initialSpeed": -60.0}, fail_set={}, small=lambda i: {},
-                           relations=False),
+                           relations=False, table="REEL-CONTROLLER VARIABLES"),
 }
 
 
 class Model:
     """Variables (name -> dict) and GUID of the model description, the
-    supported range of each parameter and input from the README table, and
-    the variables of the roles the cases use (ROLES)."""
+    supported range of each parameter and input from the FMU's table in
+    docs/variables.md, and the variables of the roles the cases use (ROLES)."""
 
-    def __init__(self, md_path: Path, readme_path: Path):
+    def __init__(self, md_path: Path, variables_md: Path):
         root = ET.parse(md_path).getroot()
         self.guid = root.get("guid")
         self.identifier = root.find("CoSimulation").get("modelIdentifier")
@@ -170,8 +172,7 @@ class Model:
                 "type": elem.tag,
                 "start": elem.get("start"),
             }
-        text = Path(readme_path).read_text()
-        table = text.split("<!-- VARIABLES:BEGIN -->")[1].split("<!-- VARIABLES:END -->")[0]
+        table = variable_table(Path(variables_md), self.roles["table"])
         self.ranges: dict[str, str] = {}
         for line in table.splitlines():
             cells = [c.strip() for c in line.strip().strip("|").split("|")]
@@ -184,6 +185,19 @@ class Model:
             v for v in self.vars.values()
             if v["causality"] == causality and (types is None or v["type"] in types)
         ]
+
+
+def variable_table(path: Path, marker: str) -> str:
+    """The lines of `path` between the lines `<!-- {marker}:BEGIN -->` and
+    `<!-- {marker}:END -->` (each exactly once, on a line of its own)."""
+    lines = path.read_text().splitlines()
+    begin, end = f"<!-- {marker}:BEGIN -->", f"<!-- {marker}:END -->"
+    if lines.count(begin) != 1 or lines.count(end) != 1:
+        raise ValueError(f"{path}: expected one line {begin!r} and one line {end!r}")
+    i, j = lines.index(begin), lines.index(end)
+    if j < i:
+        raise ValueError(f"{path}: {end!r} comes before {begin!r}")
+    return "\n".join(lines[i + 1:j])
 
 
 def parse_interval(text):
@@ -531,8 +545,8 @@ DEFAULT = object()  # "the valid argument" in Host.instantiate
 class Host:
     """The loaded library, the interface and the message store."""
 
-    def __init__(self, so: str, md_path: Path, readme: Path):
-        self.model = Model(md_path, readme)
+    def __init__(self, so: str, md_path: Path, variables_md: Path):
+        self.model = Model(md_path, variables_md)
         self.resource_uri = (Path(md_path).parent / "resources").as_uri().encode()
         self.lib = ctypes.CDLL(so)
         self.f = {}
@@ -1104,7 +1118,7 @@ class Cases:
         if t == "Boolean":
             return [("2", 2, True), ("-1", -1, True), ("int-max", INT_MAX, True)]
         iv = parse_interval(rng)
-        assert iv, f"no supported range for {v['name']} in the README table: {rng!r}"
+        assert iv, f"no supported range for {v['name']} in docs/variables.md: {rng!r}"
         lo_b, lo, hi, hi_b = iv
         if t in ("Integer", "Enumeration"):
             vals = {"0": 0, "-1": -1, "int-max": INT_MAX, "int-min": INT_MIN,
@@ -1226,7 +1240,7 @@ class Cases:
         to fmi2OK with finite outputs or to fmi2Discard with a message."""
         for v in self.m.of("input"):
             iv = parse_interval(self.m.ranges[v["name"]])
-            assert iv, f"no supported range for {v['name']} in the README table"
+            assert iv, f"no supported range for {v['name']} in docs/variables.md"
             lo_b, lo, hi, hi_b = iv
             values = [("nan", math.nan), ("+inf", math.inf), ("-inf", -math.inf), ("1e300", 1e300),
                       ("-1e300", -1e300), ("0", 0.0), ("-1", -1.0),
@@ -1800,12 +1814,12 @@ def _sealed_variant(blob, lay, label):
 
 
 def main(argv):
-    so, md, readme, case_file, start = argv[1], Path(argv[2]), Path(argv[3]), argv[4], int(argv[5])
+    so, md, variables_md, case_file, start = argv[1], Path(argv[2]), Path(argv[3]), argv[4], int(argv[5])
     names = Path(case_file).read_text().split("\n")
     names = [n for n in names if n]
     faulthandler.enable()  # a crash prints the Python stack (the case) to stderr
     HEAP.append(_Heap())
-    host = Host(so, md, readme)
+    host = Host(so, md, variables_md)
     cases = Cases(host.model).cases
     out = sys.stdout
     for name in names[start:]:

@@ -1,9 +1,9 @@
-"""The misuse suite (issue 5, "never crash the host"): about two thousand
+"""The misuse suite (issue 5, "never crash the host"): about 2500 cases of
 wrong calls of Tether.so's FMI 2.0 C ABI, generated systematically from the
 call table of the co-simulation state machine, the functions' pointer
-arguments, the model description's variable list and the README's
-supported ranges. The cases live in misuse_host.py (see its docstrings for
-what each category checks and expects).
+arguments, the model description's variable list and the supported ranges
+of docs/variables.md. The cases live in misuse_host.py (see its docstrings
+for what each category checks and expects).
 
 The cases run in worker processes (misuse_host.py as a script), one case
 after another; the worker prints a line before and after each. A worker
@@ -39,19 +39,19 @@ import misuse_host
 
 REPO = Path(__file__).resolve().parents[2]
 WORKER = Path(misuse_host.__file__)
-README = REPO / "README.md"
+VARIABLES_MD = REPO / "docs" / "variables.md"
 TIMEOUT = float(os.environ.get("MISUSE_TIMEOUT", "30"))
 
 # The case names, from the checked-in model description (identical to the
 # packaged one: test_validation.py checks it) so they exist at collection.
-CASE_NAMES = list(misuse_host.Cases(misuse_host.Model(helpers.CHECKED_IN_MD, README)).cases)
+CASE_NAMES = list(misuse_host.Cases(misuse_host.Model(helpers.CHECKED_IN_MD, VARIABLES_MD)).cases)
 
 
 def _category(name):
     return name.split("/", 1)[0]
 
 
-def run_cases(names, so, md, readme, env, timeout=TIMEOUT):
+def run_cases(names, so, md, variables_md, env, timeout=TIMEOUT):
     """Run `names` in worker processes; returns {name: {"outcome": "ok" |
     "failed" | "crash" | "hang", "detail": str}}."""
     results: dict[str, dict] = {}
@@ -63,7 +63,7 @@ def run_cases(names, so, md, readme, env, timeout=TIMEOUT):
             err_path = Path(tmp, f"stderr-{start}.txt")
             with open(err_path, "wb") as err:
                 proc = subprocess.Popen(
-                    [sys.executable, str(WORKER), str(so), str(md), str(readme), str(case_file), str(start)],
+                    [sys.executable, str(WORKER), str(so), str(md), str(variables_md), str(case_file), str(start)],
                     stdout=subprocess.PIPE, stderr=err, env=env,
                 )
                 current, pending, done = None, b"", False
@@ -117,7 +117,7 @@ def outcomes(unzipped):
         env["LD_PRELOAD"] = os.environ["MISUSE_PRELOAD"]
         env["PYTHONMALLOC"] = "malloc"  # so that ASan sees every buffer
     t0 = time.perf_counter()
-    results = run_cases(CASE_NAMES, so, unzipped / "modelDescription.xml", README, env)
+    results = run_cases(CASE_NAMES, so, unzipped / "modelDescription.xml", VARIABLES_MD, env)
     seconds = time.perf_counter() - t0
 
     by_cat: dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
@@ -178,7 +178,7 @@ def test_the_runner_counts_crashes_hangs_and_failures_and_goes_on(unzipped):
     env = dict(os.environ, MISUSE_SELFTEST="1")
     env.pop("LD_PRELOAD", None)
     so = str(helpers.shared_library())
-    results = run_cases(names, so, unzipped / "modelDescription.xml", README, env, timeout=3)
+    results = run_cases(names, so, unzipped / "modelDescription.xml", VARIABLES_MD, env, timeout=3)
     got = {n: r["outcome"] for n, r in results.items()}
     assert got == {"self-test/segfault": "crash", "state/fmi2DoStep@StepComplete": "ok", "self-test/hang": "hang",
                    "self-test/failed": "failed", "nvr0/fmi2GetReal@StepComplete": "ok"}, results

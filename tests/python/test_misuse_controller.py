@@ -2,8 +2,8 @@
 generated cases (every function in every wrong state, NULLs, bad value
 references, causality, NaN/Inf/boundary values of every parameter and
 input, steps, experiments, instantiation, logging, FMU state bytes, life
-cycle), from the controller's model description and the ranges of
-crates/reel-controller/README.md, with the variables of
+cycle), from the controller's model description and the ranges of its
+section of docs/variables.md, with the variables of
 misuse_host.ROLES["ReelController"]. Tether's parameter relations do not
 apply."""
 
@@ -23,8 +23,8 @@ from test_misuse import run_cases
 
 CONTROLLER = helpers.REPO / "target" / "fmu" / "ReelController.fmu"
 MD = helpers.REPO / "crates" / "reel-controller" / "modelDescription" / "modelDescription.xml"
-README = helpers.REPO / "crates" / "reel-controller" / "README.md"
-CASE_NAMES = list(misuse_host.Cases(misuse_host.Model(MD, README)).cases)
+VARIABLES_MD = helpers.REPO / "docs" / "variables.md"
+CASE_NAMES = list(misuse_host.Cases(misuse_host.Model(MD, VARIABLES_MD)).cases)
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +34,7 @@ def outcomes():
         with zipfile.ZipFile(CONTROLLER) as zf:
             zf.extractall(d)
         so = Path(d, "binaries", "linux64", "ReelController.so")
-        yield run_cases(CASE_NAMES, so, Path(d, "modelDescription.xml"), README, dict(os.environ))
+        yield run_cases(CASE_NAMES, so, Path(d, "modelDescription.xml"), VARIABLES_MD, dict(os.environ))
 
 
 def test_no_crash_no_hang_and_enough_cases(outcomes, record):

@@ -3,7 +3,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use fmi2::slave::Slave;
+use fmi2::CoSimulation;
 
 fn main() -> std::io::Result<()> {
     let args: Vec<String> = std::env::args().collect();
@@ -14,8 +14,8 @@ fn main() -> std::io::Result<()> {
     let info = common::Mock::model_info();
     let xml = fmi2::xml::model_description(&info);
     let binary = std::fs::read(so)?;
-    let path = fmi2::package::linux64_binary_path(&info.model_identifier);
-    fmi2::package::write_fmu(std::path::Path::new(out), &xml, &path, &binary, &[])?;
+    let path = fmi2::linux64_binary_path(&info.model_identifier);
+    fmu_core::package::write_fmu(std::path::Path::new(out), &xml, &path, &binary, &[])?;
     println!("{out}");
     Ok(())
 }

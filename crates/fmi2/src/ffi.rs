@@ -6,33 +6,23 @@
 //! (mapped to fmi2Fatal and state Fatal) and never reads outside the arrays
 //! the host passed.
 
-use std::any::Any;
 use std::ffi::{c_char, c_int, CStr, CString};
-use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use fmu_core::guard::guarded;
 
 use crate::instance::{mask, parse_resource_location, settable, FmiState, Instance};
-use crate::logger::Logger;
-use crate::slave::{Experiment, InstanceContext, Slave, StepOutcome};
+use crate::logger::{host_logger, Logger};
 pub use crate::types::*;
 use crate::variables::{standard_log_categories, BaseType};
 use crate::xml::guid;
-
-fn panic_message(payload: &(dyn Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_owned()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic payload".to_owned()
-    }
-}
+use crate::{CoSimulation, Experiment, InstanceContext, StepOutcome};
 
 /// Run `body` on the instance behind `c` if it is valid and `func` is
 /// allowed in its state; a panic becomes fmi2Fatal and state Fatal.
 ///
 /// # Safety
 /// `c` must be NULL or a pointer to at least 8 readable bytes.
-unsafe fn with_instance<M: Slave>(
+unsafe fn with_instance<M: CoSimulation>(
     c: fmi2Component,
     func: &str,
     mask: u16,
@@ -42,22 +32,19 @@ unsafe fn with_instance<M: Slave>(
     let Some(inst) = (unsafe { Instance::<M>::from_ptr(c) }) else {
         return Status::Error;
     };
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let result = guarded(|| {
         if !inst.allowed(func, mask) {
             return Status::Error;
         }
         body(&mut *inst)
-    }));
+    });
     match result {
         Ok(s) => s,
-        Err(payload) => {
+        Err(panic) => {
             inst.state = FmiState::Fatal;
-            let msg = format!(
-                "{func}: internal error (panic): {}",
-                panic_message(&*payload)
-            );
+            let msg = format!("{func}: internal error (panic): {panic}");
             // Logging must not unwind into the host either.
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.fatal(&msg)));
+            let _ = guarded(|| inst.logger.fatal(&msg));
             Status::Fatal
         }
     }
@@ -134,7 +121,7 @@ unsafe fn host_str(p: *const c_char) -> Option<String> {
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn instance_state<M: Slave>(c: fmi2Component) -> Option<FmiState> {
+pub unsafe fn instance_state<M: CoSimulation>(c: fmi2Component) -> Option<FmiState> {
     // SAFETY: forwarded caller contract.
     unsafe { Instance::<M>::from_ptr(c) }.map(|i| i.state)
 }
@@ -157,7 +144,7 @@ pub fn get_version() -> *const c_char {
 ///
 /// # Safety
 /// Pointer arguments must be NULL or valid as the FMI 2.0 standard says.
-pub unsafe fn instantiate<M: Slave>(
+pub unsafe fn instantiate<M: CoSimulation>(
     instance_name: fmi2String,
     fmu_type: c_int,
     fmu_guid: fmi2String,
@@ -172,7 +159,7 @@ pub unsafe fn instantiate<M: Slave>(
     // SAFETY: non-NULL; the host passes a valid struct. Copied because the
     // host may free it after this call.
     let cbs = unsafe { std::ptr::read(functions) };
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let result = guarded(|| {
         // SAFETY: forwarded caller contract.
         unsafe {
             instantiate_inner::<M>(
@@ -184,31 +171,28 @@ pub unsafe fn instantiate<M: Slave>(
                 logging_on != 0,
             )
         }
-    }));
+    });
     match result {
         Ok(p) => p,
-        Err(payload) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| {
+        Err(panic) => {
+            let _ = guarded(|| {
                 // SAFETY: forwarded caller contract.
                 let name = unsafe { host_str(instance_name) }.unwrap_or_else(|| "?".into());
-                let log = Logger::new(
+                let log = host_logger(
                     cbs.logger,
                     cbs.component_environment,
                     &name,
                     &standard_log_categories(),
                     false,
                 );
-                log.fatal(&format!(
-                    "fmi2Instantiate: internal error (panic): {}",
-                    panic_message(&*payload)
-                ));
-            }));
+                log.fatal(&format!("fmi2Instantiate: internal error (panic): {panic}"));
+            });
             std::ptr::null_mut()
         }
     }
 }
 
-unsafe fn instantiate_inner<M: Slave>(
+unsafe fn instantiate_inner<M: CoSimulation>(
     instance_name: fmi2String,
     fmu_type: c_int,
     fmu_guid: fmi2String,
@@ -220,7 +204,7 @@ unsafe fn instantiate_inner<M: Slave>(
     let categories = info.all_log_categories();
     // SAFETY: NULL or NUL-terminated by the caller's contract.
     let name = unsafe { host_str(instance_name) };
-    let logger = Logger::new(
+    let logger = host_logger(
         cbs.logger,
         cbs.component_environment,
         name.as_deref().unwrap_or("?"),
@@ -282,7 +266,7 @@ unsafe fn instantiate_inner<M: Slave>(
         }
         Err(e) => {
             // The logger moved into the failed constructor; log afresh.
-            let log = Logger::new(
+            let log = host_logger(
                 cbs.logger,
                 cbs.component_environment,
                 "?",
@@ -300,25 +284,25 @@ unsafe fn instantiate_inner<M: Slave>(
 ///
 /// # Safety
 /// `c` must be NULL or a pointer to at least 8 readable bytes.
-pub unsafe fn free_instance<M: Slave>(c: fmi2Component) {
+pub unsafe fn free_instance<M: CoSimulation>(c: fmi2Component) {
     // SAFETY: forwarded caller contract.
     let Some(inst) = (unsafe { Instance::<M>::from_ptr(c) }) else {
         return;
     };
-    let _ = catch_unwind(AssertUnwindSafe(|| {
+    let _ = guarded(|| {
         inst.logger.event("fmi2FreeInstance");
         inst.free_all_states();
         inst.invalidate();
         // SAFETY: `c` was created by Box::into_raw in `instantiate`.
         drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
-    }));
+    });
 }
 
 /// `fmi2SetDebugLogging`; an unknown or NULL category is fmi2Error.
 ///
 /// # Safety
 /// `c` as in [`free_instance`]; `categories` NULL or `n_categories` strings.
-pub unsafe fn set_debug_logging<M: Slave>(
+pub unsafe fn set_debug_logging<M: CoSimulation>(
     c: fmi2Component,
     logging_on: fmi2Boolean,
     n_categories: usize,
@@ -343,7 +327,7 @@ pub unsafe fn set_debug_logging<M: Slave>(
                 }
             }
             let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-            match inst.logger.set_debug_logging(logging_on != 0, &refs) {
+            match inst.logger.set_debug_logging(F, logging_on != 0, &refs) {
                 Ok(()) => Status::Ok,
                 Err(e) => {
                     inst.logger.error(&e);
@@ -359,7 +343,7 @@ pub unsafe fn set_debug_logging<M: Slave>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn setup_experiment<M: Slave>(
+pub unsafe fn setup_experiment<M: CoSimulation>(
     c: fmi2Component,
     tolerance_defined: fmi2Boolean,
     tolerance: fmi2Real,
@@ -414,7 +398,7 @@ pub unsafe fn setup_experiment<M: Slave>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn enter_initialization_mode<M: Slave>(c: fmi2Component) -> Status {
+pub unsafe fn enter_initialization_mode<M: CoSimulation>(c: fmi2Component) -> Status {
     const F: &str = "fmi2EnterInitializationMode";
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -450,7 +434,7 @@ pub unsafe fn enter_initialization_mode<M: Slave>(c: fmi2Component) -> Status {
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn exit_initialization_mode<M: Slave>(c: fmi2Component) -> Status {
+pub unsafe fn exit_initialization_mode<M: CoSimulation>(c: fmi2Component) -> Status {
     const F: &str = "fmi2ExitInitializationMode";
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -475,7 +459,7 @@ pub unsafe fn exit_initialization_mode<M: Slave>(c: fmi2Component) -> Status {
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn terminate<M: Slave>(c: fmi2Component) -> Status {
+pub unsafe fn terminate<M: CoSimulation>(c: fmi2Component) -> Status {
     const F: &str = "fmi2Terminate";
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -493,7 +477,7 @@ pub unsafe fn terminate<M: Slave>(c: fmi2Component) -> Status {
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn reset<M: Slave>(c: fmi2Component) -> Status {
+pub unsafe fn reset<M: CoSimulation>(c: fmi2Component) -> Status {
     const F: &str = "fmi2Reset";
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -515,7 +499,7 @@ pub unsafe fn reset<M: Slave>(c: fmi2Component) -> Status {
 ///
 /// # Safety
 /// `vr` and `value` NULL or arrays of `nvr` elements.
-unsafe fn get_values<M: Slave, T>(
+unsafe fn get_values<M: CoSimulation, T>(
     c: fmi2Component,
     func: &str,
     base: BaseType,
@@ -556,7 +540,7 @@ unsafe fn get_values<M: Slave, T>(
 ///
 /// # Safety
 /// `vr` and `value` NULL or arrays of `nvr` elements.
-unsafe fn set_values<M: Slave, T: Copy>(
+unsafe fn set_values<M: CoSimulation, T: Copy>(
     c: fmi2Component,
     func: &str,
     base: BaseType,
@@ -608,7 +592,7 @@ unsafe fn set_values<M: Slave, T: Copy>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`]; `vr`, `value` NULL or arrays of `nvr`.
-pub unsafe fn get_real<M: Slave>(
+pub unsafe fn get_real<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -635,7 +619,7 @@ pub unsafe fn get_real<M: Slave>(
 ///
 /// # Safety
 /// As [`get_real`].
-pub unsafe fn get_integer<M: Slave>(
+pub unsafe fn get_integer<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -662,7 +646,7 @@ pub unsafe fn get_integer<M: Slave>(
 ///
 /// # Safety
 /// As [`get_real`].
-pub unsafe fn get_boolean<M: Slave>(
+pub unsafe fn get_boolean<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -694,7 +678,7 @@ pub unsafe fn get_boolean<M: Slave>(
 ///
 /// # Safety
 /// As [`get_real`].
-pub unsafe fn get_string<M: Slave>(
+pub unsafe fn get_string<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -731,7 +715,7 @@ pub unsafe fn get_string<M: Slave>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`]; `vr`, `value` NULL or arrays of `nvr`.
-pub unsafe fn set_real<M: Slave>(
+pub unsafe fn set_real<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -755,7 +739,7 @@ pub unsafe fn set_real<M: Slave>(
 ///
 /// # Safety
 /// As [`set_real`].
-pub unsafe fn set_integer<M: Slave>(
+pub unsafe fn set_integer<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -779,7 +763,7 @@ pub unsafe fn set_integer<M: Slave>(
 ///
 /// # Safety
 /// As [`set_real`].
-pub unsafe fn set_boolean<M: Slave>(
+pub unsafe fn set_boolean<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -803,7 +787,7 @@ pub unsafe fn set_boolean<M: Slave>(
 ///
 /// # Safety
 /// As [`set_real`]; each string NULL or NUL-terminated.
-pub unsafe fn set_string<M: Slave>(
+pub unsafe fn set_string<M: CoSimulation>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -834,7 +818,7 @@ pub unsafe fn set_string<M: Slave>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`]; `state` NULL or writable.
-pub unsafe fn get_fmu_state<M: Slave>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+pub unsafe fn get_fmu_state<M: CoSimulation>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
     const F: &str = "fmi2GetFMUstate";
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -868,7 +852,7 @@ pub unsafe fn get_fmu_state<M: Slave>(c: fmi2Component, state: *mut fmi2FMUstate
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn set_fmu_state<M: Slave>(c: fmi2Component, state: fmi2FMUstate) -> Status {
+pub unsafe fn set_fmu_state<M: CoSimulation>(c: fmi2Component, state: fmi2FMUstate) -> Status {
     const F: &str = "fmi2SetFMUstate";
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -906,7 +890,10 @@ pub unsafe fn set_fmu_state<M: Slave>(c: fmi2Component, state: fmi2FMUstate) -> 
 ///
 /// # Safety
 /// `c` as in [`free_instance`]; `state` NULL or writable.
-pub unsafe fn free_fmu_state<M: Slave>(c: fmi2Component, state: *mut fmi2FMUstate) -> Status {
+pub unsafe fn free_fmu_state<M: CoSimulation>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> Status {
     const F: &str = "fmi2FreeFMUstate";
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -932,7 +919,7 @@ pub unsafe fn free_fmu_state<M: Slave>(c: fmi2Component, state: *mut fmi2FMUstat
 ///
 /// # Safety
 /// `c` as in [`free_instance`]; `size` NULL or writable.
-pub unsafe fn serialized_fmu_state_size<M: Slave>(
+pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(
     c: fmi2Component,
     state: fmi2FMUstate,
     size: *mut usize,
@@ -962,7 +949,7 @@ pub unsafe fn serialized_fmu_state_size<M: Slave>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`]; `buf` NULL or `size` writable bytes.
-pub unsafe fn serialize_fmu_state<M: Slave>(
+pub unsafe fn serialize_fmu_state<M: CoSimulation>(
     c: fmi2Component,
     state: fmi2FMUstate,
     buf: *mut fmi2Byte,
@@ -1003,7 +990,7 @@ pub unsafe fn serialize_fmu_state<M: Slave>(
 /// # Safety
 /// `c` as in [`free_instance`]; `buf` NULL or `size` readable bytes;
 /// `state` NULL or writable.
-pub unsafe fn de_serialize_fmu_state<M: Slave>(
+pub unsafe fn de_serialize_fmu_state<M: CoSimulation>(
     c: fmi2Component,
     buf: *const fmi2Byte,
     size: usize,
@@ -1049,7 +1036,7 @@ pub unsafe fn de_serialize_fmu_state<M: Slave>(
     }
 }
 
-fn not_supported<M: Slave>(inst: &Instance<M>, func: &str, why: &str) -> Status {
+fn not_supported<M: CoSimulation>(inst: &Instance<M>, func: &str, why: &str) -> Status {
     inst.logger
         .error(&format!("{func} is not supported: {why}"));
     Status::Error
@@ -1059,7 +1046,7 @@ fn not_supported<M: Slave>(inst: &Instance<M>, func: &str, why: &str) -> Status 
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn get_directional_derivative<M: Slave>(
+pub unsafe fn get_directional_derivative<M: CoSimulation>(
     c: fmi2Component,
     _v_unknown_ref: *const fmi2ValueReference,
     _n_unknown: usize,
@@ -1081,7 +1068,7 @@ pub unsafe fn get_directional_derivative<M: Slave>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn set_real_input_derivatives<M: Slave>(
+pub unsafe fn set_real_input_derivatives<M: CoSimulation>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
@@ -1101,7 +1088,7 @@ pub unsafe fn set_real_input_derivatives<M: Slave>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn get_real_output_derivatives<M: Slave>(
+pub unsafe fn get_real_output_derivatives<M: CoSimulation>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
@@ -1118,7 +1105,7 @@ pub unsafe fn get_real_output_derivatives<M: Slave>(
 }
 
 /// `fmi2DoStep`. Rejects (fmi2Error, state unchanged) a step that is not
-/// finite and positive, longer than [`Slave::MAX_COMMUNICATION_STEP`] or
+/// finite and positive, longer than [`CoSimulation::MAX_COMMUNICATION_STEP`] or
 /// too short to change the time (`t + h == t`, a silent no-op otherwise), a
 /// `current_communication_point` that is not the current time within
 /// `1e-9 * max(1, |t|)`, and a step that would end after the stop time of
@@ -1131,7 +1118,7 @@ pub unsafe fn get_real_output_derivatives<M: Slave>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn do_step<M: Slave>(
+pub unsafe fn do_step<M: CoSimulation>(
     c: fmi2Component,
     current_communication_point: fmi2Real,
     communication_step_size: fmi2Real,
@@ -1216,7 +1203,7 @@ pub unsafe fn do_step<M: Slave>(
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
-pub unsafe fn cancel_step<M: Slave>(c: fmi2Component) -> Status {
+pub unsafe fn cancel_step<M: CoSimulation>(c: fmi2Component) -> Status {
     const F: &str = "fmi2CancelStep";
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -1226,7 +1213,7 @@ pub unsafe fn cancel_step<M: Slave>(c: fmi2Component) -> Status {
     }
 }
 
-fn unavailable<M: Slave>(inst: &Instance<M>, func: &str, kind: c_int) -> Status {
+fn unavailable<M: CoSimulation>(inst: &Instance<M>, func: &str, kind: c_int) -> Status {
     inst.logger.discard(&format!(
         "{func}: status kind {kind} is not available from this FMU"
     ));
@@ -1238,7 +1225,11 @@ fn unavailable<M: Slave>(inst: &Instance<M>, func: &str, kind: c_int) -> Status 
 ///
 /// # Safety
 /// `c` as in [`free_instance`]; `value` NULL or writable.
-pub unsafe fn get_status<M: Slave>(c: fmi2Component, kind: c_int, value: *mut c_int) -> Status {
+pub unsafe fn get_status<M: CoSimulation>(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> Status {
     const F: &str = "fmi2GetStatus";
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -1261,7 +1252,7 @@ pub unsafe fn get_status<M: Slave>(c: fmi2Component, kind: c_int, value: *mut c_
 ///
 /// # Safety
 /// As [`get_status`].
-pub unsafe fn get_real_status<M: Slave>(
+pub unsafe fn get_real_status<M: CoSimulation>(
     c: fmi2Component,
     kind: c_int,
     value: *mut fmi2Real,
@@ -1288,7 +1279,7 @@ pub unsafe fn get_real_status<M: Slave>(
 ///
 /// # Safety
 /// As [`get_status`].
-pub unsafe fn get_integer_status<M: Slave>(
+pub unsafe fn get_integer_status<M: CoSimulation>(
     c: fmi2Component,
     kind: c_int,
     value: *mut fmi2Integer,
@@ -1310,7 +1301,7 @@ pub unsafe fn get_integer_status<M: Slave>(
 ///
 /// # Safety
 /// As [`get_status`].
-pub unsafe fn get_boolean_status<M: Slave>(
+pub unsafe fn get_boolean_status<M: CoSimulation>(
     c: fmi2Component,
     kind: c_int,
     value: *mut fmi2Boolean,
@@ -1342,7 +1333,7 @@ pub unsafe fn get_boolean_status<M: Slave>(
 ///
 /// # Safety
 /// As [`get_status`].
-pub unsafe fn get_string_status<M: Slave>(
+pub unsafe fn get_string_status<M: CoSimulation>(
     c: fmi2Component,
     kind: c_int,
     value: *mut fmi2String,

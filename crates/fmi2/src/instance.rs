@@ -4,19 +4,20 @@
 use std::ffi::CString;
 use std::path::PathBuf;
 
+use fmu_core::snapshot::{self, Reader, Writer};
+
 use crate::logger::Logger;
-use crate::slave::{Experiment, InstanceContext, Slave};
 use crate::types::fmi2Component;
 use crate::variables::{BaseType, Causality, Initial, ScalarVariable, Variability};
+use crate::{CoSimulation, Experiment, InstanceContext};
 
 /// Tag at offset 0 of every live [`Instance`]; cleared when it is freed.
 pub(crate) const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"FMI2INST");
 /// Tag at offset 0 of every live [`FmuStateBox`]; cleared when it is freed.
 pub(crate) const STATE_BOX_MAGIC: u64 = u64::from_le_bytes(*b"FMI2SBOX");
-/// First bytes of a serialized FMU state.
+/// First bytes of a serialized FMU state of this face; the layout version
+/// that follows is [`snapshot::LAYOUT_VERSION`].
 pub const STATE_MAGIC: [u8; 8] = *b"FMI2STAT";
-/// Version of the serialized FMU-state layout written by this crate.
-pub const STATE_FORMAT_VERSION: u32 = 1;
 
 /// The states of the FMI 2.0 co-simulation state machine (section 4.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -259,157 +260,62 @@ pub(crate) struct LayerState {
     pub experiment: Option<Experiment>,
 }
 
-/// FNV-1a, 64 bit.
-pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &b in bytes {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+/// Write the face's fields, then the model's state, into an FMU-state
+/// payload, and seal it (magic, layout version, GUID, checksum).
+pub(crate) fn encode_state(
+    layer: &LayerState,
+    guid: &str,
+    save: impl FnOnce(&mut Writer),
+) -> Vec<u8> {
+    let mut payload = Vec::new();
+    let mut w = Writer::new(&mut payload);
+    w.f64(layer.time);
+    w.bool(layer.terminated);
+    w.f64(layer.last_successful_time);
+    w.u8(layer.state as u8);
+    w.bool(layer.experiment.is_some());
+    if let Some(e) = layer.experiment {
+        w.opt_f64(e.tolerance);
+        w.f64(e.start_time);
+        w.opt_f64(e.stop_time);
     }
-    h
+    save(&mut w);
+    snapshot::seal(&STATE_MAGIC, guid, &payload)
 }
 
-/// Serialize: magic, version, layer fields, GUID, model payload, checksum.
-pub(crate) fn encode_state(layer: &LayerState, guid: &str, payload: &[u8]) -> Vec<u8> {
-    let mut b = Vec::with_capacity(80 + guid.len() + payload.len());
-    b.extend_from_slice(&STATE_MAGIC);
-    b.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
-    b.extend_from_slice(&layer.time.to_le_bytes());
-    b.push(u8::from(layer.terminated));
-    b.extend_from_slice(&layer.last_successful_time.to_le_bytes());
-    b.push(layer.state as u8);
-    let e = layer.experiment;
-    let flags = u8::from(e.is_some())
-        | u8::from(e.is_some_and(|e| e.tolerance.is_some())) << 1
-        | u8::from(e.is_some_and(|e| e.stop_time.is_some())) << 2;
-    b.push(flags);
-    let (tol, start, stop) = match e {
-        Some(e) => (
-            e.tolerance.unwrap_or(0.0),
-            e.start_time,
-            e.stop_time.unwrap_or(0.0),
-        ),
-        None => (0.0, 0.0, 0.0),
-    };
-    for x in [tol, start, stop] {
-        b.extend_from_slice(&x.to_le_bytes());
-    }
-    b.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-    b.extend_from_slice(guid.as_bytes());
-    b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    b.extend_from_slice(payload);
-    let sum = fnv1a64(&b);
-    b.extend_from_slice(&sum.to_le_bytes());
-    b
-}
-
-struct Reader<'a> {
-    bytes: &'a [u8],
-    pos: usize,
-}
-
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
-        let end = self
-            .pos
-            .checked_add(n)
-            .filter(|&e| e <= self.bytes.len())
-            .ok_or_else(|| {
-                format!(
-                    "FMU state is truncated: {} bytes, reading {what} needs {n} bytes at offset {}",
-                    self.bytes.len(),
-                    self.pos
-                )
-            })?;
-        let s = &self.bytes[self.pos..end];
-        self.pos = end;
-        Ok(s)
-    }
-    fn array<const N: usize>(&mut self, what: &str) -> Result<[u8; N], String> {
-        let s = self.take(N, what)?;
-        let mut a = [0u8; N];
-        a.copy_from_slice(s);
-        Ok(a)
-    }
-    fn u8(&mut self, what: &str) -> Result<u8, String> {
-        Ok(self.array::<1>(what)?[0])
-    }
-    fn u32(&mut self, what: &str) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.array(what)?))
-    }
-    fn u64(&mut self, what: &str) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.array(what)?))
-    }
-    fn f64(&mut self, what: &str) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.array(what)?))
-    }
-}
-
-/// Validate and split a serialized FMU state; returns the layer fields and
-/// the model payload. Checks, in order: magic, format version, lengths
-/// (truncation), trailing bytes, checksum, GUID, field values.
+/// Check a serialized FMU state and read the face's fields; returns them
+/// and a reader positioned at the model's state.
 pub(crate) fn decode_state<'a>(
     bytes: &'a [u8],
     expected_guid: &str,
-) -> Result<(LayerState, &'a [u8]), String> {
-    let mut r = Reader { bytes, pos: 0 };
-    let magic = r.array::<8>("the magic")?;
-    if magic != STATE_MAGIC {
-        return Err("FMU state has a wrong magic number (not an FMU state of this layer)".into());
-    }
-    let version = r.u32("the format version")?;
-    if version != STATE_FORMAT_VERSION {
-        return Err(format!(
-            "FMU state has format version {version}, this FMU reads version {STATE_FORMAT_VERSION}"
-        ));
-    }
-    let time = r.f64("the time")?;
-    let terminated = r.u8("the terminated flag")?;
-    let last_successful_time = r.f64("the last successful time")?;
-    let state = r.u8("the FMI state")?;
-    let flags = r.u8("the experiment flags")?;
-    let tol = r.f64("the tolerance")?;
-    let start = r.f64("the start time")?;
-    let stop = r.f64("the stop time")?;
-    let guid_len = r.u32("the GUID length")? as usize;
-    let guid = r.take(guid_len, "the GUID")?;
-    let payload_len = usize::try_from(r.u64("the model data length")?)
-        .map_err(|_| "FMU state has an impossible model data length".to_owned())?;
-    let payload = r.take(payload_len, "the model data")?;
-    let body_end = r.pos;
-    let sum = r.u64("the checksum")?;
-    if r.pos != bytes.len() {
-        return Err(format!(
-            "FMU state has {} trailing bytes after the checksum",
-            bytes.len() - r.pos
-        ));
-    }
-    if fnv1a64(&bytes[..body_end]) != sum {
-        return Err("FMU state checksum mismatch: the data is corrupted".into());
-    }
-    if guid != expected_guid.as_bytes() {
-        return Err(format!(
-            "FMU state belongs to GUID {:?}, this FMU has GUID {expected_guid:?}",
-            String::from_utf8_lossy(guid)
-        ));
-    }
+) -> Result<(LayerState, Reader<'a>), String> {
+    let payload = snapshot::open(bytes, &STATE_MAGIC, expected_guid)?;
+    let mut r = Reader::new(payload);
+    let time = r.f64()?;
+    let terminated = r.bool()?;
+    let last_successful_time = r.f64()?;
+    let state = r.u8()?;
+    let experiment = if r.bool()? {
+        let tolerance = r.opt_f64()?;
+        let start_time = r.f64()?;
+        let stop_time = r.opt_f64()?;
+        Some(Experiment {
+            tolerance,
+            start_time,
+            stop_time,
+        })
+    } else {
+        None
+    };
     // Neither Fatal nor StepCanceled (no asynchronous steps) is ever saved.
     let state = FmiState::from_u8(state)
         .filter(|s| !matches!(s, FmiState::Fatal | FmiState::StepCanceled))
         .ok_or_else(|| format!("FMU state has an invalid FMI state {state}"))?;
-    if terminated > 1 || flags > 7 || (flags & 1 == 0 && flags != 0) {
-        return Err("FMU state has invalid flag values".into());
-    }
     if !(time.is_finite() && last_successful_time.is_finite()) {
         return Err(format!(
             "FMU state has a non-finite time ({time:?} s, last successful time {last_successful_time:?} s)"
         ));
     }
-    let experiment = (flags & 1 == 1).then_some(Experiment {
-        tolerance: (flags & 2 != 0).then_some(tol),
-        start_time: start,
-        stop_time: (flags & 4 != 0).then_some(stop),
-    });
     if let Some(e) = experiment {
         // What fmi2SetupExperiment accepts.
         let tol_ok = e.tolerance.is_none_or(|t| t.is_finite() && t > 0.0);
@@ -418,16 +324,14 @@ pub(crate) fn decode_state<'a>(
             return Err(format!("FMU state has an invalid experiment {e:?}"));
         }
     }
-    Ok((
-        LayerState {
-            time,
-            terminated: terminated == 1,
-            last_successful_time,
-            state,
-            experiment,
-        },
-        payload,
-    ))
+    let layer = LayerState {
+        time,
+        terminated,
+        last_successful_time,
+        state,
+        experiment,
+    };
+    Ok((layer, r))
 }
 
 /// A saved FMU state handed to the host as `fmi2FMUstate`.
@@ -442,7 +346,7 @@ pub(crate) struct FmuStateBox {
 /// `#[repr(C)]` with the magic tag first, so it can be checked through a
 /// pointer without knowing `M`.
 #[repr(C)]
-pub struct Instance<M: Slave> {
+pub struct Instance<M: CoSimulation> {
     magic: u64,
     pub(crate) state: FmiState,
     pub(crate) model: M,
@@ -468,7 +372,7 @@ pub(crate) enum LookupError {
     WrongType(usize),
 }
 
-impl<M: Slave> Instance<M> {
+impl<M: CoSimulation> Instance<M> {
     /// A new instance in state Instantiated. `Err` if the variable table has
     /// duplicate value references.
     pub(crate) fn new(
@@ -593,18 +497,19 @@ impl<M: Slave> Instance<M> {
 
     /// The complete serialized state of this instance.
     pub(crate) fn snapshot(&self) -> Vec<u8> {
-        let mut payload = Vec::new();
-        self.model.save_state(&mut payload);
-        encode_state(&self.layer_state(), &self.guid, &payload)
+        encode_state(&self.layer_state(), &self.guid, |w| {
+            self.model.save_state(w)
+        })
     }
 
     /// Validate `blob` and build the model it describes, without touching
     /// this instance.
     pub(crate) fn restore_candidate(&self, blob: &[u8]) -> Result<(LayerState, M), String> {
-        let (layer, payload) = decode_state(blob, &self.guid)?;
+        let (layer, mut r) = decode_state(blob, &self.guid)?;
         let mut model = M::instantiate(&self.ctx);
         model
-            .load_state(payload)
+            .load_state(&mut r)
+            .and_then(|()| r.finish())
             .map_err(|e| format!("the model rejected the FMU state: {e}"))?;
         Ok((layer, model))
     }
@@ -692,10 +597,10 @@ mod tests {
                 stop_time: None,
             }),
         };
-        let blob = encode_state(&layer, "{g}", b"payload");
-        let (l, p) = decode_state(&blob, "{g}").unwrap();
+        let blob = encode_state(&layer, "{g}", |w| w.bytes(b"payload"));
+        let (l, mut p) = decode_state(&blob, "{g}").unwrap();
         assert_eq!(l, layer);
-        assert_eq!(p, b"payload");
+        assert_eq!(p.bytes().unwrap(), b"payload");
         assert!(decode_state(&blob, "{h}").unwrap_err().contains("GUID"));
         for n in 0..blob.len() {
             assert!(decode_state(&blob[..n], "{g}").is_err(), "truncated at {n}");
@@ -717,7 +622,10 @@ mod tests {
         m[0] = b'X';
         assert!(decode_state(&m, "{g}").unwrap_err().contains("magic"));
         // Well framed, but holding what no instance saves.
-        let bad = |l: LayerState| decode_state(&encode_state(&l, "{g}", b"p"), "{g}").unwrap_err();
+        let bad = |l: LayerState| {
+            let blob = encode_state(&l, "{g}", |w| w.bytes(b"p"));
+            decode_state(&blob, "{g}").err().unwrap_or_default()
+        };
         for state in [FmiState::StepCanceled, FmiState::Fatal] {
             assert!(bad(LayerState {
                 state,

@@ -1,17 +1,19 @@
-//! Generic FMI 2.0 co-simulation slave layer.
+//! The FMI 2.0 co-simulation face.
 //!
-//! A model implements [`slave::Slave`] and describes its interface with a
-//! [`variables::ModelInfo`]; [`export_fmi2!`] then emits every FMI 2.0
-//! common and co-simulation C function for it in a `cdylib`. The layer does
-//! the C ABI, argument and state-machine checks, value-reference lookup,
-//! logging ([`logger::Logger`]), FMU-state framing and panic handling;
-//! [`xml`] generates `modelDescription.xml` (and the GUID) and [`package`]
-//! zips the FMU. All `unsafe` code of an FMU lives in this crate and in the
+//! [`export_fmi2!`] emits every FMI 2.0 common and co-simulation C function
+//! for a type implementing [`fmu_core::CoSimulation`] (normally
+//! `fmu_core::Component<Model>`) in a `cdylib`. This crate holds only what
+//! is FMI 2.0: the C types ([`types`]), the C ABI with its argument and
+//! state-machine checks ([`ffi`], [`instance`]), the host logger callback
+//! ([`logger`]) and the 2.0 `modelDescription.xml` schema with the GUID
+//! ([`xml`]). Everything generic (the variable table, units, the logger
+//! core, the FMU-state encoding, the panic guard, packaging) is in
+//! `fmu-core`. All `unsafe` code of an FMU lives in this crate and in the
 //! expansion of [`export_fmi2!`].
 //!
 //! ```ignore
 //! // in the cdylib's lib.rs
-//! fmi2::export_fmi2!(my_crate::MyModel);
+//! fmi2::export_fmi2!(fmu_core::Component<my_crate::MyModel>);
 //! ```
 
 #![warn(missing_docs)]
@@ -19,24 +21,28 @@
 pub mod ffi;
 pub mod instance;
 pub mod logger;
-pub mod package;
-pub mod slave;
 pub mod types;
-pub mod variables;
 pub mod xml;
 
+pub use fmu_core::{cosim, snapshot, variables};
+pub use fmu_core::{CoSimulation, Experiment, InstanceContext, StepOutcome};
 pub use instance::FmiState;
 pub use logger::Logger;
-pub use slave::{Experiment, InstanceContext, Slave, StepOutcome};
 pub use types::Status;
 pub use variables::ModelInfo;
 
+/// Where an FMI 2.0 archive holds the Linux 64-bit binary:
+/// `binaries/linux64/<model_identifier>.so`.
+pub fn linux64_binary_path(model_identifier: &str) -> String {
+    format!("binaries/linux64/{model_identifier}.so")
+}
+
 /// Emit every FMI 2.0 common and co-simulation function (`#[no_mangle]
 /// extern "C"`, unprefixed names) for the model type `$model`, which must
-/// implement [`Slave`]. Invoke once per `cdylib`, at the crate root:
+/// implement [`CoSimulation`]. Invoke once per `cdylib`, at the crate root:
 ///
 /// ```ignore
-/// fmi2::export_fmi2!(crate::adapter::TetherSlave);
+/// fmi2::export_fmi2!(fmu_core::Component<crate::interface::Tether>);
 /// ```
 ///
 /// Each function forwards in one line to the generic function of the same

@@ -4,7 +4,7 @@
 mod common;
 
 use common::Mock;
-use fmi2::slave::Slave;
+use fmi2::CoSimulation;
 use quick_xml::events::Event;
 use quick_xml::Reader;
 
@@ -142,10 +142,10 @@ fn fmu_writer_is_deterministic() {
     let extra: &[(&str, &[u8])] = &[("resources/data.txt", b"1 2 3\n")];
     let a = dir.join("a/Mock.fmu");
     let b = dir.join("b/Mock.fmu");
-    let bin = fmi2::package::linux64_binary_path("Mock");
-    fmi2::package::write_fmu(&a, &xml, &bin, &so, extra).unwrap();
+    let bin = fmi2::linux64_binary_path("Mock");
+    fmu_core::package::write_fmu(&a, &xml, &bin, &so, extra).unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1100));
-    fmi2::package::write_fmu(&b, &xml, &bin, &so, extra).unwrap();
+    fmu_core::package::write_fmu(&b, &xml, &bin, &so, extra).unwrap();
     let (ba, bb) = (std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
     assert_eq!(ba, bb);
     let mut zip = zip::ZipArchive::new(std::io::Cursor::new(ba)).unwrap();

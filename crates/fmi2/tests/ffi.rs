@@ -7,8 +7,8 @@ use std::ptr::{null, null_mut};
 
 use common::*;
 use fmi2::ffi;
-use fmi2::slave::Slave;
 use fmi2::types::*;
+use fmi2::CoSimulation;
 use fmi2::FmiState;
 
 // ---------------------------------------------------------------- instantiate
@@ -722,13 +722,17 @@ fn model_payload_rejection_leaves_instance_unchanged() {
     let before = outputs(&h);
     let mut st: fmi2FMUstate = null_mut();
     assert_eq!(h.get_state(&mut st), Status::Ok);
-    let bytes = h.serialize(st).unwrap();
-    // Re-frame with an empty payload: layer fields are 8+4+8+1+8+1+1+24 = 55 bytes.
-    let guid_len = u32::from_le_bytes(bytes[55..59].try_into().unwrap()) as usize;
-    let mut b = bytes[..59 + guid_len].to_vec();
-    b.extend_from_slice(&0u64.to_le_bytes());
-    let sum = fmi2::instance::fnv1a64(&b);
-    b.extend_from_slice(&sum.to_le_bytes());
+    assert!(h.serialize(st).is_ok());
+    // The face's fields (time, terminated, last successful time, state,
+    // no experiment) and no model data, sealed in a valid frame.
+    let mut payload = Vec::new();
+    let mut w = fmi2::snapshot::Writer::new(&mut payload);
+    w.f64(1.0);
+    w.bool(false);
+    w.f64(1.0);
+    w.u8(FmiState::StepComplete as u8);
+    w.bool(false);
+    let b = fmi2::snapshot::seal(&fmi2::instance::STATE_MAGIC, &guid(), &payload);
     assert_eq!(h.deserialize(&b).err(), Some(Status::Error));
     assert!(
         h.last().contains("the model rejected the FMU state"),
@@ -924,7 +928,7 @@ fn logging_on_at_instantiate_enables_all() {
 #[test]
 fn percent_and_hash_are_escaped() {
     let sink = Sink::default();
-    let log = fmi2::Logger::new(
+    let log = fmi2::logger::host_logger(
         Some(test_logger()),
         &sink as *const Sink as *mut _,
         "esc",
@@ -932,7 +936,7 @@ fn percent_and_hash_are_escaped() {
         true,
     );
     log.error("100% of #3 %s %n");
-    log.log(Status::Ok, "logMock", "50%");
+    log.log(fmi2::logger::Severity::Ok, "logMock", "50%");
     assert!(log.debug_enabled("logMock"));
     assert!(!log.debug_enabled("logUnknown"));
     let lines = sink.lines.lock().unwrap().clone();

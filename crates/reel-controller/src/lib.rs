@@ -1,16 +1,19 @@
-//! reel-controller: `ReelController.fmu`, an FMI 2.0 co-simulation unit of a
+//! reel-controller: `ReelController.fmu`, a co-simulation unit of a
 //! Rupp-type deployment/retrieval controller for `Tether.fmu`
 //! (PHYSICS.md section 8).
 //!
 //! - [`law`]: the law and the nominal program's model (knows nothing of FMI);
-//! - [`params`]: the parameters with units, defaults and ranges;
-//! - [`slave`]: the adapter to the generic FMI layer of the `fmi2` crate,
-//!   which owns the C ABI and all `unsafe` code;
-//! - [`documentation`]: the README table and the FMU's HTML page.
+//! - [`params`]: the parameters and inputs, in SI units;
+//! - [`interface`]: the variable table and the [`fmu_core::Model`] behind
+//!   it.
+//!
+//! The crate depends on `fmu-core` alone. Its FMU binaries are built by
+//! the face crates (`crates/fmus/fmi2-reel-controller`: the FMI 2.0 C ABI
+//! of `crates/fmi2`, which owns all `unsafe` code).
 
-pub mod documentation;
+pub mod interface;
 pub mod law;
 pub mod params;
-pub mod slave;
 
-fmi2::export_fmi2!(slave::ReelController);
+/// The controller as a co-simulation unit.
+pub type Fmu = fmu_core::Component<interface::ReelController>;

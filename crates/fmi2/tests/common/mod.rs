@@ -5,9 +5,10 @@ use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
 
 use fmi2::ffi;
-use fmi2::slave::{Experiment, InstanceContext, Slave, StepOutcome};
+use fmi2::snapshot::{Reader, Writer};
 use fmi2::types::*;
 use fmi2::variables::*;
+use fmi2::{CoSimulation, Experiment, InstanceContext, StepOutcome};
 use fmi2::{FmiState, Logger};
 
 pub const VR_M: u32 = 0;
@@ -50,7 +51,7 @@ pub struct Mock {
     pub tolerance: Option<f64>,
 }
 
-impl Slave for Mock {
+impl CoSimulation for Mock {
     const MAX_COMMUNICATION_STEP: f64 = 1e6;
 
     fn model_info() -> ModelInfo {
@@ -324,7 +325,7 @@ impl Slave for Mock {
         StepOutcome::Complete
     }
 
-    fn save_state(&self, out: &mut Vec<u8>) {
+    fn save_state(&self, w: &mut Writer) {
         for x in [
             self.m,
             self.k,
@@ -336,49 +337,44 @@ impl Slave for Mock {
             self.x,
             self.v,
             self.t,
-            self.tolerance.unwrap_or(f64::NAN),
         ] {
-            out.extend_from_slice(&x.to_le_bytes());
+            w.f64(x);
         }
+        w.opt_f64(self.tolerance);
         for i in [self.method, self.nsub, self.steps] {
-            out.extend_from_slice(&i.to_le_bytes());
+            w.i32(i);
         }
-        out.push(u8::from(self.damped));
-        out.push(u8::from(self.tolerance.is_some()));
-        out.extend_from_slice(self.label.as_bytes());
+        w.bool(self.damped);
+        w.bytes(self.label.as_bytes());
     }
 
-    fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        const FIXED: usize = 11 * 8 + 3 * 4 + 2;
-        if bytes.len() < FIXED {
-            return Err(format!(
-                "mock state has {} bytes, needs >= {FIXED}",
-                bytes.len()
-            ));
+    fn load_state(&mut self, r: &mut Reader) -> Result<(), String> {
+        let mut f = [0.0; 10];
+        for x in f.iter_mut() {
+            *x = r.f64()?;
         }
-        let f = |i: usize| f64::from_le_bytes(bytes[i * 8..i * 8 + 8].try_into().unwrap());
-        let n = |i: usize| {
-            let o = 88 + i * 4;
-            i32::from_le_bytes(bytes[o..o + 4].try_into().unwrap())
-        };
-        let label = std::str::from_utf8(&bytes[FIXED..])
+        let tolerance = r.opt_f64()?;
+        let (method, nsub, steps) = (r.i32()?, r.i32()?, r.i32()?);
+        let damped = r.bool()?;
+        let label = std::str::from_utf8(r.bytes()?)
             .map_err(|_| "mock state label is not UTF-8".to_owned())?;
+        let [m, k, f, x0, panic_at, discard_at, error_at, x, v, t] = f;
         *self = Mock {
-            m: f(0),
-            k: f(1),
-            f: f(2),
-            x0: f(3),
-            panic_at: f(4),
-            discard_at: f(5),
-            error_at: f(6),
-            x: f(7),
-            v: f(8),
-            t: f(9),
-            tolerance: (bytes[FIXED - 1] == 1).then(|| f(10)),
-            method: n(0),
-            nsub: n(1),
-            steps: n(2),
-            damped: bytes[FIXED - 2] == 1,
+            m,
+            k,
+            f,
+            x0,
+            panic_at,
+            discard_at,
+            error_at,
+            x,
+            v,
+            t,
+            tolerance,
+            method,
+            nsub,
+            steps,
+            damped,
             label: label.to_owned(),
         };
         Ok(())

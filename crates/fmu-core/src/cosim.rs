@@ -1,14 +1,20 @@
-//! The contract between the generic FMI 2.0 co-simulation layer and one model.
+//! The contract between an FMI face (the C ABI of one FMI version) and one
+//! co-simulation unit.
 //!
-//! A model implements [`Slave`]; the layer does everything else: the C ABI,
-//! argument and state-machine checks, value-reference lookup, logging,
-//! FMU-state framing (magic, version, GUID, checksum) and panics.
-//! The model never sees a raw pointer.
+//! A face does everything version-specific: the C ABI, argument and
+//! state-machine checks, value-reference lookup against the model
+//! description, the FMU-state frame and panics. It drives a
+//! [`CoSimulation`], which never sees a raw pointer. Models normally do not
+//! implement this trait themselves: they declare a variable table and
+//! implement [`crate::Model`], and [`crate::Component`] implements
+//! [`CoSimulation`] for them.
 
 use crate::logger::Logger;
+use crate::snapshot::{Reader, Writer};
 use crate::variables::ModelInfo;
 
-/// What the host asked for in `fmi2SetupExperiment`.
+/// What the host asked for in `SetupExperiment` (FMI 2.0) or
+/// `EnterInitializationMode` (FMI 3.0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Experiment {
     /// `tolerance` when `toleranceDefined` was true.
@@ -20,13 +26,23 @@ pub struct Experiment {
     pub stop_time: Option<f64>,
 }
 
-/// Where the instance lives, from `fmi2Instantiate`.
+impl Default for Experiment {
+    fn default() -> Self {
+        Experiment {
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+        }
+    }
+}
+
+/// Where the instance lives, from `Instantiate`.
 #[derive(Clone, Debug, Default)]
 pub struct InstanceContext {
-    /// `instanceName` given to `fmi2Instantiate`.
+    /// `instanceName` given to `Instantiate`.
     pub instance_name: String,
-    /// Resource folder, decoded from the `fmuResourceLocation` URI; `None`
-    /// when the host passed NULL or an empty string.
+    /// Resource folder, decoded from the resource location; `None` when the
+    /// host passed NULL or an empty string.
     pub resource_dir: Option<std::path::PathBuf>,
 }
 
@@ -36,50 +52,50 @@ pub enum StepOutcome {
     /// The step reached `current_time + step`.
     Complete,
     /// The step could not be completed; the model stopped at
-    /// `last_successful_time` (s), which it must be able to report. The layer
-    /// returns fmi2Discard with Terminated set.
+    /// `last_successful_time` (s), which it must be able to report. The face
+    /// returns a discard (FMI 2.0: fmi2Discard with Terminated set).
     Discard {
         /// End of the part of the step that was completed (s).
         last_successful_time: f64,
-        /// Why the step could not be completed (logged by the layer).
+        /// Why the step could not be completed (logged by the face).
         message: String,
     },
-    /// The instance is unusable; fmi2Error.
+    /// The instance is unusable; an error.
     Error(String),
 }
 
-/// One model behind the FMI 2.0 co-simulation ABI.
+/// One co-simulation unit behind an FMI face.
 ///
-/// The layer guarantees before each call: the value reference exists and has
+/// The face guarantees before each call: the value reference exists and has
 /// the type of the call; the call is legal in the current state; a set is
 /// legal for the variable's causality and variability in that state.
-/// The model checks the *value* (NaN, range) and answers with a message that
+/// The unit checks the *value* (NaN, range) and answers with a message that
 /// names the variable, the value and the allowed range.
-pub trait Slave: Sized + Send + 'static {
-    /// The longest communication step (s) `fmi2DoStep` accepts; a longer one
-    /// is refused with fmi2Error (the instance stays usable). A host that
+pub trait CoSimulation: Sized + Send + 'static {
+    /// The longest communication step (s) a step accepts; a longer one is
+    /// refused with an error (the instance stays usable). A host that
     /// passes an absurd step (1e300 s, an uninitialised double) would
     /// otherwise wait for as long as the model takes to integrate it.
     const MAX_COMMUNICATION_STEP: f64 = f64::INFINITY;
 
     /// The interface: identifiers, units, types, variables, log categories,
     /// default experiment. Must be deterministic: the GUID is a hash of the
-    /// modelDescription.xml generated from it.
+    /// model description generated from it.
     fn model_info() -> ModelInfo;
 
     /// A new instance holding every start value.
     fn instantiate(ctx: &InstanceContext) -> Self;
 
-    /// `fmi2SetupExperiment`.
+    /// `SetupExperiment`.
     fn setup_experiment(&mut self, experiment: Experiment);
 
-    /// `fmi2EnterInitializationMode`.
+    /// `EnterInitializationMode`.
     fn enter_initialization_mode(&mut self, log: &Logger) -> Result<(), String> {
         let _ = log;
         Ok(())
     }
 
-    /// `fmi2ExitInitializationMode`: validate every parameter and build the
+    /// `ExitInitializationMode`: validate every parameter and build the
     /// initial state. An `Err` message names the variable, its value and the
     /// allowed range.
     fn exit_initialization_mode(&mut self, log: &Logger) -> Result<(), String>;
@@ -108,19 +124,19 @@ pub trait Slave: Sized + Send + 'static {
         Err(format!("no String variable with value reference {vr}"))
     }
 
-    /// `fmi2DoStep` from `current_time` (s) over `step` (s > 0).
+    /// `DoStep` from `current_time` (s) over `step` (s > 0).
     fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> StepOutcome;
 
-    /// `fmi2Terminate`.
+    /// `Terminate`.
     fn terminate(&mut self) {}
 
-    /// The complete model state as bytes: parameters, inputs, time, physics
-    /// and solver state. Restoring it and continuing must reproduce the
-    /// original continuation bit for bit. The layer adds magic, version, GUID
-    /// and checksum around it.
-    fn save_state(&self, out: &mut Vec<u8>);
+    /// The complete state: parameters, inputs, time, physics and solver
+    /// state. Restoring it and continuing must reproduce the original
+    /// continuation bit for bit. The face frames it (magic, layout version,
+    /// GUID, checksum).
+    fn save_state(&self, w: &mut Writer);
 
-    /// Restore from bytes written by `save_state` of the same model version.
-    /// Must reject anything malformed with a message, never panic.
-    fn load_state(&mut self, bytes: &[u8]) -> Result<(), String>;
+    /// Restore from what `save_state` of the same build wrote. Must reject
+    /// anything malformed with a message, never panic.
+    fn load_state(&mut self, r: &mut Reader) -> Result<(), String>;
 }

@@ -2,8 +2,8 @@
 //! run of the model (no FMI) drawn as an SVG, so the FMU's documentation
 //! always shows what this build computes, and two builds give the same bytes.
 
-use crate::model::{Params, Simulation};
 use std::fmt::Write;
+use tether_fmu::model::{End, Params, Simulation};
 
 /// One orbit of the default scenario (s), as the default experiment.
 const STOP: f64 = 5431.2;
@@ -28,8 +28,8 @@ fn run() -> Result<(Vec<f64>, Vec<Panel>), String> {
         let now = sim.t;
         let o = sim.outputs();
         t.push(now / 60.0);
-        ta.push(o.tension_a);
-        tb.push(o.tension_b);
+        ta.push(o.ends[End::A].tension);
+        tb.push(o.ends[End::B].tension);
         el.push(o.elongation);
         pitch.push(o.pitch.to_degrees());
         roll.push(o.roll.to_degrees());
@@ -68,7 +68,7 @@ pub fn default_experiment_svg() -> String {
         Ok((t, panels)) => draw(&t, &panels),
         Err(e) => format!(
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"600\" height=\"40\"><text x=\"5\" y=\"25\">default experiment failed: {}</text></svg>\n",
-            super::escape(&e)
+            crate::docs::html_escape(&e)
         ),
     }
 }

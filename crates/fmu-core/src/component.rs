@@ -1,0 +1,323 @@
+//! A model declared by its variable table ([`Model`]), and the generic
+//! co-simulation unit built from it ([`Component`]), which every FMI face
+//! drives through [`CoSimulation`].
+//!
+//! The component owns the settings (parameters and inputs) and does for
+//! every model alike: get and set by value reference, the range checks and
+//! their messages, the check that no output handed out is a non-finite
+//! number, and the saving of the settings in FMU states. The model owns its
+//! dynamic state and is told when a setting changes.
+
+use crate::cosim::{CoSimulation, Experiment, InstanceContext, StepOutcome};
+use crate::logger::Logger;
+use crate::snapshot::{Reader, Writer};
+use crate::table::{Access, Base, Row, Table, Value};
+use crate::units;
+use crate::variables::{DefaultExperiment, EnumerationType, LogCategory, ModelInfo};
+
+/// What identifies a model in its model description, besides its variables.
+#[derive(Clone, Debug, Default)]
+pub struct Identity {
+    /// `modelName`.
+    pub model_name: String,
+    /// `modelIdentifier`: the binary's name.
+    pub model_identifier: String,
+    /// `description`.
+    pub description: String,
+    /// `author`.
+    pub author: String,
+    /// `version`.
+    pub version: String,
+    /// `generationTool`.
+    pub generation_tool: String,
+    /// The model's own log categories (the standard ones are always there).
+    pub log_categories: Vec<LogCategory>,
+    /// `<DefaultExperiment>`.
+    pub default_experiment: Option<DefaultExperiment>,
+    /// Enumeration types the table's rows name.
+    pub type_definitions: Vec<EnumerationType>,
+}
+
+/// One model, declared by its variable table.
+pub trait Model: Sized + Send + 'static {
+    /// Parameters and inputs: what the table's settable rows read and write.
+    type Settings: Default + Send;
+    /// What the table's output rows read.
+    type Outputs;
+
+    /// The longest communication step (s) a step accepts (see
+    /// [`CoSimulation::MAX_COMMUNICATION_STEP`]).
+    const MAX_COMMUNICATION_STEP: f64 = f64::INFINITY;
+
+    /// Names, default experiment, enumeration types, log categories.
+    fn identity() -> Identity;
+
+    /// The variable table. Must be deterministic.
+    fn table() -> Table<Self::Settings, Self::Outputs>;
+
+    /// A new instance (settings hold their start values).
+    fn new(ctx: &InstanceContext) -> Self;
+
+    /// `SetupExperiment`.
+    fn setup_experiment(&mut self, experiment: Experiment);
+
+    /// `row` was just set to a supported value (or, for a fixed Real
+    /// parameter, to a finite value checked at initialization).
+    fn setting_changed(
+        &mut self,
+        settings: &Self::Settings,
+        row: &Row<Self::Settings, Self::Outputs>,
+    );
+
+    /// `ExitInitializationMode`, after every setting was found supported:
+    /// check the relations between settings and build the initial state.
+    fn exit_initialization_mode(
+        &mut self,
+        settings: &Self::Settings,
+        log: &Logger,
+    ) -> Result<(), String>;
+
+    /// Whether `exit_initialization_mode` succeeded.
+    fn initialized(&self) -> bool;
+
+    /// The outputs at the current time (before initialization: of the
+    /// initial state the settings describe).
+    fn outputs(&mut self, settings: &Self::Settings) -> Result<&Self::Outputs, String>;
+
+    /// `DoStep` from `current_time` (s) over `step` (s).
+    fn do_step(
+        &mut self,
+        settings: &Self::Settings,
+        current_time: f64,
+        step: f64,
+        log: &Logger,
+    ) -> StepOutcome;
+
+    /// `Terminate`.
+    fn terminate(&mut self) {}
+
+    /// The dynamic state, after the settings in an FMU state.
+    fn save(&self, w: &mut Writer);
+
+    /// Restore what `save` wrote, for `settings` restored just before.
+    fn load(&mut self, settings: &Self::Settings, r: &mut Reader) -> Result<(), String>;
+}
+
+/// The model description of `M`: its identity, the table's variables and
+/// the catalogue definitions of exactly the units they use.
+pub fn model_info<M: Model>() -> ModelInfo {
+    model_info_of(M::identity(), &M::table())
+}
+
+fn model_info_of<S, O>(id: Identity, table: &Table<S, O>) -> ModelInfo {
+    ModelInfo {
+        model_name: id.model_name,
+        model_identifier: id.model_identifier,
+        description: id.description,
+        author: id.author,
+        version: id.version,
+        generation_tool: id.generation_tool,
+        log_categories: id.log_categories,
+        default_experiment: id.default_experiment,
+        // The table only names catalogue units (Table::new checks it).
+        unit_definitions: units::definitions_for(table.units()).unwrap_or_default(),
+        type_definitions: id.type_definitions,
+        variables: table.scalar_variables(),
+    }
+}
+
+/// A model behind the generic co-simulation contract.
+pub struct Component<M: Model> {
+    table: Table<M::Settings, M::Outputs>,
+    settings: M::Settings,
+    model: M,
+    ctx: InstanceContext,
+    /// The last `SetupExperiment`, to hand to a model rebuilt after a failed
+    /// initialization.
+    experiment: Option<Experiment>,
+}
+
+impl<M: Model> Component<M> {
+    /// The model (for tests and native use).
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &M::Settings {
+        &self.settings
+    }
+
+    /// The table.
+    pub fn table(&self) -> &Table<M::Settings, M::Outputs> {
+        &self.table
+    }
+
+    fn get(&mut self, vr: u32, base: Base) -> Result<Value, String> {
+        let row = self.table.readable(vr, base)?;
+        let get = match row.access {
+            Access::Setting { get, .. } => return Ok(get(&self.settings, row.index)),
+            Access::Output(get) => get,
+        };
+        if !self.model.initialized() {
+            // Outputs in initialization mode come from the initial state the
+            // settings describe: never from unsupported ones.
+            let bad = self.table.unsupported(&self.settings);
+            if !bad.is_empty() {
+                return Err(format!(
+                    "{} cannot be computed: {}",
+                    row.name,
+                    bad.join("; ")
+                ));
+            }
+        }
+        let value = get(self.model.outputs(&self.settings)?, row.index);
+        match value {
+            Value::Real(x) if !x.is_finite() => Err(format!(
+                "{} = {x} is not finite: the parameters and inputs are beyond what the model can represent",
+                row.name
+            )),
+            v => Ok(v),
+        }
+    }
+
+    fn set(&mut self, vr: u32, base: Base, value: Value) -> Result<(), String> {
+        let (row, set) = self.table.writable(vr, base)?;
+        if row.checked_when_set(value) {
+            row.check(value)?;
+        }
+        set(&mut self.settings, row.index, value);
+        self.model.setting_changed(&self.settings, row);
+        Ok(())
+    }
+
+    /// `name = value` of every Real output that is not finite.
+    fn non_finite_outputs(&mut self) -> Result<Vec<String>, String> {
+        let outputs = self.model.outputs(&self.settings)?;
+        Ok(self
+            .table
+            .rows()
+            .iter()
+            .filter_map(|row| match row.access {
+                Access::Output(get) => match get(outputs, row.index) {
+                    Value::Real(x) if !x.is_finite() => Some(format!("{} = {x}", row.name)),
+                    _ => None,
+                },
+                Access::Setting { .. } => None,
+            })
+            .collect())
+    }
+}
+
+impl<M: Model> CoSimulation for Component<M> {
+    const MAX_COMMUNICATION_STEP: f64 = M::MAX_COMMUNICATION_STEP;
+
+    fn model_info() -> ModelInfo {
+        model_info::<M>()
+    }
+
+    fn instantiate(ctx: &InstanceContext) -> Self {
+        Component {
+            table: M::table(),
+            settings: M::Settings::default(),
+            model: M::new(ctx),
+            ctx: ctx.clone(),
+            experiment: None,
+        }
+    }
+
+    fn setup_experiment(&mut self, experiment: Experiment) {
+        self.experiment = Some(experiment);
+        self.model.setup_experiment(experiment);
+    }
+
+    fn exit_initialization_mode(&mut self, log: &Logger) -> Result<(), String> {
+        let bad = self.table.unsupported(&self.settings);
+        if !bad.is_empty() {
+            return Err(bad.join("\n"));
+        }
+        self.model.exit_initialization_mode(&self.settings, log)?;
+        let bad = self.non_finite_outputs()?;
+        if bad.is_empty() {
+            Ok(())
+        } else {
+            // The model goes back to before initialization; the settings
+            // stay as the host set them.
+            self.model = M::new(&self.ctx);
+            if let Some(e) = self.experiment {
+                self.model.setup_experiment(e);
+            }
+            Err(format!(
+                "the initial state gives non-finite outputs ({}): the parameters and inputs are beyond what the model can represent",
+                bad.join(", ")
+            ))
+        }
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        self.get(vr, Base::Real).map(Value::real)
+    }
+
+    fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
+        self.get(vr, Base::Integer).map(Value::integer)
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
+        self.get(vr, Base::Boolean).map(Value::boolean)
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        self.set(vr, Base::Real, Value::Real(value))
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        self.set(vr, Base::Integer, Value::Integer(value))
+    }
+
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+        self.set(vr, Base::Boolean, Value::Boolean(value))
+    }
+
+    fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> StepOutcome {
+        match self.model.do_step(&self.settings, current_time, step, log) {
+            StepOutcome::Complete => {}
+            other => return other,
+        }
+        // Never OK with outputs that are not numbers: such a state is
+        // beyond repair (it can only come from a forged FMU state or a
+        // model bug), so an error.
+        match self.non_finite_outputs() {
+            Ok(bad) if bad.is_empty() => StepOutcome::Complete,
+            Ok(bad) => StepOutcome::Error(format!(
+                "the state at t = {} s gives non-finite outputs ({})",
+                current_time + step,
+                bad.join(", ")
+            )),
+            Err(e) => StepOutcome::Error(e),
+        }
+    }
+
+    fn terminate(&mut self) {
+        self.model.terminate();
+    }
+
+    fn save_state(&self, w: &mut Writer) {
+        w.bool(self.model.initialized());
+        self.table.save(&self.settings, w);
+        self.model.save(w);
+    }
+
+    fn load_state(&mut self, r: &mut Reader) -> Result<(), String> {
+        let initialized = r.bool()?;
+        let mut settings = M::Settings::default();
+        self.table.load(&mut settings, r, initialized)?;
+        let mut model = M::new(&self.ctx);
+        model.load(&settings, r)?;
+        if model.initialized() != initialized {
+            return Err("saved state is inconsistent: its initialized flags differ".into());
+        }
+        self.settings = settings;
+        self.model = model;
+        Ok(())
+    }
+}

@@ -1,0 +1,36 @@
+//! The FMI-version-neutral core of the project's FMUs.
+//!
+//! A model crate depends on this crate alone. It declares its variables in
+//! a [`table::Table`] (one row per variable, each naming its value
+//! reference) and implements [`Model`]; [`Component`] turns it into a
+//! [`cosim::CoSimulation`], the contract every FMI face drives. The faces
+//! (the `fmi2` crate today; an FMI 3.0 crate can sit beside it) hold only
+//! their version's C ABI, state machine and XML schema.
+//!
+//! - [`table`]: the typed variable table, range checks, the value-reference
+//!   ledger check;
+//! - [`variables`]: the model description every face renders;
+//! - [`units`]: the unit catalogue;
+//! - [`logger`]: categories, filtering and severities of log messages;
+//! - [`snapshot`]: the one binary encoding of FMU states and its frame;
+//! - [`guard`]: the panic guard of every entry point;
+//! - [`package`] (feature `package`): deterministic FMU archives, for the
+//!   packer binaries only.
+
+#![warn(missing_docs)]
+
+pub mod component;
+pub mod cosim;
+pub mod guard;
+pub mod logger;
+#[cfg(feature = "package")]
+pub mod package;
+pub mod snapshot;
+pub mod table;
+pub mod units;
+pub mod variables;
+
+pub use component::{Component, Identity, Model};
+pub use cosim::{CoSimulation, Experiment, InstanceContext, StepOutcome};
+pub use logger::{Logger, Severity};
+pub use table::{Range, Row, Table, Type, Value};

@@ -1,0 +1,822 @@
+//! The typed variable table: one row per FMI variable, each naming its
+//! value reference, and from it the dispatch of get and set, the range
+//! checks, the model description, the documentation and the saving of
+//! parameters and inputs.
+//!
+//! A model keeps its parameters and inputs in one *settings* value `S` and
+//! computes its outputs into an *outputs* value `O`. A row reaches its value
+//! through plain function pointers, given the row's `index` (for rows
+//! generated in families: per end body, per vector component, per profile
+//! point), so that a table is data, not code.
+//!
+//! Value references are a published interface: every row states its own,
+//! and inserting a row never renumbers another. A model's ledger test
+//! ([`check_ledger`]) fails when a published value reference changes
+//! meaning or is reused.
+
+use std::collections::HashMap;
+use std::fmt;
+
+use crate::snapshot::{Reader, Writer};
+use crate::units;
+use crate::variables::{Causality, ScalarVariable, Variability};
+
+/// A value of a variable, by FMI base type (Enumerations are Integers).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    /// Real (Float64).
+    Real(f64),
+    /// Integer or Enumeration item (Int32).
+    Integer(i32),
+    /// Boolean.
+    Boolean(bool),
+}
+
+impl Value {
+    /// The value as a Real (Integers and Booleans converted).
+    pub fn real(self) -> f64 {
+        match self {
+            Value::Real(x) => x,
+            Value::Integer(i) => f64::from(i),
+            Value::Boolean(b) => f64::from(u8::from(b)),
+        }
+    }
+    /// The value as an Integer (Reals truncated, Booleans 0/1).
+    pub fn integer(self) -> i32 {
+        match self {
+            Value::Integer(i) => i,
+            Value::Real(x) => x as i32,
+            Value::Boolean(b) => i32::from(b),
+        }
+    }
+    /// The value as a Boolean (non-zero is true).
+    pub fn boolean(self) -> bool {
+        match self {
+            Value::Boolean(b) => b,
+            Value::Integer(i) => i != 0,
+            Value::Real(x) => x != 0.0,
+        }
+    }
+}
+
+impl fmt::Display for Value {
+    /// As messages and the documentation print it: Reals by [`format_real`].
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Value::Real(x) => f.write_str(&format_real(*x)),
+            Value::Integer(i) => write!(f, "{i}"),
+            Value::Boolean(b) => write!(f, "{b}"),
+        }
+    }
+}
+
+/// Plain notation for moderate magnitudes (`-5`, `0.25`, `300000`),
+/// exponent notation otherwise (`3.986004418e14`, `1e-12`); `NaN`, `inf`.
+pub fn format_real(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e7).contains(&x.abs()) || !x.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// The FMI type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Type {
+    /// Real, with its unit (a name of the unit catalogue, [`crate::units`]).
+    Real(&'static str),
+    /// Integer.
+    Integer,
+    /// Boolean.
+    Boolean,
+    /// Enumeration of the named type (accessed as Integer).
+    Enumeration(&'static str),
+}
+
+/// The supported values of a numeric variable: an interval whose ends may
+/// be open.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    /// Lower end.
+    pub min: f64,
+    /// Upper end.
+    pub max: f64,
+    /// `min` itself is excluded.
+    pub min_open: bool,
+    /// `max` itself is excluded.
+    pub max_open: bool,
+}
+
+impl Range {
+    /// `[min, max]`.
+    pub const fn closed(min: f64, max: f64) -> Self {
+        Range {
+            min,
+            max,
+            min_open: false,
+            max_open: false,
+        }
+    }
+    /// `(0, max]`.
+    pub const fn positive(max: f64) -> Self {
+        Range {
+            min_open: true,
+            ..Range::closed(0.0, max)
+        }
+    }
+    /// `[0, max]`.
+    pub const fn non_negative(max: f64) -> Self {
+        Range::closed(0.0, max)
+    }
+    /// `[-limit, limit]`.
+    pub const fn symmetric(limit: f64) -> Self {
+        Range::closed(-limit, limit)
+    }
+    /// `[min, max)`.
+    pub const fn right_open(min: f64, max: f64) -> Self {
+        Range {
+            max_open: true,
+            ..Range::closed(min, max)
+        }
+    }
+
+    /// True when `x` is finite and inside the range.
+    pub fn contains(&self, x: f64) -> bool {
+        let lo = if self.min_open {
+            x > self.min
+        } else {
+            x >= self.min
+        };
+        let hi = if self.max_open {
+            x < self.max
+        } else {
+            x <= self.max
+        };
+        x.is_finite() && lo && hi
+    }
+}
+
+impl fmt::Display for Range {
+    /// Interval notation, e.g. `(0, 1e12]`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}{}, {}{}",
+            if self.min_open { '(' } else { '[' },
+            format_real(self.min),
+            format_real(self.max),
+            if self.max_open { ')' } else { ']' }
+        )
+    }
+}
+
+/// How a row reaches its value, given the row's index.
+pub enum Access<S, O> {
+    /// A parameter or input, held in the settings.
+    Setting {
+        /// Read the value.
+        get: fn(&S, usize) -> Value,
+        /// Write the value (already checked as the table's policy says).
+        set: fn(&mut S, usize, Value),
+    },
+    /// An output, computed into the outputs.
+    Output(fn(&O, usize) -> Value),
+}
+
+/// One variable.
+pub struct Row<S, O> {
+    /// Value reference: published, never changes meaning.
+    pub vr: u32,
+    /// Name (structured convention).
+    pub name: String,
+    /// What it means (units are in `ty`).
+    pub description: String,
+    /// Parameter, input or output.
+    pub causality: Causality,
+    /// Fixed, tunable, continuous or discrete.
+    pub variability: Variability,
+    /// FMI type and unit.
+    pub ty: Type,
+    /// Start value (parameters and inputs): the value in the default
+    /// settings.
+    pub start: Option<Value>,
+    /// Supported values (numeric parameters and inputs).
+    pub range: Option<Range>,
+    /// Where the value is.
+    pub access: Access<S, O>,
+    /// Passed to the accessors.
+    pub index: usize,
+}
+
+impl<S, O> Row<S, O> {
+    fn with(
+        vr: u32,
+        name: impl Into<String>,
+        causality: Causality,
+        variability: Variability,
+        ty: Type,
+        start: Option<Value>,
+        access: Access<S, O>,
+    ) -> Self {
+        Row {
+            vr,
+            name: name.into(),
+            description: String::new(),
+            causality,
+            variability,
+            ty,
+            start,
+            range: None,
+            access,
+            index: 0,
+        }
+    }
+
+    /// A fixed parameter. Its start value is its value in the default
+    /// settings (`S::default()`, see [`Table::new`]).
+    pub fn parameter(
+        vr: u32,
+        name: impl Into<String>,
+        ty: Type,
+        get: fn(&S, usize) -> Value,
+        set: fn(&mut S, usize, Value),
+    ) -> Self {
+        let access = Access::Setting { get, set };
+        Self::with(
+            vr,
+            name,
+            Causality::Parameter,
+            Variability::Fixed,
+            ty,
+            None,
+            access,
+        )
+    }
+
+    /// A continuous Real input of `unit`; its start value is its value in
+    /// the default settings.
+    pub fn input(
+        vr: u32,
+        name: impl Into<String>,
+        unit: &'static str,
+        get: fn(&S, usize) -> Value,
+        set: fn(&mut S, usize, Value),
+    ) -> Self {
+        let access = Access::Setting { get, set };
+        Self::with(
+            vr,
+            name,
+            Causality::Input,
+            Variability::Continuous,
+            Type::Real(unit),
+            None,
+            access,
+        )
+    }
+
+    /// An output: continuous when Real, discrete otherwise.
+    pub fn output(vr: u32, name: impl Into<String>, ty: Type, get: fn(&O, usize) -> Value) -> Self {
+        let variability = match ty {
+            Type::Real(_) => Variability::Continuous,
+            _ => Variability::Discrete,
+        };
+        Self::with(
+            vr,
+            name,
+            Causality::Output,
+            variability,
+            ty,
+            None,
+            Access::Output(get),
+        )
+    }
+
+    /// Settable at communication points (parameters).
+    pub fn tunable(mut self) -> Self {
+        self.variability = Variability::Tunable;
+        self
+    }
+
+    /// The supported values.
+    pub fn range(mut self, range: Range) -> Self {
+        self.range = Some(range);
+        self
+    }
+
+    /// The meaning.
+    pub fn describe(mut self, description: impl Into<String>) -> Self {
+        self.description = description.into();
+        self
+    }
+
+    /// The index handed to the accessors.
+    pub fn at(mut self, index: usize) -> Self {
+        self.index = index;
+        self
+    }
+
+    /// The unit, or "" for non-Real variables.
+    pub fn unit(&self) -> &'static str {
+        match self.ty {
+            Type::Real(u) => u,
+            _ => "",
+        }
+    }
+
+    /// The supported values as documented: the interval, `true/false` for
+    /// Booleans, "" for outputs.
+    pub fn allowed(&self) -> String {
+        match (self.ty, self.range) {
+            (Type::Boolean, _) if self.causality != Causality::Output => "true/false".into(),
+            (_, Some(r)) => r.to_string(),
+            _ => String::new(),
+        }
+    }
+
+    /// `value` is supported (finite, within the range; any Boolean).
+    pub fn accepts(&self, value: Value) -> bool {
+        match (value, self.range) {
+            (Value::Boolean(_), _) => true,
+            (Value::Real(x), _) if !x.is_finite() => false,
+            (v, Some(r)) => r.contains(v.real()),
+            (_, None) => true,
+        }
+    }
+
+    /// The message for an unsupported `value`: the variable, the value and
+    /// the supported range, with units.
+    pub fn refusal(&self, value: Value) -> String {
+        let unit = match self.unit() {
+            "" | "1" => String::new(),
+            u => format!(" {u}"),
+        };
+        format!(
+            "{} = {value}{unit} is outside the allowed range {}{unit}",
+            self.name,
+            self.allowed()
+        )
+    }
+
+    /// Check `value` against the range: `Err` with [`Self::refusal`].
+    pub fn check(&self, value: Value) -> Result<(), String> {
+        if self.accepts(value) {
+            Ok(())
+        } else {
+            Err(self.refusal(value))
+        }
+    }
+
+    /// Whether a set checks the value at once. Inputs, tunable parameters,
+    /// non-Real parameters and values that are not numbers are checked at
+    /// the set; a fixed Real parameter holding a finite value is checked at
+    /// the end of initialization, so that related parameters can be set in
+    /// any order.
+    pub fn checked_when_set(&self, value: Value) -> bool {
+        let finite_real = matches!(value, Value::Real(x) if x.is_finite());
+        self.causality == Causality::Input
+            || self.variability == Variability::Tunable
+            || !matches!(self.ty, Type::Real(_))
+            || !finite_real
+    }
+
+    /// The base type of the FMI calls that reach this row.
+    pub fn base(&self) -> Base {
+        match self.ty {
+            Type::Real(_) => Base::Real,
+            Type::Integer | Type::Enumeration(_) => Base::Integer,
+            Type::Boolean => Base::Boolean,
+        }
+    }
+
+    /// The row as a model-description variable.
+    pub fn scalar_variable(&self) -> ScalarVariable {
+        let v = match self.ty {
+            Type::Real(unit) => {
+                let v = ScalarVariable::real(&self.name, self.vr).unit(unit);
+                match units::default_display_unit(unit) {
+                    Some(d) => v.display_unit(d),
+                    None => v,
+                }
+            }
+            Type::Integer => {
+                let v = ScalarVariable::integer(&self.name, self.vr);
+                // Integer parameters declare their range (as importers
+                // show it); Reals are checked by the model instead.
+                match (self.range, self.causality) {
+                    (Some(r), Causality::Parameter) => v.min(r.min as i32).max(r.max as i32),
+                    _ => v,
+                }
+            }
+            Type::Boolean => ScalarVariable::boolean(&self.name, self.vr),
+            Type::Enumeration(t) => ScalarVariable::enumeration(&self.name, self.vr, t),
+        };
+        let v = match self.start {
+            Some(Value::Real(x)) => v.start(x),
+            Some(Value::Integer(i)) => v.start(i),
+            Some(Value::Boolean(b)) => v.start(b),
+            None => v,
+        };
+        v.causality(self.causality)
+            .variability(self.variability)
+            .description(&self.description)
+    }
+}
+
+/// The FMI access type of a row: the get/set calls that reach it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Base {
+    /// Real (Float64) calls.
+    Real,
+    /// Integer (Int32) calls, for Integers and Enumerations.
+    Integer,
+    /// Boolean calls.
+    Boolean,
+}
+
+/// The variable table of one FMU: its rows in model-description order,
+/// indexed by value reference.
+pub struct Table<S, O> {
+    rows: Vec<Row<S, O>>,
+    by_vr: HashMap<u32, usize>,
+}
+
+impl<S: Default, O> Table<S, O> {
+    /// A table of `rows`; the start value of each parameter and input is
+    /// its value in `S::default()`, so that defaults are stated once, with
+    /// the model's settings. Panics on a duplicate value reference or name,
+    /// or a unit the catalogue does not know: the table is the program's
+    /// own data, checked by each model's tests, never input.
+    pub fn new(mut rows: Vec<Row<S, O>>) -> Self {
+        let defaults = S::default();
+        for row in &mut rows {
+            if let Access::Setting { get, .. } = row.access {
+                row.start = Some(get(&defaults, row.index));
+            }
+        }
+        let mut by_vr = HashMap::with_capacity(rows.len());
+        let mut names = HashMap::with_capacity(rows.len());
+        for (i, row) in rows.iter().enumerate() {
+            if let Some(j) = by_vr.insert(row.vr, i) {
+                panic!(
+                    "value reference {} is used by {:?} and {:?}",
+                    row.vr, rows[j].name, row.name
+                );
+            }
+            if names.insert(row.name.as_str(), i).is_some() {
+                panic!("variable {:?} is declared twice", row.name);
+            }
+            assert!(
+                units::is_known(row.unit()) || row.unit().is_empty(),
+                "{}: unknown unit {:?}",
+                row.name,
+                row.unit()
+            );
+        }
+        Table { rows, by_vr }
+    }
+}
+
+impl<S, O> Table<S, O> {
+    /// The rows, in model-description order.
+    pub fn rows(&self) -> &[Row<S, O>] {
+        &self.rows
+    }
+
+    /// The row of value reference `vr`.
+    pub fn row(&self, vr: u32) -> Option<&Row<S, O>> {
+        self.by_vr.get(&vr).map(|&i| &self.rows[i])
+    }
+
+    /// The row named `name`.
+    pub fn named(&self, name: &str) -> Option<&Row<S, O>> {
+        self.rows.iter().find(|r| r.name == name)
+    }
+
+    /// The rows held in the settings (parameters and inputs).
+    pub fn settings(
+        &self,
+    ) -> impl Iterator<Item = (&Row<S, O>, fn(&S, usize) -> Value, fn(&mut S, usize, Value))> {
+        self.rows.iter().filter_map(|r| match r.access {
+            Access::Setting { get, set } => Some((r, get, set)),
+            Access::Output(_) => None,
+        })
+    }
+
+    /// The model-description variables, in table order.
+    pub fn scalar_variables(&self) -> Vec<ScalarVariable> {
+        self.rows.iter().map(Row::scalar_variable).collect()
+    }
+
+    /// The units the rows use, in first-use order.
+    pub fn units(&self) -> Vec<&'static str> {
+        let mut used = Vec::new();
+        for u in self.rows.iter().map(Row::unit).filter(|u| !u.is_empty()) {
+            if !used.contains(&u) {
+                used.push(u);
+            }
+        }
+        used
+    }
+
+    /// The refusal of every parameter and input whose value is unsupported,
+    /// in table order.
+    pub fn unsupported(&self, settings: &S) -> Vec<String> {
+        self.settings()
+            .filter_map(|(row, get, _)| row.check(get(settings, row.index)).err())
+            .collect()
+    }
+
+    fn typed(&self, vr: u32, base: Base) -> Result<&Row<S, O>, String> {
+        match self.row(vr) {
+            Some(row) if row.base() == base => Ok(row),
+            Some(row) => Err(format!(
+                "value reference {vr} ({}) is not a {base:?} variable",
+                row.name
+            )),
+            None => Err(format!("unknown value reference {vr}")),
+        }
+    }
+
+    /// Write every parameter and input, typed, in table order.
+    pub fn save(&self, settings: &S, w: &mut Writer) {
+        for (row, get, _) in self.settings() {
+            match get(settings, row.index) {
+                Value::Real(x) => w.f64(x),
+                Value::Integer(i) => w.i32(i),
+                Value::Boolean(b) => w.bool(b),
+            }
+        }
+    }
+
+    /// Read what [`Self::save`] wrote into `settings`. With `checked`, every
+    /// value must be supported (a state saved after initialization); before
+    /// initialization a fixed Real parameter may hold any finite value, as
+    /// when it was set.
+    pub fn load(&self, settings: &mut S, r: &mut Reader, checked: bool) -> Result<(), String> {
+        for (row, _, set) in self.settings() {
+            let value = match row.base() {
+                Base::Real => Value::Real(r.f64()?),
+                Base::Integer => Value::Integer(r.i32()?),
+                Base::Boolean => Value::Boolean(r.bool()?),
+            };
+            if checked || row.checked_when_set(value) {
+                row.check(value)
+                    .map_err(|e| format!("saved state holds {e}"))?;
+            }
+            set(settings, row.index, value);
+        }
+        Ok(())
+    }
+}
+
+impl<S, O> Table<S, O> {
+    /// The row of `vr` when FMI calls of type `base` may read it.
+    pub fn readable(&self, vr: u32, base: Base) -> Result<&Row<S, O>, String> {
+        self.typed(vr, base)
+    }
+
+    /// The row of `vr` and its setter when FMI calls of type `base` may
+    /// write it.
+    pub fn writable(
+        &self,
+        vr: u32,
+        base: Base,
+    ) -> Result<(&Row<S, O>, fn(&mut S, usize, Value)), String> {
+        let row = self.typed(vr, base)?;
+        match row.access {
+            Access::Setting { set, .. } => Ok((row, set)),
+            Access::Output(_) => Err(format!("{} is an output and cannot be set", row.name)),
+        }
+    }
+}
+
+/// Check a table against its committed ledger of published variables.
+///
+/// The ledger has one line per variable ever published: `vr`, `name`,
+/// `type`, `causality`, tab-separated, optionally a fifth field `retired`;
+/// `#` starts a comment. Fails when a variable's value reference, type or
+/// causality differs from its ledger line, when a value reference of the
+/// ledger is used by another name, when a published variable is missing
+/// from the table without being retired, or when a table variable is not
+/// in the ledger yet (append the printed line to publish it).
+pub fn check_ledger<S, O>(table: &Table<S, O>, ledger: &str) -> Result<(), Vec<String>> {
+    let mut problems = Vec::new();
+    let mut published: HashMap<u32, (String, String, String, bool)> = HashMap::new();
+    for (n, line) in ledger.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim_end();
+        if line.trim().is_empty() {
+            continue;
+        }
+        let f: Vec<&str> = line.split('\t').collect();
+        let vr = f.first().and_then(|v| v.parse::<u32>().ok());
+        match (vr, f.len()) {
+            (Some(vr), 4 | 5) => {
+                let retired = f.get(4) == Some(&"retired");
+                let entry = (f[1].to_owned(), f[2].to_owned(), f[3].to_owned(), retired);
+                if published.insert(vr, entry).is_some() {
+                    problems.push(format!("ledger line {}: value reference {vr} appears twice", n + 1));
+                }
+            }
+            _ => problems.push(format!("ledger line {} is not `vr<TAB>name<TAB>type<TAB>causality[<TAB>retired]`: {line:?}", n + 1)),
+        }
+    }
+    for row in table.rows() {
+        let line = ledger_line(row);
+        match published.get(&row.vr) {
+            None => problems.push(format!("{} (vr {}) is not in the ledger yet: append the line {line:?}", row.name, row.vr)),
+            Some((name, _, _, _)) if *name != row.name => problems.push(format!(
+                "value reference {} was published for {name:?} and is now used by {:?}: a published value reference never changes meaning; give {:?} a new one",
+                row.vr, row.name, row.name
+            )),
+            Some((_, ty, causality, retired)) => {
+                if *retired {
+                    problems.push(format!("{} (vr {}) is marked retired in the ledger", row.name, row.vr));
+                }
+                if *ty != type_name(row.ty) || *causality != row.causality.as_str() {
+                    problems.push(format!(
+                        "{} (vr {}) was published as {ty} {causality} and is now {} {}",
+                        row.name, row.vr, type_name(row.ty), row.causality
+                    ));
+                }
+            }
+        }
+    }
+    for (vr, (name, _, _, retired)) in &published {
+        if !retired && table.row(*vr).is_none() {
+            problems.push(format!("{name} (vr {vr}) was published and is gone: keep it, or mark its ledger line retired"));
+        }
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        problems.sort();
+        Err(problems)
+    }
+}
+
+/// The ledger line of a row: `vr<TAB>name<TAB>type<TAB>causality`.
+pub fn ledger_line<S, O>(row: &Row<S, O>) -> String {
+    format!(
+        "{}\t{}\t{}\t{}",
+        row.vr,
+        row.name,
+        type_name(row.ty),
+        row.causality
+    )
+}
+
+fn type_name(ty: Type) -> &'static str {
+    match ty {
+        Type::Real(_) => "Real",
+        Type::Integer => "Integer",
+        Type::Boolean => "Boolean",
+        Type::Enumeration(_) => "Enumeration",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Settings {
+        mass: [f64; 2],
+        count: i32,
+        on: bool,
+        force: f64,
+    }
+
+    impl Default for Settings {
+        fn default() -> Self {
+            Settings {
+                mass: [1.0; 2],
+                count: 2,
+                on: true,
+                force: 0.0,
+            }
+        }
+    }
+
+    fn table() -> Table<Settings, f64> {
+        let mut rows = Vec::new();
+        for (e, vr) in [(0, 10), (1, 20)] {
+            rows.push(
+                Row::parameter(
+                    vr,
+                    format!("end{e}.mass"),
+                    Type::Real("kg"),
+                    |s: &Settings, i| Value::Real(s.mass[i]),
+                    |s, i, v| s.mass[i] = v.real(),
+                )
+                .range(Range::positive(1e3))
+                .at(e),
+            );
+        }
+        rows.push(
+            Row::parameter(
+                3,
+                "count",
+                Type::Integer,
+                |s: &Settings, _| Value::Integer(s.count),
+                |s, _, v| s.count = v.integer(),
+            )
+            .range(Range::closed(1.0, 5.0)),
+        );
+        rows.push(Row::parameter(
+            4,
+            "on",
+            Type::Boolean,
+            |s: &Settings, _| Value::Boolean(s.on),
+            |s, _, v| s.on = v.boolean(),
+        ));
+        rows.push(
+            Row::input(
+                100,
+                "force",
+                "N",
+                |s: &Settings, _| Value::Real(s.force),
+                |s, _, v| s.force = v.real(),
+            )
+            .range(Range::symmetric(1e12)),
+        );
+        rows.push(Row::output(200, "y", Type::Real("m"), |o: &f64, _| {
+            Value::Real(*o)
+        }));
+        Table::new(rows)
+    }
+
+    #[test]
+    fn families_reach_their_own_element_and_messages_name_value_and_range() {
+        let t = table();
+        let mut s = Settings::default();
+        assert_eq!(t.row(3).and_then(|r| r.start), Some(Value::Integer(2)));
+        assert_eq!(t.row(100).and_then(|r| r.start), Some(Value::Real(0.0)));
+        let (row, set) = t.writable(20, Base::Real).unwrap();
+        set(&mut s, row.index, Value::Real(7.0));
+        assert_eq!(s.mass, [1.0, 7.0]);
+        assert_eq!(
+            row.refusal(Value::Real(-1.0)),
+            "end1.mass = -1 kg is outside the allowed range (0, 1000] kg"
+        );
+        assert!(!row.checked_when_set(Value::Real(-1.0)));
+        assert!(row.checked_when_set(Value::Real(f64::NAN)));
+        assert!(!row.accepts(Value::Real(f64::INFINITY)));
+        s.count = 9;
+        assert_eq!(
+            t.unsupported(&s),
+            vec!["count = 9 is outside the allowed range [1, 5]".to_owned()]
+        );
+        assert!(t
+            .writable(200, Base::Real)
+            .err()
+            .unwrap_or_default()
+            .contains("output"));
+        assert!(t
+            .writable(3, Base::Real)
+            .err()
+            .unwrap_or_default()
+            .contains("not a Real"));
+        assert!(t.row(999).is_none());
+        assert_eq!(t.units(), ["kg", "N", "m"]);
+    }
+
+    #[test]
+    fn settings_round_trip_and_checked_loads_refuse_unsupported_values() {
+        let t = table();
+        let mut s = Settings::default();
+        s.mass[1] = -3.0;
+        s.force = 2.5;
+        let mut out = Vec::new();
+        t.save(&s, &mut Writer::new(&mut out));
+        let mut back = Settings::default();
+        t.load(&mut back, &mut Reader::new(&out), false).unwrap();
+        assert_eq!((back.mass, back.force, back.count), ([1.0, -3.0], 2.5, 2));
+        let e = t.load(&mut back, &mut Reader::new(&out), true).unwrap_err();
+        assert!(e.contains("saved state holds end1.mass = -3 kg"), "{e}");
+    }
+
+    #[test]
+    fn the_ledger_guards_published_value_references() {
+        let t = table();
+        let ledger: String = t.rows().iter().map(|r| ledger_line(r) + "\n").collect();
+        assert_eq!(check_ledger(&t, &ledger), Ok(()));
+        let moved = ledger.replace("10\tend0.mass", "11\tend0.mass");
+        let e = check_ledger(&t, &moved).unwrap_err().join("\n");
+        assert!(
+            e.contains("end0.mass (vr 10) is not in the ledger")
+                && e.contains("end0.mass (vr 11) was published and is gone"),
+            "{e}"
+        );
+        let reused = ledger.replace("3\tcount", "3\tcounter");
+        assert!(check_ledger(&t, &reused)
+            .unwrap_err()
+            .join("\n")
+            .contains("was published for \"counter\""));
+        let retyped = ledger.replace("3\tcount\tInteger", "3\tcount\tReal");
+        assert!(check_ledger(&t, &retyped)
+            .unwrap_err()
+            .join("\n")
+            .contains("published as Real parameter"));
+        let retired = format!("{ledger}7\told\tReal\toutput\tretired\n");
+        assert_eq!(check_ledger(&t, &retired), Ok(()));
+    }
+}

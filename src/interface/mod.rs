@@ -1,0 +1,505 @@
+//! The tether as an FMU: its variable table (the single source of truth for
+//! `modelDescription.xml`, the documentation, get/set, the range checks and
+//! the saved settings; rows in [`parameters`] and [`signals`]) and the
+//! [`Model`] behind it, which runs a [`Simulation`].
+//!
+//! Nothing here is FMI-version specific: the FMI 2.0 C ABI is the `fmi2`
+//! crate's, applied to [`crate::Fmu`] by `crates/fmus/fmi2-tether`.
+
+mod parameters;
+mod signals;
+
+pub use signals::INPUT_LIMIT;
+
+use crate::model::end::{End, Ends};
+use crate::model::outputs::Outputs;
+use crate::model::{Params, Simulation};
+use crate::solver::{SolverStats, Vec3};
+use fmu_core::snapshot::{Reader, Writer};
+use fmu_core::variables::{Causality, DefaultExperiment, EnumerationType, Variability};
+use fmu_core::{Experiment, Identity, InstanceContext, Logger, Model, Row, StepOutcome, Table};
+
+/// What the host can set on one end.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EndInputs {
+    /// External force (N), components in the CM's orbital frame: radial,
+    /// along-track, normal.
+    pub thrust: Vec3,
+    /// Torque about the body's centre of mass (N m), body axes.
+    pub torque: Vec3,
+}
+
+/// The inputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// Commanded reel rate (m/s), positive paying out.
+    pub reel_rate: f64,
+    /// Tether current (A), positive from A towards B.
+    pub current: f64,
+    /// Braking tension of a tension-mode reel (N).
+    pub tension_command: f64,
+    /// Per end: thrust and torque.
+    pub ends: Ends<EndInputs>,
+}
+
+/// Everything the host sets: parameters and inputs.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Settings {
+    /// The parameters.
+    pub params: Params,
+    /// The inputs.
+    pub inputs: Inputs,
+}
+
+/// A row of Tether's table.
+pub(crate) type R = Row<Settings, Outputs>;
+
+/// Tether's variable table, in value-reference order.
+pub fn table() -> Table<Settings, Outputs> {
+    let mut rows = parameters::system();
+    rows.extend(parameters::end_bodies());
+    rows.extend(signals::inputs());
+    rows.extend(signals::scalar_outputs());
+    rows.extend(signals::end_outputs());
+    rows.extend(signals::profiles());
+    rows.sort_by_key(|r| r.vr);
+    Table::new(rows)
+}
+
+/// Hand the input values to a simulation.
+pub fn apply_inputs(sim: &mut Simulation, inputs: &Inputs) {
+    sim.set_reel_rate(inputs.reel_rate);
+    for (end, e) in inputs.ends.iter() {
+        sim.set_thrust(end, e.thrust);
+        sim.set_torque(end, e.torque);
+    }
+    sim.set_current(inputs.current);
+    sim.set_reel_tension(inputs.tension_command);
+}
+
+/// The solver counters of one communication step, for `logSolver`.
+fn solver_counts(s: &SolverStats) -> String {
+    format!(
+        "{} steps, {} rejected, {} Newton iterations, {} Newton failures, {} RHS evaluations, {} Jacobians",
+        s.steps, s.rejected, s.newton_iterations, s.newton_failures, s.rhs_evaluations, s.jacobians
+    )
+}
+
+/// The tether FMU's state: the experiment and the simulation.
+#[derive(Debug, Default)]
+pub struct Tether {
+    experiment: Experiment,
+    /// Before initialization a preview of the initial state, for outputs
+    /// read in initialization mode, rebuilt whenever something it was built
+    /// from changes; after it, the running simulation.
+    sim: Option<Simulation>,
+    /// `ExitInitializationMode` succeeded.
+    initialized: bool,
+}
+
+impl Tether {
+    fn rel_tol(&self, params: &Params) -> f64 {
+        self.experiment.tolerance.unwrap_or(params.solver_rel_tol)
+    }
+
+    /// The simulation, built from the settings if needed.
+    fn simulation(&mut self, settings: &Settings) -> Result<&mut Simulation, String> {
+        if self.sim.is_none() {
+            let rel_tol = self.rel_tol(&settings.params);
+            let t0 = self.experiment.start_time;
+            let mut sim =
+                Simulation::new(&settings.params, t0, settings.inputs.reel_rate, rel_tol)?;
+            apply_inputs(&mut sim, &settings.inputs);
+            self.sim = Some(sim);
+        }
+        self.sim.as_mut().ok_or_else(|| "no simulation".to_string())
+    }
+
+    /// A tolerance given to `SetupExperiment` outside [1e-12, 1e-2] is
+    /// clamped with a warning; one that is not a positive number is refused.
+    fn check_tolerance(&mut self, log: &Logger) -> Result<(), String> {
+        let Some(tol) = self.experiment.tolerance else {
+            return Ok(());
+        };
+        if !(tol > 0.0 && tol.is_finite()) {
+            return Err(format!("fmi2SetupExperiment tolerance = {tol:e} is not a positive number; allowed range [1e-12, 1e-2]"));
+        }
+        if !(1e-12..=1e-2).contains(&tol) {
+            log.warning(&format!(
+                "fmi2SetupExperiment tolerance = {tol:e} is outside [1e-12, 1e-2]; clamped"
+            ));
+            self.experiment.tolerance = Some(tol.clamp(1e-12, 1e-2));
+        }
+        Ok(())
+    }
+
+    /// The events and solver counts of a completed communication step.
+    fn log_step(
+        sim: &Simulation,
+        t_end: f64,
+        report: &crate::model::simulation::AdvanceReport,
+        log: &Logger,
+    ) {
+        for w in &report.warnings {
+            log.warning(w);
+        }
+        if log.debug_enabled("logEvents") {
+            for e in &report.events {
+                log.event(e);
+            }
+            if report.inserted + report.removed > 0 {
+                log.event(&format!(
+                    "t = {t_end} s: {} nodes inserted, {} removed at the reel; {} segments",
+                    report.inserted,
+                    report.removed,
+                    sim.system.segments()
+                ));
+            }
+        }
+        if log.debug_enabled("logSolver") {
+            log.solver(&format!("t = {t_end} s: {}", solver_counts(&report.stats)));
+        }
+    }
+}
+
+impl Model for Tether {
+    type Settings = Settings;
+    type Outputs = Outputs;
+
+    /// About 116 days (some 1800 low orbits): beyond any communication step
+    /// a co-simulation uses, and one that the default system integrates in
+    /// seconds. A step of 1e8 s takes a minute, 1e300 s would take forever.
+    const MAX_COMMUNICATION_STEP: f64 = 1e7;
+
+    fn identity() -> Identity {
+        let mu = 3.986004418e14_f64;
+        let a = 6378137.0 + 300e3_f64;
+        let period = std::f64::consts::TAU * (a.powi(3) / mu).sqrt();
+        Identity {
+            model_name: "Tether".into(),
+            model_identifier: "Tether".into(),
+            description: "Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration".into(),
+            author: "tether-fmu developers".into(),
+            version: env!("CARGO_PKG_VERSION").into(),
+            generation_tool: format!("tether-fmu {}", env!("CARGO_PKG_VERSION")),
+            log_categories: Vec::new(),
+            default_experiment: Some(DefaultExperiment { start_time: 0.0, stop_time: (period * 10.0).round() / 10.0, step_size: 10.0, tolerance: None }),
+            type_definitions: vec![
+                EnumerationType::new("GravityModel", &[("central", 1, "Point-mass planet with optional J2"), ("uniform", 2, "Constant g along -z of a ground frame")]),
+                EnumerationType::new("SolverMethod", &[("implicit", 1, "SDIRK4, L-stable, block-tridiagonal Newton"), ("explicit", 2, "Dormand-Prince 5(4)")]),
+            ],
+        }
+    }
+
+    fn table() -> Table<Settings, Outputs> {
+        table()
+    }
+
+    fn new(_ctx: &InstanceContext) -> Self {
+        Tether::default()
+    }
+
+    fn setup_experiment(&mut self, experiment: Experiment) {
+        self.experiment = experiment;
+        self.sim = None;
+    }
+
+    fn setting_changed(&mut self, settings: &Settings, row: &R) {
+        if row.causality == Causality::Input && self.initialized {
+            if let Some(sim) = self.sim.as_mut() {
+                apply_inputs(sim, &settings.inputs);
+            }
+        } else if row.variability == Variability::Tunable && self.initialized {
+            let rel_tol = self.rel_tol(&settings.params);
+            if let Some(sim) = self.sim.as_mut() {
+                sim.rel_tol = rel_tol;
+                sim.params.solver_max_steps = settings.params.solver_max_steps;
+            }
+        } else {
+            // Before initialization the initial state depends on every
+            // setting, inputs included (paid-out material moves with the
+            // reel): rebuild the preview when it is next read.
+            self.sim = None;
+        }
+    }
+
+    fn exit_initialization_mode(
+        &mut self,
+        settings: &Settings,
+        log: &Logger,
+    ) -> Result<(), String> {
+        self.check_tolerance(log)?;
+        self.sim = None;
+        let sim = self.simulation(settings)?;
+        if log.debug_enabled("logEvents") {
+            let rel_tol = sim.rel_tol;
+            let o = sim.outputs();
+            log.event(&format!(
+                "initialized: {} segments, tension A {:.6} N, B {:.6} N, elongation {:.6} m, relTol {:e}",
+                o.segments, o.ends[End::A].tension, o.ends[End::B].tension, o.elongation, rel_tol
+            ));
+        }
+        self.initialized = true;
+        Ok(())
+    }
+
+    fn initialized(&self) -> bool {
+        self.initialized
+    }
+
+    fn outputs(&mut self, settings: &Settings) -> Result<&Outputs, String> {
+        Ok(self.simulation(settings)?.outputs())
+    }
+
+    fn do_step(
+        &mut self,
+        _settings: &Settings,
+        current_time: f64,
+        step: f64,
+        log: &Logger,
+    ) -> StepOutcome {
+        let Some(sim) = self.sim.as_mut().filter(|_| self.initialized) else {
+            return StepOutcome::Error("the model was not initialized".into());
+        };
+        let t_end = current_time + step;
+        let stats_before = sim.stats;
+        match sim.advance(t_end) {
+            Ok(report) => {
+                Self::log_step(sim, t_end, &report, log);
+                StepOutcome::Complete
+            }
+            Err(f) => {
+                // One logSolver line per communication step, failed ones too:
+                // that is where the counts matter most.
+                if log.debug_enabled("logSolver") {
+                    log.solver(&format!(
+                        "t = {} s (step to {t_end} s discarded): {}",
+                        f.t,
+                        solver_counts(&sim.stats.since(&stats_before))
+                    ));
+                }
+                StepOutcome::Discard {
+                    last_successful_time: f.t,
+                    message: f.message,
+                }
+            }
+        }
+    }
+
+    fn save(&self, w: &mut Writer) {
+        w.f64(self.experiment.start_time);
+        w.opt_f64(self.experiment.tolerance);
+        w.opt_f64(self.experiment.stop_time);
+        w.bool(self.initialized);
+        w.bool(self.sim.is_some());
+        if let Some(sim) = &self.sim {
+            sim.save(w);
+        }
+    }
+
+    fn load(&mut self, settings: &Settings, r: &mut Reader) -> Result<(), String> {
+        let start_time = r.f64()?;
+        let (tolerance, stop_time) = (r.opt_f64()?, r.opt_f64()?);
+        let initialized = r.bool()?;
+        let sim = if r.bool()? {
+            Some(Simulation::load(&settings.params, r)?)
+        } else {
+            None
+        };
+        if !start_time.is_finite() || tolerance.is_some_and(|t| !(t > 0.0 && t.is_finite())) {
+            return Err("saved state holds a non-finite start time or an invalid tolerance".into());
+        }
+        if initialized && sim.is_none() {
+            return Err("saved state is initialized but holds no simulation".into());
+        }
+        *self = Tether {
+            experiment: Experiment {
+                tolerance,
+                start_time,
+                stop_time,
+            },
+            sim,
+            initialized,
+        };
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Fmu;
+    use fmu_core::{CoSimulation, Value};
+
+    const VR_REEL_RATE: u32 = 100;
+
+    fn vr(name: &str) -> u32 {
+        table().named(name).map(|r| r.vr).unwrap_or(u32::MAX)
+    }
+
+    fn velocity_b_x(s: &mut Fmu) -> f64 {
+        s.get_real(vr("endB.velocity.x")).unwrap()
+    }
+
+    fn saved(s: &Fmu) -> Vec<u8> {
+        let mut out = Vec::new();
+        s.save_state(&mut Writer::new(&mut out));
+        out
+    }
+
+    fn restored(bytes: &[u8]) -> Result<Fmu, String> {
+        let mut s = Fmu::instantiate(&InstanceContext::default());
+        let mut r = Reader::new(bytes);
+        s.load_state(&mut r)?;
+        r.finish()?;
+        Ok(s)
+    }
+
+    #[test]
+    fn variable_table_is_valid_and_in_the_ledger() {
+        if let Err(problems) = Fmu::model_info().validate() {
+            panic!("{}", problems.join("\n"));
+        }
+        let ledger = include_str!("../../modelDescription/ledger.tsv");
+        if let Err(problems) = fmu_core::table::check_ledger(&table(), ledger) {
+            panic!("{}", problems.join("\n"));
+        }
+    }
+
+    /// Every row reaches its own field: setting a distinct value through
+    /// each settable row and reading every row back finds exactly that
+    /// value (no two rows share a field, per-end rows reach their end).
+    #[test]
+    fn every_setting_row_reaches_its_own_field() {
+        let t = table();
+        let mut s = Settings::default();
+        let settable: Vec<_> = t.settings().collect();
+        for (k, (row, _, set)) in settable.iter().enumerate() {
+            let v = match row.base() {
+                fmu_core::table::Base::Real => Value::Real(1000.0 + k as f64),
+                fmu_core::table::Base::Integer => Value::Integer(1000 + k as i32),
+                fmu_core::table::Base::Boolean => Value::Boolean(true),
+            };
+            set(&mut s, row.index, v);
+        }
+        for (k, (row, get, _)) in settable.iter().enumerate() {
+            match get(&s, row.index) {
+                Value::Real(x) => assert_eq!(x, 1000.0 + k as f64, "{}", row.name),
+                // Modes (1 or 2) are stored as flags; counts are stored as set.
+                Value::Integer(i) if row.range.is_some_and(|r| r.max > 2.0) => {
+                    assert_eq!(i, 1000 + k as i32, "{}", row.name)
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// Outputs read in initialization mode follow an input set after they
+    /// were first read, also through a saved and restored state; after
+    /// initialization an input no longer changes the initial state.
+    #[test]
+    fn initialization_mode_outputs_follow_inputs() {
+        let log = Logger::null();
+        let ctx = InstanceContext::default();
+        let mut fresh = Fmu::instantiate(&ctx);
+        fresh.set_real(VR_REEL_RATE, 5.0).unwrap();
+        let expected = velocity_b_x(&mut fresh);
+
+        let mut s = Fmu::instantiate(&ctx);
+        let at_rest = velocity_b_x(&mut s);
+        assert_ne!(at_rest, expected);
+        let state = saved(&s);
+        s.set_real(VR_REEL_RATE, 5.0).unwrap();
+        assert_eq!(velocity_b_x(&mut s), expected);
+
+        let mut r = restored(&state).unwrap();
+        assert_eq!(velocity_b_x(&mut r), at_rest);
+        r.set_real(VR_REEL_RATE, 5.0).unwrap();
+        assert_eq!(velocity_b_x(&mut r), expected);
+
+        let mut i = Fmu::instantiate(&ctx);
+        i.exit_initialization_mode(&log).unwrap();
+        i.set_real(VR_REEL_RATE, 5.0).unwrap();
+        assert_eq!(velocity_b_x(&mut i), at_rest);
+        let state = saved(&i);
+        let mut j = restored(&state).unwrap();
+        j.set_real(VR_REEL_RATE, 0.0).unwrap();
+        assert_eq!(velocity_b_x(&mut j), at_rest);
+        assert!(restored(&state[..state.len() - 1]).is_err());
+    }
+
+    /// Inputs beyond [-1e12, 1e12] are refused with the range; a parameter
+    /// outside its range is refused at initialization, and outputs are not
+    /// computed from it in initialization mode.
+    #[test]
+    fn absurd_values_are_refused_with_their_range() {
+        let log = Logger::null();
+        let mut s = Fmu::instantiate(&InstanceContext::default());
+        let e = s.set_real(VR_REEL_RATE, 1e154).unwrap_err();
+        assert!(
+            e.contains("reel.rate = 1e154 m/s is outside the allowed range [-1e12, 1e12] m/s"),
+            "{e}"
+        );
+        assert!(s.set_real(VR_REEL_RATE, -1e12).is_ok());
+        let e = s.set_real(vr("reel.tensionCommand"), -1.0).unwrap_err();
+        assert!(
+            e.contains("reel.tensionCommand = -1 N is outside the allowed range [0, 1e12] N"),
+            "{e}"
+        );
+        s.set_real(vr("endA.mass"), -1.0).unwrap();
+        let e = s.get_real(vr("elongation")).unwrap_err();
+        assert!(
+            e.contains("endA.mass = -1 kg is outside the allowed range (0, 1e12] kg"),
+            "{e}"
+        );
+        let e = s.exit_initialization_mode(&log).unwrap_err();
+        assert!(
+            e.contains("endA.mass = -1 kg is outside the allowed range (0, 1e12] kg"),
+            "{e}"
+        );
+        let e = s.set_real(vr("tether.EA"), f64::NAN).unwrap_err();
+        assert!(
+            e.contains("tether.EA = NaN N is outside the allowed range (0, 1e13] N"),
+            "{e}"
+        );
+        let e = s.set_integer(vr("tether.segments"), 0).unwrap_err();
+        assert!(
+            e.contains("tether.segments = 0 is outside the allowed range [1, 100000]"),
+            "{e}"
+        );
+        let e = s.set_real(vr("orbit.eccentricity"), 1.0);
+        assert!(e.is_ok(), "a fixed Real is checked at initialization");
+        s.set_real(vr("endA.mass"), 1e5).unwrap();
+        let e = s.exit_initialization_mode(&log).unwrap_err();
+        assert!(
+            e.contains("orbit.eccentricity = 1 is outside the allowed range [0, 1)"),
+            "{e}"
+        );
+    }
+
+    /// An initial state with non-finite outputs fails initialization naming
+    /// them (reel.rate = 1e154 made energy.total infinite before inputs had
+    /// ranges; the check stays for any other way there).
+    #[test]
+    fn non_finite_initial_outputs_fail_initialization() {
+        let log = Logger::null();
+        let mut s = Fmu::instantiate(&InstanceContext::default());
+        // Past every check: the largest allowed rate with a mass near the
+        // top of its range gives an infinite energy.
+        s.set_real(VR_REEL_RATE, 1e12).unwrap();
+        s.set_real(vr("tether.linearDensity"), 1e4).unwrap();
+        s.set_real(vr("tether.length"), 1e8).unwrap();
+        s.set_real(vr("endA.mass"), 1e12).unwrap();
+        s.set_real(vr("endB.mass"), 1e12).unwrap();
+        match s.exit_initialization_mode(&log) {
+            Err(e) => assert!(!e.is_empty()),
+            Ok(()) => {
+                for row in table().rows() {
+                    if let Ok(x) = s.get_real(row.vr) {
+                        assert!(x.is_finite(), "{} = {x}", row.name);
+                    }
+                }
+            }
+        }
+    }
+}

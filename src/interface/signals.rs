@@ -1,0 +1,148 @@
+//! The input rows (value references 100 to 199) and output rows (200 on)
+//! of Tether's variable table. Rows of the two ends are generated per end
+//! from one row each, with both ends' value references.
+
+use super::R;
+use crate::model::end::End;
+use crate::model::outputs::{Outputs, PROFILE_POINTS};
+use fmu_core::{Range, Type, Value};
+
+/// The largest magnitude of any input (m/s, N, A, N.m). Far beyond every
+/// physical value (and beyond the 1e12 m/s of reel.rate with which tests
+/// provoke a discard), yet small enough that the state and outputs such as
+/// energy.total (m v^2) stay finite: at reel.rate = 1e154 m/s the initial
+/// kinetic energy was infinite.
+pub const INPUT_LIMIT: f64 = 1e12;
+
+/// The axes of the CM's orbital frame, in the order of vector components.
+const ORBITAL_AXES: [&str; 3] = ["radial", "alongTrack", "normal"];
+/// Body (and ECI) axes.
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// Index of component `k` of end `e` in a per-end vector family.
+const fn at(e: usize, k: usize) -> usize {
+    3 * e + k
+}
+
+/// A Real output.
+fn real(
+    vr: u32,
+    name: impl Into<String>,
+    unit: &'static str,
+    get: fn(&Outputs, usize) -> Value,
+    description: impl Into<String>,
+) -> R {
+    R::output(vr, name, Type::Real(unit), get).describe(description)
+}
+
+/// The inputs.
+#[rustfmt::skip]
+pub(super) fn inputs() -> Vec<R> {
+    let any = Range::symmetric(INPUT_LIMIT);
+    let mut rows = vec![
+        R::input(100, "reel.rate", "m/s", |s, _| Value::Real(s.inputs.reel_rate), |s, _, v| s.inputs.reel_rate = v.real()).range(any)
+            .describe("Rate of change of the unstretched deployed length at A; positive pays out"),
+        R::input(107, "tether.current", "A", |s, _| Value::Real(s.inputs.current), |s, _, v| s.inputs.current = v.real()).range(any)
+            .describe("Current in the tether, positive from A towards B; force I dl x B per segment in the dipole field"),
+        R::input(108, "reel.tensionCommand", "N", |s, _| Value::Real(s.inputs.tension_command), |s, _, v| s.inputs.tension_command = v.real())
+            .range(Range::non_negative(INPUT_LIMIT))
+            .describe("Braking tension of the reel in tension mode (reel.mode = tension), >= 0: the payout accelerates while tension.A exceeds it and slows (or reels in) while it is larger"),
+    ];
+    for e in End::BOTH {
+        let (end, i) = (e.prefix(), e.index());
+        let letter = &end[3..];
+        for (k, axis) in ORBITAL_AXES.iter().enumerate() {
+            let ignored = if e == End::A { " (ignored when endA.fixed)" } else { "" };
+            let axis_name = ["radial", "along-track", "orbit-normal"][k];
+            rows.push(R::input(101 + 3 * i as u32 + k as u32, format!("{end}.thrust.{axis}"), "N",
+                |s, j| Value::Real(s.inputs.ends.0[j / 3].thrust[j % 3]), |s, j, v| s.inputs.ends.0[j / 3].thrust[j % 3] = v.real())
+                .range(any).at(at(i, k))
+                .describe(format!("External force on {letter}, {axis_name} component in the CM's orbital frame{ignored}")));
+        }
+        for (k, axis) in AXES.iter().enumerate() {
+            rows.push(R::input(109 + 3 * i as u32 + k as u32, format!("{end}.torque.{axis}"), "N.m",
+                |s, j| Value::Real(s.inputs.ends.0[j / 3].torque[j % 3]), |s, j, v| s.inputs.ends.0[j / 3].torque[j % 3] = v.real())
+                .range(any).at(at(i, k))
+                .describe(format!("Torque on rigid {letter} about its centre of mass, body axis {axis} (ignored unless {end}.rigid)")));
+        }
+    }
+    rows
+}
+
+/// The scalar outputs: tensions, lengths, angles, energy and the counters.
+#[rustfmt::skip]
+pub(super) fn scalar_outputs() -> Vec<R> {
+    vec![
+        real(200, "tension.A", "N", |o, _| Value::Real(o.ends[End::A].tension), "Tension in the segment at A's attachment, damping included"),
+        real(201, "tension.B", "N", |o, _| Value::Real(o.ends[End::B].tension), "Tension in the segment at B's attachment, damping included"),
+        real(202, "tension.max", "N", |o, _| Value::Real(o.tension_max), "Largest segment tension"),
+        real(214, "elongation", "m", |o, _| Value::Real(o.elongation), "length.stretched - length.unstretched"),
+        real(215, "strain.max", "1", |o, _| Value::Real(o.strain_max), "Largest segment strain"),
+        real(216, "length.unstretched", "m", |o, _| Value::Real(o.length_unstretched), "Deployed unstretched length"),
+        real(217, "length.stretched", "m", |o, _| Value::Real(o.length_stretched), "Sum of segment lengths (arc length of the polyline)"),
+        real(218, "distance", "m", |o, _| Value::Real(o.distance), "Straight-line distance between the attachment points"),
+        real(219, "libration.pitch", "rad", |o, _| Value::Real(o.pitch), "In-plane libration: atan2(u.t, u.r) of the upward tether line in the CM orbital frame"),
+        real(220, "libration.roll", "rad", |o, _| Value::Real(o.roll), "Out-of-plane libration: asin(u.h)"),
+        real(221, "cm.altitude", "m", |o, _| Value::Real(o.cm_altitude), "Altitude of the system centre of mass (above planet.radius; z under uniform gravity)"),
+        real(222, "energy.total", "J", |o, _| Value::Real(o.energy_total), "Kinetic + gravitational + elastic energy of bodies and deployed tether"),
+        real(223, "mass.total", "kg", |o, _| Value::Real(o.mass_total), "End bodies (including tether on the reel) + deployed tether"),
+        R::output(224, "segments", Type::Integer, |o, _| Value::Integer(o.segments)).describe("Current number of segments"),
+        R::output(225, "slack", Type::Boolean, |o, _| Value::Boolean(o.slack)).describe("Some segment carries zero tension"),
+        real(241, "drag.tether", "N", |o, _| Value::Real(o.drag_tether), "Magnitude of the total aerodynamic drag on the tether segments"),
+        real(242, "drag.endA", "N", |o, _| Value::Real(o.ends[End::A].drag), "Magnitude of the aerodynamic drag on A"),
+        real(243, "drag.endB", "N", |o, _| Value::Real(o.ends[End::B].drag), "Magnitude of the aerodynamic drag on B"),
+        real(244, "electrodynamic.force", "N", |o, _| Value::Real(o.electrodynamic), "Magnitude of the total electrodynamic force I dl x B on the tether"),
+        R::output(245, "broken", Type::Boolean, |o, _| Value::Boolean(o.broken)).describe("The tether has severed at a segment whose tension reached tether.breakingTension"),
+        R::output(246, "solver.steps", Type::Integer, |o, _| Value::Integer(o.solver_steps)).describe("Accepted internal integrator steps since initialization"),
+        R::output(247, "solver.rejectedSteps", Type::Integer, |o, _| Value::Integer(o.solver_rejected)).describe("Rejected internal integrator steps (error test or Newton failure) since initialization"),
+        real(248, "reel.speed", "m/s", |o, _| Value::Real(o.reel_speed), "Payout speed at the reel, positive paying out: the applied reel.rate (zero once retrieval stops at reel.minLength), or the state of a tension-mode reel"),
+    ]
+}
+
+/// The outputs of the two ends: positions, velocities, attitudes and rates.
+#[rustfmt::skip]
+pub(super) fn end_outputs() -> Vec<R> {
+    let mut rows = Vec::new();
+    for e in End::BOTH {
+        let (end, i) = (e.prefix(), e.index());
+        let base = 226 + 6 * i as u32;
+        for (k, axis) in AXES.iter().enumerate() {
+            rows.push(real(base + k as u32, format!("{end}.position.{axis}"), "m", |o, j| Value::Real(o.ends.0[j / 3].position[j % 3]),
+                format!("Position of {end}, {axis} (ECI; ground frame under uniform gravity)")).at(at(i, k)));
+            rows.push(real(base + 3 + k as u32, format!("{end}.velocity.{axis}"), "m/s", |o, j| Value::Real(o.ends.0[j / 3].velocity[j % 3]),
+                format!("Velocity of {end}, {axis} (ECI; ground frame under uniform gravity)")).at(at(i, k)));
+        }
+        let base = 249 + 7 * i as u32;
+        for (k, c) in ["w", "x", "y", "z"].into_iter().enumerate() {
+            rows.push(real(base + k as u32, format!("{end}.attitude.{c}"), "1", |o, j| Value::Real(o.ends.0[j / 4].attitude[j % 4]),
+                format!("Attitude quaternion of {end}, component {c}: body axes to the CM's orbital frame (radial, along-track, normal), w >= 0; 1, 0, 0, 0 for a point mass")).at(4 * i + k));
+        }
+        for (k, axis) in AXES.iter().enumerate() {
+            rows.push(real(base + 4 + k as u32, format!("{end}.rate.{axis}"), "rad/s", |o, j| Value::Real(o.ends.0[j / 3].rate[j % 3]),
+                format!("Absolute angular velocity of {end}, body axis {axis} (what a gyro measures); 0 for a point mass")).at(at(i, k)));
+        }
+    }
+    rows
+}
+
+/// The profiles along the tether: tension (203 to 213), B relative to A
+/// (238 to 240) and the shape (263 to 295).
+#[rustfmt::skip]
+pub(super) fn profiles() -> Vec<R> {
+    let mut rows = Vec::new();
+    for k in 0..PROFILE_POINTS {
+        rows.push(real(203 + k as u32, format!("tension.profile[{}]", k + 1), "N", |o, k| Value::Real(o.tension_profile[k]),
+            format!("Tension at {}% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)", 10 * k)).at(k));
+    }
+    for (c, axis) in ORBITAL_AXES.iter().enumerate() {
+        rows.push(real(238 + c as u32, format!("relative.{axis}"), "m", |o, c| Value::Real(o.relative[c]),
+            format!("B relative to A in the system CM's orbital frame: {axis}")).at(c));
+        for k in 0..PROFILE_POINTS {
+            let vr = 263 + (PROFILE_POINTS * c + k) as u32;
+            rows.push(real(vr, format!("shape.{axis}[{}]", k + 1), "m", |o, i| Value::Real(o.shape[i % PROFILE_POINTS][i / PROFILE_POINTS]),
+                format!("Tether shape: {axis} position, in the CM's orbital frame, of the point at {}% of the unstretched arc length from A, relative to the tether's end at A (piecewise linear between nodes)", 10 * k))
+                .at(PROFILE_POINTS * c + k));
+        }
+    }
+    rows
+}

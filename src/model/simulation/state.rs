@@ -1,0 +1,265 @@
+//! The simulation's part of an FMU state, in the one snapshot encoding of
+//! `fmu_core::snapshot`: everything that does not follow from the
+//! parameters (which the variable table saves before it), in a fixed order:
+//! the inputs and counters, the system's time-varying description, then
+//! the state vectors and the integrator's carried data.
+
+use super::Simulation;
+use crate::model::orbit::KeplerOrbit;
+use crate::model::params::Params;
+use crate::model::system::{Reference, TetherSystem};
+use crate::solver::step_control::StepControl;
+use crate::solver::{SolverStats, Vec3};
+use fmu_core::snapshot::{Reader, Writer};
+use nalgebra::{Quaternion, UnitQuaternion};
+
+fn write_vec3(w: &mut Writer, v: &Vec3) {
+    for x in v.iter() {
+        w.f64(*x);
+    }
+}
+
+fn write_vec3s(w: &mut Writer, v: &[Vec3]) {
+    w.u64(v.len() as u64);
+    for x in v {
+        write_vec3(w, x);
+    }
+}
+
+fn read_vec3(r: &mut Reader) -> Result<Vec3, String> {
+    Ok(Vec3::new(r.f64()?, r.f64()?, r.f64()?))
+}
+
+fn read_vec3s(r: &mut Reader) -> Result<Vec<Vec3>, String> {
+    let n = r.len(24)?;
+    (0..n).map(|_| read_vec3(r)).collect()
+}
+
+/// The counters of [`SolverStats`], in saved order.
+fn counters(s: &SolverStats) -> [u64; 6] {
+    [
+        s.steps,
+        s.rejected,
+        s.rhs_evaluations,
+        s.jacobians,
+        s.newton_iterations,
+        s.newton_failures,
+    ]
+}
+
+/// What a saved state holds besides the state vectors, the system and the
+/// integrator.
+struct Scalars {
+    t: f64,
+    reel_rate_input: f64,
+    thrust: [Vec3; 2],
+    current: f64,
+    broken: Option<usize>,
+    rel_tol: f64,
+    min_length_warned: bool,
+    control: StepControl,
+    stats: SolverStats,
+}
+
+impl Scalars {
+    fn of(sim: &Simulation) -> Self {
+        Scalars {
+            t: sim.t,
+            reel_rate_input: sim.reel_rate_input,
+            thrust: [sim.system.thrust_a, sim.system.thrust_b],
+            current: sim.system.environment.current,
+            broken: sim.system.broken_segment,
+            rel_tol: sim.rel_tol,
+            min_length_warned: sim.min_length_warned,
+            control: sim.control.clone(),
+            stats: sim.stats,
+        }
+    }
+
+    fn write(&self, w: &mut Writer) {
+        w.f64(self.t);
+        w.f64(self.reel_rate_input);
+        write_vec3(w, &self.thrust[0]);
+        write_vec3(w, &self.thrust[1]);
+        w.f64(self.current);
+        w.u64(self.broken.map_or(0, |s| s as u64 + 1));
+        w.f64(self.rel_tol);
+        w.bool(self.min_length_warned);
+        w.f64(self.control.next.unwrap_or(-1.0));
+        w.f64(self.control.last_error);
+        for c in counters(&self.stats) {
+            w.u64(c);
+        }
+    }
+
+    fn read(r: &mut Reader) -> Result<Self, String> {
+        let (t, reel_rate_input) = (r.f64()?, r.f64()?);
+        let thrust = [read_vec3(r)?, read_vec3(r)?];
+        let current = r.f64()?;
+        let broken = r.u64()?;
+        let (rel_tol, min_length_warned) = (r.f64()?, r.bool()?);
+        let (next, last_error) = (r.f64()?, r.f64()?);
+        let mut c = [0u64; 6];
+        for x in c.iter_mut() {
+            *x = r.u64()?;
+        }
+        let [steps, rejected, rhs_evaluations, jacobians, newton_iterations, newton_failures] = c;
+        let finite = [t, reel_rate_input, current, rel_tol, last_error]
+            .iter()
+            .chain(thrust.iter().flat_map(|v| v.iter()))
+            .all(|x| x.is_finite());
+        if !finite || rel_tol <= 0.0 {
+            return Err("saved state holds non-finite or non-positive values".to_string());
+        }
+        Ok(Scalars {
+            t,
+            reel_rate_input,
+            thrust,
+            current,
+            broken: broken.checked_sub(1).map(|s| s as usize),
+            rel_tol,
+            min_length_warned,
+            control: StepControl {
+                next: if next > 0.0 { Some(next) } else { None },
+                last_error,
+            },
+            stats: SolverStats {
+                steps,
+                rejected,
+                rhs_evaluations,
+                jacobians,
+                newton_iterations,
+                newton_failures,
+            },
+        })
+    }
+}
+
+/// The time-varying description of the system: A's body mass, the
+/// segments, the reference orbit, the reel, the rigid bodies.
+fn write_system(sys: &TetherSystem, w: &mut Writer) {
+    w.f64(sys.mass_a_body);
+    w.f64(sys.t_ref);
+    w.f64(sys.reel_rate);
+    w.f64s(&sys.seg_len);
+    match sys.reference {
+        Reference::Kepler(k) => {
+            w.bool(true);
+            write_vec3(w, &k.r0);
+            write_vec3(w, &k.v0);
+            w.f64(k.epoch);
+        }
+        Reference::Fixed => w.bool(false),
+    }
+    if let Some(reel) = sys.tension_reel {
+        w.f64(reel.command);
+        w.bool(reel.locked);
+    }
+    for body in [&sys.rigid_a, &sys.rigid_b].into_iter().flatten() {
+        write_vec3(w, &body.torque);
+        let c = body.reference.quaternion().coords;
+        w.f64s(&[c.w, c.x, c.y, c.z]);
+    }
+}
+
+/// Read what [`write_system`] wrote into `sys`, built from the same
+/// parameters.
+fn read_system(sys: &mut TetherSystem, params: &Params, r: &mut Reader) -> Result<(), String> {
+    let (mass_a_body, t_ref, reel_rate) = (r.f64()?, r.f64()?, r.f64()?);
+    let seg_len = r.f64s()?;
+    let reference = if r.bool()? {
+        let (r0, v0, epoch) = (read_vec3(r)?, read_vec3(r)?, r.f64()?);
+        Reference::Kepler(KeplerOrbit {
+            mu: params.planet_mu,
+            r0,
+            v0,
+            epoch,
+        })
+    } else {
+        Reference::Fixed
+    };
+    if let Some(reel) = sys.tension_reel.as_mut() {
+        reel.command = r.f64()?;
+        reel.locked = r.bool()?;
+        if !reel.command.is_finite() {
+            return Err("saved state holds a non-finite reel command".to_string());
+        }
+    }
+    for body in [sys.rigid_a.as_mut(), sys.rigid_b.as_mut()]
+        .into_iter()
+        .flatten()
+    {
+        let torque = read_vec3(r)?;
+        let [w, x, y, z] = r.f64s()?[..] else {
+            return Err("saved state holds a malformed attitude".to_string());
+        };
+        let quat = Quaternion::new(w, x, y, z);
+        if !(quat.norm() > 0.5 && quat.norm() < 2.0 && torque.iter().all(|v| v.is_finite())) {
+            return Err("saved state holds a non-finite attitude or torque".to_string());
+        }
+        body.torque = torque;
+        body.reference = UnitQuaternion::from_quaternion(quat);
+    }
+    let finite = [mass_a_body, t_ref, reel_rate]
+        .iter()
+        .all(|x| x.is_finite());
+    if !finite || seg_len.is_empty() || seg_len.iter().any(|&l| !(l > 0.0 && l.is_finite())) {
+        return Err("saved state holds non-finite or non-positive values".to_string());
+    }
+    sys.mass_a_body = mass_a_body;
+    sys.seg_len = seg_len;
+    sys.reference = reference;
+    sys.t_ref = t_ref;
+    sys.reel_rate = reel_rate;
+    Ok(())
+}
+
+impl Simulation {
+    /// Serialize everything that does not follow from the parameters.
+    pub fn save(&self, w: &mut Writer) {
+        Scalars::of(self).write(w);
+        write_system(&self.system, w);
+        write_vec3s(w, &self.q);
+        write_vec3s(w, &self.p);
+        w.f64s(&self.sdirk.carried());
+    }
+
+    /// Restore a state written by [`Simulation::save`] of a simulation of
+    /// `params`.
+    pub fn load(params: &Params, r: &mut Reader) -> Result<Self, String> {
+        let s = Scalars::read(r)?;
+        let mut sim = Simulation::new(params, 0.0, 0.0, s.rel_tol)
+            .map_err(|e| format!("saved state cannot be rebuilt: {e}"))?;
+        read_system(&mut sim.system, params, r)?;
+        let (q, p) = (read_vec3s(r)?, read_vec3s(r)?);
+        let carried = r.f64s()?;
+        let blocks = sim.system.segments() + 2 + sim.system.extras().count;
+        let finite = q
+            .iter()
+            .chain(p.iter())
+            .flat_map(|v| v.iter())
+            .all(|x| x.is_finite());
+        if q.len() != blocks || p.len() != blocks || !finite {
+            return Err(format!(
+                "saved state is inconsistent: {} segments but {} positions and {} velocities, or some not finite",
+                sim.system.segments(),
+                q.len(),
+                p.len()
+            ));
+        }
+        sim.sdirk.restore_carried(&carried, q.len())?;
+        let sys = &mut sim.system;
+        sys.environment.current = s.current;
+        sys.broken_segment = s.broken;
+        [sys.thrust_a, sys.thrust_b] = s.thrust;
+        sim.t = s.t;
+        sim.q = q;
+        sim.p = p;
+        sim.reel_rate_input = s.reel_rate_input;
+        sim.min_length_warned = s.min_length_warned;
+        sim.control = s.control;
+        sim.stats = s.stats;
+        sim.refresh_outputs();
+        Ok(sim)
+    }
+}

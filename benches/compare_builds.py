@@ -21,7 +21,7 @@ side by side").
                           fast default-scenario loop gets 3x as many)
         --criterion-rounds N, --warm-up-time S, --measurement-time S,
         --criterion-filter REGEX, --criterion-long S
-                          (defaults 3, 0.5 s, 2 s, all ids, 20 s; quick: 1,
+                          (defaults 3, 0.5 s, 2 s, all ids, 20 s; quick: 2,
                           0.3 s, 0.5 s)
         --no-criterion, --no-python
         --markdown FILE, --json FILE
@@ -60,8 +60,11 @@ What is timed (all as the project's own benches time it):
   peak-memory column;
 - `cargo bench --bench solver` (criterion): orbit/N, rhs/N, newton/N.
 
-The last column says whether both builds computed the same thing in that
-bench (internal steps and the last recorded value bit for bit).
+The last column flags a ratio above --limit, and "different results" when
+the two builds did not compute the same thing in a Python bench (internal
+steps and the last recorded value, bit for bit): then the times are not
+comparable. A header line gives the CPU time other processes used during
+the run; above 0.15 cores the ratios are not to be trusted.
 """
 
 from __future__ import annotations
@@ -79,6 +82,13 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+try:
+    import fmpy  # noqa: F401
+except ImportError:  # run by a Python without the project's packages: use the venv
+    _venv = REPO / ".venv" / "bin" / "python"
+    if _venv.exists() and sys.executable != str(_venv):
+        os.execv(str(_venv), [str(_venv), *sys.argv])
+    raise
 BENCHES = REPO / "benches"
 DEFAULT_BEFORE = Path("/work/before-build")
 DEFAULT_AFTER = REPO / "target" / "fmu"
@@ -407,7 +417,7 @@ def main(argv=None) -> int:
         return 0
     q = args.quick
     args.rounds = args.rounds or (3 if q else 5)
-    args.criterion_rounds = args.criterion_rounds or (1 if q else 3)
+    args.criterion_rounds = args.criterion_rounds or (2 if q else 3)
     args.warm_up_time = args.warm_up_time if args.warm_up_time is not None else (0.3 if q else 0.5)
     args.measurement_time = args.measurement_time if args.measurement_time is not None else (0.5 if q else 2.0)
 

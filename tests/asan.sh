@@ -39,8 +39,8 @@ runtime="$(realpath "$runtime")"
 target=x86_64-unknown-linux-gnu
 echo "asan: building the cdylib with -Zsanitizer=address ($(cargo +nightly --version))"
 CARGO_TARGET_DIR=target/asan RUSTFLAGS="-Zsanitizer=address" \
-    cargo +nightly build --release --lib -p tether-fmu --target "$target"
-so="$PWD/target/asan/$target/release/libtether_fmu.so"
+    cargo +nightly build --release --lib -p fmi2-tether --target "$target"
+so="$PWD/target/asan/$target/release/libtether_fmi2.so"
 if ! nm -D --undefined-only "$so" | grep -q __asan_report; then
     echo "asan: $so is not instrumented" >&2
     exit 1

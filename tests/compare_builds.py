@@ -67,9 +67,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-import numpy as np
-
 REPO = Path(__file__).resolve().parents[1]
+try:
+    import fmpy  # noqa: F401
+    import numpy as np
+except ImportError:  # run by a Python without the project's packages: use the venv
+    _venv = REPO / ".venv" / "bin" / "python"
+    if _venv.exists() and sys.executable != str(_venv):
+        os.execv(str(_venv), [str(_venv), *sys.argv])
+    raise
 DEFAULT_BEFORE = Path("/work/before-build")
 DEFAULT_AFTER = REPO / "target" / "fmu"
 FMUS = ("Tether", "ReelController")

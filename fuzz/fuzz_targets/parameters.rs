@@ -14,9 +14,9 @@
 //! in-range corners (a tether of a few centimetres in 64 segments, or a
 //! damping time of years) are so stiff that the implicit integrator takes
 //! nanosecond steps, and one 1 s step then runs for many minutes (bounded
-//! by the model's step limit; see the README's fuzzing section). With at
+//! by the model's step limit; see docs/fuzzing.md). With at
 //! most 16 segments and 1 s most such inputs cost seconds, not minutes
-//! (a few still take minutes: see the README). These slow-but-bounded
+//! (a few still take minutes: see docs/fuzzing.md). These slow-but-bounded
 //! inputs are the physics asked for, not hangs; run with -fork=1
 //! -ignore_timeouts=1 to keep fuzzing past them.
 
@@ -53,7 +53,7 @@ unsafe fn set_param(c: fmi2Component, sink: &Sink, i: usize, v: ParamValue) {
                 let x = [v.real(&spec.range, d)];
                 ("fmi2SetReal", fmi2SetReal(c, vr.as_ptr(), 1, x.as_ptr()))
             }
-            (Kind::Integer, Value::Integer(d)) | (Kind::Enumeration(_), Value::Enumeration(d)) => {
+            (Kind::Integer, Value::Integer(d)) => {
                 let mut x = v.integer(&spec.range, d);
                 if spec.name == "tether.segments" {
                     x = x.min(MAX_SEGMENTS);

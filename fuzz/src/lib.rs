@@ -1,7 +1,7 @@
 //! The host side shared by the fuzz targets: the FMI 2.0 C functions that
-//! `tether_fmu` exports (declared here as a C host declares them and linked
-//! from the crate's rlib, so every call goes through the real `extern "C"`
-//! symbols), a logger callback that records every message, and checks that
+//! Tether's binary exports (declared here as a C host declares them and
+//! linked from the `fmi2-tether` rlib, so every call goes through the real
+//! `extern "C"` symbols), a logger callback that records every message, and checks that
 //! every non-OK status came with a message.
 //!
 //! The harness may use `unsafe` (it plays the C host); the library may not.
@@ -10,16 +10,64 @@
 
 use std::cell::RefCell;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
-use std::sync::OnceLock;
+use std::sync::{LazyLock, OnceLock};
+
+use fmu_core::table::{Access, Base};
+use fmu_core::CoSimulation;
+// Linked for its exported fmi2* symbols, declared below.
+use tether_fmi2 as _;
 
 pub use fmi2::types::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2FMUstate,
     fmi2Integer, fmi2Real, fmi2String, fmi2ValueReference, Status, FMI2_CO_SIMULATION, FMI2_FALSE,
     FMI2_LAST_SUCCESSFUL_TIME, FMI2_TRUE,
 };
-pub use tether_fmu::model::params::{Kind, ParamSpec, Range, Value, PARAMETERS};
+pub use fmu_core::table::Range;
+pub use fmu_core::Value;
 
-// The symbols `fmi2::export_fmi2!` emits in tether_fmu (see src/lib.rs).
+/// The FMI type of a parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    /// Integer or Enumeration.
+    Integer,
+    Boolean,
+}
+
+/// One parameter of Tether's variable table.
+#[derive(Clone, Debug)]
+pub struct ParamSpec {
+    pub name: String,
+    pub vr: u32,
+    pub kind: Kind,
+    /// Supported values (Booleans: [0, 1]).
+    pub range: Range,
+    pub default: Value,
+}
+
+/// The parameters, in value-reference order (the order the corpora's
+/// parameter indices refer to).
+pub static PARAMETERS: LazyLock<Vec<ParamSpec>> = LazyLock::new(|| {
+    use fmu_core::variables::Causality;
+    tether_fmu::interface::table()
+        .rows()
+        .iter()
+        .filter(|r| r.causality == Causality::Parameter && matches!(r.access, Access::Setting { .. }))
+        .map(|r| ParamSpec {
+            name: r.name.clone(),
+            vr: r.vr,
+            kind: match r.base() {
+                Base::Real => Kind::Real,
+                Base::Integer => Kind::Integer,
+                Base::Boolean => Kind::Boolean,
+            },
+            range: r.range.unwrap_or(Range::closed(0.0, 1.0)),
+            default: r.start.unwrap_or(Value::Boolean(false)),
+        })
+        .collect()
+});
+
+// The symbols `fmi2::export_fmi2!` emits in crates/fmus/fmi2-tether.
 unsafe extern "C" {
     pub fn fmi2GetTypesPlatform() -> *const c_char;
     pub fn fmi2GetVersion() -> *const c_char;
@@ -160,7 +208,7 @@ unsafe extern "C" {
 pub fn guid() -> &'static CStr {
     static G: OnceLock<CString> = OnceLock::new();
     G.get_or_init(|| {
-        CString::new(fmi2::xml::guid(&tether_fmu::slave::model_info())).expect("GUID has no NUL")
+        CString::new(fmi2::xml::guid(&tether_fmu::Fmu::model_info())).expect("GUID has no NUL")
     })
 }
 
@@ -179,7 +227,7 @@ pub fn variables() -> &'static [Var] {
     static V: OnceLock<Vec<Var>> = OnceLock::new();
     V.get_or_init(|| {
         use fmi2::variables::Causality;
-        tether_fmu::slave::model_info()
+        tether_fmu::Fmu::model_info()
             .variables
             .iter()
             .map(|v| Var {
@@ -357,7 +405,7 @@ pub unsafe fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Option<Vec<u8>> {
 pub fn fix_checksum(blob: &mut [u8]) {
     if blob.len() >= 8 {
         let n = blob.len() - 8;
-        let sum = fmi2::instance::fnv1a64(&blob[..n]);
+        let sum = fmi2::snapshot::fnv1a64(&blob[..n]);
         blob[n..].copy_from_slice(&sum.to_le_bytes());
     }
 }
@@ -476,15 +524,15 @@ impl ParamValue {
     }
 }
 
-/// Value reference of the parameter at index `i` of [`PARAMETERS`]
-/// (tether_fmu::slave numbers them from 1 in table order).
+/// Value reference of the parameter at index `i` of [`PARAMETERS`].
 pub fn param_vr(i: usize) -> u32 {
-    1 + i as u32
+    PARAMETERS[i].vr
 }
 
-/// Value reference of input `k` (from `reel.rate` = 100 in table order).
+/// Value reference of input `k` (from `reel.rate` = 100, in value-reference
+/// order).
 pub fn input_vr(k: usize) -> u32 {
-    tether_fmu::slave::VR_REEL_RATE + k as u32
+    100 + k as u32
 }
 
 /// Read every output; panics on a non-finite Real after fmi2OK.

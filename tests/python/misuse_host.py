@@ -367,23 +367,71 @@ def reseal(blob: bytes) -> bytes:
 
 
 class StateLayout:
-    """Offsets of the fields of a serialized FMU state (crates/fmi2
-    instance.rs encode_state): magic 8, version u32, time f64, terminated u8,
-    lastSuccessfulTime f64, state u8, flags u8, tolerance/start/stop f64,
-    GUID length u32, GUID, model-data length u64, model data, checksum u64."""
+    """Offsets of the fields of a serialized FMU state: the frame of
+    crates/fmu-core snapshot.rs (magic 8, layout version u32, GUID length
+    u64, GUID, payload length u64, payload, FNV-1a checksum u64) around the
+    payload of crates/fmi2 instance.rs encode_state: the face's fields (time
+    f64, terminated u8, lastSuccessfulTime f64, state u8, experiment u8 and,
+    when it is 1, tolerance (u8 flag and f64), start f64, stop (u8 flag and
+    f64)), then the model's data (fmu_core::Component: initialized u8, the
+    parameters and inputs, the model's state)."""
 
-    MAGIC, VERSION, TIME, TERMINATED, LAST_TIME, STATE, FLAGS = 0, 8, 12, 20, 21, 29, 30
-    TOL, START, STOP, GUID_LEN, GUID = 31, 39, 47, 55, 59
+    MAGIC, VERSION, GUID_LEN, GUID = 0, 8, 12, 20
 
     def __init__(self, blob: bytes):
         self.blob = blob
-        (glen,) = struct.unpack_from("<I", blob, self.GUID_LEN)
+        (glen,) = struct.unpack_from("<Q", blob, self.GUID_LEN)
         self.guid_len = glen
         self.payload_len_at = self.GUID + glen
         (self.payload_len,) = struct.unpack_from("<Q", blob, self.payload_len_at)
         self.payload = self.payload_len_at + 8
-        self.header_len = self.payload  # everything before the model data
+        self.header_len = self.payload  # the frame before the payload
         check(self.payload + self.payload_len + 8 == len(blob), "unexpected FMU-state layout")
+        p = self.payload
+        self.TIME, self.TERMINATED, self.LAST_TIME, self.STATE, self.EXPERIMENT = p, p + 8, p + 9, p + 17, p + 18
+        self.face = self.parse_face(blob[p:p + self.payload_len])
+
+    @staticmethod
+    def parse_face(payload: bytes) -> dict:
+        """The face's fields and `rest`, the model's data after them."""
+        f = {}
+        f["time"], f["terminated"], f["last_time"], f["state"], f["experiment"] = struct.unpack_from("<dBdBB", payload, 0)
+        at = 19
+        if f["experiment"] == 1:
+            for key in ("tolerance", None, "stop"):
+                if key is None:
+                    (f["start"],) = struct.unpack_from("<d", payload, at)
+                    at += 8
+                    continue
+                flag = payload[at]
+                at += 1
+                f[key + "_flag"] = flag
+                if flag == 1:
+                    (f[key],) = struct.unpack_from("<d", payload, at)
+                    at += 8
+        f["rest"] = payload[at:]
+        return f
+
+    @staticmethod
+    def encode_face(f: dict) -> bytes:
+        """The inverse of parse_face (flags written as given, so that an
+        invalid flag can be written)."""
+        out = struct.pack("<dBdBB", f["time"], f["terminated"], f["last_time"], f["state"], f["experiment"])
+        if f["experiment"] == 1:
+            for key in ("tolerance", None, "stop"):
+                if key is None:
+                    out += struct.pack("<d", f["start"])
+                    continue
+                flag = f.get(key + "_flag", 0)
+                out += bytes([flag])
+                if flag == 1:
+                    out += struct.pack("<d", f[key])
+        return out + f["rest"]
+
+    def with_payload(self, payload: bytes) -> bytes:
+        """The state with another payload, resealed."""
+        b = self.blob
+        return reseal(b[:self.payload_len_at] + struct.pack("<Q", len(payload)) + payload + b"\0" * 8)
 
 
 # --------------------------------------------------------------------------
@@ -1484,7 +1532,7 @@ class Cases:
         behind a recomputed checksum (rejected by the field checks and the
         model's loader), another layout version or GUID; handles that are
         not live states of the instance."""
-        hdr = StateLayout.GUID + len(self.m.guid) + 8  # the header ends with the data length
+        hdr = StateLayout.GUID + len(self.m.guid) + 8  # the frame ends with the payload length
         for label in ("0", "1", "7", "8", "12", "header-1", "header", "total-1", "total+1", "2total"):
             self.add(f"fmu-state/size={label}", lambda h, label=label: self._blob_case(h, "size", label))
         for seed in range(4):
@@ -1499,11 +1547,12 @@ class Cases:
         for k in range(8):
             self.add(f"fmu-state/sealed-body-truncated@{k}/8", lambda h, k=k: self._blob_case(h, "sealed-cut", k))
         self.add("fmu-state/checksum-flip", lambda h: self._blob_case(h, "checksum", 0))
-        for label in ("version=0", "version=2", "version=max", "guid-char", "guid-len+1", "guid-len-1",
-                      "guid-len=max", "payload-len+1", "payload-len-1", "payload-len=max", "state=StepCanceled",
-                      "state=Fatal", "state=9", "terminated=2", "flags=8", "flags=2", "time=nan", "time=inf",
-                      "last-time=nan", "tolerance=nan", "tolerance=-1", "start=nan", "stop<start",
-                      "model-tag", "model-empty", "magic", "trailing-byte"):
+        for label in ("version=0", "version=1", "version=3", "version=max", "guid-char", "guid-len+1",
+                      "guid-len-1", "guid-len=max", "payload-len+1", "payload-len-1", "payload-len=max",
+                      "state=StepCanceled", "state=Fatal", "state=9", "terminated=2", "experiment=2",
+                      "tolerance-flag=2", "time=nan", "time=inf", "last-time=nan", "tolerance=nan",
+                      "tolerance=-1", "start=nan", "stop<start", "model-initialized=2", "model-empty", "magic",
+                      "trailing-byte"):
             self.add(f"fmu-state/sealed:{label}", lambda h, label=label: self._blob_case(h, "sealed", label))
         for label in ("set-foreign", "free-foreign", "size-foreign", "get-into-foreign", "set-freed",
                       "free-twice", "serialize-freed", "deserialize-into-freed", "set-bogus",
@@ -1578,7 +1627,7 @@ class Cases:
             st = inst("fmi2SetFMUstate", state)
             inst.expect(st, (OK, ERROR), fn=f"fmi2SetFMUstate ({where})")
             if st == OK:
-                inst.t = struct.unpack_from("<d", bad, StateLayout.TIME)[0]
+                inst.t = struct.unpack_from("<d", bad, lay.TIME)[0]
                 st = inst.step(1.0)
                 inst.expect(st, (OK, DISCARD, ERROR), fn=f"fmi2DoStep ({where})")
                 if st == OK:
@@ -1762,14 +1811,21 @@ def _sealed_variant(blob, lay, label):
     def put(fmt, at, *v):
         struct.pack_into(fmt, b, at, *v)
 
+    def face(**changes):  # the payload with face fields changed, resealed
+        f = dict(lay.face)
+        if f["experiment"] != 1 and any(k in changes for k in ("tolerance", "start", "stop", "tolerance_flag")):
+            f.update(experiment=1, tolerance_flag=0, start=0.0, stop_flag=0)
+        f.update(changes)
+        return lay.with_payload(StateLayout.encode_face(f))
+
     if label.startswith("version="):
-        put("<I", lay.VERSION, {"version=0": 0, "version=2": 2, "version=max": 2**32 - 1}[label])
+        put("<I", lay.VERSION, {"version=0": 0, "version=1": 1, "version=3": 3, "version=max": 2**32 - 1}[label])
     elif label == "guid-char":
         g = lay.GUID + lay.guid_len // 2
         b[g] = ord("0") if b[g] != ord("0") else ord("1")
     elif label.startswith("guid-len"):
-        put("<I", lay.GUID_LEN, {"guid-len+1": lay.guid_len + 1, "guid-len-1": lay.guid_len - 1,
-                                  "guid-len=max": 2**32 - 1}[label])
+        put("<Q", lay.GUID_LEN, {"guid-len+1": lay.guid_len + 1, "guid-len-1": lay.guid_len - 1,
+                                  "guid-len=max": 2**64 - 1}[label])
     elif label.startswith("payload-len"):
         put("<Q", lay.payload_len_at, {"payload-len+1": lay.payload_len + 1, "payload-len-1": lay.payload_len - 1,
                                        "payload-len=max": 2**64 - 1}[label])
@@ -1777,28 +1833,28 @@ def _sealed_variant(blob, lay, label):
         b[lay.STATE] = {"state=StepCanceled": 4, "state=Fatal": 7, "state=9": 9}[label]
     elif label == "terminated=2":
         b[lay.TERMINATED] = 2
-    elif label.startswith("flags="):
-        b[lay.FLAGS] = int(label[6:])
+    elif label == "experiment=2":
+        b[lay.EXPERIMENT] = 2
+    elif label == "tolerance-flag=2":
+        return face(tolerance_flag=2)
     elif label in ("time=nan", "time=inf"):
         put("<d", lay.TIME, math.nan if label == "time=nan" else math.inf)
     elif label == "last-time=nan":
         put("<d", lay.LAST_TIME, math.nan)
     elif label.startswith("tolerance="):
-        b[lay.FLAGS] |= 3
-        put("<d", lay.TOL, math.nan if label == "tolerance=nan" else -1.0)
+        return face(tolerance_flag=1, tolerance=math.nan if label == "tolerance=nan" else -1.0)
     elif label == "start=nan":
-        b[lay.FLAGS] |= 1
-        put("<d", lay.START, math.nan)
+        return face(start=math.nan)
     elif label == "stop<start":
-        b[lay.FLAGS] |= 5
-        put("<d", lay.START, 10.0)
-        put("<d", lay.STOP, 1.0)
-    elif label == "model-tag":  # the model's own layout tag, a later version
-        tag = max(bytes(b).find(t, lay.payload) for t in (b"TSIM", b"RCTL"))  # Tether's, the controller's
-        check(tag >= 0, "no model layout tag in the model data")
-        b[tag + 7] = ord("9") if b[tag + 7] != ord("9") else ord("8")
+        return face(start=10.0, stop_flag=1, stop=1.0)
+    elif label == "model-initialized=2":  # the component's first byte: a Boolean
+        f = dict(lay.face)
+        f["rest"] = bytes([2]) + f["rest"][1:]
+        return lay.with_payload(StateLayout.encode_face(f))
     elif label == "model-empty":
-        return reseal(bytes(b[:lay.payload_len_at]) + struct.pack("<Q", 0) + b"\0" * 8)
+        f = dict(lay.face)
+        f["rest"] = b""
+        return lay.with_payload(StateLayout.encode_face(f))
     elif label == "magic":
         b[0:8] = b"FMI2STAX"
     elif label == "trailing-byte":

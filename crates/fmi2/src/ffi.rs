@@ -192,6 +192,29 @@ pub unsafe fn instantiate<M: CoSimulation>(
     }
 }
 
+/// `fmi2Instantiate`'s checks of the FMU type and the GUID.
+fn check_type_and_guid(
+    fmu_type: c_int,
+    received: Option<&str>,
+    expected: &str,
+) -> Result<(), String> {
+    if fmu_type != FMI2_CO_SIMULATION {
+        let kind = if fmu_type == FMI2_MODEL_EXCHANGE {
+            " (fmi2ModelExchange)"
+        } else {
+            ""
+        };
+        return Err(format!(
+            "fmuType {fmu_type}{kind} is not supported; this FMU implements co-simulation only (fmi2CoSimulation = 1)"
+        ));
+    }
+    match received {
+        None => Err("fmuGUID is NULL".into()),
+        Some(g) if g != expected => Err(format!("wrong GUID: expected {expected}, received {g}")),
+        Some(_) => Ok(()),
+    }
+}
+
 unsafe fn instantiate_inner<M: CoSimulation>(
     instance_name: fmi2String,
     fmu_type: c_int,
@@ -215,31 +238,12 @@ unsafe fn instantiate_inner<M: CoSimulation>(
         logger.error("fmi2Instantiate: instanceName is NULL");
         return std::ptr::null_mut();
     };
-    if fmu_type != FMI2_CO_SIMULATION {
-        let kind = if fmu_type == FMI2_MODEL_EXCHANGE {
-            " (fmi2ModelExchange)"
-        } else {
-            ""
-        };
-        logger.error(&format!(
-            "fmi2Instantiate: fmuType {fmu_type}{kind} is not supported; this FMU implements co-simulation only (fmi2CoSimulation = 1)"
-        ));
-        return std::ptr::null_mut();
-    }
     let expected = guid(&info);
     // SAFETY: NULL or NUL-terminated by the caller's contract.
-    match unsafe { host_str(fmu_guid) } {
-        None => {
-            logger.error("fmi2Instantiate: fmuGUID is NULL");
-            return std::ptr::null_mut();
-        }
-        Some(g) if g != expected => {
-            logger.error(&format!(
-                "fmi2Instantiate: wrong GUID: expected {expected}, received {g}"
-            ));
-            return std::ptr::null_mut();
-        }
-        Some(_) => {}
+    let received = unsafe { host_str(fmu_guid) };
+    if let Err(e) = check_type_and_guid(fmu_type, received.as_deref(), &expected) {
+        logger.error(&format!("fmi2Instantiate: {e}"));
+        return std::ptr::null_mut();
     }
     // SAFETY: NULL or NUL-terminated by the caller's contract.
     let resource_dir = match unsafe { host_str(fmu_resource_location) } {

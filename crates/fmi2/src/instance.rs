@@ -584,9 +584,8 @@ mod tests {
         }
     }
 
-    #[test]
-    fn state_blob_round_trip_and_rejections() {
-        let layer = LayerState {
+    fn layer() -> LayerState {
+        LayerState {
             time: 1.5,
             terminated: false,
             last_successful_time: 1.5,
@@ -596,7 +595,12 @@ mod tests {
                 start_time: 0.0,
                 stop_time: None,
             }),
-        };
+        }
+    }
+
+    #[test]
+    fn state_blob_round_trip_and_rejections() {
+        let layer = layer();
         let blob = encode_state(&layer, "{g}", |w| w.bytes(b"payload"));
         let (l, mut p) = decode_state(&blob, "{g}").unwrap();
         assert_eq!(l, layer);
@@ -621,7 +625,12 @@ mod tests {
         let mut m = blob;
         m[0] = b'X';
         assert!(decode_state(&m, "{g}").unwrap_err().contains("magic"));
-        // Well framed, but holding what no instance saves.
+    }
+
+    /// Well framed, but holding what no instance saves.
+    #[test]
+    fn state_blob_with_impossible_fields_is_rejected() {
+        let layer = layer();
         let bad = |l: LayerState| {
             let blob = encode_state(&l, "{g}", |w| w.bytes(b"p"));
             decode_state(&blob, "{g}").err().unwrap_or_default()

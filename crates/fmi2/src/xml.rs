@@ -143,6 +143,16 @@ fn write_document(w: &mut Writer<Vec<u8>>, info: &ModelInfo, guid: &str) -> io::
         .attr("providesDirectionalDerivative", "false")
         .empty(w)?;
 
+    write_units(w, info)?;
+    write_types(w, info)?;
+    write_log_categories_and_experiment(w, info)?;
+    write_variables(w, info)?;
+    write_structure(w, info)?;
+    close(w, "fmiModelDescription")
+}
+
+/// `<UnitDefinitions>`.
+fn write_units(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
     if !info.unit_definitions.is_empty() {
         Elem::new("UnitDefinitions").open(w)?;
         for u in &info.unit_definitions {
@@ -178,6 +188,11 @@ fn write_document(w: &mut Writer<Vec<u8>>, info: &ModelInfo, guid: &str) -> io::
         close(w, "UnitDefinitions")?;
     }
 
+    Ok(())
+}
+
+/// `<TypeDefinitions>`.
+fn write_types(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
     if !info.type_definitions.is_empty() {
         Elem::new("TypeDefinitions").open(w)?;
         for t in &info.type_definitions {
@@ -199,6 +214,14 @@ fn write_document(w: &mut Writer<Vec<u8>>, info: &ModelInfo, guid: &str) -> io::
         close(w, "TypeDefinitions")?;
     }
 
+    Ok(())
+}
+
+/// `<LogCategories>` and `<DefaultExperiment>`.
+fn write_log_categories_and_experiment(
+    w: &mut Writer<Vec<u8>>,
+    info: &ModelInfo,
+) -> io::Result<()> {
     Elem::new("LogCategories").open(w)?;
     for c in info.all_log_categories() {
         Elem::new("Category")
@@ -220,6 +243,45 @@ fn write_document(w: &mut Writer<Vec<u8>>, info: &ModelInfo, guid: &str) -> io::
             .empty(w)?;
     }
 
+    Ok(())
+}
+
+/// The type element of a `<ScalarVariable>`.
+fn type_element(kind: &VariableType) -> Elem {
+    match kind {
+        VariableType::Real {
+            unit,
+            display_unit,
+            min,
+            max,
+            start,
+        } => Elem::new("Real")
+            .opt("unit", unit.as_deref())
+            .opt("displayUnit", display_unit.as_deref())
+            .opt_f64("min", *min)
+            .opt_f64("max", *max)
+            .opt_f64("start", *start),
+        VariableType::Integer { min, max, start } => Elem::new("Integer")
+            .opt_i32("min", *min)
+            .opt_i32("max", *max)
+            .opt_i32("start", *start),
+        VariableType::Boolean { start } => Elem::new("Boolean").opt("start", start.map(bool_str)),
+        VariableType::Enumeration {
+            declared_type,
+            min,
+            max,
+            start,
+        } => Elem::new("Enumeration")
+            .attr("declaredType", declared_type)
+            .opt_i32("min", *min)
+            .opt_i32("max", *max)
+            .opt_i32("start", *start),
+        VariableType::String { start } => Elem::new("String").opt("start", start.as_deref()),
+    }
+}
+
+/// `<ModelVariables>`, each with its 1-based index in a comment.
+fn write_variables(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
     Elem::new("ModelVariables").open(w)?;
     for (i, v) in info.variables.iter().enumerate() {
         w.write_event(Event::Comment(BytesText::new(&format!(
@@ -234,43 +296,17 @@ fn write_document(w: &mut Writer<Vec<u8>>, info: &ModelInfo, guid: &str) -> io::
             .attr("variability", v.variability.as_str())
             .opt("initial", v.initial.map(Initial::as_str))
             .open(w)?;
-        let e = match &v.kind {
-            VariableType::Real {
-                unit,
-                display_unit,
-                min,
-                max,
-                start,
-            } => Elem::new("Real")
-                .opt("unit", unit.as_deref())
-                .opt("displayUnit", display_unit.as_deref())
-                .opt_f64("min", *min)
-                .opt_f64("max", *max)
-                .opt_f64("start", *start),
-            VariableType::Integer { min, max, start } => Elem::new("Integer")
-                .opt_i32("min", *min)
-                .opt_i32("max", *max)
-                .opt_i32("start", *start),
-            VariableType::Boolean { start } => {
-                Elem::new("Boolean").opt("start", start.map(bool_str))
-            }
-            VariableType::Enumeration {
-                declared_type,
-                min,
-                max,
-                start,
-            } => Elem::new("Enumeration")
-                .attr("declaredType", declared_type)
-                .opt_i32("min", *min)
-                .opt_i32("max", *max)
-                .opt_i32("start", *start),
-            VariableType::String { start } => Elem::new("String").opt("start", start.as_deref()),
-        };
-        e.empty(w)?;
+        type_element(&v.kind).empty(w)?;
         close(w, "ScalarVariable")?;
     }
     close(w, "ModelVariables")?;
 
+    Ok(())
+}
+
+/// `<ModelStructure>`: the outputs (no dependencies declared) and the
+/// initial unknowns.
+fn write_structure(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
     Elem::new("ModelStructure").open(w)?;
     let outputs: Vec<usize> = info
         .variables
@@ -300,7 +336,6 @@ fn write_document(w: &mut Writer<Vec<u8>>, info: &ModelInfo, guid: &str) -> io::
         close(w, "InitialUnknowns")?;
     }
     close(w, "ModelStructure")?;
-    close(w, "fmiModelDescription")?;
     Ok(())
 }
 

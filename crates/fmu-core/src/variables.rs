@@ -769,6 +769,19 @@ impl ModelInfo {
     /// type, item and log-category names.
     pub fn validate(&self) -> Result<(), Vec<String>> {
         let mut errs = Vec::new();
+        self.validate_identity(&mut errs);
+        self.validate_units(&mut errs);
+        self.validate_types(&mut errs);
+        self.validate_categories_and_experiment(&mut errs);
+        self.validate_variables(&mut errs);
+        if errs.is_empty() {
+            Ok(())
+        } else {
+            Err(errs)
+        }
+    }
+
+    fn validate_identity(&self, errs: &mut Vec<String>) {
         if self.model_name.is_empty() {
             errs.push("modelName is empty".to_owned());
         }
@@ -786,7 +799,9 @@ impl ModelInfo {
                 self.model_identifier
             ));
         }
+    }
 
+    fn validate_units(&self, errs: &mut Vec<String>) {
         let mut unit_names = HashSet::new();
         for u in &self.unit_definitions {
             if !unit_names.insert(u.name.as_str()) {
@@ -802,6 +817,9 @@ impl ModelInfo {
                 }
             }
         }
+    }
+
+    fn validate_types(&self, errs: &mut Vec<String>) {
         let mut type_names = HashSet::new();
         for t in &self.type_definitions {
             if !type_names.insert(t.name.as_str()) {
@@ -821,6 +839,9 @@ impl ModelInfo {
                 }
             }
         }
+    }
+
+    fn validate_categories_and_experiment(&self, errs: &mut Vec<String>) {
         let mut cat_names = HashSet::new();
         for c in self.all_log_categories() {
             if c.name.is_empty() || !cat_names.insert(c.name.clone()) {
@@ -839,7 +860,9 @@ impl ModelInfo {
                 }
             }
         }
+    }
 
+    fn validate_variables(&self, errs: &mut Vec<String>) {
         let mut names = HashSet::new();
         let mut vrs = HashSet::new();
         for v in &self.variables {
@@ -853,12 +876,7 @@ impl ModelInfo {
             if !vrs.insert(v.value_reference) {
                 errs.push(format!("{who}: value reference is not unique"));
             }
-            self.validate_variable(v, &who, &mut errs);
-        }
-        if errs.is_empty() {
-            Ok(())
-        } else {
-            Err(errs)
+            self.validate_variable(v, &who, errs);
         }
     }
 
@@ -896,6 +914,12 @@ impl ModelInfo {
                 v.effective_initial().map(Initial::as_str).unwrap_or("none")
             ));
         }
+        self.validate_type(v, who, errs);
+    }
+
+    /// The checks of a variable's type element: declared units and types,
+    /// item values, min <= start <= max.
+    fn validate_type(&self, v: &ScalarVariable, who: &str, errs: &mut Vec<String>) {
         match &v.kind {
             VariableType::Real {
                 unit,

@@ -73,75 +73,37 @@ pub fn default_experiment_svg() -> String {
     }
 }
 
+/// The layout of the figure (px).
+const WIDTH: f64 = 760.0;
+const PANEL_H: f64 = 170.0;
+const LEFT: f64 = 70.0;
+const RIGHT: f64 = 20.0;
+const TOP: f64 = 40.0;
+
 fn draw(t: &[f64], panels: &[Panel]) -> String {
-    let (width, panel_h, left, right, top) = (760.0, 170.0, 70.0, 20.0, 40.0);
-    let plot_w = width - left - right;
-    let height = top + panel_h * panels.len() as f64 + 40.0;
+    let plot_w = WIDTH - LEFT - RIGHT;
+    let height = TOP + PANEL_H * panels.len() as f64 + 40.0;
     let t_max = t.last().copied().unwrap_or(1.0).max(1e-9);
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" font-family=\"sans-serif\" font-size=\"11\">"
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{WIDTH}\" height=\"{height}\" font-family=\"sans-serif\" font-size=\"11\">"
     );
     let _ = writeln!(
         s,
         "<rect width=\"100%\" height=\"100%\" fill=\"white\"/><text x=\"{}\" y=\"22\" font-size=\"14\" text-anchor=\"middle\">Default experiment: 20 km TSS-like tether, 300 km orbit, J2, one orbit (native run of this build)</text>",
-        width / 2.0
+        WIDTH / 2.0
     );
     for (p, panel) in panels.iter().enumerate() {
-        let y0 = top + p as f64 * panel_h;
-        let (h, pad) = (panel_h - 30.0, 5.0);
-        let all = panel.curves.iter().flat_map(|c| c.2.iter().copied());
-        let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-        let (lo, hi) = if hi > lo {
-            (lo, hi)
-        } else {
-            (lo - 1.0, hi + 1.0)
-        };
-        let y_of = |v: f64| y0 + pad + (hi - v) / (hi - lo) * (h - 2.0 * pad);
-        let x_of = |tv: f64| left + tv / t_max * plot_w;
-        let _ = writeln!(
-            s,
-            "<rect x=\"{left}\" y=\"{y0}\" width=\"{plot_w}\" height=\"{h}\" fill=\"none\" stroke=\"#888\"/><text x=\"{}\" y=\"{}\" transform=\"rotate(-90 {} {})\" text-anchor=\"middle\">{}</text>",
-            left - 50.0,
-            y0 + h / 2.0,
-            left - 50.0,
-            y0 + h / 2.0,
-            panel.title
-        );
-        for v in [lo, (lo + hi) / 2.0, hi] {
-            let _ = writeln!(
-                s,
-                "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>",
-                left - 4.0,
-                y_of(v) + 4.0,
-                tick(v, hi - lo)
-            );
-        }
-        for (c, (label, colour, values)) in panel.curves.iter().enumerate() {
-            let points: Vec<String> = t
-                .iter()
-                .zip(values)
-                .map(|(&tv, &v)| format!("{:.1},{:.1}", x_of(tv), y_of(v)))
-                .collect();
-            let _ = writeln!(
-                s,
-                "<polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\" points=\"{}\"/><text x=\"{}\" y=\"{}\" fill=\"{colour}\">{label}</text>",
-                points.join(" "),
-                left + 8.0 + 130.0 * c as f64,
-                y0 + 14.0
-            );
-        }
+        draw_panel(&mut s, TOP + p as f64 * PANEL_H, panel, t, t_max);
     }
-    let axis_y = top + panel_h * panels.len() as f64 - 30.0;
+    let axis_y = TOP + PANEL_H * panels.len() as f64 - 30.0;
     for k in 0..=9 {
         let tv = t_max * k as f64 / 9.0;
         let _ = writeln!(
             s,
             "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{:.0}</text>",
-            left + tv / t_max * plot_w,
+            LEFT + tv / t_max * plot_w,
             axis_y + 14.0,
             tv
         );
@@ -149,10 +111,60 @@ fn draw(t: &[f64], panels: &[Panel]) -> String {
     let _ = writeln!(
         s,
         "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">time [min]</text></svg>",
-        left + plot_w / 2.0,
+        LEFT + plot_w / 2.0,
         axis_y + 30.0
     );
     s
+}
+
+/// One panel at height `y0` (px): frame, title, ticks and curves over the
+/// times `t` (min), the last of which is `t_max`.
+fn draw_panel(s: &mut String, y0: f64, panel: &Panel, t: &[f64], t_max: f64) {
+    let plot_w = WIDTH - LEFT - RIGHT;
+    let (h, pad) = (PANEL_H - 30.0, 5.0);
+    let all = panel.curves.iter().flat_map(|c| c.2.iter().copied());
+    let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    let (lo, hi) = if hi > lo {
+        (lo, hi)
+    } else {
+        (lo - 1.0, hi + 1.0)
+    };
+    let y_of = |v: f64| y0 + pad + (hi - v) / (hi - lo) * (h - 2.0 * pad);
+    let x_of = |tv: f64| LEFT + tv / t_max * plot_w;
+    let _ = writeln!(
+        s,
+        "<rect x=\"{LEFT}\" y=\"{y0}\" width=\"{plot_w}\" height=\"{h}\" fill=\"none\" stroke=\"#888\"/><text x=\"{}\" y=\"{}\" transform=\"rotate(-90 {} {})\" text-anchor=\"middle\">{}</text>",
+        LEFT - 50.0,
+        y0 + h / 2.0,
+        LEFT - 50.0,
+        y0 + h / 2.0,
+        panel.title
+    );
+    for v in [lo, (lo + hi) / 2.0, hi] {
+        let _ = writeln!(
+            s,
+            "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>",
+            LEFT - 4.0,
+            y_of(v) + 4.0,
+            tick(v, hi - lo)
+        );
+    }
+    for (c, (label, colour, values)) in panel.curves.iter().enumerate() {
+        let points: Vec<String> = t
+            .iter()
+            .zip(values)
+            .map(|(&tv, &v)| format!("{:.1},{:.1}", x_of(tv), y_of(v)))
+            .collect();
+        let _ = writeln!(
+            s,
+            "<polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\" points=\"{}\"/><text x=\"{}\" y=\"{}\" fill=\"{colour}\">{label}</text>",
+            points.join(" "),
+            LEFT + 8.0 + 130.0 * c as f64,
+            y0 + 14.0
+        );
+    }
 }
 
 /// A tick label with as many decimals as the panel's range needs.

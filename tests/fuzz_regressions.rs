@@ -296,3 +296,29 @@ fn saved_state_with_huge_block_counts_is_refused() {
     // The instance is still usable.
     assert_eq!(h.do_step(10.0, 10.0), Status::Ok);
 }
+
+/// FMU-state layout 2 (one encoding throughout, issue 11): a state saved
+/// by the build before it (layout 1, 4 segments after a 1 s step; the
+/// fixture was serialized by that build's Tether.fmu) is refused with
+/// fmi2Error and a message that names both layout versions, and the
+/// instance stays usable.
+#[test]
+fn a_state_of_the_previous_layout_is_refused_with_a_clear_message() {
+    let old = include_bytes!("fixtures/tether_state_layout1.bin");
+    let h = Host::new();
+    assert_eq!(h.enter(), Status::Ok);
+    assert_eq!(h.exit(), Status::Ok);
+    let mut st: fmi2FMUstate = std::ptr::null_mut();
+    // SAFETY: `old` is readable for its length; `st` is writable.
+    let s = unsafe {
+        ffi::de_serialize_fmu_state::<M>(h.c, old.as_ptr() as *const fmi2Byte, old.len(), &mut st)
+    };
+    assert_eq!(s, Status::Error);
+    assert!(st.is_null());
+    let e = h.last_error();
+    assert!(
+        e.contains("layout version 1") && e.contains("reads layout version 2"),
+        "{e}"
+    );
+    assert_eq!(h.do_step(0.0, 1.0), Status::Ok);
+}

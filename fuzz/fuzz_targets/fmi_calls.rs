@@ -637,15 +637,11 @@ impl Host<'_> {
                 i.time = t;
             } else {
                 // Take a state of the current point and read its time
-                // field (offset 12 of the framing).
+                // field (the first field of the payload).
                 let mut st: fmi2FMUstate = std::ptr::null_mut();
                 if unsafe { fmi2GetFMUstate(i.c, &mut st) } == Status::Ok {
-                    if let Some(b) = unsafe { serialize(i.c, st) } {
-                        if b.len() >= 20 {
-                            let mut a = [0u8; 8];
-                            a.copy_from_slice(&b[12..20]);
-                            i.time = f64::from_le_bytes(a);
-                        }
+                    if let Some(t) = unsafe { serialize(i.c, st) }.as_deref().and_then(state_time) {
+                        i.time = t;
                     }
                     unsafe { fmi2FreeFMUstate(i.c, &mut st) };
                 }

@@ -58,9 +58,8 @@ fuzz_target!(|data: &[u8]| {
             let s = fmi2SetFMUstate(c, st);
             check_message(&sink, mark, "fmi2SetFMUstate", s, true);
             if s == Status::Ok {
-                let mut t = [0u8; 8];
-                t.copy_from_slice(&blob[12..20]);
-                let t = f64::from_le_bytes(t);
+                // The restored time (an accepted state always holds it).
+                let t = state_time(&blob).expect("an accepted state holds its time");
                 let h = [1e-3, 1e-2, 0.1, 1.0][usize::from((mode >> 2) & 3)];
                 let mark = sink.len();
                 let s = fmi2DoStep(c, t, h, FMI2_FALSE);

@@ -401,13 +401,25 @@ pub unsafe fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Option<Vec<u8>> {
     }
 }
 
-/// FNV-1a checksum as the FMU-state framing uses it (fmi2::instance).
+/// FNV-1a checksum as the FMU-state framing uses it (fmu_core::snapshot).
 pub fn fix_checksum(blob: &mut [u8]) {
     if blob.len() >= 8 {
         let n = blob.len() - 8;
         let sum = fmi2::snapshot::fnv1a64(&blob[..n]);
         blob[n..].copy_from_slice(&sum.to_le_bytes());
     }
+}
+
+/// The time field of a serialized FMU state (the first field of the
+/// payload, after magic, layout version, GUID and payload length; see
+/// fmu_core::snapshot::seal and fmi2::instance::encode_state), or `None`
+/// when the bytes are too short to hold it.
+pub fn state_time(blob: &[u8]) -> Option<f64> {
+    let mut r = fmu_core::snapshot::Reader::new(blob);
+    r.take(12).ok()?;
+    r.bytes().ok()?;
+    let payload = r.bytes().ok()?;
+    fmu_core::snapshot::Reader::new(payload).f64().ok()
 }
 
 /// A Real value as a fuzzer picks it: raw bits, special values, or a

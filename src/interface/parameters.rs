@@ -31,18 +31,42 @@ macro_rules! boolean {
     };
 }
 
-/// A Real parameter.
-fn real(
+/// A Real parameter of a data table.
+struct RealRow {
     vr: u32,
-    name: &str,
+    name: &'static str,
     unit: &'static str,
     range: Range,
-    (get, set): (Get, Set),
-    description: &str,
-) -> R {
-    R::parameter(vr, name, Type::Real(unit), get, set)
-        .range(range)
-        .describe(description)
+    access: (Get, Set),
+    description: &'static str,
+}
+
+impl RealRow {
+    fn row(&self) -> R {
+        let (get, set) = self.access;
+        R::parameter(self.vr, self.name, Type::Real(self.unit), get, set)
+            .range(self.range)
+            .describe(self.description)
+    }
+}
+
+/// A Real parameter (a row of a data table).
+const fn real(
+    vr: u32,
+    name: &'static str,
+    unit: &'static str,
+    range: Range,
+    access: (Get, Set),
+    description: &'static str,
+) -> RealRow {
+    RealRow {
+        vr,
+        name,
+        unit,
+        range,
+        access,
+        description,
+    }
 }
 
 /// A Boolean parameter.
@@ -58,70 +82,79 @@ fn mode(vr: u32, name: &str, ty: Type, n: f64, (get, set): (Get, Set), descripti
         .describe(description)
 }
 
+/// The Real parameters of the system, as data: value reference, name,
+/// unit, supported range, accessors, meaning.
+#[rustfmt::skip]
+const REALS: &[RealRow] = &[
+    real(1, "planet.mu", "m3/s2", Range::positive(1e22), real!(planet_mu), "Gravitational parameter"),
+    real(2, "planet.radius", "m", Range::positive(1e9), real!(planet_radius), "Equatorial radius"),
+    real(3, "planet.J2", "1", Range::symmetric(0.1), real!(planet_j2), "Oblateness coefficient J2; 0 switches it off"),
+    real(4, "planet.rotationRate", "rad/s", Range::symmetric(1e-2), real!(planet_rotation_rate), "Planet rotation rate, for the co-rotating atmosphere and magnetic field"),
+    real(6, "gravity.g", "m/s2", Range::non_negative(1e3), real!(gravity_g), "Uniform gravity (uniform model only)"),
+    real(7, "orbit.altitude", "m", Range::positive(1e9), real!(orbit_altitude), "Perigee altitude above a sphere of planet.radius of the CM's orbit (A's orbit when endA.fixed)"),
+    real(8, "orbit.eccentricity", "1", Range::right_open(0.0, 1.0), real!(orbit_eccentricity), "Orbit eccentricity"),
+    real(9, "orbit.inclination", "rad", Range::closed(0.0, PI), real!(orbit_inclination), "Orbit inclination"),
+    real(10, "orbit.raan", "rad", Range::symmetric(10.0), real!(orbit_raan), "Right ascension of the ascending node"),
+    real(11, "orbit.argPerigee", "rad", Range::symmetric(10.0), real!(orbit_arg_perigee), "Argument of perigee"),
+    real(12, "orbit.trueAnomaly", "rad", Range::symmetric(10.0), real!(orbit_true_anomaly), "True anomaly of the CM (of A when fixed) at t = 0"),
+    real(16, "tether.length", "m", Range::positive(1e8), real!(tether_length), "Initial unstretched deployed length"),
+    real(17, "tether.EA", "N", Range::positive(1e13), real!(tether_ea), "Axial stiffness"),
+    real(18, "tether.linearDensity", "kg/m", Range::positive(1e4), real!(tether_linear_density), "Mass per unstretched length"),
+    real(19, "tether.damping", "N.s", Range::non_negative(1e13), real!(tether_damping), "Kelvin-Voigt coefficient: damping tension = damping * d(strain)/dt. Default: damping/EA = 2e-3 s, the material time constant of seed 002's Kevlar (Ka l / (Ke l)), a loss factor of about 0.013 at 1 Hz as measured for aramid fibre"),
+    real(21, "init.pitch", "rad", Range::symmetric(FRAC_PI_2), real!(init_pitch), "Initial in-plane libration angle of the straight tether"),
+    real(22, "init.roll", "rad", Range::symmetric(FRAC_PI_2), real!(init_roll), "Initial out-of-plane libration angle of the straight tether"),
+    real(23, "init.pitchRate", "rad/s", Range::symmetric(1.0), real!(init_pitch_rate), "Initial pitch rate relative to the orbital frame"),
+    real(24, "init.rollRate", "rad/s", Range::symmetric(1.0), real!(init_roll_rate), "Initial roll rate relative to the orbital frame"),
+    real(29, "reel.minLength", "m", Range::positive(1e8), real!(reel_min_length), "Retrieval stops at this deployed length (a warning is logged once)"),
+    real(30, "reel.segmentLength", "m", Range::non_negative(1e8), real!(reel_segment_length), "Unstretched length of segments inserted or removed at the reel; 0: (deployed length) / tether.segments"),
+    real(31, "tether.kappa", "N", Range::non_negative(1e6), real!(tether_kappa), "Low-tension coefficient of seed 001 eq. 1, strain = -(kappa/T)^2 + T/EA (wrinkles straightening at small tension); 0: bilinear law"),
+    real(33, "tether.dragCoefficient", "1", Range::non_negative(10.0), real!(tether_drag_coefficient), "Drag coefficient of the tether, on the velocity component normal to it (free-molecular cylinder: 2.2)"),
+    real(34, "tether.diameter", "m", Range::non_negative(1.0), real!(tether_diameter), "Tether diameter for drag (TSS-1: 2.5 mm)"),
+    real(39, "magnetic.B0", "T", Range::non_negative(1.0), real!(magnetic_b0), "Dipole field strength at the magnetic equator on the planet's surface"),
+    real(40, "magnetic.tilt", "rad", Range::closed(0.0, PI), real!(magnetic_tilt), "Dipole tilt from the spin axis"),
+    real(41, "magnetic.tiltLongitude", "rad", Range::symmetric(10.0), real!(magnetic_tilt_longitude), "Inertial longitude of the dipole's northern end at t = 0; it turns with the planet"),
+    real(42, "tether.breakingTension", "N", Range::non_negative(1e12), real!(tether_breaking_tension), "Tension at which a segment severs (as TSS-1R's did); 0: unbreakable. Both pieces fly on with their bodies"),
+    real(44, "reel.inertia", "kg", Range::positive(1e9), real!(reel_inertia), "Equivalent inertia of the reel referred to the tether exit, I_reel / r_reel^2 (tension mode): inertia * d(reel.speed)/dt = tension.A - reel.tensionCommand"),
+];
+
 /// The planet, gravity, orbit, tether, initial state, solver, reel,
 /// environment and breaking parameters.
 #[rustfmt::skip]
 pub(super) fn system() -> Vec<R> {
-    vec![
-        real(1, "planet.mu", "m3/s2", Range::positive(1e22), real!(planet_mu), "Gravitational parameter"),
-        real(2, "planet.radius", "m", Range::positive(1e9), real!(planet_radius), "Equatorial radius"),
-        real(3, "planet.J2", "1", Range::symmetric(0.1), real!(planet_j2), "Oblateness coefficient J2; 0 switches it off"),
-        real(4, "planet.rotationRate", "rad/s", Range::symmetric(1e-2), real!(planet_rotation_rate), "Planet rotation rate, for the co-rotating atmosphere and magnetic field"),
+    let mut rows: Vec<R> = REALS.iter().map(RealRow::row).collect();
+    rows.extend([
         mode(5, "gravity.model", Type::Enumeration("GravityModel"), 2.0, (
             |s, _| Value::Integer(s.params.gravity_model as i32),
             |s, _, v| s.params.gravity_model = if v.integer() == 2 { GravityModel::Uniform } else { GravityModel::Central },
         ), "Gravity field: central (1) or uniform (2)"),
-        real(6, "gravity.g", "m/s2", Range::non_negative(1e3), real!(gravity_g), "Uniform gravity (uniform model only)"),
-        real(7, "orbit.altitude", "m", Range::positive(1e9), real!(orbit_altitude), "Perigee altitude above a sphere of planet.radius of the CM's orbit (A's orbit when endA.fixed)"),
-        real(8, "orbit.eccentricity", "1", Range::right_open(0.0, 1.0), real!(orbit_eccentricity), "Orbit eccentricity"),
-        real(9, "orbit.inclination", "rad", Range::closed(0.0, PI), real!(orbit_inclination), "Orbit inclination"),
-        real(10, "orbit.raan", "rad", Range::symmetric(10.0), real!(orbit_raan), "Right ascension of the ascending node"),
-        real(11, "orbit.argPerigee", "rad", Range::symmetric(10.0), real!(orbit_arg_perigee), "Argument of perigee"),
-        real(12, "orbit.trueAnomaly", "rad", Range::symmetric(10.0), real!(orbit_true_anomaly), "True anomaly of the CM (of A when fixed) at t = 0"),
         boolean(15, "endA.fixed", boolean!(end_a_fixed), "A follows its unperturbed path: its Kepler orbit (central) or the origin (uniform)"),
-        real(16, "tether.length", "m", Range::positive(1e8), real!(tether_length), "Initial unstretched deployed length"),
-        real(17, "tether.EA", "N", Range::positive(1e13), real!(tether_ea), "Axial stiffness"),
-        real(18, "tether.linearDensity", "kg/m", Range::positive(1e4), real!(tether_linear_density), "Mass per unstretched length"),
-        real(19, "tether.damping", "N.s", Range::non_negative(1e13), real!(tether_damping), "Kelvin-Voigt coefficient: damping tension = damping * d(strain)/dt. Default: damping/EA = 2e-3 s, the material time constant of seed 002's Kevlar (Ka l / (Ke l)), a loss factor of about 0.013 at 1 Hz as measured for aramid fibre"),
         R::parameter(20, "tether.segments", Type::Integer,
             |s, _| Value::Integer(s.params.tether_segments), |s, _, v| s.params.tether_segments = v.integer())
             .range(Range::closed(1.0, f64::from(MAX_SEGMENTS)))
             .describe("Number of segments at t = 0; deployment may insert or remove segments (output segments)"),
-        real(21, "init.pitch", "rad", Range::symmetric(FRAC_PI_2), real!(init_pitch), "Initial in-plane libration angle of the straight tether"),
-        real(22, "init.roll", "rad", Range::symmetric(FRAC_PI_2), real!(init_roll), "Initial out-of-plane libration angle of the straight tether"),
-        real(23, "init.pitchRate", "rad/s", Range::symmetric(1.0), real!(init_pitch_rate), "Initial pitch rate relative to the orbital frame"),
-        real(24, "init.rollRate", "rad/s", Range::symmetric(1.0), real!(init_roll_rate), "Initial roll rate relative to the orbital frame"),
         boolean(25, "init.deployUp", boolean!(init_deploy_up), "B starts above A (true) or below"),
         boolean(26, "init.equilibriumStretch", boolean!(init_equilibrium_stretch), "Segments start at the stretch of the relative equilibrium on the local vertical; false: unstretched"),
         mode(27, "solver.method", Type::Enumeration("SolverMethod"), 2.0, (
             |s, _| Value::Integer(s.params.solver_method as i32),
             |s, _, v| s.params.solver_method = if v.integer() == 2 { SolverMethod::Explicit } else { SolverMethod::Implicit },
         ), "Integrator: implicit (1, SDIRK4) or explicit (2, Dormand-Prince 5(4))"),
-        real(28, "solver.relTol", "1", Range::closed(1e-12, 1e-2), real!(solver_rel_tol), "Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence").tunable(),
-        real(29, "reel.minLength", "m", Range::positive(1e8), real!(reel_min_length), "Retrieval stops at this deployed length (a warning is logged once)"),
-        real(30, "reel.segmentLength", "m", Range::non_negative(1e8), real!(reel_segment_length), "Unstretched length of segments inserted or removed at the reel; 0: (deployed length) / tether.segments"),
-        real(31, "tether.kappa", "N", Range::non_negative(1e6), real!(tether_kappa), "Low-tension coefficient of seed 001 eq. 1, strain = -(kappa/T)^2 + T/EA (wrinkles straightening at small tension); 0: bilinear law"),
+        real(28, "solver.relTol", "1", Range::closed(1e-12, 1e-2), real!(solver_rel_tol), "Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence").row().tunable(),
         mode(32, "atmosphere.model", Type::Integer, 2.0, (
             |s, _| Value::Integer(if s.params.atmosphere_exponential { 2 } else { 1 }),
             |s, _, v| s.params.atmosphere_exponential = v.integer() == 2,
         ), "Atmosphere for aerodynamic drag: none (1) or exponential (2, Vallado table 8-4 after CIRA-72, co-rotating). An Integer rather than an FMI Enumeration so that every importer can set it (OSP libcosim ignores Enumeration variables)"),
-        real(33, "tether.dragCoefficient", "1", Range::non_negative(10.0), real!(tether_drag_coefficient), "Drag coefficient of the tether, on the velocity component normal to it (free-molecular cylinder: 2.2)"),
-        real(34, "tether.diameter", "m", Range::non_negative(1.0), real!(tether_diameter), "Tether diameter for drag (TSS-1: 2.5 mm)"),
-        real(39, "magnetic.B0", "T", Range::non_negative(1.0), real!(magnetic_b0), "Dipole field strength at the magnetic equator on the planet's surface"),
-        real(40, "magnetic.tilt", "rad", Range::closed(0.0, PI), real!(magnetic_tilt), "Dipole tilt from the spin axis"),
-        real(41, "magnetic.tiltLongitude", "rad", Range::symmetric(10.0), real!(magnetic_tilt_longitude), "Inertial longitude of the dipole's northern end at t = 0; it turns with the planet"),
-        real(42, "tether.breakingTension", "N", Range::non_negative(1e12), real!(tether_breaking_tension), "Tension at which a segment severs (as TSS-1R's did); 0: unbreakable. Both pieces fly on with their bodies"),
         mode(43, "reel.mode", Type::Integer, 2.0, (
             |s, _| Value::Integer(if s.params.reel_tension_mode { 2 } else { 1 }),
             |s, _, v| s.params.reel_tension_mode = v.integer() == 2,
         ), "Reel drive: rate (1, the payout follows reel.rate) or tension (2, reel.tensionCommand brakes the payout, whose speed is a state; the initial speed is reel.rate's value at initialization). An Integer rather than an FMI Enumeration so that every importer can set it (OSP libcosim ignores Enumeration variables)"),
-        real(44, "reel.inertia", "kg", Range::positive(1e9), real!(reel_inertia), "Equivalent inertia of the reel referred to the tether exit, I_reel / r_reel^2 (tension mode): inertia * d(reel.speed)/dt = tension.A - reel.tensionCommand"),
         R::parameter(71, "solver.maxSteps", Type::Integer,
             |s, _| Value::Integer(s.params.solver_max_steps), |s, _, v| s.params.solver_max_steps = v.integer())
             .range(Range::closed(0.0, 1e9))
             .tunable()
             .describe("Internal step attempts (accepted or rejected) allowed in one communication step before fmi2DoStep gives up with fmi2Discard; 0: automatic, 2e6 / (number of nodes) but at least 500 (90 909 for 20 segments), which bounds a hopeless step to seconds of CPU at any mesh size"),
-    ]
+
+    ]);
+    rows
 }
 
 /// The value references of a per-end row: `[endA, endB]`.

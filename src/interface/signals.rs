@@ -69,34 +69,66 @@ pub(super) fn inputs() -> Vec<R> {
     rows
 }
 
+/// An output of a data table: value reference, name, type, accessor,
+/// meaning.
+struct OutRow {
+    vr: u32,
+    name: &'static str,
+    ty: Type,
+    get: fn(&Outputs, usize) -> Value,
+    description: &'static str,
+}
+
+const fn out(
+    vr: u32,
+    name: &'static str,
+    ty: Type,
+    get: fn(&Outputs, usize) -> Value,
+    description: &'static str,
+) -> OutRow {
+    OutRow {
+        vr,
+        name,
+        ty,
+        get,
+        description,
+    }
+}
+
 /// The scalar outputs: tensions, lengths, angles, energy and the counters.
 #[rustfmt::skip]
+const SCALAR_OUTPUTS: &[OutRow] = &[
+    out(200, "tension.A", Type::Real("N"), |o, _| Value::Real(o.ends[End::A].tension), "Tension in the segment at A's attachment, damping included"),
+    out(201, "tension.B", Type::Real("N"), |o, _| Value::Real(o.ends[End::B].tension), "Tension in the segment at B's attachment, damping included"),
+    out(202, "tension.max", Type::Real("N"), |o, _| Value::Real(o.tension_max), "Largest segment tension"),
+    out(214, "elongation", Type::Real("m"), |o, _| Value::Real(o.elongation), "length.stretched - length.unstretched"),
+    out(215, "strain.max", Type::Real("1"), |o, _| Value::Real(o.strain_max), "Largest segment strain"),
+    out(216, "length.unstretched", Type::Real("m"), |o, _| Value::Real(o.length_unstretched), "Deployed unstretched length"),
+    out(217, "length.stretched", Type::Real("m"), |o, _| Value::Real(o.length_stretched), "Sum of segment lengths (arc length of the polyline)"),
+    out(218, "distance", Type::Real("m"), |o, _| Value::Real(o.distance), "Straight-line distance between the attachment points"),
+    out(219, "libration.pitch", Type::Real("rad"), |o, _| Value::Real(o.pitch), "In-plane libration: atan2(u.t, u.r) of the upward tether line in the CM orbital frame"),
+    out(220, "libration.roll", Type::Real("rad"), |o, _| Value::Real(o.roll), "Out-of-plane libration: asin(u.h)"),
+    out(221, "cm.altitude", Type::Real("m"), |o, _| Value::Real(o.cm_altitude), "Altitude of the system centre of mass (above planet.radius; z under uniform gravity)"),
+    out(222, "energy.total", Type::Real("J"), |o, _| Value::Real(o.energy_total), "Kinetic + gravitational + elastic energy of bodies and deployed tether"),
+    out(223, "mass.total", Type::Real("kg"), |o, _| Value::Real(o.mass_total), "End bodies (including tether on the reel) + deployed tether"),
+    out(224, "segments", Type::Integer, |o, _| Value::Integer(o.segments), "Current number of segments"),
+    out(225, "slack", Type::Boolean, |o, _| Value::Boolean(o.slack), "Some segment carries zero tension"),
+    out(241, "drag.tether", Type::Real("N"), |o, _| Value::Real(o.drag_tether), "Magnitude of the total aerodynamic drag on the tether segments"),
+    out(242, "drag.endA", Type::Real("N"), |o, _| Value::Real(o.ends[End::A].drag), "Magnitude of the aerodynamic drag on A"),
+    out(243, "drag.endB", Type::Real("N"), |o, _| Value::Real(o.ends[End::B].drag), "Magnitude of the aerodynamic drag on B"),
+    out(244, "electrodynamic.force", Type::Real("N"), |o, _| Value::Real(o.electrodynamic), "Magnitude of the total electrodynamic force I dl x B on the tether"),
+    out(245, "broken", Type::Boolean, |o, _| Value::Boolean(o.broken), "The tether has severed at a segment whose tension reached tether.breakingTension"),
+    out(246, "solver.steps", Type::Integer, |o, _| Value::Integer(o.solver_steps), "Accepted internal integrator steps since initialization"),
+    out(247, "solver.rejectedSteps", Type::Integer, |o, _| Value::Integer(o.solver_rejected), "Rejected internal integrator steps (error test or Newton failure) since initialization"),
+    out(248, "reel.speed", Type::Real("m/s"), |o, _| Value::Real(o.reel_speed), "Payout speed at the reel, positive paying out: the applied reel.rate (zero once retrieval stops at reel.minLength), or the state of a tension-mode reel"),
+];
+
+/// The scalar outputs as rows.
 pub(super) fn scalar_outputs() -> Vec<R> {
-    vec![
-        real(200, "tension.A", "N", |o, _| Value::Real(o.ends[End::A].tension), "Tension in the segment at A's attachment, damping included"),
-        real(201, "tension.B", "N", |o, _| Value::Real(o.ends[End::B].tension), "Tension in the segment at B's attachment, damping included"),
-        real(202, "tension.max", "N", |o, _| Value::Real(o.tension_max), "Largest segment tension"),
-        real(214, "elongation", "m", |o, _| Value::Real(o.elongation), "length.stretched - length.unstretched"),
-        real(215, "strain.max", "1", |o, _| Value::Real(o.strain_max), "Largest segment strain"),
-        real(216, "length.unstretched", "m", |o, _| Value::Real(o.length_unstretched), "Deployed unstretched length"),
-        real(217, "length.stretched", "m", |o, _| Value::Real(o.length_stretched), "Sum of segment lengths (arc length of the polyline)"),
-        real(218, "distance", "m", |o, _| Value::Real(o.distance), "Straight-line distance between the attachment points"),
-        real(219, "libration.pitch", "rad", |o, _| Value::Real(o.pitch), "In-plane libration: atan2(u.t, u.r) of the upward tether line in the CM orbital frame"),
-        real(220, "libration.roll", "rad", |o, _| Value::Real(o.roll), "Out-of-plane libration: asin(u.h)"),
-        real(221, "cm.altitude", "m", |o, _| Value::Real(o.cm_altitude), "Altitude of the system centre of mass (above planet.radius; z under uniform gravity)"),
-        real(222, "energy.total", "J", |o, _| Value::Real(o.energy_total), "Kinetic + gravitational + elastic energy of bodies and deployed tether"),
-        real(223, "mass.total", "kg", |o, _| Value::Real(o.mass_total), "End bodies (including tether on the reel) + deployed tether"),
-        R::output(224, "segments", Type::Integer, |o, _| Value::Integer(o.segments)).describe("Current number of segments"),
-        R::output(225, "slack", Type::Boolean, |o, _| Value::Boolean(o.slack)).describe("Some segment carries zero tension"),
-        real(241, "drag.tether", "N", |o, _| Value::Real(o.drag_tether), "Magnitude of the total aerodynamic drag on the tether segments"),
-        real(242, "drag.endA", "N", |o, _| Value::Real(o.ends[End::A].drag), "Magnitude of the aerodynamic drag on A"),
-        real(243, "drag.endB", "N", |o, _| Value::Real(o.ends[End::B].drag), "Magnitude of the aerodynamic drag on B"),
-        real(244, "electrodynamic.force", "N", |o, _| Value::Real(o.electrodynamic), "Magnitude of the total electrodynamic force I dl x B on the tether"),
-        R::output(245, "broken", Type::Boolean, |o, _| Value::Boolean(o.broken)).describe("The tether has severed at a segment whose tension reached tether.breakingTension"),
-        R::output(246, "solver.steps", Type::Integer, |o, _| Value::Integer(o.solver_steps)).describe("Accepted internal integrator steps since initialization"),
-        R::output(247, "solver.rejectedSteps", Type::Integer, |o, _| Value::Integer(o.solver_rejected)).describe("Rejected internal integrator steps (error test or Newton failure) since initialization"),
-        real(248, "reel.speed", "m/s", |o, _| Value::Real(o.reel_speed), "Payout speed at the reel, positive paying out: the applied reel.rate (zero once retrieval stops at reel.minLength), or the state of a tension-mode reel"),
-    ]
+    SCALAR_OUTPUTS
+        .iter()
+        .map(|o| R::output(o.vr, o.name, o.ty, o.get).describe(o.description))
+        .collect()
 }
 
 /// The outputs of the two ends: positions, velocities, attitudes and rates.

@@ -437,7 +437,8 @@ pub enum Base {
 /// indexed by value reference.
 pub struct Table<S, O> {
     rows: Vec<Row<S, O>>,
-    by_vr: HashMap<u32, usize>,
+    /// `(value reference, row index)`, sorted by value reference.
+    by_vr: Vec<(u32, usize)>,
 }
 
 impl<S: Default, O> Table<S, O> {
@@ -453,18 +454,21 @@ impl<S: Default, O> Table<S, O> {
                 row.start = Some(get(&defaults, row.index));
             }
         }
-        let mut by_vr = HashMap::with_capacity(rows.len());
-        let mut names = HashMap::with_capacity(rows.len());
-        for (i, row) in rows.iter().enumerate() {
-            if let Some(j) = by_vr.insert(row.vr, i) {
-                panic!(
-                    "value reference {} is used by {:?} and {:?}",
-                    row.vr, rows[j].name, row.name
-                );
-            }
-            if names.insert(row.name.as_str(), i).is_some() {
-                panic!("variable {:?} is declared twice", row.name);
-            }
+        let mut by_vr: Vec<(u32, usize)> =
+            rows.iter().enumerate().map(|(i, r)| (r.vr, i)).collect();
+        by_vr.sort_unstable();
+        if let Some(w) = by_vr.windows(2).find(|w| w[0].0 == w[1].0) {
+            panic!(
+                "value reference {} is used by {:?} and {:?}",
+                w[0].0, rows[w[0].1].name, rows[w[1].1].name
+            );
+        }
+        let mut names: Vec<&str> = rows.iter().map(|r| r.name.as_str()).collect();
+        names.sort_unstable();
+        if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+            panic!("variable {:?} is declared twice", w[0]);
+        }
+        for row in &rows {
             assert!(
                 units::is_known(row.unit()) || row.unit().is_empty(),
                 "{}: unknown unit {:?}",
@@ -484,7 +488,10 @@ impl<S, O> Table<S, O> {
 
     /// The row of value reference `vr`.
     pub fn row(&self, vr: u32) -> Option<&Row<S, O>> {
-        self.by_vr.get(&vr).map(|&i| &self.rows[i])
+        self.by_vr
+            .binary_search_by_key(&vr, |&(v, _)| v)
+            .ok()
+            .map(|k| &self.rows[self.by_vr[k].1])
     }
 
     /// The row named `name`.

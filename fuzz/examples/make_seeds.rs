@@ -152,10 +152,21 @@ fn main() {
                 states.push(("terminated", snapshot(c)));
             }
             fmi2FreeInstance(c);
+            let mut seeds: Vec<(String, u8, &[u8])> = Vec::new();
             for (i, (when, blob)) in states.iter().enumerate() {
                 // Mode byte: fix the checksum; step sizes and the second
                 // step vary over the seeds.
                 let mode = 1u8 | ((i as u8 & 3) << 2) | if i % 2 == 1 { 16 } else { 0 };
+                seeds.push((when.to_string(), mode, blob));
+            }
+            // The stepped state once more, restored into an initialized
+            // instance (bit 1), with 0.1 s steps, the second step and the
+            // get/serialize of the restored state (bit 4): every path of
+            // the target starts from a seed.
+            if let Some((_, blob)) = states.iter().find(|(w, _)| *w == "stepped") {
+                seeds.push(("stepped_running".into(), 1 | 2 | (2 << 2) | 16, blob));
+            }
+            for (when, mode, blob) in seeds {
                 let mut data = vec![mode];
                 data.extend_from_slice(blob);
                 let path = format!("{dir}/seed-{name}-{when}");

@@ -5,6 +5,7 @@
 
 use super::{Settings, R};
 use crate::model::params::{GravityModel, SolverMethod, MAX_SEGMENTS};
+use fmu_core::table::ParameterSpec;
 use fmu_core::{Range, Type, Value};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -31,25 +32,6 @@ macro_rules! boolean {
     };
 }
 
-/// A Real parameter of a data table.
-struct RealRow {
-    vr: u32,
-    name: &'static str,
-    unit: &'static str,
-    range: Range,
-    access: (Get, Set),
-    description: &'static str,
-}
-
-impl RealRow {
-    fn row(&self) -> R {
-        let (get, set) = self.access;
-        R::parameter(self.vr, self.name, Type::Real(self.unit), get, set)
-            .range(self.range)
-            .describe(self.description)
-    }
-}
-
 /// A Real parameter (a row of a data table).
 const fn real(
     vr: u32,
@@ -58,15 +40,8 @@ const fn real(
     range: Range,
     access: (Get, Set),
     description: &'static str,
-) -> RealRow {
-    RealRow {
-        vr,
-        name,
-        unit,
-        range,
-        access,
-        description,
-    }
+) -> ParameterSpec<Settings> {
+    ParameterSpec::real(vr, name, unit, range, access, description)
 }
 
 /// A Boolean parameter.
@@ -85,7 +60,7 @@ fn mode(vr: u32, name: &str, ty: Type, n: f64, (get, set): (Get, Set), descripti
 /// The Real parameters of the system, as data: value reference, name,
 /// unit, supported range, accessors, meaning.
 #[rustfmt::skip]
-const REALS: &[RealRow] = &[
+const REALS: &[ParameterSpec<Settings>] = &[
     real(1, "planet.mu", "m3/s2", Range::positive(1e22), real!(planet_mu), "Gravitational parameter"),
     real(2, "planet.radius", "m", Range::positive(1e9), real!(planet_radius), "Equatorial radius"),
     real(3, "planet.J2", "1", Range::symmetric(0.1), real!(planet_j2), "Oblateness coefficient J2; 0 switches it off"),
@@ -121,7 +96,7 @@ const REALS: &[RealRow] = &[
 /// environment and breaking parameters.
 #[rustfmt::skip]
 pub(super) fn system() -> Vec<R> {
-    let mut rows: Vec<R> = REALS.iter().map(RealRow::row).collect();
+    let mut rows: Vec<R> = REALS.iter().map(ParameterSpec::row).collect();
     rows.extend([
         mode(5, "gravity.model", Type::Enumeration("GravityModel"), 2.0, (
             |s, _| Value::Integer(s.params.gravity_model as i32),
@@ -138,7 +113,7 @@ pub(super) fn system() -> Vec<R> {
             |s, _| Value::Integer(s.params.solver_method as i32),
             |s, _, v| s.params.solver_method = if v.integer() == 2 { SolverMethod::Explicit } else { SolverMethod::Implicit },
         ), "Integrator: implicit (1, SDIRK4) or explicit (2, Dormand-Prince 5(4))"),
-        real(28, "solver.relTol", "1", Range::closed(1e-12, 1e-2), real!(solver_rel_tol), "Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence").row().tunable(),
+        real(28, "solver.relTol", "1", Range::closed(1e-12, 1e-2), real!(solver_rel_tol), "Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence").tunable().row(),
         mode(32, "atmosphere.model", Type::Integer, 2.0, (
             |s, _| Value::Integer(if s.params.atmosphere_exponential { 2 } else { 1 }),
             |s, _, v| s.params.atmosphere_exponential = v.integer() == 2,

@@ -5,6 +5,7 @@
 use super::R;
 use crate::model::end::End;
 use crate::model::outputs::{Outputs, PROFILE_POINTS};
+use fmu_core::table::OutputSpec;
 use fmu_core::{Range, Type, Value};
 
 /// The largest magnitude of any input (m/s, N, A, N.m). Far beyond every
@@ -69,35 +70,19 @@ pub(super) fn inputs() -> Vec<R> {
     rows
 }
 
-/// An output of a data table: value reference, name, type, accessor,
-/// meaning.
-struct OutRow {
-    vr: u32,
-    name: &'static str,
-    ty: Type,
-    get: fn(&Outputs, usize) -> Value,
-    description: &'static str,
-}
-
 const fn out(
     vr: u32,
     name: &'static str,
     ty: Type,
     get: fn(&Outputs, usize) -> Value,
     description: &'static str,
-) -> OutRow {
-    OutRow {
-        vr,
-        name,
-        ty,
-        get,
-        description,
-    }
+) -> OutputSpec<Outputs> {
+    OutputSpec::new(vr, name, ty, get, description)
 }
 
 /// The scalar outputs: tensions, lengths, angles, energy and the counters.
 #[rustfmt::skip]
-const SCALAR_OUTPUTS: &[OutRow] = &[
+const SCALAR_OUTPUTS: &[OutputSpec<Outputs>] = &[
     out(200, "tension.A", Type::Real("N"), |o, _| Value::Real(o.ends[End::A].tension), "Tension in the segment at A's attachment, damping included"),
     out(201, "tension.B", Type::Real("N"), |o, _| Value::Real(o.ends[End::B].tension), "Tension in the segment at B's attachment, damping included"),
     out(202, "tension.max", Type::Real("N"), |o, _| Value::Real(o.tension_max), "Largest segment tension"),
@@ -125,10 +110,7 @@ const SCALAR_OUTPUTS: &[OutRow] = &[
 
 /// The scalar outputs as rows.
 pub(super) fn scalar_outputs() -> Vec<R> {
-    SCALAR_OUTPUTS
-        .iter()
-        .map(|o| R::output(o.vr, o.name, o.ty, o.get).describe(o.description))
-        .collect()
+    SCALAR_OUTPUTS.iter().map(OutputSpec::row).collect()
 }
 
 /// The outputs of the two ends: positions, velocities, attitudes and rates.

@@ -170,6 +170,11 @@ impl fmt::Display for Range {
     }
 }
 
+/// Reads a setting's value from the settings, given the row's index.
+pub type Getter<S> = fn(&S, usize) -> Value;
+/// Writes a setting's value into the settings, given the row's index.
+pub type Setter<S> = fn(&mut S, usize, Value);
+
 /// How a row reaches its value, given the row's index.
 pub enum Access<S, O> {
     /// A parameter or input, held in the settings.
@@ -422,6 +427,109 @@ impl<S, O> Row<S, O> {
     }
 }
 
+/// A parameter as data, for the `const` tables of a model: value
+/// reference, name, type, supported range, accessors, meaning.
+pub struct ParameterSpec<S> {
+    /// Value reference.
+    pub vr: u32,
+    /// Name.
+    pub name: &'static str,
+    /// FMI type and unit.
+    pub ty: Type,
+    /// Supported values.
+    pub range: Option<Range>,
+    /// Read and write the value.
+    pub access: (Getter<S>, Setter<S>),
+    /// Settable at communication points.
+    pub tunable: bool,
+    /// Meaning.
+    pub description: &'static str,
+}
+
+impl<S> ParameterSpec<S> {
+    /// A fixed Real parameter of `unit` supporting `range`.
+    pub const fn real(
+        vr: u32,
+        name: &'static str,
+        unit: &'static str,
+        range: Range,
+        access: (Getter<S>, Setter<S>),
+        description: &'static str,
+    ) -> Self {
+        ParameterSpec {
+            vr,
+            name,
+            ty: Type::Real(unit),
+            range: Some(range),
+            access,
+            tunable: false,
+            description,
+        }
+    }
+
+    /// The same parameter, settable at communication points.
+    pub const fn tunable(self) -> Self {
+        ParameterSpec {
+            tunable: true,
+            ..self
+        }
+    }
+
+    /// The table row.
+    pub fn row<O>(&self) -> Row<S, O> {
+        let (get, set) = self.access;
+        let row = Row::parameter(self.vr, self.name, self.ty, get, set).describe(self.description);
+        let row = match self.range {
+            Some(r) => row.range(r),
+            None => row,
+        };
+        if self.tunable {
+            row.tunable()
+        } else {
+            row
+        }
+    }
+}
+
+/// An output as data, for the `const` tables of a model: value reference,
+/// name, type, accessor, meaning.
+pub struct OutputSpec<O> {
+    /// Value reference.
+    pub vr: u32,
+    /// Name.
+    pub name: &'static str,
+    /// FMI type and unit.
+    pub ty: Type,
+    /// Read the value.
+    pub get: fn(&O, usize) -> Value,
+    /// Meaning.
+    pub description: &'static str,
+}
+
+impl<O> OutputSpec<O> {
+    /// An output.
+    pub const fn new(
+        vr: u32,
+        name: &'static str,
+        ty: Type,
+        get: fn(&O, usize) -> Value,
+        description: &'static str,
+    ) -> Self {
+        OutputSpec {
+            vr,
+            name,
+            ty,
+            get,
+            description,
+        }
+    }
+
+    /// The table row.
+    pub fn row<S>(&self) -> Row<S, O> {
+        Row::output(self.vr, self.name, self.ty, self.get).describe(self.description)
+    }
+}
+
 /// The FMI access type of a row: the get/set calls that reach it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Base {
@@ -500,9 +608,7 @@ impl<S, O> Table<S, O> {
     }
 
     /// The rows held in the settings (parameters and inputs).
-    pub fn settings(
-        &self,
-    ) -> impl Iterator<Item = (&Row<S, O>, fn(&S, usize) -> Value, fn(&mut S, usize, Value))> {
+    pub fn settings(&self) -> impl Iterator<Item = (&Row<S, O>, Getter<S>, Setter<S>)> {
         self.rows.iter().filter_map(|r| match r.access {
             Access::Setting { get, set } => Some((r, get, set)),
             Access::Output(_) => None,
@@ -584,11 +690,7 @@ impl<S, O> Table<S, O> {
 
     /// The row of `vr` and its setter when FMI calls of type `base` may
     /// write it.
-    pub fn writable(
-        &self,
-        vr: u32,
-        base: Base,
-    ) -> Result<(&Row<S, O>, fn(&mut S, usize, Value)), String> {
+    pub fn writable(&self, vr: u32, base: Base) -> Result<(&Row<S, O>, Setter<S>), String> {
         let row = self.typed(vr, base)?;
         match row.access {
             Access::Setting { set, .. } => Ok((row, set)),

@@ -6,7 +6,7 @@
 use crate::law::ProgramState;
 use crate::params::{Mode, Settings};
 use fmu_core::snapshot::{Reader, Writer};
-use fmu_core::table::format_real as fmt;
+use fmu_core::table::{format_real as fmt, Getter, ParameterSpec, Setter};
 use fmu_core::variables::{DefaultExperiment, EnumerationType};
 use fmu_core::{
     Experiment, Identity, InstanceContext, Logger, Model, Range, Row, StepOutcome, Table, Type,
@@ -39,24 +39,12 @@ pub struct Outputs {
 
 type R = Row<Settings, Outputs>;
 
-/// A Real parameter of the controller.
-fn real(
-    vr: u32,
-    name: &str,
-    unit: &'static str,
-    range: Range,
-    get: fn(&Settings, usize) -> Value,
-    set: fn(&mut Settings, usize, Value),
-) -> R {
-    R::parameter(vr, name, Type::Real(unit), get, set).range(range)
-}
-
 /// Accessors of a Real field of the parameters.
 macro_rules! param {
     ($field:ident) => {
         (
-            |s: &Settings, _| Value::Real(s.params.$field),
-            |s: &mut Settings, _, v: Value| s.params.$field = v.real(),
+            (|s: &Settings, _| Value::Real(s.params.$field)) as Getter<Settings>,
+            (|s: &mut Settings, _, v: Value| s.params.$field = v.real()) as Setter<Settings>,
         )
     };
 }
@@ -68,44 +56,43 @@ macro_rules! out {
     };
 }
 
+/// The Real parameters, as data.
+#[rustfmt::skip]
+const REALS: &[ParameterSpec<Settings>] = &[
+    ParameterSpec::real(2, "gain.a", "1", Range::symmetric(1e3), param!(a), "Rupp gain a on L_p - L_k"),
+    ParameterSpec::real(3, "gain.b", "1", Range::symmetric(1e3), param!(b), "Rupp gain b on L_p' / Omega"),
+    ParameterSpec::real(4, "gain.c", "1", Range::symmetric(1e3), param!(c), "Rupp gain c on L_k (3: the end state is the gravity-gradient equilibrium 3 m Omega^2 L_k)"),
+    ParameterSpec::real(5, "gain.KL", "N/m", Range::non_negative(1e9), param!(k_l), "Length feedback gain K_L on L - L_p").tunable(),
+    ParameterSpec::real(6, "gain.KV", "N.s/m", Range::non_negative(1e9), param!(k_v), "Speed feedback gain K_V on L' - L_p'").tunable(),
+    ParameterSpec::real(7, "rate.gain", "1/s", Range::non_negative(10.0), param!(rate_gain), "Rate mode: gain on L - L_p in reel.rate = L_p' - rate.gain (L - L_p)").tunable(),
+    ParameterSpec::real(8, "program.initialLength", "m", Range::positive(1e7), param!(initial_length), "Program length L_p at the start time"),
+    ParameterSpec::real(9, "program.initialSpeed", "m/s", Range::symmetric(1e3), param!(initial_speed), "Program speed L_p' at the start time, positive paying out"),
+    ParameterSpec::real(10, "program.targetLength", "m", Range::positive(1e7), param!(target_length), "Target length L_k of the deployment; the program then station-keeps there"),
+    ParameterSpec::real(12, "program.retrieveTime", "s", Range::symmetric(1e10), param!(retrieve_time), "Simulation time at which retrieval starts (when program.retrieve)"),
+    ParameterSpec::real(13, "program.finalLength", "m", Range::positive(1e7), param!(final_length), "Target length of the retrieval"),
+    ParameterSpec::real(14, "program.step", "s", Range::closed(0.1, 100.0), param!(step), "Fixed RK4 step of the program integration (shorter at the end of a communication step and at the retrieval switch)"),
+    ParameterSpec::real(15, "system.massA", "kg", Range::positive(1e12), param!(mass_a), "Mass of the deployer A"),
+    ParameterSpec::real(16, "system.massB", "kg", Range::positive(1e12), param!(mass_b), "Mass of the deployed body B"),
+    ParameterSpec::real(17, "system.linearDensity", "kg/m", Range::non_negative(1e3), param!(linear_density), "Tether linear density rho: the command's nominal mass is m_red + rho L_p / 2"),
+    ParameterSpec::real(18, "planet.mu", "m3/s2", Range::positive(1e22), param!(mu), "Gravitational parameter"),
+    ParameterSpec::real(19, "planet.radius", "m", Range::positive(1e9), param!(radius), "Planet radius"),
+    ParameterSpec::real(20, "orbit.altitude", "m", Range::non_negative(1e9), param!(altitude), "Altitude of the circular orbit: Omega = sqrt(mu / (radius + altitude)^3)"),
+];
+
 /// The parameters: value references 1 to 20.
 #[rustfmt::skip]
 fn parameters() -> Vec<R> {
-    let (mode_get, mode_set): (fn(&Settings, usize) -> Value, fn(&mut Settings, usize, Value)) = (
-        |s, _| Value::Integer(s.params.mode as i32),
-        |s, _, v| s.params.mode = if v.integer() == 2 { Mode::Rate } else { Mode::Tension },
-    );
-    let (ga, sa) = param!(a); let (gb, sb) = param!(b); let (gc, sc) = param!(c);
-    let (gkl, skl) = param!(k_l); let (gkv, skv) = param!(k_v); let (grg, srg) = param!(rate_gain);
-    let (gl0, sl0) = param!(initial_length); let (gv0, sv0) = param!(initial_speed);
-    let (gt, st) = param!(target_length); let (grt, srt) = param!(retrieve_time);
-    let (gf, sf) = param!(final_length); let (gs, ss) = param!(step);
-    let (gma, sma) = param!(mass_a); let (gmb, smb) = param!(mass_b); let (grho, srho) = param!(linear_density);
-    let (gmu, smu) = param!(mu); let (grad, srad) = param!(radius); let (galt, salt) = param!(altitude);
-    vec![
-        R::parameter(1, "controller.mode", Type::Enumeration("ControlMode"), mode_get, mode_set).range(Range::closed(1.0, 2.0))
+    let mut rows: Vec<R> = REALS.iter().map(ParameterSpec::row).collect();
+    rows.extend([
+        R::parameter(1, "controller.mode", Type::Enumeration("ControlMode"),
+            |s, _| Value::Integer(s.params.mode as i32),
+            |s, _, v| s.params.mode = if v.integer() == 2 { Mode::Rate } else { Mode::Tension })
+            .range(Range::closed(1.0, 2.0))
             .describe("Which command the controller drives: tension (the Rupp law on reel.tensionCommand, for a Tether with reel.mode = tension) or rate (reel.rate = L_p' - rate.gain (L - L_p), for reel.mode = rate); the other output is 0"),
-        real(2, "gain.a", "1", Range::symmetric(1e3), ga, sa).describe("Rupp gain a on L_p - L_k"),
-        real(3, "gain.b", "1", Range::symmetric(1e3), gb, sb).describe("Rupp gain b on L_p' / Omega"),
-        real(4, "gain.c", "1", Range::symmetric(1e3), gc, sc).describe("Rupp gain c on L_k (3: the end state is the gravity-gradient equilibrium 3 m Omega^2 L_k)"),
-        real(5, "gain.KL", "N/m", Range::non_negative(1e9), gkl, skl).tunable().describe("Length feedback gain K_L on L - L_p"),
-        real(6, "gain.KV", "N.s/m", Range::non_negative(1e9), gkv, skv).tunable().describe("Speed feedback gain K_V on L' - L_p'"),
-        real(7, "rate.gain", "1/s", Range::non_negative(10.0), grg, srg).tunable().describe("Rate mode: gain on L - L_p in reel.rate = L_p' - rate.gain (L - L_p)"),
-        real(8, "program.initialLength", "m", Range::positive(1e7), gl0, sl0).describe("Program length L_p at the start time"),
-        real(9, "program.initialSpeed", "m/s", Range::symmetric(1e3), gv0, sv0).describe("Program speed L_p' at the start time, positive paying out"),
-        real(10, "program.targetLength", "m", Range::positive(1e7), gt, st).describe("Target length L_k of the deployment; the program then station-keeps there"),
         R::parameter(11, "program.retrieve", Type::Boolean, |s, _| Value::Boolean(s.params.retrieve), |s, _, v| s.params.retrieve = v.boolean())
             .describe("Retrieve after station-keeping: from program.retrieveTime on, L_k is program.finalLength"),
-        real(12, "program.retrieveTime", "s", Range::symmetric(1e10), grt, srt).describe("Simulation time at which retrieval starts (when program.retrieve)"),
-        real(13, "program.finalLength", "m", Range::positive(1e7), gf, sf).describe("Target length of the retrieval"),
-        real(14, "program.step", "s", Range::closed(0.1, 100.0), gs, ss).describe("Fixed RK4 step of the program integration (shorter at the end of a communication step and at the retrieval switch)"),
-        real(15, "system.massA", "kg", Range::positive(1e12), gma, sma).describe("Mass of the deployer A"),
-        real(16, "system.massB", "kg", Range::positive(1e12), gmb, smb).describe("Mass of the deployed body B"),
-        real(17, "system.linearDensity", "kg/m", Range::non_negative(1e3), grho, srho).describe("Tether linear density rho: the command's nominal mass is m_red + rho L_p / 2"),
-        real(18, "planet.mu", "m3/s2", Range::positive(1e22), gmu, smu).describe("Gravitational parameter"),
-        real(19, "planet.radius", "m", Range::positive(1e9), grad, srad).describe("Planet radius"),
-        real(20, "orbit.altitude", "m", Range::non_negative(1e9), galt, salt).describe("Altitude of the circular orbit: Omega = sqrt(mu / (radius + altitude)^3)"),
-    ]
+    ]);
+    rows
 }
 
 /// The inputs (100 to 102) and outputs (200 to 210).
@@ -243,6 +230,7 @@ impl Model for ReelController {
     fn table() -> Table<Settings, Outputs> {
         let mut rows = parameters();
         rows.extend(signals());
+        rows.sort_by_key(|r| r.vr);
         Table::new(rows)
     }
 

@@ -71,7 +71,7 @@ impl Scalars {
             broken: sim.system.broken_segment,
             rel_tol: sim.rel_tol,
             min_length_warned: sim.min_length_warned,
-            control: sim.control.clone(),
+            control: sim.control,
             stats: sim.stats,
         }
     }

@@ -1,5 +1,9 @@
 //! Run a scenario directly on the model (no FMI), printing outputs and
-//! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H] [--rate R] [--tension T] [--every K]`.
+//! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H] [--rate R] [--tension T] [--every K] [--full]`.
+//!
+//! `--full` prints, at every communication point, the time and every output
+//! at full round-trip precision (`{:?}`), the advance's report and a hash
+//! of the saved state, for bit-for-bit comparisons of two builds.
 
 use std::time::Instant;
 use tether_fmu::model::params::{Kind, Value};
@@ -12,6 +16,7 @@ fn main() {
     let mut rate = 0.0;
     let mut every = 50usize;
     let mut tension = 0.0;
+    let mut full = false;
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut i = 0;
     while i < args.len() {
@@ -34,6 +39,11 @@ fn main() {
             "--tension" => {
                 tension = args[i + 1].parse().expect("tension");
                 i += 2;
+                continue;
+            }
+            "--full" => {
+                full = true;
+                i += 1;
                 continue;
             }
             "--every" => {
@@ -77,14 +87,34 @@ fn main() {
             o.rate_b.as_slice()
         );
     };
+    let print_full = |sim: &mut Simulation| {
+        let mut state = Vec::new();
+        sim.save(&mut state);
+        // FNV-1a over the saved state's bytes.
+        let hash = state.iter().fold(0xcbf29ce484222325u64, |h, &b| {
+            (h ^ u64::from(b)).wrapping_mul(0x100000001b3)
+        });
+        let t = sim.t;
+        println!("t={t:?} state={hash:016x} {:?}", sim.outputs());
+    };
     print(&mut sim);
+    if full {
+        print_full(&mut sim);
+    }
     while sim.t < stop - 1e-9 {
         let t_next = (sim.t + dt).min(stop);
-        if let Err(e) = sim.advance(t_next) {
-            println!("FAILED: {e:?}");
-            break;
+        match sim.advance(t_next) {
+            Ok(report) if full => println!("{report:?}"),
+            Ok(_) => {}
+            Err(e) => {
+                println!("FAILED: {e:?}");
+                break;
+            }
         }
         k += 1;
+        if full {
+            print_full(&mut sim);
+        }
         if k.is_multiple_of(every) {
             print(&mut sim);
         }

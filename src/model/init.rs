@@ -11,11 +11,12 @@
 //! an impulsive jerk of the reel.
 
 use super::environment::Environment;
+use super::frame::{FrameCache, Reference};
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
 use super::params::{format_real, GravityModel, Params};
 use super::rigid_body::{rotation_from_matrix, RigidBody};
-use super::system::{Reference, TensionReel, TetherSystem};
+use super::system::{TensionReel, TetherSystem};
 use super::tether::Material;
 use crate::solver::Vec3;
 
@@ -148,7 +149,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         }),
         rigid_a: None,
         rigid_b: None,
-        frame_cache: Default::default(),
+        frames: FrameCache::default(),
     };
     let mut masses = vec![0.0; n + 2];
     system.node_masses(t0, &[], &[], &mut masses);

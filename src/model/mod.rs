@@ -5,6 +5,7 @@
 //! - [`environment`]: atmosphere and drag, magnetic field and the
 //!   electrodynamic force;
 //! - [`orbit`]: Kepler orbits, the reference trajectory of the state;
+//! - [`frame`]: the reference frame of the state and its cache;
 //! - [`tether`]: the tension law of a segment;
 //! - [`system`]: the lumped-mass equations of motion;
 //! - [`init`]: the initial state;
@@ -13,6 +14,7 @@
 //! - [`simulation`]: one run, its integration loop and saved state.
 
 pub mod environment;
+pub mod frame;
 pub mod gravity;
 pub mod init;
 pub mod orbit;

@@ -138,7 +138,7 @@ mod tests {
             tension_reel: None,
             rigid_a: None,
             rigid_b: None,
-            frame_cache: Default::default(),
+            frames: Default::default(),
         }
     }
 

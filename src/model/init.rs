@@ -11,6 +11,7 @@
 //! an impulsive jerk of the reel.
 
 use super::environment::Environment;
+use super::error_norm::ErrorScales;
 use super::frame::{FrameCache, Reference};
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
@@ -133,13 +134,9 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         a_prescribed: params.end_a_fixed,
         t_ref: t0,
         reel_rate,
-        omega_ref,
-        omega_wave: bounce_rate(params),
-        length_scale: params.tether_length,
-        strain_scale: characteristic_strain(params, omega_ref),
+        error_scales: ErrorScales::new(params, omega_ref),
         environment: environment(params, 0.0),
         broken_segment: None,
-        roundoff_floor: 0.0,
         thrust_a: Vec3::zeros(),
         thrust_b: Vec3::zeros(),
         tension_reel: params.reel_tension_mode.then_some(TensionReel {
@@ -282,37 +279,6 @@ pub fn environment(params: &Params, current: f64) -> Environment {
         tilt_longitude: params.magnetic_tilt_longitude,
         current,
     }
-}
-
-/// Strain of the characteristic tension (1): the gravity-gradient tension
-/// `3 m_red Omega^2 L` of the end bodies in central gravity (PHYSICS.md case
-/// 2), the weight of B and the tether under uniform gravity; at least 1e-9.
-pub fn characteristic_strain(params: &Params, orbit_rate: f64) -> f64 {
-    let (ma, mb) = (params.end_a_mass, params.end_b_mass);
-    let m = if params.end_a_fixed {
-        mb
-    } else {
-        ma * mb / (ma + mb)
-    };
-    let tension = match params.gravity_model {
-        GravityModel::Central => 3.0 * m * orbit_rate * orbit_rate * params.tether_length,
-        GravityModel::Uniform => {
-            (mb + params.tether_linear_density * params.tether_length) * params.gravity_g
-        }
-    };
-    (tension / params.tether_ea).max(1e-9)
-}
-
-/// Elastic bounce rate of the end bodies on the tether (rad/s), with the
-/// reduced mass of the end bodies (B's mass alone when A is prescribed).
-pub fn bounce_rate(params: &Params) -> f64 {
-    let (ma, mb) = (params.end_a_mass, params.end_b_mass);
-    let m = if params.end_a_fixed {
-        mb
-    } else {
-        ma * mb / (ma + mb)
-    };
-    (params.tether_ea / (params.tether_length * m)).sqrt()
 }
 
 /// Distance of each node from A along the straight tether (m, indexed like

@@ -8,12 +8,14 @@
 //! - [`frame`]: the reference frame of the state and its cache;
 //! - [`tether`]: the tension law of a segment;
 //! - [`system`]: the lumped-mass equations of motion;
+//! - [`error_norm`]: the scales of the integrator's error norm;
 //! - [`init`]: the initial state;
 //! - [`reel`]: node insertion and removal at the reel;
 //! - [`outputs`]: derived quantities;
 //! - [`simulation`]: one run, its integration loop and saved state.
 
 pub mod environment;
+pub mod error_norm;
 pub mod frame;
 pub mod gravity;
 pub mod init;

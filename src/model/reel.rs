@@ -106,6 +106,7 @@ fn remove_node(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::error_norm::ErrorScales;
     use crate::model::gravity::Gravity;
     use crate::model::system::Reference;
     use crate::model::tether::Material;
@@ -126,13 +127,14 @@ mod tests {
             a_prescribed: false,
             t_ref: 0.0,
             reel_rate: 0.0,
-            omega_ref: 1e-3,
-            omega_wave: 1e-1,
-            length_scale: l * n as f64,
-            strain_scale: 1e-4,
+            error_scales: ErrorScales {
+                omega_ref: 1e-3,
+                omega_wave: 1e-1,
+                length_scale: l * n as f64,
+                strain_scale: 1e-4,
+            },
             environment: crate::model::init::environment(&crate::model::Params::default(), 0.0),
             broken_segment: None,
-            roundoff_floor: 0.0,
             thrust_a: Vec3::zeros(),
             thrust_b: Vec3::zeros(),
             tension_reel: None,

@@ -196,7 +196,6 @@ impl Simulation {
         let mut attempts_here = 0u64;
         let max_steps = self.max_steps();
         let mut break_tries = 0u32;
-        self.system.roundoff_floor = 64.0 * f64::EPSILON / self.rel_tol;
         while self.t < t_end {
             let rate = self.effective_reel_rate();
             self.system.reel_rate = rate;
@@ -394,7 +393,7 @@ impl Simulation {
             SolverMethod::Implicit => 4,
             SolverMethod::Explicit => 5,
         };
-        let h_max = 0.1 / self.system.omega_ref;
+        let h_max = self.system.error_scales.max_first_step();
         let mut work: [Vec<Vec3>; 6] = Default::default();
         starting_step(
             &self.system,

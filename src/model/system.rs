@@ -35,6 +35,7 @@
 //! Total mass and momentum are conserved exactly, for pay-out and retrieval.
 
 use super::environment::Environment;
+use super::error_norm::{self, ErrorScales};
 use super::frame::FrameCache;
 pub use super::frame::{FrameState, Reference};
 use super::gravity::Gravity;
@@ -63,31 +64,16 @@ pub struct TetherSystem {
     pub t_ref: f64,
     /// Reel rate during the current step (m/s), positive paying out.
     pub reel_rate: f64,
-    /// Characteristic angular rate of the whole system's motion, for the
-    /// velocity error scales of the nodes (rad/s): the orbit rate, or the
-    /// pendulum rate under uniform gravity.
-    pub omega_ref: f64,
-    /// Characteristic angular rate of the tether's own vibration, for the
-    /// velocity error scales of segment length changes (rad/s): the elastic
-    /// bounce rate `sqrt(EA / (L m_red))` (PHYSICS.md case 7).
-    pub omega_wave: f64,
-    /// Length scale for position error scales (m).
-    pub length_scale: f64,
+    /// The scales of the integrator's error norm.
+    pub error_scales: ErrorScales,
     /// Atmosphere, magnetic field and tether current.
     pub environment: Environment,
     /// The segment where the tether has severed (it carries no force).
     pub broken_segment: Option<usize>,
-    /// `64 eps / relTol` (1): scales position magnitudes into the smallest
-    /// length error worth asking for at the current tolerance.
-    pub roundoff_floor: f64,
     /// Thrust on A and on B (N), components in the CM's orbital frame:
     /// radial, along-track, normal. Ignored on A when A is prescribed.
     pub thrust_a: Vec3,
     pub thrust_b: Vec3,
-    /// Characteristic strain of the system (1): that of the gravity-gradient
-    /// tension `3 m_red Omega^2 L` (of the weight under uniform gravity), the
-    /// floor of the scale against which strain errors are measured.
-    pub strain_scale: f64,
     /// The tension-controlled reel (`reel.mode = tension`), whose payout is
     /// a state; `None`: the reel follows `reel_rate`.
     pub tension_reel: Option<TensionReel>,
@@ -344,112 +330,16 @@ impl SecondOrderSystem for TetherSystem {
         self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses(t, q, p))
     }
 
-    /// Weights, in order: two per block (position, velocity; zero for a
-    /// prescribed block), then six per segment (its unit direction times
-    /// the axial weight, the axial correction `1 - (w_t/w_a)^2`, and the
-    /// squared transverse and velocity weights; the weights are the inverse
-    /// scales of the axial, transverse and velocity errors).
-    fn error_weights(&self, q: &[Vec3], p: &[Vec3], w: &mut Vec<f64>) {
-        let l = self.length_scale;
-        let om = self.omega_ref;
-        let w_seg = self.omega_wave.max(om);
-        let n = self.segments();
-        w.clear();
-        let first = if self.a_prescribed { 2 } else { 0 };
-        for i in 0..=n + 1 {
-            if i < first {
-                w.extend([0.0, 0.0]);
-            } else {
-                w.extend([1.0 / (q[i].norm() + l), 1.0 / (p[i].norm() + om * l)]);
-            }
-        }
-        let x = self.extras();
-        for b in n + 2..q.len() {
-            if Some(b) == x.reel {
-                // The reel payout changes segment 0's strain: measured like
-                // the segments' axial errors below.
-                let l0 = self.seg_len[0];
-                let roundoff = self.roundoff_floor * (q[0].norm() + q[1].norm() + q[2].norm() + l0);
-                let v_scale = p[b].norm() + w_seg * l0 * self.strain_scale.sqrt();
-                w.extend([1.0 / (l0 * self.strain_scale + roundoff), 1.0 / v_scale]);
-            } else {
-                // Attitudes: radians, and rates against the orbit rate.
-                w.extend([1.0, 1.0 / (p[b].norm() + om)]);
-            }
-        }
-        for s in 0..n {
-            let (i, j) = (s + 1, s + 2);
-            let l_s = self.seg_len[s];
-            let d = q[j] - q[i];
-            let d_dot = p[j] - p[i];
-            let length = d.norm();
-            let scale = length.max(l_s);
-            let u = if length > 0.0 {
-                d / length
-            } else {
-                Vec3::zeros()
-            };
-            // Along the segment the error changes the strain, hence the
-            // tension: it is measured against the strain itself (plus the
-            // characteristic strain of the system), so that tensions are
-            // accurate to about relTol of their size. Across it, the error
-            // turns the segment and is measured against its length. The
-            // velocity error is measured against the segment's length rate
-            // at the bounce rate: a strain-relative velocity scale would ask
-            // for the segment's own fastest axial vibrations (hundreds of
-            // rad/s for short segments) to be resolved at round-off
-            // amplitudes, while their effect on the strain is already held
-            // by the position term.
-            let strain = (length / l_s - 1.0).abs() + self.strain_scale;
-            // Never ask for the length to better than ~64 rounding units of
-            // the positions it is computed from (a very stiff tether has
-            // strains of 1e-11, below what doubles can resolve at 1e4 m).
-            let roundoff = self.roundoff_floor * (q[0].norm() + q[i].norm() + q[j].norm() + l_s);
-            let v_scale = d_dot.norm() + w_seg * scale;
-            // Stored for `weighted_norm`: the axial weight along the
-            // direction, then the squared transverse and velocity weights
-            // and the axial correction (see there).
-            let w_axial = 1.0 / (l_s * strain + roundoff);
-            let w_transverse = 1.0 / scale;
-            let ua = u * w_axial;
-            w.extend([
-                ua.x,
-                ua.y,
-                ua.z,
-                1.0 - (w_transverse / w_axial).powi(2),
-                w_transverse * w_transverse,
-                1.0 / (v_scale * v_scale),
-            ]);
-        }
+    /// [`ErrorScales::weights`].
+    #[inline]
+    fn error_weights(&self, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
+        self.error_scales.weights(self, q, p, rtol, w)
     }
 
+    /// [`error_norm::weighted_norm`].
+    #[inline]
     fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
-        let n = self.segments();
-        let blocks = eq.len();
-        let mut sum = 0.0;
-        let (block_w, segment_w) = w.split_at(2 * blocks);
-        for ((wb, e), f) in block_w.chunks_exact(2).zip(eq).zip(ep) {
-            sum += e.norm_squared() * (wb[0] * wb[0]) + f.norm_squared() * (wb[1] * wb[1]);
-        }
-        let pairs = eq[1..]
-            .iter()
-            .zip(&eq[2..])
-            .zip(ep[1..].iter().zip(&ep[2..]));
-        // Per segment: the axial part of the relative error weighted by w_a,
-        // the transverse part by w_t, the relative velocity error by w_v:
-        // (w_a e_a)^2 + w_t^2 (|e|^2 - e_a^2) + w_v^2 |f|^2, with the first
-        // two written as (1 - (w_t/w_a)^2) (w_a e_a)^2 + w_t^2 |e|^2 so that
-        // neither a projection nor a division is needed here.
-        for (ws, ((ei, ej), (fi, fj))) in segment_w.chunks_exact(6).zip(pairs).take(n) {
-            let ua = Vec3::new(ws[0], ws[1], ws[2]);
-            let de = ej - ei;
-            let axial = ua.dot(&de);
-            sum += ws[3] * axial * axial + ws[4] * de.norm_squared();
-            sum += ws[5] * (fj - fi).norm_squared();
-        }
-        let prescribed = if self.a_prescribed { 2 } else { 0 };
-        let count = 6 * (blocks - prescribed) + 6 * n;
-        (sum / count.max(1) as f64).sqrt()
+        error_norm::weighted_norm(self, w, eq, ep)
     }
 }
 

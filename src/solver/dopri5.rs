@@ -115,7 +115,7 @@ impl OneStepMethod for Dopri5 {
                 add_scaled(&mut self.ep, h * E[i], &self.kp[i]);
             }
         }
-        sys.error_weights(q, p, &mut self.weights);
+        sys.error_weights(q, p, rtol, &mut self.weights);
         let error = sys.weighted_norm(&self.weights, &self.eq, &self.ep) / rtol;
         if !error.is_finite() || error > 1.0 {
             return Attempt::Rejected { error };

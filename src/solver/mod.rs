@@ -44,10 +44,12 @@ pub trait SecondOrderSystem {
         da_dp: &mut BorderedMatrix,
     );
 
-    /// The weights of the error norm at the state `(q, p)`, into `w`,
-    /// for [`Self::weighted_norm`]: the part of the norm that depends on the
-    /// state only, computed once per step (and per Newton iteration reused).
-    fn error_weights(&self, q: &[Vec3], p: &[Vec3], w: &mut Vec<f64>);
+    /// The weights of the error norm at the state `(q, p)` for relative
+    /// tolerance `rtol` (1), into `w`, for [`Self::weighted_norm`]: the part
+    /// of the norm that depends on the state only, computed once per step
+    /// (and per Newton iteration reused). `rtol` lets a system floor its
+    /// scales at what round-off can resolve at that tolerance.
+    fn error_weights(&self, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>);
 
     /// Weighted RMS size of a perturbation `(eq, ep)` of the state whose
     /// weights are `w`, relative to the system's natural scales

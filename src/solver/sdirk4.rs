@@ -368,7 +368,7 @@ impl OneStepMethod for Sdirk4 {
         let Step { t, h, rtol } = step;
         let n = q.len();
         self.fit_all(n);
-        sys.error_weights(q, p, &mut self.weights);
+        sys.error_weights(q, p, rtol, &mut self.weights);
         let keep = self.carry.jacobian && self.carry.blocks == n && self.carry.age < MAX_AGE;
         let factored = if !keep {
             self.factor_at(sys, t, h, q, p, stats)
@@ -543,7 +543,7 @@ mod convergence {
                 *dp.block_mut(i, i) = -Mat3::identity() * (2.0 * self.z * self.w);
             }
         }
-        fn error_weights(&self, _q: &[Vec3], _p: &[Vec3], _w: &mut Vec<f64>) {}
+        fn error_weights(&self, _q: &[Vec3], _p: &[Vec3], _rtol: f64, _w: &mut Vec<f64>) {}
         fn weighted_norm(&self, _w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
             let s: f64 = eq.iter().chain(ep.iter()).map(|e| e.norm_squared()).sum();
             (s / (6.0 * eq.len() as f64)).sqrt()

@@ -87,7 +87,7 @@ pub fn starting_step<S: SecondOrderSystem>(
     let [a0, q1, p1, a1, dq, dp] = work;
     sys.acceleration(t, q, p, a0);
     let mut w = Vec::new();
-    sys.error_weights(q, p, &mut w);
+    sys.error_weights(q, p, rtol, &mut w);
     let d0 = sys.weighted_norm(&w, q, p) / rtol;
     let d1 = sys.weighted_norm(&w, p, a0) / rtol;
     let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {

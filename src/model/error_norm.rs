@@ -1,0 +1,201 @@
+//! The error norm of the tether's state: the scales against which the
+//! integrator measures its local error, chosen so that tensions come out
+//! accurate to about `solver.relTol` of their size.
+//!
+//! Node positions and velocities are measured against the tether's length
+//! and the system's characteristic rate; along each segment the error
+//! changes the strain, hence the tension, and is measured against the
+//! strain; across it the error turns the segment and is measured against
+//! its length (details at [`ErrorScales::weights`]).
+
+use super::params::{GravityModel, Params};
+use super::system::TetherSystem;
+use crate::solver::Vec3;
+
+/// The characteristic scales of one system, fixed at initialisation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ErrorScales {
+    /// Characteristic angular rate of the whole system's motion, for the
+    /// velocity error scales of the nodes (rad/s): the orbit rate, or the
+    /// pendulum rate under uniform gravity.
+    pub omega_ref: f64,
+    /// Characteristic angular rate of the tether's own vibration, for the
+    /// velocity error scales of segment length changes (rad/s): the elastic
+    /// bounce rate `sqrt(EA / (L m_red))` (PHYSICS.md case 7).
+    pub omega_wave: f64,
+    /// Length scale for position error scales (m).
+    pub length_scale: f64,
+    /// Characteristic strain of the system (1): that of the gravity-gradient
+    /// tension `3 m_red Omega^2 L` (of the weight under uniform gravity), the
+    /// floor of the scale against which strain errors are measured.
+    pub strain_scale: f64,
+}
+
+impl ErrorScales {
+    /// The scales of the system of `params` whose characteristic rate is
+    /// `omega_ref` (rad/s).
+    pub fn new(params: &Params, omega_ref: f64) -> Self {
+        Self {
+            omega_ref,
+            omega_wave: bounce_rate(params),
+            length_scale: params.tether_length,
+            strain_scale: characteristic_strain(params, omega_ref),
+        }
+    }
+
+    /// Upper bound of the integrator's starting step (s): a tenth of the
+    /// characteristic time `1 / omega_ref`.
+    pub fn max_first_step(&self) -> f64 {
+        0.1 / self.omega_ref
+    }
+
+    /// The weights of the error norm of `sys` at the state `(q, p)` for
+    /// relative tolerance `rtol`, into `w`. In order: two per block
+    /// (position, velocity; zero for a prescribed block), then six per
+    /// segment (its unit direction times the axial weight, the axial
+    /// correction `1 - (w_t/w_a)^2`, and the squared transverse and velocity
+    /// weights; the weights are the inverse scales of the axial, transverse
+    /// and velocity errors).
+    pub fn weights(&self, sys: &TetherSystem, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
+        let l = self.length_scale;
+        let om = self.omega_ref;
+        let w_seg = self.omega_wave.max(om);
+        let floor = roundoff_floor(rtol);
+        let n = sys.segments();
+        w.clear();
+        let first = if sys.a_prescribed { 2 } else { 0 };
+        for i in 0..=n + 1 {
+            if i < first {
+                w.extend([0.0, 0.0]);
+            } else {
+                w.extend([1.0 / (q[i].norm() + l), 1.0 / (p[i].norm() + om * l)]);
+            }
+        }
+        let x = sys.extras();
+        for b in n + 2..q.len() {
+            if Some(b) == x.reel {
+                // The reel payout changes segment 0's strain: measured like
+                // the segments' axial errors below.
+                let l0 = sys.seg_len[0];
+                let roundoff = floor * (q[0].norm() + q[1].norm() + q[2].norm() + l0);
+                let v_scale = p[b].norm() + w_seg * l0 * self.strain_scale.sqrt();
+                w.extend([1.0 / (l0 * self.strain_scale + roundoff), 1.0 / v_scale]);
+            } else {
+                // Attitudes: radians, and rates against the orbit rate.
+                w.extend([1.0, 1.0 / (p[b].norm() + om)]);
+            }
+        }
+        for s in 0..n {
+            let (i, j) = (s + 1, s + 2);
+            let l_s = sys.seg_len[s];
+            let d = q[j] - q[i];
+            let d_dot = p[j] - p[i];
+            let length = d.norm();
+            let scale = length.max(l_s);
+            let u = if length > 0.0 {
+                d / length
+            } else {
+                Vec3::zeros()
+            };
+            // Along the segment the error changes the strain, hence the
+            // tension: it is measured against the strain itself (plus the
+            // characteristic strain of the system), so that tensions are
+            // accurate to about relTol of their size. Across it, the error
+            // turns the segment and is measured against its length. The
+            // velocity error is measured against the segment's length rate
+            // at the bounce rate: a strain-relative velocity scale would ask
+            // for the segment's own fastest axial vibrations (hundreds of
+            // rad/s for short segments) to be resolved at round-off
+            // amplitudes, while their effect on the strain is already held
+            // by the position term.
+            let strain = (length / l_s - 1.0).abs() + self.strain_scale;
+            // Never ask for the length to better than ~64 rounding units of
+            // the positions it is computed from (a very stiff tether has
+            // strains of 1e-11, below what doubles can resolve at 1e4 m).
+            let roundoff = floor * (q[0].norm() + q[i].norm() + q[j].norm() + l_s);
+            let v_scale = d_dot.norm() + w_seg * scale;
+            // Stored for `weighted_norm`: the axial weight along the
+            // direction, then the squared transverse and velocity weights
+            // and the axial correction (see there).
+            let w_axial = 1.0 / (l_s * strain + roundoff);
+            let w_transverse = 1.0 / scale;
+            let ua = u * w_axial;
+            w.extend([
+                ua.x,
+                ua.y,
+                ua.z,
+                1.0 - (w_transverse / w_axial).powi(2),
+                w_transverse * w_transverse,
+                1.0 / (v_scale * v_scale),
+            ]);
+        }
+    }
+}
+
+/// `64 eps / rtol` (1): scales position magnitudes into the smallest length
+/// error worth asking for at relative tolerance `rtol`.
+fn roundoff_floor(rtol: f64) -> f64 {
+    64.0 * f64::EPSILON / rtol
+}
+
+/// Weighted RMS size (1) of a perturbation `(eq, ep)` of the state of `sys`
+/// whose weights, from [`ErrorScales::weights`], are `w`.
+pub fn weighted_norm(sys: &TetherSystem, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+    let n = sys.segments();
+    let blocks = eq.len();
+    let mut sum = 0.0;
+    let (block_w, segment_w) = w.split_at(2 * blocks);
+    for ((wb, e), f) in block_w.chunks_exact(2).zip(eq).zip(ep) {
+        sum += e.norm_squared() * (wb[0] * wb[0]) + f.norm_squared() * (wb[1] * wb[1]);
+    }
+    let pairs = eq[1..]
+        .iter()
+        .zip(&eq[2..])
+        .zip(ep[1..].iter().zip(&ep[2..]));
+    // Per segment: the axial part of the relative error weighted by w_a,
+    // the transverse part by w_t, the relative velocity error by w_v:
+    // (w_a e_a)^2 + w_t^2 (|e|^2 - e_a^2) + w_v^2 |f|^2, with the first
+    // two written as (1 - (w_t/w_a)^2) (w_a e_a)^2 + w_t^2 |e|^2 so that
+    // neither a projection nor a division is needed here.
+    for (ws, ((ei, ej), (fi, fj))) in segment_w.chunks_exact(6).zip(pairs).take(n) {
+        let ua = Vec3::new(ws[0], ws[1], ws[2]);
+        let de = ej - ei;
+        let axial = ua.dot(&de);
+        sum += ws[3] * axial * axial + ws[4] * de.norm_squared();
+        sum += ws[5] * (fj - fi).norm_squared();
+    }
+    let prescribed = if sys.a_prescribed { 2 } else { 0 };
+    let count = 6 * (blocks - prescribed) + 6 * n;
+    (sum / count.max(1) as f64).sqrt()
+}
+
+/// Strain of the characteristic tension (1): the gravity-gradient tension
+/// `3 m_red Omega^2 L` of the end bodies in central gravity (PHYSICS.md case
+/// 2), the weight of B and the tether under uniform gravity; at least 1e-9.
+pub fn characteristic_strain(params: &Params, orbit_rate: f64) -> f64 {
+    let (ma, mb) = (params.end_a_mass, params.end_b_mass);
+    let m = if params.end_a_fixed {
+        mb
+    } else {
+        ma * mb / (ma + mb)
+    };
+    let tension = match params.gravity_model {
+        GravityModel::Central => 3.0 * m * orbit_rate * orbit_rate * params.tether_length,
+        GravityModel::Uniform => {
+            (mb + params.tether_linear_density * params.tether_length) * params.gravity_g
+        }
+    };
+    (tension / params.tether_ea).max(1e-9)
+}
+
+/// Elastic bounce rate of the end bodies on the tether (rad/s), with the
+/// reduced mass of the end bodies (B's mass alone when A is prescribed).
+pub fn bounce_rate(params: &Params) -> f64 {
+    let (ma, mb) = (params.end_a_mass, params.end_b_mass);
+    let m = if params.end_a_fixed {
+        mb
+    } else {
+        ma * mb / (ma + mb)
+    };
+    (params.tether_ea / (params.tether_length * m)).sqrt()
+}

@@ -76,7 +76,7 @@ fn main() {
         println!(
             "t={:9.1} TA={:9.4} TB={:9.4} elong={:8.4} pitch={:8.4}deg roll={:8.4}deg L={:9.2} E={:.9e} M={:.12e} seg={} steps={} rej={}",
             sim.t, o.tension_a, o.tension_b, o.elongation, o.pitch.to_degrees(), o.roll.to_degrees(),
-            o.length_unstretched, o.energy_total, o.mass_total, o.segments, sim.stats.steps, sim.stats.rejected
+            o.length_unstretched, o.energy_total, o.mass_total, o.segments, sim.stats().steps, sim.stats().rejected
         );
         println!(
             "    reel.speed={:+.5} qA={:?} wA={:?} qB={:?} wB={:?}",
@@ -123,6 +123,6 @@ fn main() {
     println!(
         "wall {:.3} s, stats {:?}",
         t0.elapsed().as_secs_f64(),
-        sim.stats
+        sim.stats()
     );
 }

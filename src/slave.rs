@@ -727,7 +727,7 @@ impl Slave for TetherSlave {
             None => return StepOutcome::Error("the model was not initialized".into()),
         };
         let t_end = current_time + step;
-        let stats_before = sim.stats;
+        let stats_before = sim.stats();
         match sim.advance(t_end) {
             Ok(report) => {
                 for w in &report.warnings {
@@ -768,7 +768,7 @@ impl Slave for TetherSlave {
                     log.solver(&format!(
                         "t = {} s (step to {t_end} s discarded): {}",
                         f.t,
-                        solver_counts(&sim.stats.since(&stats_before))
+                        solver_counts(&sim.stats().since(&stats_before))
                     ));
                 }
                 StepOutcome::Discard {

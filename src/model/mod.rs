@@ -10,18 +10,24 @@
 //! - [`system`]: the lumped-mass equations of motion;
 //! - [`error_norm`]: the scales of the integrator's error norm;
 //! - [`init`]: the initial state;
-//! - [`reel`]: node insertion and removal at the reel;
+//! - [`reel`]: the reel's limits on a step, its payout, node insertion and
+//!   removal;
+//! - [`rebase`]: re-basing the reference orbit and the attitudes;
+//! - [`events`]: what happens between the integrator's steps (reel, break,
+//!   remeshing, re-basing);
 //! - [`outputs`]: derived quantities;
-//! - [`simulation`]: one run, its integration loop and saved state.
+//! - [`simulation`]: one run and its saved state.
 
 pub mod environment;
 pub mod error_norm;
+pub mod events;
 pub mod frame;
 pub mod gravity;
 pub mod init;
 pub mod orbit;
 pub mod outputs;
 pub mod params;
+pub mod rebase;
 pub mod reel;
 pub mod rigid_body;
 pub mod simulation;

@@ -24,6 +24,7 @@
 //! small shift of the centre of mass is absorbed by moving the reference
 //! point.
 
+use super::params::Params;
 use super::system::TetherSystem;
 use crate::solver::Vec3;
 
@@ -101,6 +102,138 @@ fn remove_node(sys: &mut TetherSystem, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) {
     p.remove(2);
     sys.seg_len[0] = l0 + l1;
     sys.seg_len.remove(1);
+}
+
+/// The reel rate that applies now (m/s): the commanded rate `commanded`
+/// (m/s), except that retrieval stops at `reel.minLength`.
+pub fn effective_rate(sys: &TetherSystem, params: &Params, commanded: f64) -> f64 {
+    let length: f64 = sys.seg_len.iter().sum();
+    let floor = params.reel_min_length;
+    if commanded < 0.0 && length <= floor * (1.0 + 1e-12) {
+        0.0
+    } else {
+        commanded
+    }
+}
+
+/// Longest step (s) the reel allows at payout rate `rate` (m/s): segment 0
+/// stays within its band (between [`MIN_DURING_STEP`] and
+/// [`MAX_DURING_STEP`] nominal lengths) and retrieval lands exactly on
+/// `reel.minLength`.
+pub fn step_limit(sys: &TetherSystem, params: &Params, rate: f64) -> f64 {
+    let nominal = params.nominal_segment_length(sys.seg_len.iter().sum());
+    let l0 = sys.seg_len[0];
+    if sys.broken_segment.is_some() {
+        // No remeshing after a break (segment indices stay put): only
+        // the retrieval floor limits the step.
+        let length: f64 = sys.seg_len.iter().sum();
+        if rate < 0.0 {
+            (length - params.reel_min_length) / -rate
+        } else {
+            f64::INFINITY
+        }
+    } else if rate > 0.0 {
+        ((MAX_DURING_STEP * nominal - l0) / rate).max(0.0)
+    } else if rate < 0.0 {
+        let length: f64 = sys.seg_len.iter().sum();
+        let to_floor = (length - params.reel_min_length) / -rate;
+        if sys.segments() >= 2 {
+            to_floor.min((l0 - MIN_DURING_STEP * nominal) / -rate)
+        } else {
+            to_floor
+        }
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// A tension-mode reel held at `reel.minLength` lets go when the tether
+/// pulls harder than the command, at `(t, q, p)`. Returns true when it let
+/// go.
+pub fn unlock(sys: &mut TetherSystem, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
+    let Some(reel) = sys.tension_reel else {
+        return false;
+    };
+    if reel.locked && sys.segment_state(0, t, q, p).tension > reel.command {
+        if let Some(reel) = sys.tension_reel.as_mut() {
+            reel.locked = false;
+        }
+        true
+    } else {
+        false
+    }
+}
+
+/// After a step in tension mode, from `t` (s) to the state `(q, p)`: true
+/// when segment 0 shrank below a tenth of its length at the start of the
+/// step (the payout speed changed so much within the step that the reel
+/// segment nearly vanished).
+pub fn overran(sys: &TetherSystem, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
+    let l0 = sys.seg_len[0];
+    sys.segment_length(0, t, q, p) < 0.1 * l0
+}
+
+/// After an accepted step of `h` (s) at reel rate `rate` (m/s), ending at
+/// `t` (s): fold the payout of the step into segment 0 and A's mass, and
+/// restart the payout from `t` (a tension-mode reel's payout block back to
+/// zero). Returns the payout of the step (m), negative when retrieving.
+pub fn settle(sys: &mut TetherSystem, t: f64, h: f64, rate: f64, q: &mut [Vec3]) -> f64 {
+    let paid = match sys.extras().reel {
+        Some(r) => {
+            let paid = q[r].x;
+            q[r].x = 0.0;
+            paid
+        }
+        None => rate * h,
+    };
+    if paid != 0.0 {
+        sys.seg_len[0] += paid;
+        sys.mass_a_body -= sys.density * paid;
+    }
+    sys.t_ref = t;
+    paid
+}
+
+/// What the reel does once a retrieval has reached `reel.minLength`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AtFloor {
+    /// A tension-mode reel locked: its payout stopped.
+    Locked,
+    /// The rate-mode reel ignores further retrieval commands.
+    Ignoring,
+}
+
+impl AtFloor {
+    /// For the warning.
+    pub fn describe(self) -> &'static str {
+        match self {
+            AtFloor::Locked => "the reel holds while reel.tensionCommand exceeds tension.A",
+            AtFloor::Ignoring => {
+                "reel.rate < 0 is ignored while the deployed length is at the minimum"
+            }
+        }
+    }
+}
+
+/// After a retrieval step: when the deployed length is down to
+/// `reel.minLength`, a tension-mode reel locks (its payout rate in `p` is
+/// zeroed). `None` while the length is above the floor.
+pub fn stop_at_floor(sys: &mut TetherSystem, params: &Params, p: &mut [Vec3]) -> Option<AtFloor> {
+    let length: f64 = sys.seg_len.iter().sum();
+    let floor = params.reel_min_length;
+    let nominal = params.nominal_segment_length(sys.seg_len.iter().sum());
+    let reached = length <= floor + 1e-9 * floor.max(nominal);
+    if !reached {
+        return None;
+    }
+    let reel_block = sys.extras().reel;
+    if let (Some(reel), Some(r)) = (sys.tension_reel.as_mut(), reel_block) {
+        reel.locked = true;
+        p[r].x = 0.0;
+        Some(AtFloor::Locked)
+    } else {
+        Some(AtFloor::Ignoring)
+    }
 }
 
 #[cfg(test)]

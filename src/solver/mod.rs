@@ -1,22 +1,28 @@
 //! Time integrators for second-order systems `q'' = a(t, q, q')` over
 //! 3-vectors, with a block-tridiagonal Jacobian. Nothing here knows about
 //! tethers: the physics supplies the right-hand side, the Jacobian blocks and
-//! the error norm through [`SecondOrderSystem`].
+//! the error norm through [`SecondOrderSystem`], and its events between
+//! steps through [`StepHooks`].
 //!
+//! - [`driver`]: the step loop to a communication point, the method choice
+//!   and the step budget;
 //! - [`sdirk4`]: Hairer-Wanner SDIRK4, L-stable, order 4 with an embedded
-//!   order-3 estimate, simplified Newton with a block-Thomas solve (O(N)).
+//!   order-3 estimate, simplified Newton with a block-Thomas solve (O(N));
 //! - [`dopri5`]: Dormand-Prince 5(4), explicit, for comparison and for
-//!   non-stiff cases.
-//! - [`step_control`]: step-size selection shared by both.
+//!   non-stiff cases;
+//! - [`step_control`]: step-size selection shared by both;
+//! - [`block_tridiagonal`], [`bordered`]: the structured linear solve.
 
 pub mod block_tridiagonal;
 pub mod bordered;
 pub mod dopri5;
+pub mod driver;
 pub mod sdirk4;
 pub mod step_control;
 
 pub use block_tridiagonal::{BlockThomas, BlockTridiagonal, SingularBlock};
 pub use bordered::{BorderedLu, BorderedMatrix};
+pub use driver::{Driver, Failure, Method, Settings, State, StepHooks, Verdict};
 
 /// A 3-vector of the state (position in m, velocity in m/s).
 pub type Vec3 = nalgebra::Vector3<f64>;

@@ -1,0 +1,225 @@
+//! The tether's side of the step loop ([`StepHooks`]): what happens between
+//! the driver's steps.
+//!
+//! - Before a step: the reel rate in force (retrieval stops at
+//!   `reel.minLength`), a locked tension-mode reel letting go, and the
+//!   longest step the reel allows ([`reel::step_limit`]).
+//! - A step the error test accepted is refused when a tension-mode reel
+//!   overran (segment 0 nearly vanished within it: retried at a quarter of
+//!   the step) or when the largest tension crossed `tether.breakingTension`
+//!   by more than 0.1% inside it (retried at the regula-falsi estimate of
+//!   the crossing, at most 40 times per communication step), so that the
+//!   break happens within 0.1% of the breaking tension.
+//! - After a step: the payout folded into segment 0, nodes inserted or
+//!   removed at the reel, the stop at `reel.minLength`, the attitudes and
+//!   the reference orbit re-based ([`rebase`]), and the break itself.
+//!
+//! Each of these, when it changes the system or the state, resets the
+//! integrators' history.
+
+use super::params::Params;
+use super::rebase;
+use super::reel;
+use super::simulation::AdvanceReport;
+use super::system::TetherSystem;
+use crate::solver::{StepHooks, Vec3, Verdict};
+
+/// The hooks of one advance: the simulation's system and what the advance
+/// reports, borrowed from the [`Simulation`](super::Simulation).
+pub struct StepEvents<'a> {
+    params: &'a Params,
+    system: &'a mut TetherSystem,
+    /// Commanded reel rate (m/s), the `reel.rate` input.
+    reel_command: f64,
+    /// The retrieval stop at `reel.minLength` has been reported.
+    min_length_warned: &'a mut bool,
+    report: &'a mut AdvanceReport,
+    /// Reel rate in force during the current step (m/s).
+    rate: f64,
+    breaking: BreakWatch,
+}
+
+/// The watch on `tether.breakingTension` during one advance.
+#[derive(Clone, Copy, Debug, Default)]
+struct BreakWatch {
+    /// The attempt in progress is watched (a breaking tension is set and
+    /// the tether is whole).
+    on: bool,
+    /// Largest tension at the start of the attempt (N).
+    before: f64,
+    /// Regula-falsi retries towards the crossing (at most 40).
+    tries: u32,
+}
+
+impl<'a> StepEvents<'a> {
+    /// The hooks for one advance of `system` with the reel commanded at
+    /// `reel_command` (m/s).
+    pub fn new(
+        params: &'a Params,
+        system: &'a mut TetherSystem,
+        reel_command: f64,
+        min_length_warned: &'a mut bool,
+        report: &'a mut AdvanceReport,
+    ) -> Self {
+        Self {
+            params,
+            system,
+            reel_command,
+            min_length_warned,
+            report,
+            rate: 0.0,
+            breaking: BreakWatch::default(),
+        }
+    }
+
+    /// Book-keeping after a step of `h` (s) to `t` (s): the reel's payout,
+    /// remeshing, the stop at `reel.minLength` and re-basing. Returns true
+    /// when the system or the state changed.
+    fn after_step(&mut self, t: f64, h: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
+        let paid = reel::settle(self.system, t, h, self.rate, q);
+        let mut changed = self.remesh(paid, q, p);
+        if paid < 0.0 {
+            changed |= self.stop_at_min_length(t, p);
+        }
+        changed |= rebase::rebase_attitudes(self.system, q, p, false);
+        if changed {
+            self.system.recentre(t, q, p);
+        }
+        changed |= rebase::rectify_reference(self.system, t, q, p);
+        changed
+    }
+
+    /// Insert or remove nodes at the reel after a payout of `paid` (m); the
+    /// counts go to the report. Returns true when the mesh changed.
+    fn remesh(&mut self, paid: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
+        let sys = &mut *self.system;
+        if paid == 0.0 || sys.broken_segment.is_some() {
+            return false;
+        }
+        let before = sys.segments();
+        let nominal = self.params.nominal_segment_length(sys.seg_len.iter().sum());
+        if !reel::remesh(sys, q, p, nominal) {
+            return false;
+        }
+        let after = sys.segments();
+        if after > before {
+            self.report.inserted += (after - before) as u32;
+        } else {
+            self.report.removed += (before - after) as u32;
+        }
+        true
+    }
+
+    /// After a retrieval step to `t` (s): the stop at `reel.minLength`,
+    /// warned once. Returns true when the reel locked.
+    fn stop_at_min_length(&mut self, t: f64, p: &mut [Vec3]) -> bool {
+        let Some(stop) = reel::stop_at_floor(self.system, self.params, p) else {
+            return false;
+        };
+        if !*self.min_length_warned {
+            *self.min_length_warned = true;
+            self.report.warnings.push(format!(
+                "retrieval stopped at reel.minLength = {} m at t = {t} s; {}",
+                self.params.reel_min_length,
+                stop.describe()
+            ));
+        }
+        stop == reel::AtFloor::Locked
+    }
+
+    /// After a step to `t` (s): the tether breaks at its most loaded
+    /// segment when that carries the breaking tension. Returns true when it
+    /// broke.
+    fn detect_break(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
+        let limit = self.params.tether_breaking_tension;
+        let (tension, segment) = max_tension(self.system, t, q, p);
+        let reached = tension >= limit;
+        if !reached {
+            return false;
+        }
+        self.system.broken_segment = Some(segment);
+        self.breaking.tries = 0;
+        self.report.events.push(format!(
+            "tether broke at segment {} of {} (1 = at A) at t = {t} s: tension {tension:.6} N >= tether.breakingTension = {limit} N",
+            segment + 1,
+            self.system.segments(),
+        ));
+        self.report.broke = true;
+        true
+    }
+
+    /// The retry for an attempt from `t` over `h` (s) to `(q, p)` that
+    /// crossed the breaking tension by more than 0.1%: the regula-falsi
+    /// step on the largest tension, at most 40 times. `None`: keep it.
+    fn break_retry(&mut self, t: f64, h: f64, q: &[Vec3], p: &[Vec3]) -> Option<f64> {
+        let limit = self.params.tether_breaking_tension;
+        let before = self.breaking.before;
+        let after = max_tension(self.system, t + h, q, p).0;
+        if after > limit * (1.0 + 1e-3) && before < limit && self.breaking.tries < 40 {
+            self.breaking.tries += 1;
+            let frac = ((limit - before) / (after - before)).clamp(0.05, 0.9);
+            Some(h * frac)
+        } else {
+            None
+        }
+    }
+}
+
+impl StepHooks for StepEvents<'_> {
+    type System = TetherSystem;
+
+    fn system(&self) -> &TetherSystem {
+        self.system
+    }
+
+    fn begin_step(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
+        self.rate = reel::effective_rate(self.system, self.params, self.reel_command);
+        self.system.reel_rate = self.rate;
+        self.system.t_ref = t;
+        reel::unlock(self.system, t, q, p)
+    }
+
+    fn step_limit(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> f64 {
+        let payout_rate = self.system.payout(t, q, p).1;
+        reel::step_limit(self.system, self.params, payout_rate)
+    }
+
+    fn watch_attempt(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
+        let on = self.params.tether_breaking_tension > 0.0 && self.system.broken_segment.is_none();
+        self.breaking.on = on;
+        self.breaking.before = if on {
+            max_tension(self.system, t, q, p).0
+        } else {
+            0.0
+        };
+        on || self.system.tension_reel.is_some()
+    }
+
+    fn check_accepted(&mut self, t: f64, h: f64, q: &[Vec3], p: &[Vec3]) -> Verdict {
+        if self.system.tension_reel.is_some() && reel::overran(self.system, t, q, p) {
+            return Verdict::Retry { h: 0.25 * h };
+        }
+        if self.breaking.on {
+            if let Some(h) = self.break_retry(t, h, q, p) {
+                return Verdict::Retry { h };
+            }
+        }
+        Verdict::Keep
+    }
+
+    fn after_accepted(&mut self, t: f64, h: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
+        let changed = self.after_step(t, h, q, p);
+        let broke = self.breaking.on && self.detect_break(t, q, p);
+        changed || broke
+    }
+}
+
+/// Largest segment tension (N) of `sys` at `(t, q, p)`, and its segment.
+fn max_tension(sys: &TetherSystem, t: f64, q: &[Vec3], p: &[Vec3]) -> (f64, usize) {
+    (0..sys.segments())
+        .map(|s| (sys.segment_state(s, t, q, p).tension, s))
+        .fold(
+            (f64::NEG_INFINITY, 0),
+            |best, x| if x.0 > best.0 { x } else { best },
+        )
+}

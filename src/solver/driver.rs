@@ -1,0 +1,378 @@
+//! The driver: advances a [`SecondOrderSystem`] to a communication point.
+//!
+//! The driver owns the integrators, the step-size controller and the
+//! counters; the caller owns the time and state `(t, q, p)` and the system,
+//! and lends them for one [`Driver::advance`]. Each internal step goes:
+//!
+//! 1. [`StepHooks::begin_step`]: the caller brings the system up to date for
+//!    a step from `t` (the inputs in force during it);
+//! 2. the step size: the controller's next step (Hairer's starting step the
+//!    first time), bounded by [`StepHooks::step_limit`], then taken to the
+//!    communication point when it is within reach, or spread evenly over the
+//!    last few steps before it;
+//! 3. the minimum step and the attempt budget ([`Settings::max_attempts`]);
+//!    either ends the advance with a [`Failure`];
+//! 4. the attempt by the [`Method`] of the settings;
+//! 5. an attempt that passed the error test goes to
+//!    [`StepHooks::check_accepted`], which may send it back with a shorter
+//!    step (the driver then restores the state), and then to
+//!    [`StepHooks::after_accepted`].
+//!
+//! Whenever a hook reports that it changed the system, the integrators
+//! forget what they carry from step to step (the Jacobian, the
+//! first-same-as-last acceleration).
+
+use super::dopri5::Dopri5;
+use super::sdirk4::Sdirk4;
+use super::step_control::{starting_step, StepControl};
+use super::{Attempt, OneStepMethod, SecondOrderSystem, SolverStats, Step, Vec3};
+use std::fmt;
+
+/// The one-step method that advances the state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// SDIRK4 ([`Sdirk4`]): L-stable, for stiff systems.
+    Implicit,
+    /// Dormand-Prince 5(4) ([`Dopri5`]): explicit, its step bounded by the
+    /// system's fastest mode.
+    Explicit,
+}
+
+/// What one advance may do.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    pub method: Method,
+    /// Relative tolerance of the error norm (1).
+    pub rtol: f64,
+    /// Step attempts allowed in one advance, rejected ones included.
+    pub max_attempts: u64,
+    /// Upper bound of the starting step (s).
+    pub max_first_step: f64,
+}
+
+/// What the caller decides about an attempt that passed the error test.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Verdict {
+    /// Take the step.
+    Keep,
+    /// Refuse it (an event inside the step needs a closer look): the driver
+    /// restores the state and tries again from the same time with step `h`
+    /// (s). Counted as a rejected step.
+    Retry { h: f64 },
+}
+
+/// The caller's part of the step loop: what the system does between steps.
+/// Times in s, `q` and `p` the state's blocks (the units the system gives
+/// them). A caller with no events returns `false`, `f64::INFINITY`,
+/// `false`, [`Verdict::Keep`] and `false`.
+pub trait StepHooks {
+    /// The equations the integrators solve.
+    type System: SecondOrderSystem;
+
+    /// The system, as it stands for the next attempt.
+    fn system(&self) -> &Self::System;
+
+    /// Called at the start of every step from `(t, q, p)`, before its size
+    /// is chosen: bring the system up to date for a step from `t`. Returns
+    /// true when the system changed under the integrators (their history
+    /// is then reset).
+    fn begin_step(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool;
+
+    /// The longest step (s) the system allows from `(t, q, p)`: the driver
+    /// steps no further in one go.
+    fn step_limit(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> f64;
+
+    /// Called just before an attempt from `(t, q, p)`: record what
+    /// [`Self::check_accepted`] needs. Returns true when it may refuse the
+    /// attempt; only then does the driver keep a copy of the state and ask.
+    fn watch_attempt(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool;
+
+    /// Judge an attempt from `t` over `h` (s) that passed the error test;
+    /// `(q, p)` is the state at `t + h`.
+    fn check_accepted(&mut self, t: f64, h: f64, q: &[Vec3], p: &[Vec3]) -> Verdict;
+
+    /// After a step of `h` (s) was taken, at the new time `t`: book-keeping,
+    /// which may change the state and its number of blocks. Returns true
+    /// when the system or the state changed other than by integration (the
+    /// integrators' history is then reset).
+    fn after_accepted(&mut self, t: f64, h: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool;
+}
+
+/// Why an advance stopped before the communication point. The state is
+/// valid at `t` (s), the time reached.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Failure {
+    /// The step size `h` (s) fell to `h_min` (s), round-off of `t`, or is
+    /// not a number.
+    StepTooSmall { t: f64, h: f64, h_min: f64 },
+    /// [`Settings::max_attempts`] attempts, `limit`, were not enough.
+    TooManyAttempts { t: f64, limit: u64 },
+}
+
+impl Failure {
+    /// Time reached (s).
+    pub fn t(&self) -> f64 {
+        match *self {
+            Failure::StepTooSmall { t, .. } | Failure::TooManyAttempts { t, .. } => t,
+        }
+    }
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Failure::StepTooSmall { t, h, h_min } => {
+                write!(
+                    f,
+                    "step size {h:e} s below the minimum {h_min:e} s at t = {t} s"
+                )
+            }
+            Failure::TooManyAttempts { t, limit } => {
+                write!(f, "{limit} internal step attempts reached t = {t} s")
+            }
+        }
+    }
+}
+
+/// The caller's time and state, lent to the driver for one advance.
+pub struct State<'a> {
+    /// Time (s).
+    pub t: &'a mut f64,
+    pub q: &'a mut Vec<Vec3>,
+    pub p: &'a mut Vec<Vec3>,
+}
+
+/// A step to take.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Planned {
+    /// Its size (s).
+    h: f64,
+    /// The size the controller asked for (s), before the system's limit and
+    /// the communication point.
+    wanted: f64,
+    /// The time it reaches (s): the communication point itself for the
+    /// last step.
+    end: f64,
+}
+
+/// The integrators, the step-size controller and the counters of one run.
+#[derive(Clone, Debug, Default)]
+pub struct Driver {
+    /// Step-size controller memory (saved in FMU states).
+    pub control: StepControl,
+    /// Counters since the start of the run.
+    pub stats: SolverStats,
+    sdirk: Sdirk4,
+    dopri: Dopri5,
+    /// The state before the attempt in progress, kept while the hooks may
+    /// refuse it.
+    backup_q: Vec<Vec3>,
+    backup_p: Vec<Vec3>,
+}
+
+impl Driver {
+    /// Integrate `state` to `t_end` (s), with `hooks` between the steps.
+    pub fn advance<H: StepHooks>(
+        &mut self,
+        hooks: &mut H,
+        mut state: State<'_>,
+        t_end: f64,
+        settings: &Settings,
+    ) -> Result<(), Failure> {
+        // The explicit method's FSAL value is not part of a saved state (the
+        // implicit method's carry is: `carried`), so no advance relies on it.
+        self.dopri.reset_history();
+        let mut attempts = 0u64;
+        while *state.t < t_end {
+            let t = *state.t;
+            if hooks.begin_step(t, state.q, state.p) {
+                self.reset_history();
+            }
+            let remaining = t_end - t;
+            if remaining <= 64.0 * f64::EPSILON * t.abs().max(1.0) {
+                // A step clipped to an event landed within rounding of the
+                // communication point.
+                *state.t = t_end;
+                break;
+            }
+            let step = self.plan(hooks, t, state.q, state.p, t_end, settings);
+            let h_min = 64.0 * f64::EPSILON * t.abs().max(1.0);
+            if step.h.is_nan() || step.h <= h_min {
+                let h = step.h;
+                return Err(Failure::StepTooSmall { t, h, h_min });
+            }
+            // Every attempt counts, rejected ones too: a step size stuck
+            // between acceptance and failure is the costly way to hang.
+            if attempts >= settings.max_attempts {
+                let limit = settings.max_attempts;
+                return Err(Failure::TooManyAttempts { t, limit });
+            }
+            attempts += 1;
+            self.take(hooks, step, &mut state, settings);
+        }
+        Ok(())
+    }
+
+    /// The next step from `(t, q, p)` towards `t_end` (s).
+    fn plan<H: StepHooks>(
+        &self,
+        hooks: &H,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        t_end: f64,
+        settings: &Settings,
+    ) -> Planned {
+        let wanted = match self.control.next {
+            Some(h) => h,
+            None => {
+                let order = self.order(settings.method);
+                let mut work: [Vec<Vec3>; 6] = Default::default();
+                let (rtol, h_max) = (settings.rtol, settings.max_first_step);
+                starting_step(hooks.system(), t, q, p, order, rtol, h_max, &mut work)
+            }
+        };
+        let remaining = t_end - t;
+        let h = wanted.min(hooks.step_limit(t, q, p));
+        if h >= remaining * (1.0 - 1e-12) {
+            Planned {
+                h: remaining,
+                wanted,
+                end: t_end,
+            }
+        } else {
+            let h = spread_to_communication_point(h, remaining);
+            Planned {
+                h,
+                wanted,
+                end: t + h,
+            }
+        }
+    }
+
+    /// Attempt `step` from `state` and act on the outcome: the state and
+    /// time move on, or the controller picks the size of the next try.
+    fn take<H: StepHooks>(
+        &mut self,
+        hooks: &mut H,
+        step: Planned,
+        state: &mut State<'_>,
+        settings: &Settings,
+    ) {
+        let (t, h) = (*state.t, step.h);
+        let watched = hooks.watch_attempt(t, state.q, state.p);
+        if watched {
+            self.backup_q.clone_from(state.q);
+            self.backup_p.clone_from(state.p);
+        }
+        let (rtol, method) = (settings.rtol, settings.method);
+        let attempt = self.attempt(hooks.system(), method, Step { t, h, rtol }, state);
+        let order = self.order(method);
+        match attempt {
+            Attempt::Accepted { error } => {
+                let verdict = if watched {
+                    hooks.check_accepted(t, h, state.q, state.p)
+                } else {
+                    Verdict::Keep
+                };
+                if let Verdict::Retry { h: retry } = verdict {
+                    state.q.clone_from(&self.backup_q);
+                    state.p.clone_from(&self.backup_p);
+                    self.control.next = Some(retry);
+                    self.stats.rejected += 1;
+                    return;
+                }
+                self.stats.steps += 1;
+                let next = self.control.accepted(h, error, order);
+                if h < step.wanted {
+                    // The controller scales the step it was given: after a
+                    // step cut short (by the system's limit or the
+                    // communication point) resume from at least the size it
+                    // wanted.
+                    self.control.next = Some(next.max(step.wanted));
+                }
+                *state.t = step.end;
+                if hooks.after_accepted(step.end, h, state.q, state.p) {
+                    self.reset_history();
+                }
+            }
+            Attempt::Rejected { error } => {
+                self.stats.rejected += 1;
+                self.control.rejected(h, error, order);
+            }
+            Attempt::NewtonFailed => {
+                self.stats.rejected += 1;
+                self.control.newton_failed(h);
+            }
+        }
+    }
+
+    /// One attempt of `step` by `method`.
+    fn attempt<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        method: Method,
+        step: Step,
+        state: &mut State<'_>,
+    ) -> Attempt {
+        let (q, p) = (&mut state.q[..], &mut state.p[..]);
+        match method {
+            Method::Implicit => self.sdirk.attempt(sys, step, q, p, &mut self.stats),
+            Method::Explicit => self.dopri.attempt(sys, step, q, p, &mut self.stats),
+        }
+    }
+
+    /// Order of `method`'s propagated solution.
+    fn order(&self, method: Method) -> u32 {
+        match method {
+            Method::Implicit => self.sdirk.order(),
+            Method::Explicit => self.dopri.order(),
+        }
+    }
+
+    /// Forget what the integrators carry from step to step (FSAL values,
+    /// the implicit method's Jacobian), for when the system changes under
+    /// them.
+    pub fn reset_history(&mut self) {
+        self.dopri.reset_history();
+        self.sdirk.reset_history();
+    }
+
+    /// What the integrators carry to the next step, as numbers for a saved
+    /// state ([`Sdirk4::carried`]).
+    pub fn carried(&self) -> Vec<f64> {
+        self.sdirk.carried()
+    }
+
+    /// Restore what [`Self::carried`] wrote, for a state of `blocks` blocks.
+    pub fn restore_carried(&mut self, data: &[f64], blocks: usize) -> Result<(), String> {
+        self.sdirk.restore_carried(data, blocks)
+    }
+}
+
+/// The step to take when `remaining` (s) to the communication point is a
+/// few steps `h` (s) away: the same number of steps, of equal size, rather
+/// than full steps and a short last one. Equal steps keep the Newton
+/// matrix factored for the rest of the way (it depends on the step size),
+/// and a short last step is no cheaper than a full one.
+fn spread_to_communication_point(h: f64, remaining: f64) -> f64 {
+    const LOOKAHEAD: f64 = 4.0;
+    let steps = (remaining / h).ceil();
+    if steps <= LOOKAHEAD {
+        remaining / steps
+    } else {
+        h
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_last_steps_are_spread_evenly() {
+        assert_eq!(spread_to_communication_point(1.0, 3.5), 3.5 / 4.0);
+        assert_eq!(spread_to_communication_point(1.0, 4.5), 1.0);
+        assert_eq!(spread_to_communication_point(2.0, 2.0), 2.0);
+    }
+}

@@ -12,7 +12,7 @@
 
 use super::environment::Environment;
 use super::error_norm::ErrorScales;
-use super::frame::{FrameCache, Reference};
+use super::frame::{FrameCache, FrameState, Reference};
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
 use super::params::{format_real, GravityModel, Params};
@@ -81,7 +81,53 @@ pub struct InitialState {
 pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<InitialState, String> {
     let n = params.tether_segments as usize;
     let l = params.tether_length / n as f64;
-    let (gravity, reference, frame, r_ref, omega_ref) = match params.gravity_model {
+    let origin = origin(params, t0);
+    let mut system = tether_system(params, &origin, vec![l; n], t0, reel_rate);
+    let (mut q, mut p, strains) = straight_line(params, &system, &origin, t0, reel_rate);
+    // To components and rates in the reference's rotating frame.
+    let f = system.reference.frame_at(t0);
+    for (x, v) in q.iter_mut().zip(p.iter_mut()) {
+        (*x, *v) = f.from_inertial(x, v);
+    }
+    add_extra_blocks(params, &mut system, &f, &mut q, &mut p, reel_rate)?;
+    if params.end_a_fixed {
+        p[1] = Vec3::zeros();
+    } else {
+        system.recentre(t0, &mut q, &mut p);
+        q[0] = Vec3::zeros();
+        p[0] = Vec3::zeros();
+    }
+    if !q
+        .iter()
+        .chain(p.iter())
+        .all(|v| v.iter().all(|x| x.is_finite()))
+    {
+        return Err(format!(
+            "the initial state is not finite; {}",
+            orbit_summary(params)
+        ));
+    }
+    check_above_surface(params, &system, &f, &q, &strains)?;
+    Ok(InitialState { system, q, p })
+}
+
+/// Where the state is measured from at `t0`.
+struct Origin {
+    gravity: Gravity,
+    reference: Reference,
+    /// The orbital frame at the reference point.
+    frame: OrbitalFrame,
+    /// Inertial position of the reference point (m).
+    r_ref: Vec3,
+    /// Characteristic angular rate of the motion (rad/s): the mean motion of
+    /// the orbit, or the pendulum rate under uniform gravity.
+    omega_ref: f64,
+}
+
+/// The gravity model and the reference of the state at `t0` (s): the orbit
+/// of the `orbit.*` elements, or the fixed ground frame.
+fn origin(params: &Params, t0: f64) -> Origin {
+    match params.gravity_model {
         GravityModel::Central => {
             let el = Elements {
                 perigee_radius: params.planet_radius + params.orbit_altitude,
@@ -98,29 +144,41 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
                 j2: params.planet_j2,
             };
             let omega = (params.planet_mu / orbit.semi_major_axis().powi(3)).sqrt();
-            (
+            Origin {
                 gravity,
-                Reference::Kepler(orbit),
-                OrbitalFrame::of_orbit(&orbit.r0, &orbit.v0),
-                orbit.r0,
-                omega,
-            )
+                reference: Reference::Kepler(orbit),
+                frame: OrbitalFrame::of_orbit(&orbit.r0, &orbit.v0),
+                r_ref: orbit.r0,
+                omega_ref: omega,
+            }
         }
         GravityModel::Uniform => {
             let omega = (params.gravity_g / params.tether_length).sqrt().max(1e-6);
-            (
-                Gravity::Uniform {
+            Origin {
+                gravity: Gravity::Uniform {
                     g: params.gravity_g,
                 },
-                Reference::Fixed,
-                OrbitalFrame::ground(),
-                Vec3::zeros(),
-                omega,
-            )
+                reference: Reference::Fixed,
+                frame: OrbitalFrame::ground(),
+                r_ref: Vec3::zeros(),
+                omega_ref: omega,
+            }
         }
-    };
-    let system = TetherSystem {
-        gravity,
+    }
+}
+
+/// The system of `params` with segments of unstretched lengths `seg_len`
+/// (m) at `t0` (s), the reel paying out at `reel_rate` (m/s); point-mass
+/// ends (rigid bodies are added with their attitude blocks).
+fn tether_system(
+    params: &Params,
+    origin: &Origin,
+    seg_len: Vec<f64>,
+    t0: f64,
+    reel_rate: f64,
+) -> TetherSystem {
+    TetherSystem {
+        gravity: origin.gravity,
         material: Material {
             ea: params.tether_ea,
             damping: params.tether_damping,
@@ -129,12 +187,12 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         density: params.tether_linear_density,
         mass_b: params.end_b_mass,
         mass_a_body: params.end_a_mass,
-        seg_len: vec![l; n],
-        reference,
+        seg_len,
+        reference: origin.reference,
         a_prescribed: params.end_a_fixed,
         t_ref: t0,
         reel_rate,
-        error_scales: ErrorScales::new(params, omega_ref),
+        error_scales: ErrorScales::new(params, origin.omega_ref),
         environment: environment(params, 0.0),
         broken_segment: None,
         thrust_a: Vec3::zeros(),
@@ -147,12 +205,28 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         rigid_a: None,
         rigid_b: None,
         frames: FrameCache::default(),
-    };
+    }
+}
+
+/// The nodes on the straight tether at `init.pitch` / `init.roll`, turning
+/// with the orbital frame plus the libration rates, the deployed part moving
+/// out at `reel_rate` (m/s): inertial offsets from the reference point (m)
+/// and their rates (m/s), and the segments' strains (1).
+fn straight_line(
+    params: &Params,
+    system: &TetherSystem,
+    origin: &Origin,
+    t0: f64,
+    reel_rate: f64,
+) -> (Vec<Vec3>, Vec<Vec3>, Vec<f64>) {
+    let n = system.segments();
+    let l = system.seg_len[0];
+    let frame = &origin.frame;
     let mut masses = vec![0.0; n + 2];
     system.node_masses(t0, &[], &[], &mut masses);
     let sign = if params.init_deploy_up { 1.0 } else { -1.0 };
     let strains = if params.init_equilibrium_stretch {
-        equilibrium_strains(params, &system, &masses, &r_ref, &frame, sign)
+        equilibrium_strains(params, system, &masses, &origin.r_ref, frame, sign)
     } else {
         vec![0.0; n]
     };
@@ -170,15 +244,21 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
             p[i] += line * (reel_rate * (1.0 + strains[0]));
         }
     }
-    // To components and rates in the reference's rotating frame.
-    let f = system.reference.frame_at(t0);
-    for (x, v) in q.iter_mut().zip(p.iter_mut()) {
-        (*x, *v) = f.from_inertial(x, v);
-    }
-    // Extra blocks: the reel's payout (zero since t_ref) at the initial
-    // speed, then the attitudes, aligned with the orbital frame and turning
-    // at their initial rates relative to it.
-    let mut system = system;
+    (q, p, strains)
+}
+
+/// Extra blocks: the reel's payout (zero since t_ref) at the initial
+/// speed `reel_rate` (m/s), then the rigid bodies' attitudes, aligned with
+/// the orbital frame of `f` and turning at their initial rates relative to
+/// it.
+fn add_extra_blocks(
+    params: &Params,
+    system: &mut TetherSystem,
+    f: &FrameState,
+    q: &mut Vec<Vec3>,
+    p: &mut Vec<Vec3>,
+    reel_rate: f64,
+) -> Result<(), String> {
     if system.tension_reel.is_some() {
         q.push(Vec3::zeros());
         p.push(Vec3::new(reel_rate, 0.0, 0.0));
@@ -209,43 +289,40 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
             p.push(Vec3::from(body.initial_rate));
         }
     }
-    if params.end_a_fixed {
-        p[1] = Vec3::zeros();
-    } else {
-        system.recentre(t0, &mut q, &mut p);
-        q[0] = Vec3::zeros();
-        p[0] = Vec3::zeros();
-    }
-    if !q
-        .iter()
-        .chain(p.iter())
-        .all(|v| v.iter().all(|x| x.is_finite()))
-    {
-        return Err(format!(
-            "the initial state is not finite; {}",
-            orbit_summary(params)
-        ));
-    }
-    if let Gravity::Central { .. } = system.gravity {
-        for (i, x) in q.iter().enumerate().skip(1) {
-            let r = (f.k + x).norm();
-            if r <= params.planet_radius {
-                let stretched: f64 = strains.iter().map(|e| l * (1.0 + e)).sum();
-                return Err(format!(
-                    "the initial tether reaches below the planet surface: node {i} at radius {r:e} m < planet.radius = {} m, with orbit.altitude = {} m, tether.length = {} m ({} m stretched; tether.EA = {} N, tether.linearDensity = {} kg/m), endA.mass = {} kg, endB.mass = {} kg; allowed: parameters that keep the whole initial tether above the surface",
-                    format_real(params.planet_radius),
-                    format_real(params.orbit_altitude),
-                    format_real(params.tether_length),
-                    format_real(stretched),
-                    format_real(params.tether_ea),
-                    format_real(params.tether_linear_density),
-                    format_real(params.end_a_mass),
-                    format_real(params.end_b_mass),
-                ));
-            }
+    Ok(())
+}
+
+/// In central gravity, every node of the initial state `q` (frame `f`)
+/// must lie above the planet's surface; `strains` (1) for the message.
+fn check_above_surface(
+    params: &Params,
+    system: &TetherSystem,
+    f: &FrameState,
+    q: &[Vec3],
+    strains: &[f64],
+) -> Result<(), String> {
+    let Gravity::Central { .. } = system.gravity else {
+        return Ok(());
+    };
+    let l = system.seg_len[0];
+    for (i, x) in q.iter().enumerate().skip(1) {
+        let r = (f.k + x).norm();
+        if r <= params.planet_radius {
+            let stretched: f64 = strains.iter().map(|e| l * (1.0 + e)).sum();
+            return Err(format!(
+                "the initial tether reaches below the planet surface: node {i} at radius {r:e} m < planet.radius = {} m, with orbit.altitude = {} m, tether.length = {} m ({} m stretched; tether.EA = {} N, tether.linearDensity = {} kg/m), endA.mass = {} kg, endB.mass = {} kg; allowed: parameters that keep the whole initial tether above the surface",
+                format_real(params.planet_radius),
+                format_real(params.orbit_altitude),
+                format_real(params.tether_length),
+                format_real(stretched),
+                format_real(params.tether_ea),
+                format_real(params.tether_linear_density),
+                format_real(params.end_a_mass),
+                format_real(params.end_b_mass),
+            ));
         }
     }
-    Ok(InitialState { system, q, p })
+    Ok(())
 }
 
 /// The parameters that shape the initial state, for messages.

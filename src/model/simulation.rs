@@ -309,19 +309,96 @@ impl Simulation {
             ));
         };
         let mut r = Reader::new(bytes);
-        let mut params = Params::default();
-        for spec in PARAMETERS {
-            let v = match spec.default {
-                Value::Real(_) => Value::Real(r.f64()?),
-                Value::Integer(_) => Value::Integer(r.u64()? as i64 as i32),
-                Value::Enumeration(_) => Value::Enumeration(r.u64()? as i64 as i32),
-                Value::Boolean(_) => Value::Boolean(r.bool()?),
-            };
-            (spec.set)(&mut params, v);
-        }
-        params
-            .validate()
-            .map_err(|e| format!("saved state holds invalid parameters: {e}"))?;
+        let params = read_params(&mut r)?;
+        let saved = SavedRun::read(&mut r, &params)?;
+        r.finish()?;
+        saved.check()?;
+        let mut sim = Simulation::new(&params, 0.0, 0.0, saved.rel_tol)
+            .map_err(|e| format!("saved state cannot be rebuilt: {e}"))?;
+        saved.restore_system(&mut sim.system);
+        sim.driver.restore_carried(&saved.carried, saved.q.len())?;
+        sim.t = saved.t;
+        sim.q = saved.q;
+        sim.p = saved.p;
+        sim.reel_rate_input = saved.reel_rate_input;
+        sim.min_length_warned = saved.min_length_warned;
+        sim.driver.control = StepControl {
+            next: if saved.next > 0.0 {
+                Some(saved.next)
+            } else {
+                None
+            },
+            last_error: saved.last_error,
+        };
+        let [steps, rejected, rhs, jac, newton, nfail] = saved.counters;
+        sim.driver.stats = SolverStats {
+            steps,
+            rejected,
+            rhs_evaluations: rhs,
+            jacobians: jac,
+            newton_iterations: newton,
+            newton_failures: nfail,
+        };
+        sim.refresh_outputs();
+        Ok(sim)
+    }
+}
+
+/// The parameters at the head of a saved state, validated.
+fn read_params(r: &mut Reader) -> Result<Params, String> {
+    let mut params = Params::default();
+    for spec in PARAMETERS {
+        let v = match spec.default {
+            Value::Real(_) => Value::Real(r.f64()?),
+            Value::Integer(_) => Value::Integer(r.u64()? as i64 as i32),
+            Value::Enumeration(_) => Value::Enumeration(r.u64()? as i64 as i32),
+            Value::Boolean(_) => Value::Boolean(r.bool()?),
+        };
+        (spec.set)(&mut params, v);
+    }
+    params
+        .validate()
+        .map_err(|e| format!("saved state holds invalid parameters: {e}"))?;
+    Ok(params)
+}
+
+/// Everything a saved state holds after the parameters, in the order
+/// [`Simulation::save`] writes it: what does not follow from the
+/// parameters.
+struct SavedRun {
+    t: f64,
+    reel_rate_input: f64,
+    thrust_a: Vec3,
+    thrust_b: Vec3,
+    current: f64,
+    /// The broken segment plus one; 0 when whole.
+    broken: u64,
+    rel_tol: f64,
+    min_length_warned: bool,
+    /// The controller's next step (s); not positive: none yet.
+    next: f64,
+    last_error: f64,
+    /// Steps, rejected, RHS evaluations, Jacobians, Newton iterations and
+    /// Newton failures.
+    counters: [u64; 6],
+    mass_a_body: f64,
+    t_ref: f64,
+    reel_rate: f64,
+    seg_len: Vec<f64>,
+    reference: Reference,
+    /// The tension-mode reel's command (N) and lock.
+    reel: Option<(f64, bool)>,
+    /// Torque (N m) and reference attitude of each rigid body, A first.
+    bodies: Vec<(Vec3, UnitQuaternion<f64>)>,
+    q: Vec<Vec3>,
+    p: Vec<Vec3>,
+    /// What the integrators carry ([`Driver::carried`]).
+    carried: Vec<f64>,
+}
+
+impl SavedRun {
+    /// Read the run of a saved state whose parameters are `params`.
+    fn read(r: &mut Reader, params: &Params) -> Result<Self, String> {
         let t = r.f64()?;
         let reel_rate_input = r.f64()?;
         let (thrust_a, thrust_b) = (r.vec3()?, r.vec3()?);
@@ -355,114 +432,164 @@ impl Simulation {
         } else {
             None
         };
-        let mut bodies = Vec::new();
-        for body in [&params.end_a_body, &params.end_b_body] {
-            if body.rigid {
-                let torque = r.vec3()?;
-                let c = r.f64s()?;
-                let [w, x, y, z] = c[..] else {
-                    return Err("saved state holds a malformed attitude".to_string());
-                };
-                let quat = Quaternion::new(w, x, y, z);
-                if !(quat.norm() > 0.5 && quat.norm() < 2.0 && torque.iter().all(|v| v.is_finite()))
-                {
-                    return Err("saved state holds a non-finite attitude or torque".to_string());
-                }
-                bodies.push((torque, UnitQuaternion::from_quaternion(quat)));
-            }
-        }
-        let q = r.vec3s()?;
-        let p = r.vec3s()?;
-        let carried = r.f64s()?;
-        r.finish()?;
-        let n = seg_len.len();
-        let blocks = n + 2 + reel.iter().count() + bodies.len();
-        if n == 0 || q.len() != blocks || p.len() != blocks {
-            return Err(format!(
-                "saved state is inconsistent: {n} segments but {} positions and {} velocities",
-                q.len(),
-                p.len()
-            ));
-        }
-        let finite = [
+        let bodies = read_bodies(r, params)?;
+        Ok(SavedRun {
             t,
             reel_rate_input,
-            thrust_a.x,
-            thrust_a.y,
-            thrust_a.z,
-            thrust_b.x,
-            thrust_b.y,
-            thrust_b.z,
+            thrust_a,
+            thrust_b,
             current,
+            broken,
             rel_tol,
+            min_length_warned,
+            next,
             last_error,
+            counters,
             mass_a_body,
             t_ref,
             reel_rate,
-            reel.map_or(0.0, |r| r.0),
+            seg_len,
+            reference,
+            reel,
+            bodies,
+            q: r.vec3s()?,
+            p: r.vec3s()?,
+            carried: r.f64s()?,
+        })
+    }
+
+    /// The numbers must fit together and be finite (the bytes come from the
+    /// host).
+    fn check(&self) -> Result<(), String> {
+        let n = self.seg_len.len();
+        let blocks = n + 2 + self.reel.iter().count() + self.bodies.len();
+        if n == 0 || self.q.len() != blocks || self.p.len() != blocks {
+            return Err(format!(
+                "saved state is inconsistent: {n} segments but {} positions and {} velocities",
+                self.q.len(),
+                self.p.len()
+            ));
+        }
+        let (ta, tb) = (&self.thrust_a, &self.thrust_b);
+        let finite = [
+            self.t,
+            self.reel_rate_input,
+            ta.x,
+            ta.y,
+            ta.z,
+            tb.x,
+            tb.y,
+            tb.z,
+            self.current,
+            self.rel_tol,
+            self.last_error,
+            self.mass_a_body,
+            self.t_ref,
+            self.reel_rate,
+            self.reel.map_or(0.0, |r| r.0),
         ]
         .iter()
-        .chain(seg_len.iter())
-        .chain(q.iter().chain(p.iter()).flat_map(|v| v.iter()))
+        .chain(self.seg_len.iter())
+        .chain(self.q.iter().chain(self.p.iter()).flat_map(|v| v.iter()))
         .all(|x| x.is_finite());
         if !finite
-            || seg_len.iter().any(|&l| l.is_nan() || l <= 0.0)
-            || rel_tol.is_nan()
-            || rel_tol <= 0.0
+            || self.seg_len.iter().any(|&l| l.is_nan() || l <= 0.0)
+            || self.rel_tol.is_nan()
+            || self.rel_tol <= 0.0
         {
             return Err("saved state holds non-finite or non-positive values".to_string());
         }
-        let mut sim = Simulation::new(&params, 0.0, 0.0, rel_tol)
-            .map_err(|e| format!("saved state cannot be rebuilt: {e}"))?;
-        // Everything that does not follow from the parameters.
-        let sys = &mut sim.system;
-        sys.mass_a_body = mass_a_body;
-        sys.seg_len = seg_len;
-        sys.reference = reference;
-        sys.t_ref = t_ref;
-        sys.reel_rate = reel_rate;
-        sys.environment.current = current;
-        sys.broken_segment = if broken == 0 {
+        Ok(())
+    }
+
+    /// Put what does not follow from the parameters into `sys`, built from
+    /// them.
+    fn restore_system(&self, sys: &mut TetherSystem) {
+        sys.mass_a_body = self.mass_a_body;
+        sys.seg_len.clone_from(&self.seg_len);
+        sys.reference = self.reference;
+        sys.t_ref = self.t_ref;
+        sys.reel_rate = self.reel_rate;
+        sys.environment.current = self.current;
+        sys.broken_segment = if self.broken == 0 {
             None
         } else {
-            Some((broken - 1) as usize)
+            Some((self.broken - 1) as usize)
         };
-        sys.thrust_a = thrust_a;
-        sys.thrust_b = thrust_b;
-        if let (Some(state), Some((command, locked))) = (sys.tension_reel.as_mut(), reel) {
+        sys.thrust_a = self.thrust_a;
+        sys.thrust_b = self.thrust_b;
+        if let (Some(state), Some((command, locked))) = (sys.tension_reel.as_mut(), self.reel) {
             state.command = command;
             state.locked = locked;
         }
-        let mut saved = bodies.into_iter();
+        let mut saved = self.bodies.iter();
         for body in [sys.rigid_a.as_mut(), sys.rigid_b.as_mut()]
             .into_iter()
             .flatten()
         {
-            if let Some((torque, reference)) = saved.next() {
+            if let Some(&(torque, reference)) = saved.next() {
                 body.torque = torque;
                 body.reference = reference;
             }
         }
-        sim.driver.restore_carried(&carried, q.len())?;
-        sim.t = t;
-        sim.q = q;
-        sim.p = p;
-        sim.reel_rate_input = reel_rate_input;
-        sim.min_length_warned = min_length_warned;
-        sim.driver.control = StepControl {
-            next: if next > 0.0 { Some(next) } else { None },
-            last_error,
+    }
+}
+
+/// The torque (N m) and reference attitude of each rigid end body of
+/// `params`, A first.
+fn read_bodies(
+    r: &mut Reader,
+    params: &Params,
+) -> Result<Vec<(Vec3, UnitQuaternion<f64>)>, String> {
+    let mut bodies = Vec::new();
+    for body in [&params.end_a_body, &params.end_b_body] {
+        if body.rigid {
+            let torque = r.vec3()?;
+            let c = r.f64s()?;
+            let [w, x, y, z] = c[..] else {
+                return Err("saved state holds a malformed attitude".to_string());
+            };
+            let quat = Quaternion::new(w, x, y, z);
+            if !(quat.norm() > 0.5 && quat.norm() < 2.0 && torque.iter().all(|v| v.is_finite())) {
+                return Err("saved state holds a non-finite attitude or torque".to_string());
+            }
+            bodies.push((torque, UnitQuaternion::from_quaternion(quat)));
+        }
+    }
+    Ok(bodies)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every part of the saved state, the optional ones included (a
+    /// tension-mode reel, two rigid bodies, a break), survives a round
+    /// trip: the restored run saves the same bytes and continues with the
+    /// same steps.
+    #[test]
+    fn a_restored_run_saves_the_same_bytes_and_continues_identically() {
+        let mut params = Params {
+            reel_tension_mode: true,
+            tether_breaking_tension: 43.0,
+            ..Params::default()
         };
-        let [steps, rejected, rhs, jac, newton, nfail] = counters;
-        sim.driver.stats = SolverStats {
-            steps,
-            rejected,
-            rhs_evaluations: rhs,
-            jacobians: jac,
-            newton_iterations: newton,
-            newton_failures: nfail,
-        };
-        sim.refresh_outputs();
-        Ok(sim)
+        params.end_a_body.rigid = true;
+        params.end_b_body.rigid = true;
+        let mut sim = Simulation::new(&params, 0.0, 0.5, params.solver_rel_tol).unwrap();
+        sim.set_reel_tension(5.0);
+        sim.set_thrust(true, Vec3::new(0.0, 0.1, 0.0));
+        let report = sim.advance(200.0).unwrap();
+        assert!(report.broke);
+        let mut saved = Vec::new();
+        sim.save(&mut saved);
+        let mut restored = Simulation::load(&saved).unwrap();
+        let mut again = Vec::new();
+        restored.save(&mut again);
+        assert_eq!(saved, again);
+        sim.advance(300.0).unwrap();
+        restored.advance(300.0).unwrap();
+        assert_eq!(sim.outputs(), restored.outputs());
+        assert_eq!(sim.stats(), restored.stats());
     }
 }

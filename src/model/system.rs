@@ -43,45 +43,48 @@ use super::rigid_body::{self, Kinematics, Loads, RigidBody};
 use super::tether::{Material, SegmentForce};
 use crate::solver::{BorderedMatrix, Mat3, SecondOrderSystem, Vec3};
 
-/// Everything that defines the system besides `(t, q, p)`.
+/// Everything that defines the system besides `(t, q, p)`: the physics, the
+/// run's discrete state (segment lengths, reference orbit, break, reel and
+/// attitude references) and the inputs in force. Its fields are the model's
+/// own; outside the model the system is read through its methods.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TetherSystem {
-    pub gravity: Gravity,
-    pub material: Material,
+    pub(super) gravity: Gravity,
+    pub(super) material: Material,
     /// Linear density (kg/m).
-    pub density: f64,
+    pub(super) density: f64,
     /// Mass of body B (kg).
-    pub mass_b: f64,
+    pub(super) mass_b: f64,
     /// Mass of body A including the tether on its reel, at `t_ref` (kg).
-    pub mass_a_body: f64,
+    pub(super) mass_a_body: f64,
     /// Unstretched segment lengths at `t_ref` (m); segment 0 is at the reel.
-    pub seg_len: Vec<f64>,
+    pub(super) seg_len: Vec<f64>,
     /// The reference trajectory.
-    pub reference: Reference,
+    pub(super) reference: Reference,
     /// A follows the reference exactly (`endA.fixed`).
-    pub a_prescribed: bool,
+    pub(super) a_prescribed: bool,
     /// Time at which `seg_len[0]` and `mass_a_body` hold (s).
-    pub t_ref: f64,
+    pub(super) t_ref: f64,
     /// Reel rate during the current step (m/s), positive paying out.
-    pub reel_rate: f64,
+    pub(super) reel_rate: f64,
     /// The scales of the integrator's error norm.
-    pub error_scales: ErrorScales,
+    pub(super) error_scales: ErrorScales,
     /// Atmosphere, magnetic field and tether current.
-    pub environment: Environment,
+    pub(super) environment: Environment,
     /// The segment where the tether has severed (it carries no force).
-    pub broken_segment: Option<usize>,
+    pub(super) broken_segment: Option<usize>,
     /// Thrust on A and on B (N), components in the CM's orbital frame:
     /// radial, along-track, normal. Ignored on A when A is prescribed.
-    pub thrust_a: Vec3,
-    pub thrust_b: Vec3,
+    pub(super) thrust_a: Vec3,
+    pub(super) thrust_b: Vec3,
     /// The tension-controlled reel (`reel.mode = tension`), whose payout is
     /// a state; `None`: the reel follows `reel_rate`.
-    pub tension_reel: Option<TensionReel>,
+    pub(super) tension_reel: Option<TensionReel>,
     /// Rigid end bodies (`endA.rigid`, `endB.rigid`); `None`: point masses.
-    pub rigid_a: Option<RigidBody>,
-    pub rigid_b: Option<RigidBody>,
+    pub(super) rigid_a: Option<RigidBody>,
+    pub(super) rigid_b: Option<RigidBody>,
     /// The last reference frame computed.
-    pub frames: FrameCache,
+    pub(super) frames: FrameCache,
 }
 
 /// A reel driven by a braking (or, reeling in, pulling) tension: its payout

@@ -18,7 +18,7 @@ use nalgebra::UnitQuaternion;
 const RECTIFY_DISTANCE: f64 = 1000.0;
 
 /// At time `t` (s): when the reference point of a free system has drifted
-/// more than [`RECTIFY_DISTANCE`] from its Kepler reference, put the
+/// more than `RECTIFY_DISTANCE` from its Kepler reference, put the
 /// reference on the osculating orbit of the reference point and re-express
 /// the whole state in its frame. Returns true when it did.
 pub fn rectify_reference(sys: &mut TetherSystem, t: f64, q: &mut [Vec3], p: &mut [Vec3]) -> bool {

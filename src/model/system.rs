@@ -8,7 +8,12 @@
 //!   (the system's centre of mass when A is free; unused and zero when A is
 //!   prescribed);
 //! - `q[1]`: end body A, `q[2..=N]`: interior nodes, `q[N+1]`: end body B,
-//!   all relative to `k(t) + q[0]`.
+//!   all relative to `k(t) + q[0]`;
+//! - then the extra blocks ([`ExtraBlocks`]): the payout of a
+//!   tension-controlled reel, coupled to both nodes of segment 0, and the
+//!   attitude of each rigid end body, coupled to its attachment node. In the
+//!   Jacobian they are the dense border of the solver's `BorderedMatrix`,
+//!   after the block-tridiagonal chain `0..=N+1`.
 //!
 //! All vectors are components in the rotating orbital frame of the reference
 //! orbit (radial, along-track, normal), and velocities are rates in that

@@ -1,10 +1,10 @@
 //! Block-tridiagonal matrices with 3x3 blocks and their block-Thomas solve.
 //!
 //! The Newton matrix of the implicit integrator, `I - h g da/dp - (h g)^2
-//! da/dq`, couples each node of the chain only to its neighbours. A
+//! da/dq`, couples each block of a chain only to its neighbours. A
 //! block-Thomas (block LU without pivoting) factorisation solves it in O(N);
-//! the matrix is block diagonally dominant for a taut chain (mass plus
-//! positive semi-definite stiffness), so no pivoting between blocks is
+//! the matrix is block diagonally dominant for a mass-spring chain (mass
+//! plus positive semi-definite stiffness), so no pivoting between blocks is
 //! needed. Each 3x3 pivot block is inverted by nalgebra's fixed-size inverse.
 
 use super::{Mat3, Vec3};

@@ -1,11 +1,10 @@
 //! Block-tridiagonal matrices with a dense border, and their solve by a
 //! Schur complement.
 //!
-//! The Newton matrix of a tether couples each node of the chain only to its
-//! neighbours, but a few extra unknowns couple to the chain in other ways:
-//! the attitude of a rigid end body (to its attachment node), the payout of a
-//! tension-controlled reel (to both ends of the reel segment). These extra
-//! blocks come last in the state and form the border:
+//! The Newton matrix of a chain couples each block only to its neighbours,
+//! but a few extra unknowns may couple to any blocks of the chain and to
+//! each other. These extra blocks come last in the state and form the
+//! border:
 //!
 //! ```text
 //! [ A  B ] [x]   [f]      A: block tridiagonal, n_chain blocks
@@ -344,8 +343,8 @@ mod tests {
         Mat3::from_fn(|_, _| lcg(s) * scale)
     }
 
-    /// A bordered system whose border couples to the chain's ends (like a
-    /// reel and two attitudes), solved against a dense LU of the same
+    /// A bordered system whose three border blocks couple to the chain's
+    /// ends, solved against a dense LU of the same
     /// matrix built independently from `mul_vec`.
     #[test]
     fn bordered_solve_matches_a_dense_solve() {

@@ -1,8 +1,8 @@
 //! Dormand-Prince 5(4): explicit Runge-Kutta with an embedded order-4
 //! estimate and first-same-as-last (Dormand and Prince 1980; coefficients as
-//! in Hairer's DOPRI5). For a stiff tether its step is bounded by the fastest
-//! axial mode (PHYSICS.md eq. 8); it is here for comparison and for soft
-//! tethers with few segments.
+//! in Hairer's DOPRI5). Its stability region bounds its step by the
+//! system's fastest mode, however little that mode moves; it is here for
+//! comparison and for non-stiff systems.
 
 use super::{add_scaled, fit, Attempt, OneStepMethod, SecondOrderSystem, SolverStats, Step, Vec3};
 

@@ -66,8 +66,9 @@ pub struct Sdirk4 {
     vt: Vec<Vec3>,
     /// Stage position increment `X - xt` (m): the Newton unknown. Solving for
     /// the increment rather than the position keeps `V = z / (h g)` free of
-    /// the round-off of positions ~1e4 m, which would otherwise dominate the
-    /// error estimate at small steps and tight tolerances.
+    /// the round-off of positions much larger than their change over a
+    /// step, which would otherwise dominate the error estimate at small
+    /// steps and tight tolerances.
     z: Vec<Vec3>,
     x: Vec<Vec3>,
     v: Vec<Vec3>,
@@ -114,10 +115,9 @@ const THETA_REUSE: f64 = 0.02;
 /// A kept Jacobian is re-evaluated after this many attempts even while
 /// Newton converges (as CVODE does every 50 steps): fast contraction says
 /// the Jacobian is good enough for Newton, not for the error estimate's
-/// filter `(I - h g J)^-1`. Measured on case 13 with rigid bodies at both
-/// ends (relTol 1e-9): Jacobians kept for hundreds of steps let the energy
-/// drift by 0.059 J, every 10 steps by 0.009 J, as with a fresh one each
-/// step; on the seed-002 case that costs 1221 Jacobians instead of 22.
+/// filter `(I - h g J)^-1`, and a Jacobian kept for hundreds of steps lets
+/// the error estimate, hence conserved quantities, drift. Every 10 steps
+/// is as accurate as a fresh Jacobian each step at a fraction of its cost.
 const MAX_AGE: usize = 10;
 
 impl Sdirk4 {
@@ -234,8 +234,9 @@ impl Sdirk4 {
                 eta_prev = eta;
             }
             // Not converging: once per stage, take the Jacobian at the
-            // current iterate (a slack segment may have become taut, or the
-            // reverse), then give up and let the caller shrink the step.
+            // current iterate (the iterate may have crossed a kink of the
+            // right-hand side), then give up and let the caller shrink the
+            // step.
             self.carry.theta_max = f64::INFINITY;
             if refreshed {
                 return false;

@@ -170,7 +170,6 @@ impl Sdirk4 {
 
     /// Solve stage `i` by simplified Newton; on success `x`, `v` hold the
     /// stage position and velocity and `acc` its acceleration.
-    #[allow(clippy::too_many_arguments)]
     fn solve_stage<S: SecondOrderSystem>(
         &mut self,
         sys: &S,
@@ -181,57 +180,10 @@ impl Sdirk4 {
         stats: &mut SolverStats,
     ) -> bool {
         let hg = h * GAMMA;
-        let hg2 = hg * hg;
         let mut refreshed = false;
-        'restart: loop {
-            let mut eta_prev = f64::INFINITY;
-            for iter in 0..NEWTON_MAX_ITER {
-                // Iterators rather than indices: no bounds checks in the
-                // loops every Newton iteration runs.
-                let (x, v) = (&mut self.x[..n], &mut self.v[..n]);
-                for (((x, v), xt), z) in x.iter_mut().zip(v.iter_mut()).zip(&self.xt).zip(&self.z) {
-                    *x = xt + z;
-                    *v = z / hg;
-                }
-                sys.acceleration(t_stage, &self.x, &self.v, &mut self.acc);
-                stats.rhs_evaluations += 1;
-                stats.newton_iterations += 1;
-                let mut finite = true;
-                for (((d, vt), a), z) in self.dx[..n]
-                    .iter_mut()
-                    .zip(&self.vt)
-                    .zip(&self.acc)
-                    .zip(&self.z)
-                {
-                    *d = vt * hg + a * hg2 - z;
-                    finite &= d.iter().all(|c| c.is_finite());
-                }
-                if !finite {
-                    break;
-                }
-                self.lu.solve(&mut self.dx);
-                for ((z, dv), d) in self.z[..n].iter_mut().zip(self.dv.iter_mut()).zip(&self.dx) {
-                    *z += d;
-                    *dv = d / hg;
-                }
-                let eta = sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol;
-                if !eta.is_finite() {
-                    break;
-                }
-                if eta < 1e-3 * NEWTON_KAPPA {
-                    return self.finish_stage(hg, n);
-                }
-                if iter > 0 {
-                    let theta = eta / eta_prev;
-                    self.carry.theta_max = self.carry.theta_max.max(theta);
-                    if theta >= 0.9 {
-                        break;
-                    }
-                    if theta / (1.0 - theta) * eta < NEWTON_KAPPA {
-                        return self.finish_stage(hg, n);
-                    }
-                }
-                eta_prev = eta;
+        loop {
+            if self.newton(sys, t_stage, hg, n, rtol, stats) {
+                return true;
             }
             // Not converging: once per stage, take the Jacobian at the
             // current iterate (the iterate may have crossed a kink of the
@@ -253,8 +205,106 @@ impl Sdirk4 {
             for k in 0..n {
                 self.z[k] = self.vt[k] * hg;
             }
-            continue 'restart;
         }
+    }
+
+    /// Simplified Newton iterations on the stage at `t_stage` (s), with
+    /// `hg = h gamma` (s), from the increment in `z`. True when they
+    /// converged (the stage is then finished); false when they diverge,
+    /// stall or go non-finite.
+    #[allow(clippy::too_many_arguments)]
+    fn newton<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        t_stage: f64,
+        hg: f64,
+        n: usize,
+        rtol: f64,
+        stats: &mut SolverStats,
+    ) -> bool {
+        let hg2 = hg * hg;
+        let mut eta_prev = f64::INFINITY;
+        for iter in 0..NEWTON_MAX_ITER {
+            // Iterators rather than indices: no bounds checks in the
+            // loops every Newton iteration runs.
+            let (x, v) = (&mut self.x[..n], &mut self.v[..n]);
+            for (((x, v), xt), z) in x.iter_mut().zip(v.iter_mut()).zip(&self.xt).zip(&self.z) {
+                *x = xt + z;
+                *v = z / hg;
+            }
+            sys.acceleration(t_stage, &self.x, &self.v, &mut self.acc);
+            stats.rhs_evaluations += 1;
+            stats.newton_iterations += 1;
+            let mut finite = true;
+            for (((d, vt), a), z) in self.dx[..n]
+                .iter_mut()
+                .zip(&self.vt)
+                .zip(&self.acc)
+                .zip(&self.z)
+            {
+                *d = vt * hg + a * hg2 - z;
+                finite &= d.iter().all(|c| c.is_finite());
+            }
+            if !finite {
+                return false;
+            }
+            self.lu.solve(&mut self.dx);
+            for ((z, dv), d) in self.z[..n].iter_mut().zip(self.dv.iter_mut()).zip(&self.dx) {
+                *z += d;
+                *dv = d / hg;
+            }
+            let eta = sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol;
+            if !eta.is_finite() {
+                return false;
+            }
+            if eta < 1e-3 * NEWTON_KAPPA {
+                return self.finish_stage(hg, n);
+            }
+            if iter > 0 {
+                let theta = eta / eta_prev;
+                self.carry.theta_max = self.carry.theta_max.max(theta);
+                if theta >= 0.9 {
+                    return false;
+                }
+                if theta / (1.0 - theta) * eta < NEWTON_KAPPA {
+                    return self.finish_stage(hg, n);
+                }
+            }
+            eta_prev = eta;
+        }
+        false
+    }
+
+    /// The embedded error estimate of the stages just solved, for a step of
+    /// `h` (s) over `n` blocks, relative to `rtol`: `e = h sum (b - bhat) k`,
+    /// filtered by `(I - h g J)^-1`.
+    fn error_estimate<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        h: f64,
+        n: usize,
+        rtol: f64,
+    ) -> f64 {
+        let hg = h * GAMMA;
+        // z_q = N^-1 (e_q + h g (e_p - Jp e_q)), z_p = (z_q - e_q) / (h g).
+        for k in 0..n {
+            self.eq[k] = Vec3::zeros();
+            self.ep[k] = Vec3::zeros();
+        }
+        for i in 0..5 {
+            let w = h * (B[i] - B_HAT[i]);
+            add_scaled(&mut self.eq, w, &self.stage_v[i]);
+            add_scaled(&mut self.ep, w, &self.stage_a[i]);
+        }
+        self.da_dp.mul_vec(&self.eq, &mut self.tmp);
+        for k in 0..n {
+            self.dx[k] = self.eq[k] + (self.ep[k] - self.tmp[k]) * hg;
+        }
+        self.lu.solve(&mut self.dx);
+        for k in 0..n {
+            self.dv[k] = (self.dx[k] - self.eq[k]) / hg;
+        }
+        sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol
     }
 
     fn finish_stage(&mut self, hg: f64, n: usize) -> bool {
@@ -415,32 +465,13 @@ impl OneStepMethod for Sdirk4 {
             self.stage_v[i].copy_from_slice(&self.v);
             self.stage_a[i].copy_from_slice(&self.acc);
         }
-        // Embedded error: e = h sum (b - bhat) k, filtered by (I - h g J)^-1:
-        // z_q = N^-1 (e_q + h g (e_p - Jp e_q)), z_p = (z_q - e_q) / (h g).
-        for k in 0..n {
-            self.eq[k] = Vec3::zeros();
-            self.ep[k] = Vec3::zeros();
-        }
-        for i in 0..5 {
-            let w = h * (B[i] - B_HAT[i]);
-            add_scaled(&mut self.eq, w, &self.stage_v[i]);
-            add_scaled(&mut self.ep, w, &self.stage_a[i]);
-        }
-        self.da_dp.mul_vec(&self.eq, &mut self.tmp);
-        for k in 0..n {
-            self.dx[k] = self.eq[k] + (self.ep[k] - self.tmp[k]) * hg;
-        }
-        self.lu.solve(&mut self.dx);
-        for k in 0..n {
-            self.dv[k] = (self.dx[k] - self.eq[k]) / hg;
-        }
-        // The state at t + h is the last stage (stiffly accurate).
-        let error = sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol;
+        let error = self.error_estimate(sys, h, n, rtol);
         self.carry.jacobian = self.carry.theta_max <= THETA_REUSE;
         self.carry.age += 1;
         if !error.is_finite() || error > 1.0 {
             return Attempt::Rejected { error };
         }
+        // The state at t + h is the last stage (stiffly accurate).
         q.copy_from_slice(&self.x);
         p.copy_from_slice(&self.v);
         self.tmp.copy_from_slice(&self.stage_a[4]);

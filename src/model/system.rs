@@ -430,58 +430,13 @@ impl TetherSystem {
 
     fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &NodeMasses) {
         let n = self.segments();
-        let (_, rate) = self.payout(t, q, p);
-        let l0 = self.segment_length(0, t, q, p);
-        let rho = self.density;
         for ai in a.iter_mut() {
             *ai = Vec3::zeros();
         }
         // Forces on the nodes (N), then accelerations.
-        let mut u0 = Vec3::zeros();
-        let mut t0 = 0.0;
-        for s in 0..n {
-            let (i, j) = (s + 1, s + 2);
-            let seg = if s == 0 {
-                self.segment_with(0, l0, rate, q, p)
-            } else {
-                self.segment_with(s, self.seg_len[s], 0.0, q, p)
-            };
-            let f = seg.direction * seg.tension;
-            a[i] += f;
-            a[j] -= f;
-            if s == 0 {
-                u0 = seg.direction;
-                t0 = seg.tension;
-            }
-        }
-        if rate != 0.0 {
-            a[1] -= u0 * (0.5 * rho * rate * rate);
-            a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
-        }
+        let t0 = self.tether_forces(t, q, p, a);
         let f = self.frame(t);
-        // External forces on the bodies, from the CM's orbital frame (the
-        // reference point follows the CM) to this frame's components. They
-        // act at the bodies' centres of mass.
-        let mut external = Vec3::zeros();
-        let mut at_centre = [Vec3::zeros(); 2];
-        if self.thrust_a != Vec3::zeros() || self.thrust_b != Vec3::zeros() {
-            let basis = f.orbital_basis(&q[0], &p[0]);
-            let (fa, fb) = (basis * self.thrust_a, basis * self.thrust_b);
-            a[n + 1] += fb;
-            at_centre[1] += fb;
-            external += fb;
-            if !self.a_prescribed {
-                a[1] += fa;
-                at_centre[0] += fa;
-                external += fa;
-            }
-        }
-        if self.environment.active() {
-            let sums = self.environment_forces(t, &f, q, p, a);
-            at_centre[0] += sums.drag_a;
-            at_centre[1] += sums.drag_b;
-            external += sums.total();
-        }
+        let (external, at_centre) = self.external_forces(t, &f, q, p, a);
         // Accelerations in the non-rotating frame of the reference point,
         // and the mass-weighted mean gravity difference. `a` holds forces
         // (N) until here; rigid ends turn theirs into accelerations first.
@@ -529,6 +484,78 @@ impl TetherSystem {
             }
             a[0] = mean + f.fictitious(&q[0], &p[0]);
         }
+    }
+
+    /// Add the segments' tensions and the payout's thrust and momentum flux
+    /// to the node forces `a` (N). Returns the tension of segment 0 at the
+    /// reel (N).
+    #[inline]
+    fn tether_forces(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) -> f64 {
+        let n = self.segments();
+        let (_, rate) = self.payout(t, q, p);
+        let l0 = self.segment_length(0, t, q, p);
+        let rho = self.density;
+        let mut u0 = Vec3::zeros();
+        let mut t0 = 0.0;
+        for s in 0..n {
+            let (i, j) = (s + 1, s + 2);
+            let seg = if s == 0 {
+                self.segment_with(0, l0, rate, q, p)
+            } else {
+                self.segment_with(s, self.seg_len[s], 0.0, q, p)
+            };
+            let f = seg.direction * seg.tension;
+            a[i] += f;
+            a[j] -= f;
+            if s == 0 {
+                u0 = seg.direction;
+                t0 = seg.tension;
+            }
+        }
+        if rate != 0.0 {
+            a[1] -= u0 * (0.5 * rho * rate * rate);
+            a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
+        }
+        t0
+    }
+
+    /// Add the thrusts, drag and electrodynamic forces to the node forces
+    /// `a` (N) in frame `f`. Returns their sum (N) and the parts that act at
+    /// the bodies' centres of mass, A and B (N).
+    #[inline]
+    fn external_forces(
+        &self,
+        t: f64,
+        f: &FrameState,
+        q: &[Vec3],
+        p: &[Vec3],
+        a: &mut [Vec3],
+    ) -> (Vec3, [Vec3; 2]) {
+        let n = self.segments();
+        // External forces on the bodies, from the CM's orbital frame (the
+        // reference point follows the CM) to this frame's components. They
+        // act at the bodies' centres of mass.
+        let mut external = Vec3::zeros();
+        let mut at_centre = [Vec3::zeros(); 2];
+        if self.thrust_a != Vec3::zeros() || self.thrust_b != Vec3::zeros() {
+            let basis = f.orbital_basis(&q[0], &p[0]);
+            let (fa, fb) = (basis * self.thrust_a, basis * self.thrust_b);
+            a[n + 1] += fb;
+            at_centre[1] += fb;
+            external += fb;
+            if !self.a_prescribed {
+                a[1] += fa;
+                at_centre[0] += fa;
+                external += fa;
+            }
+        }
+        if self.environment.active() {
+            let sums = self.environment_forces(t, f, q, p, a);
+            at_centre[0] += sums.drag_a;
+            at_centre[1] += sums.drag_b;
+            external += sums.total();
+        }
+        (external, at_centre)
     }
 
     /// Replace the force on the rigid body's node at `end` (in `a`, N) by

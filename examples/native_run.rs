@@ -1,5 +1,7 @@
 //! Run a scenario directly on the model (no FMI), printing outputs and
-//! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H] [--rate R] [--tension T] [--every K] [--full]`.
+//! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H] [--rate R] [--tension T] [--every K] [--full]
+//! [--thrust-a X,Y,Z] [--thrust-b X,Y,Z] [--torque-a X,Y,Z] [--torque-b X,Y,Z] [--current I]`
+//! (constant inputs: thrust in N, torque in N m, tether current in A).
 //!
 //! `--full` prints, at every communication point, the time and every output
 //! at full round-trip precision (`{:?}`), the advance's report and a hash
@@ -7,7 +9,15 @@
 
 use std::time::Instant;
 use tether_fmu::model::params::{Kind, Value};
+use tether_fmu::model::system::End;
 use tether_fmu::model::{Params, Simulation};
+use tether_fmu::solver::Vec3;
+
+/// `X,Y,Z` as a vector.
+fn vec3(text: &str) -> Vec3 {
+    let c: Vec<f64> = text.split(',').map(|x| x.parse().expect("X,Y,Z")).collect();
+    Vec3::new(c[0], c[1], c[2])
+}
 
 fn main() {
     let mut params = Params::default();
@@ -17,6 +27,7 @@ fn main() {
     let mut every = 50usize;
     let mut tension = 0.0;
     let mut full = false;
+    let mut inputs: Vec<(String, String)> = Vec::new();
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut i = 0;
     while i < args.len() {
@@ -38,6 +49,11 @@ fn main() {
             }
             "--tension" => {
                 tension = args[i + 1].parse().expect("tension");
+                i += 2;
+                continue;
+            }
+            "--thrust-a" | "--thrust-b" | "--torque-a" | "--torque-b" | "--current" => {
+                inputs.push((args[i].clone(), args[i + 1].clone()));
                 i += 2;
                 continue;
             }
@@ -68,6 +84,15 @@ fn main() {
     let mut sim = Simulation::new(&params, 0.0, rate, params.solver_rel_tol)
         .unwrap_or_else(|e| panic!("{e}"));
     sim.set_reel_tension(tension);
+    for (name, value) in &inputs {
+        match name.as_str() {
+            "--thrust-a" => sim.set_thrust(false, vec3(value)),
+            "--thrust-b" => sim.set_thrust(true, vec3(value)),
+            "--torque-a" => sim.set_torque(End::A, vec3(value)),
+            "--torque-b" => sim.set_torque(End::B, vec3(value)),
+            _ => sim.set_current(value.parse().expect("current")),
+        }
+    }
     let mut k = 0usize;
     let e0 = sim.outputs().energy_total;
     let print = |sim: &mut Simulation| {

@@ -1,11 +1,24 @@
 //! Run a scenario directly on the model (no FMI), printing outputs and
-//! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H] [--rate R] [--tension T] [--every K]`.
+//! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H] [--rate R] [--tension T] [--every K] [--full]
+//! [--thrust-a X,Y,Z] [--thrust-b X,Y,Z] [--torque-a X,Y,Z] [--torque-b X,Y,Z] [--current I]`
+//! (constant inputs: thrust in N, torque in N m, tether current in A).
+//!
+//! `--full` prints, at every communication point, the time and every output
+//! at full round-trip precision (`{:?}`), the advance's report and a hash
+//! of the saved state, for bit-for-bit comparisons of two builds.
 
 use fmu_core::table::{Access, Base};
 use fmu_core::Value;
 use std::time::Instant;
 use tether_fmu::interface::{table, Settings};
 use tether_fmu::model::{End, Simulation};
+use tether_fmu::solver::Vec3;
+
+/// `X,Y,Z` as a vector.
+fn vec3(text: &str) -> Vec3 {
+    let c: Vec<f64> = text.split(',').map(|x| x.parse().expect("X,Y,Z")).collect();
+    Vec3::new(c[0], c[1], c[2])
+}
 
 fn main() {
     let table = table();
@@ -15,6 +28,8 @@ fn main() {
     let mut rate = 0.0;
     let mut every = 50usize;
     let mut tension = 0.0;
+    let mut full = false;
+    let mut inputs: Vec<(String, String)> = Vec::new();
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut i = 0;
     while i < args.len() {
@@ -37,6 +52,16 @@ fn main() {
             "--tension" => {
                 tension = args[i + 1].parse().expect("tension");
                 i += 2;
+                continue;
+            }
+            "--thrust-a" | "--thrust-b" | "--torque-a" | "--torque-b" | "--current" => {
+                inputs.push((args[i].clone(), args[i + 1].clone()));
+                i += 2;
+                continue;
+            }
+            "--full" => {
+                full = true;
+                i += 1;
                 continue;
             }
             "--every" => {
@@ -66,6 +91,15 @@ fn main() {
     let mut sim = Simulation::new(&params, 0.0, rate, params.solver_rel_tol)
         .unwrap_or_else(|e| panic!("{e}"));
     sim.set_reel_tension(tension);
+    for (name, value) in &inputs {
+        match name.as_str() {
+            "--thrust-a" => sim.set_thrust(End::A, vec3(value)),
+            "--thrust-b" => sim.set_thrust(End::B, vec3(value)),
+            "--torque-a" => sim.set_torque(End::A, vec3(value)),
+            "--torque-b" => sim.set_torque(End::B, vec3(value)),
+            _ => sim.set_current(value.parse().expect("current")),
+        }
+    }
     let mut k = 0usize;
     let e0 = sim.outputs().energy_total;
     let print = |sim: &mut Simulation| {
@@ -74,7 +108,7 @@ fn main() {
         println!(
             "t={:9.1} TA={:9.4} TB={:9.4} elong={:8.4} pitch={:8.4}deg roll={:8.4}deg L={:9.2} E={:.9e} M={:.12e} seg={} steps={} rej={}",
             sim.t, o.ends[End::A].tension, o.ends[End::B].tension, o.elongation, o.pitch.to_degrees(), o.roll.to_degrees(),
-            o.length_unstretched, o.energy_total, o.mass_total, o.segments, sim.stats.steps, sim.stats.rejected
+            o.length_unstretched, o.energy_total, o.mass_total, o.segments, sim.stats().steps, sim.stats().rejected
         );
         println!(
             "    reel.speed={:+.5} qA={:?} wA={:?} qB={:?} wB={:?}",
@@ -85,14 +119,34 @@ fn main() {
             o.ends[End::B].rate.as_slice()
         );
     };
+    let print_full = |sim: &mut Simulation| {
+        let mut state = Vec::new();
+        sim.save(&mut fmu_core::snapshot::Writer::new(&mut state));
+        // FNV-1a over the saved state's bytes.
+        let hash = state.iter().fold(0xcbf29ce484222325u64, |h, &b| {
+            (h ^ u64::from(b)).wrapping_mul(0x100000001b3)
+        });
+        let t = sim.t;
+        println!("t={t:?} state={hash:016x} {:?}", sim.outputs());
+    };
     print(&mut sim);
+    if full {
+        print_full(&mut sim);
+    }
     while sim.t < stop - 1e-9 {
         let t_next = (sim.t + dt).min(stop);
-        if let Err(e) = sim.advance(t_next) {
-            println!("FAILED: {e:?}");
-            break;
+        match sim.advance(t_next) {
+            Ok(report) if full => println!("{report:?}"),
+            Ok(_) => {}
+            Err(e) => {
+                println!("FAILED: {e:?}");
+                break;
+            }
         }
         k += 1;
+        if full {
+            print_full(&mut sim);
+        }
         if k.is_multiple_of(every) {
             print(&mut sim);
         }
@@ -101,6 +155,6 @@ fn main() {
     println!(
         "wall {:.3} s, stats {:?}",
         t0.elapsed().as_secs_f64(),
-        sim.stats
+        sim.stats()
     );
 }

@@ -262,7 +262,7 @@ impl Model for Tether {
             return StepOutcome::Error("the model was not initialized".into());
         };
         let t_end = current_time + step;
-        let stats_before = sim.stats;
+        let stats_before = sim.stats();
         match sim.advance(t_end) {
             Ok(report) => {
                 Self::log_step(sim, t_end, &report, log);
@@ -275,7 +275,7 @@ impl Model for Tether {
                     log.solver(&format!(
                         "t = {} s (step to {t_end} s discarded): {}",
                         f.t,
-                        solver_counts(&sim.stats.since(&stats_before))
+                        solver_counts(&sim.stats().since(&stats_before))
                     ));
                 }
                 StepOutcome::Discard {

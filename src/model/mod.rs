@@ -7,20 +7,30 @@
 //! - [`environment`]: atmosphere and drag, magnetic field and the
 //!   electrodynamic force;
 //! - [`orbit`]: Kepler orbits, the reference trajectory of the state;
+//! - [`frame`]: the reference frame of the state and its cache;
 //! - [`tether`]: the tension law of a segment;
 //! - [`system`]: the lumped-mass equations of motion;
+//! - [`error_norm`]: the scales of the integrator's error norm;
 //! - [`init`]: the initial state;
-//! - [`reel`]: node insertion and removal at the reel;
+//! - [`reel`]: the reel's limits on a step, its payout, node insertion and
+//!   removal;
+//! - [`rebase`]: re-basing the reference orbit and the attitudes;
+//! - [`events`]: what happens between the integrator's steps (reel, break,
+//!   remeshing, re-basing);
 //! - [`outputs`]: derived quantities;
-//! - [`simulation`]: one run, its integration loop and saved state.
+//! - [`simulation`]: one run and its saved state.
 
 pub mod end;
 pub mod environment;
+pub mod error_norm;
+pub mod events;
+pub mod frame;
 pub mod gravity;
 pub mod init;
 pub mod orbit;
 pub mod outputs;
 pub mod params;
+pub mod rebase;
 pub mod reel;
 pub mod rigid_body;
 pub mod simulation;

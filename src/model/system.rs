@@ -8,7 +8,12 @@
 //!   (the system's centre of mass when A is free; unused and zero when A is
 //!   prescribed);
 //! - `q[1]`: end body A, `q[2..=N]`: interior nodes, `q[N+1]`: end body B,
-//!   all relative to `k(t) + q[0]`.
+//!   all relative to `k(t) + q[0]`;
+//! - then the extra blocks ([`ExtraBlocks`]): the payout of a
+//!   tension-controlled reel, coupled to both nodes of segment 0, and the
+//!   attitude of each rigid end body, coupled to its attachment node. In the
+//!   Jacobian they are the dense border of the solver's `BorderedMatrix`,
+//!   after the block-tridiagonal chain `0..=N+1`.
 //!
 //! All vectors are components in the rotating orbital frame of the reference
 //! orbit (radial, along-track, normal), and velocities are rates in that
@@ -35,189 +40,56 @@
 //! Total mass and momentum are conserved exactly, for pay-out and retrieval.
 
 use super::environment::Environment;
+use super::error_norm::{self, ErrorScales};
+use super::frame::FrameCache;
+pub use super::frame::{FrameState, Reference};
 use super::gravity::Gravity;
-use super::orbit::KeplerOrbit;
 use super::rigid_body::{self, Kinematics, Loads, RigidBody};
 use super::tether::{Material, SegmentForce};
 use crate::solver::{BorderedMatrix, Mat3, SecondOrderSystem, Vec3};
-use std::cell::Cell;
 
-/// The trajectory the state is measured from.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Reference {
-    /// An analytic Kepler orbit (central gravity); the state is expressed
-    /// in its rotating orbital frame.
-    Kepler(KeplerOrbit),
-    /// The fixed origin of the ground frame (uniform gravity).
-    Fixed,
-}
-
-/// The reference point and its frame at one instant. State vectors are
-/// components in this frame: `absolute = pos + rot * x`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FrameState {
-    /// Reference position (m) and velocity (m/s), inertial.
-    pub pos: Vec3,
-    pub vel: Vec3,
-    /// Columns: radial, along-track and normal unit vectors (inertial).
-    pub rot: Mat3,
-    /// The reference position in frame components: `(r, 0, 0)` (m).
-    pub k: Vec3,
-    /// Angular rate of the frame about its normal (rad/s) and its rate
-    /// (rad/s^2).
-    pub omega: f64,
-    pub omega_dot: f64,
-    /// The planet's spin axis (uniform gravity: "up") in frame components.
-    pub axis: Vec3,
-    /// The fixed ground frame of uniform gravity.
-    pub ground: bool,
-}
-
-impl FrameState {
-    /// Angular velocity vector in frame components (rad/s).
-    pub fn omega_vec(&self) -> Vec3 {
-        Vec3::new(0.0, 0.0, self.omega)
-    }
-
-    /// Fictitious acceleration of a point at `x` moving at `v` in the frame:
-    /// Coriolis, Euler and centrifugal terms (m/s^2).
-    pub fn fictitious(&self, x: &Vec3, v: &Vec3) -> Vec3 {
-        let w = self.omega;
-        let wd = self.omega_dot;
-        // -2 w x v - wd x x - w x (w x x), with w along z.
-        Vec3::new(
-            2.0 * w * v.y + wd * x.y + w * w * x.x,
-            -2.0 * w * v.x - wd * x.x + w * w * x.y,
-            0.0,
-        )
-    }
-
-    /// The orbital frame (radial, along-track, normal: the columns) of a
-    /// point at `x` moving at `v` in this frame, in this frame's components.
-    /// The ground frame's is up (z), x, y.
-    pub fn orbital_basis(&self, x: &Vec3, v: &Vec3) -> Mat3 {
-        if self.ground {
-            return Mat3::from_columns(&[Vec3::z(), Vec3::x(), Vec3::y()]);
-        }
-        let r = self.k + x;
-        let vel = self.rot.transpose() * self.vel + v + self.omega_vec().cross(x);
-        let radial = r.normalize();
-        let normal = r.cross(&vel).normalize();
-        Mat3::from_columns(&[radial, normal.cross(&radial), normal])
-    }
-
-    /// Absolute position (m) and velocity (m/s) of a frame point `(x, v)`.
-    pub fn to_inertial(&self, x: &Vec3, v: &Vec3) -> (Vec3, Vec3) {
-        (
-            self.pos + self.rot * x,
-            self.vel + self.rot * (v + self.omega_vec().cross(x)),
-        )
-    }
-
-    /// Frame components of an inertial offset `dx` from the reference
-    /// position and its rate `dv` relative to the reference velocity.
-    pub fn from_inertial(&self, dx: &Vec3, dv: &Vec3) -> (Vec3, Vec3) {
-        let x = self.rot.transpose() * dx;
-        let v = self.rot.transpose() * dv - self.omega_vec().cross(&x);
-        (x, v)
-    }
-}
-
-impl Reference {
-    /// The reference frame at `t` (s).
-    pub fn frame_at(&self, t: f64) -> FrameState {
-        match self {
-            Reference::Kepler(orbit) => {
-                let (r, v) = orbit.state_at(t);
-                let rn = r.norm();
-                let h = r.cross(&v);
-                let radial = r / rn;
-                let normal = h / h.norm();
-                let along = normal.cross(&radial);
-                let rot = Mat3::from_columns(&[radial, along, normal]);
-                let omega = h.norm() / (rn * rn);
-                let r_dot = r.dot(&v) / rn;
-                FrameState {
-                    pos: r,
-                    vel: v,
-                    rot,
-                    k: Vec3::new(rn, 0.0, 0.0),
-                    omega,
-                    omega_dot: -2.0 * omega * r_dot / rn,
-                    axis: rot.transpose() * Vec3::z(),
-                    ground: false,
-                }
-            }
-            Reference::Fixed => FrameState {
-                pos: Vec3::zeros(),
-                vel: Vec3::zeros(),
-                rot: Mat3::identity(),
-                k: Vec3::zeros(),
-                omega: 0.0,
-                omega_dot: 0.0,
-                axis: Vec3::z(),
-                ground: true,
-            },
-        }
-    }
-}
-
-/// Everything that defines the system besides `(t, q, p)`.
+/// Everything that defines the system besides `(t, q, p)`: the physics, the
+/// run's discrete state (segment lengths, reference orbit, break, reel and
+/// attitude references) and the inputs in force. Its fields are the model's
+/// own; outside the model the system is read through its methods.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TetherSystem {
-    pub gravity: Gravity,
-    pub material: Material,
+    pub(super) gravity: Gravity,
+    pub(super) material: Material,
     /// Linear density (kg/m).
-    pub density: f64,
+    pub(super) density: f64,
     /// Mass of body B (kg).
-    pub mass_b: f64,
+    pub(super) mass_b: f64,
     /// Mass of body A including the tether on its reel, at `t_ref` (kg).
-    pub mass_a_body: f64,
+    pub(super) mass_a_body: f64,
     /// Unstretched segment lengths at `t_ref` (m); segment 0 is at the reel.
-    pub seg_len: Vec<f64>,
+    pub(super) seg_len: Vec<f64>,
     /// The reference trajectory.
-    pub reference: Reference,
+    pub(super) reference: Reference,
     /// A follows the reference exactly (`endA.fixed`).
-    pub a_prescribed: bool,
+    pub(super) a_prescribed: bool,
     /// Time at which `seg_len[0]` and `mass_a_body` hold (s).
-    pub t_ref: f64,
+    pub(super) t_ref: f64,
     /// Reel rate during the current step (m/s), positive paying out.
-    pub reel_rate: f64,
-    /// Characteristic angular rate of the whole system's motion, for the
-    /// velocity error scales of the nodes (rad/s): the orbit rate, or the
-    /// pendulum rate under uniform gravity.
-    pub omega_ref: f64,
-    /// Characteristic angular rate of the tether's own vibration, for the
-    /// velocity error scales of segment length changes (rad/s): the elastic
-    /// bounce rate `sqrt(EA / (L m_red))` (PHYSICS.md case 7).
-    pub omega_wave: f64,
-    /// Length scale for position error scales (m).
-    pub length_scale: f64,
+    pub(super) reel_rate: f64,
+    /// The scales of the integrator's error norm.
+    pub(super) error_scales: ErrorScales,
     /// Atmosphere, magnetic field and tether current.
-    pub environment: Environment,
+    pub(super) environment: Environment,
     /// The segment where the tether has severed (it carries no force).
-    pub broken_segment: Option<usize>,
-    /// `64 eps / relTol` (1): scales position magnitudes into the smallest
-    /// length error worth asking for at the current tolerance.
-    pub roundoff_floor: f64,
+    pub(super) broken_segment: Option<usize>,
     /// Thrust on A and on B (N), components in the CM's orbital frame:
     /// radial, along-track, normal. Ignored on A when A is prescribed.
-    pub thrust_a: Vec3,
-    pub thrust_b: Vec3,
-    /// Characteristic strain of the system (1): that of the gravity-gradient
-    /// tension `3 m_red Omega^2 L` (of the weight under uniform gravity), the
-    /// floor of the scale against which strain errors are measured.
-    pub strain_scale: f64,
+    pub(super) thrust_a: Vec3,
+    pub(super) thrust_b: Vec3,
     /// The tension-controlled reel (`reel.mode = tension`), whose payout is
     /// a state; `None`: the reel follows `reel_rate`.
-    pub tension_reel: Option<TensionReel>,
+    pub(super) tension_reel: Option<TensionReel>,
     /// Rigid end bodies (`endA.rigid`, `endB.rigid`); `None`: point masses.
-    pub rigid_a: Option<RigidBody>,
-    pub rigid_b: Option<RigidBody>,
-    /// The last frame computed, with its time and reference: the Newton
-    /// iterations of a stage, and the Jacobian and outputs, ask for the same
-    /// instant several times, and each frame costs a Kepler solve.
-    pub frame_cache: Cell<Option<(f64, Reference, FrameState)>>,
+    pub(super) rigid_a: Option<RigidBody>,
+    pub(super) rigid_b: Option<RigidBody>,
+    /// The last reference frame computed.
+    pub(super) frames: FrameCache,
 }
 
 /// A reel driven by a braking (or, reeling in, pulling) tension: its payout
@@ -253,14 +125,7 @@ pub use super::end::End;
 impl TetherSystem {
     /// The reference frame at `t` (s), from the cache when it holds `t`.
     pub fn frame(&self, t: f64) -> FrameState {
-        if let Some((tc, reference, f)) = self.frame_cache.get() {
-            if tc == t && reference == self.reference {
-                return f;
-            }
-        }
-        let f = self.reference.frame_at(t);
-        self.frame_cache.set(Some((t, self.reference, f)));
-        f
+        self.frames.frame(&self.reference, t)
     }
 
     /// The extra blocks of this system's state.
@@ -468,112 +333,16 @@ impl SecondOrderSystem for TetherSystem {
         self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses(t, q, p))
     }
 
-    /// Weights, in order: two per block (position, velocity; zero for a
-    /// prescribed block), then six per segment (its unit direction times
-    /// the axial weight, the axial correction `1 - (w_t/w_a)^2`, and the
-    /// squared transverse and velocity weights; the weights are the inverse
-    /// scales of the axial, transverse and velocity errors).
-    fn error_weights(&self, q: &[Vec3], p: &[Vec3], w: &mut Vec<f64>) {
-        let l = self.length_scale;
-        let om = self.omega_ref;
-        let w_seg = self.omega_wave.max(om);
-        let n = self.segments();
-        w.clear();
-        let first = if self.a_prescribed { 2 } else { 0 };
-        for i in 0..=n + 1 {
-            if i < first {
-                w.extend([0.0, 0.0]);
-            } else {
-                w.extend([1.0 / (q[i].norm() + l), 1.0 / (p[i].norm() + om * l)]);
-            }
-        }
-        let x = self.extras();
-        for b in n + 2..q.len() {
-            if Some(b) == x.reel {
-                // The reel payout changes segment 0's strain: measured like
-                // the segments' axial errors below.
-                let l0 = self.seg_len[0];
-                let roundoff = self.roundoff_floor * (q[0].norm() + q[1].norm() + q[2].norm() + l0);
-                let v_scale = p[b].norm() + w_seg * l0 * self.strain_scale.sqrt();
-                w.extend([1.0 / (l0 * self.strain_scale + roundoff), 1.0 / v_scale]);
-            } else {
-                // Attitudes: radians, and rates against the orbit rate.
-                w.extend([1.0, 1.0 / (p[b].norm() + om)]);
-            }
-        }
-        for s in 0..n {
-            let (i, j) = (s + 1, s + 2);
-            let l_s = self.seg_len[s];
-            let d = q[j] - q[i];
-            let d_dot = p[j] - p[i];
-            let length = d.norm();
-            let scale = length.max(l_s);
-            let u = if length > 0.0 {
-                d / length
-            } else {
-                Vec3::zeros()
-            };
-            // Along the segment the error changes the strain, hence the
-            // tension: it is measured against the strain itself (plus the
-            // characteristic strain of the system), so that tensions are
-            // accurate to about relTol of their size. Across it, the error
-            // turns the segment and is measured against its length. The
-            // velocity error is measured against the segment's length rate
-            // at the bounce rate: a strain-relative velocity scale would ask
-            // for the segment's own fastest axial vibrations (hundreds of
-            // rad/s for short segments) to be resolved at round-off
-            // amplitudes, while their effect on the strain is already held
-            // by the position term.
-            let strain = (length / l_s - 1.0).abs() + self.strain_scale;
-            // Never ask for the length to better than ~64 rounding units of
-            // the positions it is computed from (a very stiff tether has
-            // strains of 1e-11, below what doubles can resolve at 1e4 m).
-            let roundoff = self.roundoff_floor * (q[0].norm() + q[i].norm() + q[j].norm() + l_s);
-            let v_scale = d_dot.norm() + w_seg * scale;
-            // Stored for `weighted_norm`: the axial weight along the
-            // direction, then the squared transverse and velocity weights
-            // and the axial correction (see there).
-            let w_axial = 1.0 / (l_s * strain + roundoff);
-            let w_transverse = 1.0 / scale;
-            let ua = u * w_axial;
-            w.extend([
-                ua.x,
-                ua.y,
-                ua.z,
-                1.0 - (w_transverse / w_axial).powi(2),
-                w_transverse * w_transverse,
-                1.0 / (v_scale * v_scale),
-            ]);
-        }
+    /// [`ErrorScales::weights`].
+    #[inline]
+    fn error_weights(&self, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
+        self.error_scales.weights(self, q, p, rtol, w)
     }
 
+    /// [`error_norm::weighted_norm`].
+    #[inline]
     fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
-        let n = self.segments();
-        let blocks = eq.len();
-        let mut sum = 0.0;
-        let (block_w, segment_w) = w.split_at(2 * blocks);
-        for ((wb, e), f) in block_w.chunks_exact(2).zip(eq).zip(ep) {
-            sum += e.norm_squared() * (wb[0] * wb[0]) + f.norm_squared() * (wb[1] * wb[1]);
-        }
-        let pairs = eq[1..]
-            .iter()
-            .zip(&eq[2..])
-            .zip(ep[1..].iter().zip(&ep[2..]));
-        // Per segment: the axial part of the relative error weighted by w_a,
-        // the transverse part by w_t, the relative velocity error by w_v:
-        // (w_a e_a)^2 + w_t^2 (|e|^2 - e_a^2) + w_v^2 |f|^2, with the first
-        // two written as (1 - (w_t/w_a)^2) (w_a e_a)^2 + w_t^2 |e|^2 so that
-        // neither a projection nor a division is needed here.
-        for (ws, ((ei, ej), (fi, fj))) in segment_w.chunks_exact(6).zip(pairs).take(n) {
-            let ua = Vec3::new(ws[0], ws[1], ws[2]);
-            let de = ej - ei;
-            let axial = ua.dot(&de);
-            sum += ws[3] * axial * axial + ws[4] * de.norm_squared();
-            sum += ws[5] * (fj - fi).norm_squared();
-        }
-        let prescribed = if self.a_prescribed { 2 } else { 0 };
-        let count = 6 * (blocks - prescribed) + 6 * n;
-        (sum / count.max(1) as f64).sqrt()
+        error_norm::weighted_norm(self, w, eq, ep)
     }
 }
 
@@ -656,58 +425,13 @@ impl TetherSystem {
 
     fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &NodeMasses) {
         let n = self.segments();
-        let (_, rate) = self.payout(t, q, p);
-        let l0 = self.segment_length(0, t, q, p);
-        let rho = self.density;
         for ai in a.iter_mut() {
             *ai = Vec3::zeros();
         }
         // Forces on the nodes (N), then accelerations.
-        let mut u0 = Vec3::zeros();
-        let mut t0 = 0.0;
-        for s in 0..n {
-            let (i, j) = (s + 1, s + 2);
-            let seg = if s == 0 {
-                self.segment_with(0, l0, rate, q, p)
-            } else {
-                self.segment_with(s, self.seg_len[s], 0.0, q, p)
-            };
-            let f = seg.direction * seg.tension;
-            a[i] += f;
-            a[j] -= f;
-            if s == 0 {
-                u0 = seg.direction;
-                t0 = seg.tension;
-            }
-        }
-        if rate != 0.0 {
-            a[1] -= u0 * (0.5 * rho * rate * rate);
-            a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
-        }
+        let t0 = self.tether_forces(t, q, p, a);
         let f = self.frame(t);
-        // External forces on the bodies, from the CM's orbital frame (the
-        // reference point follows the CM) to this frame's components. They
-        // act at the bodies' centres of mass.
-        let mut external = Vec3::zeros();
-        let mut at_centre = [Vec3::zeros(); 2];
-        if self.thrust_a != Vec3::zeros() || self.thrust_b != Vec3::zeros() {
-            let basis = f.orbital_basis(&q[0], &p[0]);
-            let (fa, fb) = (basis * self.thrust_a, basis * self.thrust_b);
-            a[n + 1] += fb;
-            at_centre[1] += fb;
-            external += fb;
-            if !self.a_prescribed {
-                a[1] += fa;
-                at_centre[0] += fa;
-                external += fa;
-            }
-        }
-        if self.environment.active() {
-            let sums = self.environment_forces(t, &f, q, p, a);
-            at_centre[0] += sums.drag_a;
-            at_centre[1] += sums.drag_b;
-            external += sums.total();
-        }
+        let (external, at_centre) = self.external_forces(t, &f, q, p, a);
         // Accelerations in the non-rotating frame of the reference point,
         // and the mass-weighted mean gravity difference. `a` holds forces
         // (N) until here; rigid ends turn theirs into accelerations first.
@@ -755,6 +479,78 @@ impl TetherSystem {
             }
             a[0] = mean + f.fictitious(&q[0], &p[0]);
         }
+    }
+
+    /// Add the segments' tensions and the payout's thrust and momentum flux
+    /// to the node forces `a` (N). Returns the tension of segment 0 at the
+    /// reel (N).
+    #[inline]
+    fn tether_forces(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) -> f64 {
+        let n = self.segments();
+        let (_, rate) = self.payout(t, q, p);
+        let l0 = self.segment_length(0, t, q, p);
+        let rho = self.density;
+        let mut u0 = Vec3::zeros();
+        let mut t0 = 0.0;
+        for s in 0..n {
+            let (i, j) = (s + 1, s + 2);
+            let seg = if s == 0 {
+                self.segment_with(0, l0, rate, q, p)
+            } else {
+                self.segment_with(s, self.seg_len[s], 0.0, q, p)
+            };
+            let f = seg.direction * seg.tension;
+            a[i] += f;
+            a[j] -= f;
+            if s == 0 {
+                u0 = seg.direction;
+                t0 = seg.tension;
+            }
+        }
+        if rate != 0.0 {
+            a[1] -= u0 * (0.5 * rho * rate * rate);
+            a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
+        }
+        t0
+    }
+
+    /// Add the thrusts, drag and electrodynamic forces to the node forces
+    /// `a` (N) in frame `f`. Returns their sum (N) and the parts that act at
+    /// the bodies' centres of mass, A and B (N).
+    #[inline]
+    fn external_forces(
+        &self,
+        t: f64,
+        f: &FrameState,
+        q: &[Vec3],
+        p: &[Vec3],
+        a: &mut [Vec3],
+    ) -> (Vec3, [Vec3; 2]) {
+        let n = self.segments();
+        // External forces on the bodies, from the CM's orbital frame (the
+        // reference point follows the CM) to this frame's components. They
+        // act at the bodies' centres of mass.
+        let mut external = Vec3::zeros();
+        let mut at_centre = [Vec3::zeros(); 2];
+        if self.thrust_a != Vec3::zeros() || self.thrust_b != Vec3::zeros() {
+            let basis = f.orbital_basis(&q[0], &p[0]);
+            let (fa, fb) = (basis * self.thrust_a, basis * self.thrust_b);
+            a[n + 1] += fb;
+            at_centre[1] += fb;
+            external += fb;
+            if !self.a_prescribed {
+                a[1] += fa;
+                at_centre[0] += fa;
+                external += fa;
+            }
+        }
+        if self.environment.active() {
+            let sums = self.environment_forces(t, f, q, p, a);
+            at_centre[0] += sums.drag_a;
+            at_centre[1] += sums.drag_b;
+            external += sums.total();
+        }
+        (external, at_centre)
     }
 
     /// Replace the force on the rigid body's node at `end` (in `a`, N) by

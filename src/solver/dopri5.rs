@@ -1,8 +1,8 @@
 //! Dormand-Prince 5(4): explicit Runge-Kutta with an embedded order-4
 //! estimate and first-same-as-last (Dormand and Prince 1980; coefficients as
-//! in Hairer's DOPRI5). For a stiff tether its step is bounded by the fastest
-//! axial mode (PHYSICS.md eq. 8); it is here for comparison and for soft
-//! tethers with few segments.
+//! in Hairer's DOPRI5). Its stability region bounds its step by the
+//! system's fastest mode, however little that mode moves; it is here for
+//! comparison and for non-stiff systems.
 
 use super::{add_scaled, fit, Attempt, OneStepMethod, SecondOrderSystem, SolverStats, Step, Vec3};
 
@@ -115,7 +115,7 @@ impl OneStepMethod for Dopri5 {
                 add_scaled(&mut self.ep, h * E[i], &self.kp[i]);
             }
         }
-        sys.error_weights(q, p, &mut self.weights);
+        sys.error_weights(q, p, rtol, &mut self.weights);
         let error = sys.weighted_norm(&self.weights, &self.eq, &self.ep) / rtol;
         if !error.is_finite() || error > 1.0 {
             return Attempt::Rejected { error };

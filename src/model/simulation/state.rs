@@ -5,9 +5,10 @@
 //! the state vectors and the integrator's carried data.
 
 use super::Simulation;
+use crate::model::frame::Reference;
 use crate::model::orbit::KeplerOrbit;
 use crate::model::params::Params;
-use crate::model::system::{Reference, TetherSystem};
+use crate::model::system::TetherSystem;
 use crate::solver::step_control::StepControl;
 use crate::solver::{SolverStats, Vec3};
 use fmu_core::snapshot::{Reader, Writer};
@@ -71,8 +72,8 @@ impl Scalars {
             broken: sim.system.broken_segment,
             rel_tol: sim.rel_tol,
             min_length_warned: sim.min_length_warned,
-            control: sim.control,
-            stats: sim.stats,
+            control: sim.driver.control,
+            stats: sim.driver.stats,
         }
     }
 
@@ -221,7 +222,7 @@ impl Simulation {
         write_system(&self.system, w);
         write_vec3s(w, &self.q);
         write_vec3s(w, &self.p);
-        w.f64s(&self.sdirk.carried());
+        w.f64s(&self.driver.carried());
     }
 
     /// Restore a state written by [`Simulation::save`] of a simulation of
@@ -247,7 +248,7 @@ impl Simulation {
                 p.len()
             ));
         }
-        sim.sdirk.restore_carried(&carried, q.len())?;
+        sim.driver.restore_carried(&carried, q.len())?;
         let sys = &mut sim.system;
         sys.environment.current = s.current;
         sys.broken_segment = s.broken;
@@ -257,9 +258,56 @@ impl Simulation {
         sim.p = p;
         sim.reel_rate_input = s.reel_rate_input;
         sim.min_length_warned = s.min_length_warned;
-        sim.control = s.control;
-        sim.stats = s.stats;
+        sim.driver.control = s.control;
+        sim.driver.stats = s.stats;
         sim.refresh_outputs();
         Ok(sim)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::End;
+
+    fn saved(sim: &Simulation) -> Vec<u8> {
+        let mut out = Vec::new();
+        sim.save(&mut Writer::new(&mut out));
+        out
+    }
+
+    /// Every part of the saved state, the optional ones included (a
+    /// tension-mode reel, two rigid bodies, a break), survives a round
+    /// trip: the restored run saves the same bytes and continues with the
+    /// same steps.
+    #[test]
+    fn a_restored_run_saves_the_same_bytes_and_continues_identically() {
+        let mut params = Params {
+            reel_tension_mode: true,
+            tether_breaking_tension: 43.0,
+            ..Params::default()
+        };
+        params.ends[End::A].body.rigid = true;
+        params.ends[End::B].body.rigid = true;
+        let mut sim = Simulation::new(&params, 0.0, 0.5, params.solver_rel_tol).unwrap();
+        sim.set_reel_tension(5.0);
+        sim.set_thrust(End::B, Vec3::new(0.0, 0.1, 0.0));
+        let report = sim.advance(200.0).unwrap();
+        assert!(report.broke);
+        let bytes = saved(&sim);
+        let mut r = Reader::new(&bytes);
+        let mut restored = Simulation::load(&params, &mut r).unwrap();
+        r.finish().unwrap();
+        assert_eq!(bytes, saved(&restored));
+        sim.advance(300.0).unwrap();
+        restored.advance(300.0).unwrap();
+        assert_eq!(sim.outputs(), restored.outputs());
+        assert_eq!(sim.stats(), restored.stats());
+        for n in [0, 8, bytes.len() / 2, bytes.len() - 1] {
+            assert!(
+                Simulation::load(&params, &mut Reader::new(&bytes[..n])).is_err(),
+                "{n} bytes"
+            );
+        }
     }
 }

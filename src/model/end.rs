@@ -41,7 +41,7 @@ impl End {
 }
 
 /// One `T` per end, indexed by [`End`].
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Ends<T>(pub [T; 2]);
 
 impl<T> Ends<T> {

@@ -75,9 +75,6 @@ pub struct Environment {
     /// Tether drag coefficient (1) and diameter (m).
     pub tether_cd: f64,
     pub tether_diameter: f64,
-    /// Drag coefficient times reference area of A and of B (m^2).
-    pub cd_area_a: f64,
-    pub cd_area_b: f64,
     /// Dipole strength at the magnetic equator on the surface (T).
     pub b0: f64,
     /// Dipole tilt from the spin axis (rad) and the inertial longitude of its
@@ -180,8 +177,6 @@ mod tests {
             rotation_rate: 0.0,
             tether_cd: 0.0,
             tether_diameter: 0.0,
-            cd_area_a: 0.0,
-            cd_area_b: 0.0,
             b0: 3.12e-5,
             tilt: 0.0,
             tilt_longitude: 0.0,

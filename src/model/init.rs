@@ -10,7 +10,7 @@
 //! the payout speed, as in steady deployment; otherwise the start would be
 //! an impulsive jerk of the reel.
 
-use super::end::End;
+use super::end::{End, Ends};
 use super::environment::Environment;
 use super::error_norm::ErrorScales;
 use super::frame::{FrameCache, FrameState, Reference};
@@ -18,7 +18,7 @@ use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
 use super::params::{GravityModel, Params};
 use super::rigid_body::{rotation_from_matrix, RigidBody};
-use super::system::{TensionReel, TetherSystem};
+use super::system::{EndBody, TensionReel, TetherSystem};
 use super::tether::Material;
 use crate::solver::Vec3;
 use fmu_core::table::format_real;
@@ -187,8 +187,12 @@ fn tether_system(
             kappa: params.tether_kappa,
         },
         density: params.tether_linear_density,
-        mass_b: params.ends[End::B].mass,
-        mass_a_body: params.ends[End::A].mass,
+        ends: Ends(params.ends.0.map(|e| EndBody {
+            mass: e.mass,
+            thrust: Vec3::zeros(),
+            drag_area: e.drag_coefficient * e.drag_area,
+            rigid: None,
+        })),
         seg_len,
         reference: origin.reference,
         a_prescribed: params.end_a_fixed,
@@ -197,15 +201,11 @@ fn tether_system(
         error_scales: ErrorScales::new(params, origin.omega_ref),
         environment: environment(params, 0.0),
         broken_segment: None,
-        thrust_a: Vec3::zeros(),
-        thrust_b: Vec3::zeros(),
         tension_reel: params.reel_tension_mode.then_some(TensionReel {
             command: 0.0,
             inertia: params.reel_inertia,
             locked: false,
         }),
-        rigid_a: None,
-        rigid_b: None,
         frames: FrameCache::default(),
     }
 }
@@ -272,12 +272,10 @@ fn add_extra_blocks(
                 orbit_summary(params)
             )
         })?;
-    for (body, slot) in [
-        (&params.ends[End::A].body, &mut system.rigid_a),
-        (&params.ends[End::B].body, &mut system.rigid_b),
-    ] {
+    for end in End::BOTH {
+        let body = &params.ends[end].body;
         if body.rigid {
-            *slot = Some(RigidBody {
+            system.ends[end].rigid = Some(RigidBody {
                 inertia: body.inertia_matrix(),
                 attachment: Vec3::from(body.attachment),
                 reference: aligned,
@@ -351,8 +349,6 @@ pub fn environment(params: &Params, current: f64) -> Environment {
         rotation_rate: params.planet_rotation_rate,
         tether_cd: params.tether_drag_coefficient,
         tether_diameter: params.tether_diameter,
-        cd_area_a: params.ends[End::A].drag_coefficient * params.ends[End::A].drag_area,
-        cd_area_b: params.ends[End::B].drag_coefficient * params.ends[End::B].drag_area,
         b0: params.magnetic_b0,
         tilt: params.magnetic_tilt,
         tilt_longitude: params.magnetic_tilt_longitude,

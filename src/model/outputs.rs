@@ -292,8 +292,9 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
         let mut scratch = vec![Vec3::zeros(); q.len()];
         let env = sys.environment_forces(t, &f, q, p, &mut scratch);
         out.drag_tether = env.drag_tether.norm();
-        out.ends[End::A].drag = env.drag_a.norm();
-        out.ends[End::B].drag = env.drag_b.norm();
+        for (end, e) in out.ends.iter_mut() {
+            e.drag = env.drag[end].norm();
+        }
         out.electrodynamic = env.electrodynamic.norm();
     }
     attitudes(sys, &f, &frame, q, p, &mut out.ends);

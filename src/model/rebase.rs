@@ -70,11 +70,7 @@ pub fn rebase_attitudes(
             continue;
         }
         let omega_rel = rigid_body::right_jacobian(&phi) * p[k];
-        let body = match end {
-            End::A => sys.rigid_a.as_mut(),
-            End::B => sys.rigid_b.as_mut(),
-        };
-        if let Some(body) = body {
+        if let Some(body) = sys.ends[end].rigid.as_mut() {
             body.reference = rigid_body::attitude(&body.reference, &phi);
             body.reference.renormalize();
         }
@@ -109,11 +105,7 @@ fn reframe_attitudes(
         let reference = turn * body.reference;
         let rot_new = reference.to_rotation_matrix().into_inner();
         p[k] = omega - rot_new.transpose() * new.omega_vec();
-        let body = match end {
-            End::A => sys.rigid_a.as_mut(),
-            End::B => sys.rigid_b.as_mut(),
-        };
-        if let Some(body) = body {
+        if let Some(body) = sys.ends[end].rigid.as_mut() {
             body.reference = reference;
         }
     }

@@ -24,6 +24,7 @@
 //! small shift of the centre of mass is absorbed by moving the reference
 //! point.
 
+use super::end::End;
 use super::params::Params;
 use super::system::TetherSystem;
 use crate::solver::Vec3;
@@ -188,7 +189,7 @@ pub fn settle(sys: &mut TetherSystem, t: f64, h: f64, rate: f64, q: &mut [Vec3])
     };
     if paid != 0.0 {
         sys.seg_len[0] += paid;
-        sys.mass_a_body -= sys.density * paid;
+        sys.ends[End::A].mass -= sys.density * paid;
     }
     sys.t_ref = t;
     paid
@@ -241,7 +242,7 @@ mod tests {
     use super::*;
     use crate::model::error_norm::ErrorScales;
     use crate::model::gravity::Gravity;
-    use crate::model::system::Reference;
+    use crate::model::system::{EndBody, Reference};
     use crate::model::tether::Material;
 
     fn system(n: usize, l: f64) -> TetherSystem {
@@ -253,8 +254,7 @@ mod tests {
                 kappa: 0.0,
             },
             density: 0.01,
-            mass_b: 5.0,
-            mass_a_body: 100.0,
+            ends: crate::model::Ends::new(EndBody::point(100.0), EndBody::point(5.0)),
             seg_len: vec![l; n],
             reference: Reference::Fixed,
             a_prescribed: false,
@@ -268,11 +268,7 @@ mod tests {
             },
             environment: crate::model::init::environment(&crate::model::Params::default(), 0.0),
             broken_segment: None,
-            thrust_a: Vec3::zeros(),
-            thrust_b: Vec3::zeros(),
             tension_reel: None,
-            rigid_a: None,
-            rigid_b: None,
             frames: Default::default(),
         }
     }

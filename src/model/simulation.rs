@@ -222,11 +222,7 @@ impl Simulation {
 
     /// Set the torque on a rigid end body (N m, body axes).
     pub fn set_torque(&mut self, end: End, torque: Vec3) {
-        let body = match end {
-            End::A => self.system.rigid_a.as_mut(),
-            End::B => self.system.rigid_b.as_mut(),
-        };
-        if let Some(body) = body {
+        if let Some(body) = self.system.ends[end].rigid.as_mut() {
             body.torque = torque;
         }
     }
@@ -234,10 +230,7 @@ impl Simulation {
     /// Set the thrust on an end (N), components radial, along-track and
     /// normal in the CM's orbital frame.
     pub fn set_thrust(&mut self, end: End, thrust: Vec3) {
-        match end {
-            End::A => self.system.thrust_a = thrust,
-            End::B => self.system.thrust_b = thrust,
-        }
+        self.system.ends[end].thrust = thrust;
         self.outputs_stale = true;
     }
 

@@ -58,17 +58,15 @@ pub struct TetherSystem {
     pub(super) material: Material,
     /// Linear density (kg/m).
     pub(super) density: f64,
-    /// Mass of body B (kg).
-    pub(super) mass_b: f64,
-    /// Mass of body A including the tether on its reel, at `t_ref` (kg).
-    pub(super) mass_a_body: f64,
+    /// The end bodies.
+    pub(super) ends: Ends<EndBody>,
     /// Unstretched segment lengths at `t_ref` (m); segment 0 is at the reel.
     pub(super) seg_len: Vec<f64>,
     /// The reference trajectory.
     pub(super) reference: Reference,
     /// A follows the reference exactly (`endA.fixed`).
     pub(super) a_prescribed: bool,
-    /// Time at which `seg_len[0]` and `mass_a_body` hold (s).
+    /// Time at which `seg_len[0]` and A's mass hold (s).
     pub(super) t_ref: f64,
     /// Reel rate during the current step (m/s), positive paying out.
     pub(super) reel_rate: f64,
@@ -78,18 +76,38 @@ pub struct TetherSystem {
     pub(super) environment: Environment,
     /// The segment where the tether has severed (it carries no force).
     pub(super) broken_segment: Option<usize>,
-    /// Thrust on A and on B (N), components in the CM's orbital frame:
-    /// radial, along-track, normal. Ignored on A when A is prescribed.
-    pub(super) thrust_a: Vec3,
-    pub(super) thrust_b: Vec3,
     /// The tension-controlled reel (`reel.mode = tension`), whose payout is
     /// a state; `None`: the reel follows `reel_rate`.
     pub(super) tension_reel: Option<TensionReel>,
-    /// Rigid end bodies (`endA.rigid`, `endB.rigid`); `None`: point masses.
-    pub(super) rigid_a: Option<RigidBody>,
-    pub(super) rigid_b: Option<RigidBody>,
     /// The last reference frame computed.
     pub(super) frames: FrameCache,
+}
+
+/// One end body: its mass, the thrust on it, its drag and, when rigid, its
+/// attitude dynamics.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EndBody {
+    /// Mass (kg); A's includes the tether on its reel, at `t_ref`.
+    pub(super) mass: f64,
+    /// Thrust (N), components in the CM's orbital frame: radial,
+    /// along-track, normal. Ignored on A when A is prescribed.
+    pub(super) thrust: Vec3,
+    /// Drag coefficient times reference area (m^2).
+    pub(super) drag_area: f64,
+    /// The rigid body (`endA.rigid`, `endB.rigid`); `None`: a point mass.
+    pub(super) rigid: Option<RigidBody>,
+}
+
+impl EndBody {
+    /// A point mass of `mass` (kg), without thrust or drag.
+    pub fn point(mass: f64) -> Self {
+        EndBody {
+            mass,
+            thrust: Vec3::zeros(),
+            drag_area: 0.0,
+            rigid: None,
+        }
+    }
 }
 
 /// A reel driven by a braking (or, reeling in, pulling) tension: its payout
@@ -113,14 +131,14 @@ pub struct ExtraBlocks {
     /// Reel payout: position `(s - s_ref, 0, 0)` (m), velocity
     /// `(s', 0, 0)` (m/s), with `s_ref` the deployed length at `t_ref`.
     pub reel: Option<usize>,
-    /// Attitude rotation vectors `phi` (rad) and their rates (rad/s).
-    pub attitude_a: Option<usize>,
-    pub attitude_b: Option<usize>,
+    /// Attitude rotation vectors `phi` (rad) and their rates (rad/s), of
+    /// each rigid end body.
+    pub attitude: Ends<Option<usize>>,
     /// Number of extra blocks.
     pub count: usize,
 }
 
-pub use super::end::End;
+pub use super::end::{End, Ends};
 
 impl TetherSystem {
     /// The reference frame at `t` (s), from the cache when it holds `t`.
@@ -138,12 +156,11 @@ impl TetherSystem {
             })
         };
         let reel = take(self.tension_reel.is_some());
-        let attitude_a = take(self.rigid_a.is_some());
-        let attitude_b = take(self.rigid_b.is_some());
+        let attitude_a = take(self.ends[End::A].rigid.is_some());
+        let attitude_b = take(self.ends[End::B].rigid.is_some());
         ExtraBlocks {
             reel,
-            attitude_a,
-            attitude_b,
+            attitude: Ends::new(attitude_a, attitude_b),
             count: next - self.segments() - 2,
         }
     }
@@ -158,11 +175,10 @@ impl TetherSystem {
 
     /// The rigid body at `end`, with the index of its attitude block.
     pub fn rigid(&self, end: End) -> Option<(&RigidBody, usize)> {
-        let x = self.extras();
-        match end {
-            End::A => self.rigid_a.as_ref().zip(x.attitude_a),
-            End::B => self.rigid_b.as_ref().zip(x.attitude_b),
-        }
+        self.ends[end]
+            .rigid
+            .as_ref()
+            .zip(self.extras().attitude[end])
     }
 
     /// Kinematics of the rigid body at `end` in frame `f`.
@@ -247,8 +263,10 @@ impl TetherSystem {
             seg_len: &self.seg_len,
             half_density: 0.5 * self.density,
             l0: self.segment_length(0, t, q, p),
-            mass_a: self.mass_a_body - self.density * paid,
-            mass_b: self.mass_b,
+            body: Ends::new(
+                self.ends[End::A].mass - self.density * paid,
+                self.ends[End::B].mass,
+            ),
         }
     }
 
@@ -277,9 +295,8 @@ pub struct NodeMasses<'a> {
     half_density: f64,
     /// Length of segment 0 now (m).
     l0: f64,
-    /// Body A with the tether on its reel now (kg).
-    mass_a: f64,
-    mass_b: f64,
+    /// The bodies (kg); A with the tether on its reel now.
+    body: Ends<f64>,
 }
 
 impl NodeMasses<'_> {
@@ -295,9 +312,9 @@ impl NodeMasses<'_> {
     pub fn at(&self, i: usize) -> f64 {
         let n = self.seg_len.len();
         if i == 1 {
-            self.mass_a + self.half_density * self.l0
+            self.body[End::A] + self.half_density * self.l0
         } else if i == n + 1 {
-            self.mass_b + self.half_density * self.length(n - 1)
+            self.body[End::B] + self.half_density * self.length(n - 1)
         } else {
             self.half_density * (self.length(i - 2) + self.length(i - 1))
         }
@@ -305,10 +322,7 @@ impl NodeMasses<'_> {
 
     /// Mass of the body at `end` without any tether node share (kg).
     pub fn body(&self, end: End) -> f64 {
-        match end {
-            End::A => self.mass_a,
-            End::B => self.mass_b,
-        }
+        self.body[end]
     }
 
     /// Total mass (kg).
@@ -350,15 +364,15 @@ impl SecondOrderSystem for TetherSystem {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EnvironmentForces {
     pub drag_tether: Vec3,
-    pub drag_a: Vec3,
-    pub drag_b: Vec3,
+    /// The drag on each end body.
+    pub drag: Ends<Vec3>,
     pub electrodynamic: Vec3,
 }
 
 impl EnvironmentForces {
     /// The sum of all of them (N).
     pub fn total(&self) -> Vec3 {
-        self.drag_tether + self.drag_a + self.drag_b + self.electrodynamic
+        self.drag_tether + self.drag[End::A] + self.drag[End::B] + self.electrodynamic
     }
 }
 
@@ -414,12 +428,12 @@ impl TetherSystem {
         }
         if !self.a_prescribed {
             let (r, v_rel) = air(&q[1], &p[1]);
-            sums.drag_a = env.body_drag(env.cd_area_a, &r, &v_rel);
-            forces[1] += sums.drag_a;
+            sums.drag[End::A] = env.body_drag(self.ends[End::A].drag_area, &r, &v_rel);
+            forces[1] += sums.drag[End::A];
         }
         let (r, v_rel) = air(&q[n + 1], &p[n + 1]);
-        sums.drag_b = env.body_drag(env.cd_area_b, &r, &v_rel);
-        forces[n + 1] += sums.drag_b;
+        sums.drag[End::B] = env.body_drag(self.ends[End::B].drag_area, &r, &v_rel);
+        forces[n + 1] += sums.drag[End::B];
         sums
     }
 
@@ -532,9 +546,10 @@ impl TetherSystem {
         // act at the bodies' centres of mass.
         let mut external = Vec3::zeros();
         let mut at_centre = [Vec3::zeros(); 2];
-        if self.thrust_a != Vec3::zeros() || self.thrust_b != Vec3::zeros() {
+        let thrust = |end: End| self.ends[end].thrust;
+        if thrust(End::A) != Vec3::zeros() || thrust(End::B) != Vec3::zeros() {
             let basis = f.orbital_basis(&q[0], &p[0]);
-            let (fa, fb) = (basis * self.thrust_a, basis * self.thrust_b);
+            let (fa, fb) = (basis * thrust(End::A), basis * thrust(End::B));
             a[n + 1] += fb;
             at_centre[1] += fb;
             external += fb;
@@ -546,8 +561,8 @@ impl TetherSystem {
         }
         if self.environment.active() {
             let sums = self.environment_forces(t, f, q, p, a);
-            at_centre[0] += sums.drag_a;
-            at_centre[1] += sums.drag_b;
+            at_centre[0] += sums.drag[End::A];
+            at_centre[1] += sums.drag[End::B];
             external += sums.total();
         }
         (external, at_centre)

@@ -9,6 +9,7 @@ use crate::model::frame::Reference;
 use crate::model::orbit::KeplerOrbit;
 use crate::model::params::Params;
 use crate::model::system::TetherSystem;
+use crate::model::End;
 use crate::solver::step_control::StepControl;
 use crate::solver::{SolverStats, Vec3};
 use fmu_core::snapshot::{Reader, Writer};
@@ -67,7 +68,7 @@ impl Scalars {
         Scalars {
             t: sim.t,
             reel_rate_input: sim.reel_rate_input,
-            thrust: [sim.system.thrust_a, sim.system.thrust_b],
+            thrust: sim.system.ends.0.each_ref().map(|e| e.thrust),
             current: sim.system.environment.current,
             broken: sim.system.broken_segment,
             rel_tol: sim.rel_tol,
@@ -139,7 +140,7 @@ impl Scalars {
 /// The time-varying description of the system: A's body mass, the
 /// segments, the reference orbit, the reel, the rigid bodies.
 fn write_system(sys: &TetherSystem, w: &mut Writer) {
-    w.f64(sys.mass_a_body);
+    w.f64(sys.ends[End::A].mass);
     w.f64(sys.t_ref);
     w.f64(sys.reel_rate);
     w.f64s(&sys.seg_len);
@@ -156,7 +157,7 @@ fn write_system(sys: &TetherSystem, w: &mut Writer) {
         w.f64(reel.command);
         w.bool(reel.locked);
     }
-    for body in [&sys.rigid_a, &sys.rigid_b].into_iter().flatten() {
+    for body in sys.ends.0.iter().filter_map(|e| e.rigid.as_ref()) {
         write_vec3(w, &body.torque);
         let c = body.reference.quaternion().coords;
         w.f64s(&[c.w, c.x, c.y, c.z]);
@@ -186,10 +187,7 @@ fn read_system(sys: &mut TetherSystem, params: &Params, r: &mut Reader) -> Resul
             return Err("saved state holds a non-finite reel command".to_string());
         }
     }
-    for body in [sys.rigid_a.as_mut(), sys.rigid_b.as_mut()]
-        .into_iter()
-        .flatten()
-    {
+    for body in sys.ends.0.iter_mut().filter_map(|e| e.rigid.as_mut()) {
         let torque = read_vec3(r)?;
         let [w, x, y, z] = r.f64s()?[..] else {
             return Err("saved state holds a malformed attitude".to_string());
@@ -207,7 +205,7 @@ fn read_system(sys: &mut TetherSystem, params: &Params, r: &mut Reader) -> Resul
     if !finite || seg_len.is_empty() || seg_len.iter().any(|&l| !(l > 0.0 && l.is_finite())) {
         return Err("saved state holds non-finite or non-positive values".to_string());
     }
-    sys.mass_a_body = mass_a_body;
+    sys.ends[End::A].mass = mass_a_body;
     sys.seg_len = seg_len;
     sys.reference = reference;
     sys.t_ref = t_ref;
@@ -252,7 +250,9 @@ impl Simulation {
         let sys = &mut sim.system;
         sys.environment.current = s.current;
         sys.broken_segment = s.broken;
-        [sys.thrust_a, sys.thrust_b] = s.thrust;
+        for (end, body) in sys.ends.iter_mut() {
+            body.thrust = s.thrust[end.index()];
+        }
         sim.t = s.t;
         sim.q = q;
         sim.p = p;

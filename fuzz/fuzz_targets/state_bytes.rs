@@ -13,7 +13,12 @@
 //!   hold fast dynamics, e.g. a body spinning at 3e5 rad/s, whose cost per
 //!   simulated second is real: 6.9 s for that 1 s step, bounded by the
 //!   model's step limits);
-//! - bit 4: a second step, and a get/serialize of the restored state.
+//! - bit 4: a second step, and a get/serialize of the restored state;
+//! - bit 5, with bit 0: keep the saved GUID. With bit 0 and without bit 5
+//!   the harness puts this build's GUID into the frame before the checksum
+//!   (the GUID hashes the model description, so without this every change
+//!   of a variable's text or default would leave the whole corpus stopping
+//!   at the GUID check); bit 5 keeps the GUID check itself reachable.
 //!
 //! Checked: no panic, crash, hang or leak; every non-OK status comes with a
 //! message; a state that was accepted serializes back to the same bytes.
@@ -31,6 +36,9 @@ fuzz_target!(|data: &[u8]| {
     };
     let mut blob = blob.to_vec();
     if mode & 1 == 1 {
+        if mode & 32 == 0 {
+            set_guid(&mut blob, guid().to_bytes());
+        }
         fix_checksum(&mut blob);
     }
     let sink = Sink::default();

@@ -422,6 +422,26 @@ pub fn state_time(blob: &[u8]) -> Option<f64> {
     fmu_core::snapshot::Reader::new(payload).f64().ok()
 }
 
+/// Replace the GUID of a serialized FMU state's frame (magic, layout
+/// version, GUID length u64, GUID, ...) by `guid`, leaving the checksum
+/// stale; does nothing when the bytes are too short to hold the GUID.
+pub fn set_guid(blob: &mut Vec<u8>, guid: &[u8]) {
+    let Some(len) = blob.get(12..20) else {
+        return;
+    };
+    let len = u64::from_le_bytes(len.try_into().expect("8 bytes"));
+    let Some(end) = usize::try_from(len).ok().and_then(|n| n.checked_add(20)) else {
+        return;
+    };
+    if end > blob.len() {
+        return;
+    }
+    let mut head = blob[..12].to_vec();
+    head.extend_from_slice(&(guid.len() as u64).to_le_bytes());
+    head.extend_from_slice(guid);
+    blob.splice(..end, head);
+}
+
 /// A Real value as a fuzzer picks it: raw bits, special values, or a
 /// compact decimal (so that ordinary magnitudes are easy to reach).
 #[derive(arbitrary::Arbitrary, Debug, Clone, Copy)]

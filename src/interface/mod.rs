@@ -16,8 +16,8 @@ use crate::model::outputs::Outputs;
 use crate::model::{Params, Simulation};
 use crate::solver::{SolverStats, Vec3};
 use fmu_core::snapshot::{Reader, Writer};
-use fmu_core::variables::{Causality, DefaultExperiment, EnumerationType, Variability};
-use fmu_core::{Experiment, Identity, InstanceContext, Logger, Model, Row, StepOutcome, Table};
+use fmu_core::variables::{Causality, DefaultExperiment, EnumerationType, ModelInfo, Variability};
+use fmu_core::{Experiment, InstanceContext, Logger, Model, Row, StepOutcome, Table};
 
 /// What the host can set on one end.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -171,11 +171,11 @@ impl Model for Tether {
     /// seconds. A step of 1e8 s takes a minute, 1e300 s would take forever.
     const MAX_COMMUNICATION_STEP: f64 = 1e7;
 
-    fn identity() -> Identity {
+    fn identity() -> ModelInfo {
         let mu = 3.986004418e14_f64;
         let a = 6378137.0 + 300e3_f64;
         let period = std::f64::consts::TAU * (a.powi(3) / mu).sqrt();
-        Identity {
+        ModelInfo {
             model_name: "Tether".into(),
             model_identifier: "Tether".into(),
             description: "Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration".into(),
@@ -188,6 +188,7 @@ impl Model for Tether {
                 EnumerationType::new("GravityModel", &[("central", 1, "Point-mass planet with optional J2"), ("uniform", 2, "Constant g along -z of a ground frame")]),
                 EnumerationType::new("SolverMethod", &[("implicit", 1, "SDIRK4, L-stable, block-tridiagonal Newton"), ("explicit", 2, "Dormand-Prince 5(4)")]),
             ],
+            ..ModelInfo::default()
         }
     }
 
@@ -341,20 +342,6 @@ mod tests {
         s.get_real(vr("endB.velocity.x")).unwrap()
     }
 
-    fn saved(s: &Fmu) -> Vec<u8> {
-        let mut out = Vec::new();
-        s.save_state(&mut Writer::new(&mut out));
-        out
-    }
-
-    fn restored(bytes: &[u8]) -> Result<Fmu, String> {
-        let mut s = Fmu::instantiate(&InstanceContext::default());
-        let mut r = Reader::new(bytes);
-        s.load_state(&mut r)?;
-        r.finish()?;
-        Ok(s)
-    }
-
     #[test]
     fn variable_table_is_valid_and_in_the_ledger() {
         if let Err(problems) = Fmu::model_info().validate() {
@@ -408,11 +395,11 @@ mod tests {
         let mut s = Fmu::instantiate(&ctx);
         let at_rest = velocity_b_x(&mut s);
         assert_ne!(at_rest, expected);
-        let state = saved(&s);
+        let state = s.snapshot();
         s.set_real(VR_REEL_RATE, 5.0).unwrap();
         assert_eq!(velocity_b_x(&mut s), expected);
 
-        let mut r = restored(&state).unwrap();
+        let mut r = Fmu::restored(&InstanceContext::default(), &state).unwrap();
         assert_eq!(velocity_b_x(&mut r), at_rest);
         r.set_real(VR_REEL_RATE, 5.0).unwrap();
         assert_eq!(velocity_b_x(&mut r), expected);
@@ -421,11 +408,11 @@ mod tests {
         i.exit_initialization_mode(&log).unwrap();
         i.set_real(VR_REEL_RATE, 5.0).unwrap();
         assert_eq!(velocity_b_x(&mut i), at_rest);
-        let state = saved(&i);
-        let mut j = restored(&state).unwrap();
+        let state = i.snapshot();
+        let mut j = Fmu::restored(&InstanceContext::default(), &state).unwrap();
         j.set_real(VR_REEL_RATE, 0.0).unwrap();
         assert_eq!(velocity_b_x(&mut j), at_rest);
-        assert!(restored(&state[..state.len() - 1]).is_err());
+        assert!(Fmu::restored(&InstanceContext::default(), &state[..state.len() - 1]).is_err());
     }
 
     /// Inputs beyond [-1e12, 1e12] are refused with the range; a parameter

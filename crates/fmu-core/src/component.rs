@@ -13,30 +13,7 @@ use crate::logger::Logger;
 use crate::snapshot::{Reader, Writer};
 use crate::table::{Access, Base, Row, Table, Value};
 use crate::units;
-use crate::variables::{DefaultExperiment, EnumerationType, LogCategory, ModelInfo};
-
-/// What identifies a model in its model description, besides its variables.
-#[derive(Clone, Debug, Default)]
-pub struct Identity {
-    /// `modelName`.
-    pub model_name: String,
-    /// `modelIdentifier`: the binary's name.
-    pub model_identifier: String,
-    /// `description`.
-    pub description: String,
-    /// `author`.
-    pub author: String,
-    /// `version`.
-    pub version: String,
-    /// `generationTool`.
-    pub generation_tool: String,
-    /// The model's own log categories (the standard ones are always there).
-    pub log_categories: Vec<LogCategory>,
-    /// `<DefaultExperiment>`.
-    pub default_experiment: Option<DefaultExperiment>,
-    /// Enumeration types the table's rows name.
-    pub type_definitions: Vec<EnumerationType>,
-}
+use crate::variables::ModelInfo;
 
 /// One model, declared by its variable table.
 pub trait Model: Sized + Send + 'static {
@@ -49,8 +26,10 @@ pub trait Model: Sized + Send + 'static {
     /// [`CoSimulation::MAX_COMMUNICATION_STEP`]).
     const MAX_COMMUNICATION_STEP: f64 = f64::INFINITY;
 
-    /// Names, default experiment, enumeration types, log categories.
-    fn identity() -> Identity;
+    /// What identifies the model in its model description: names,
+    /// version, default experiment, enumeration types, log categories. Its
+    /// `variables` and `unit_definitions` stay empty: the table gives them.
+    fn identity() -> ModelInfo;
 
     /// The variable table. Must be deterministic.
     fn table() -> Table<Self::Settings, Self::Outputs>;
@@ -109,20 +88,12 @@ pub fn model_info<M: Model>() -> ModelInfo {
     model_info_of(M::identity(), &M::table())
 }
 
-fn model_info_of<S, O>(id: Identity, table: &Table<S, O>) -> ModelInfo {
+fn model_info_of<S, O>(identity: ModelInfo, table: &Table<S, O>) -> ModelInfo {
     ModelInfo {
-        model_name: id.model_name,
-        model_identifier: id.model_identifier,
-        description: id.description,
-        author: id.author,
-        version: id.version,
-        generation_tool: id.generation_tool,
-        log_categories: id.log_categories,
-        default_experiment: id.default_experiment,
         // The table only names catalogue units (Table::new checks it).
         unit_definitions: units::definitions_for(table.units()).unwrap_or_default(),
-        type_definitions: id.type_definitions,
         variables: table.scalar_variables(),
+        ..identity
     }
 }
 
@@ -151,6 +122,24 @@ impl<M: Model> Component<M> {
     /// The table.
     pub fn table(&self) -> &Table<M::Settings, M::Outputs> {
         &self.table
+    }
+
+    /// The complete state in the snapshot encoding, without a face's frame
+    /// (for tests and native use; faces frame it themselves).
+    pub fn snapshot(&self) -> Vec<u8> {
+        let mut out = Vec::new();
+        self.save_state(&mut Writer::new(&mut out));
+        out
+    }
+
+    /// A new instance in the state `bytes` describe (from
+    /// [`Self::snapshot`]); every byte must be used.
+    pub fn restored(ctx: &InstanceContext, bytes: &[u8]) -> Result<Self, String> {
+        let mut c = Self::instantiate(ctx);
+        let mut r = Reader::new(bytes);
+        c.load_state(&mut r)?;
+        r.finish()?;
+        Ok(c)
     }
 
     fn get(&mut self, vr: u32, base: Base) -> Result<Value, String> {

@@ -30,7 +30,7 @@ pub mod table;
 pub mod units;
 pub mod variables;
 
-pub use component::{Component, Identity, Model};
+pub use component::{Component, Model};
 pub use cosim::{CoSimulation, Experiment, InstanceContext, StepOutcome};
 pub use logger::{Logger, Severity};
 pub use table::{Range, Row, Table, Type, Value};

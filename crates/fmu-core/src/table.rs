@@ -93,6 +93,18 @@ pub enum Type {
     Enumeration(&'static str),
 }
 
+impl Type {
+    /// The FMI type's name: `Real`, `Integer`, `Boolean`, `Enumeration`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Type::Real(_) => "Real",
+            Type::Integer => "Integer",
+            Type::Boolean => "Boolean",
+            Type::Enumeration(_) => "Enumeration",
+        }
+    }
+}
+
 /// The supported values of a numeric variable: an interval whose ends may
 /// be open.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -741,10 +753,10 @@ pub fn check_ledger<S, O>(table: &Table<S, O>, ledger: &str) -> Result<(), Vec<S
                 if *retired {
                     problems.push(format!("{} (vr {}) is marked retired in the ledger", row.name, row.vr));
                 }
-                if *ty != type_name(row.ty) || *causality != row.causality.as_str() {
+                if *ty != row.ty.name() || *causality != row.causality.as_str() {
                     problems.push(format!(
                         "{} (vr {}) was published as {ty} {causality} and is now {} {}",
-                        row.name, row.vr, type_name(row.ty), row.causality
+                        row.name, row.vr, row.ty.name(), row.causality
                     ));
                 }
             }
@@ -769,18 +781,9 @@ pub fn ledger_line<S, O>(row: &Row<S, O>) -> String {
         "{}\t{}\t{}\t{}",
         row.vr,
         row.name,
-        type_name(row.ty),
+        row.ty.name(),
         row.causality
     )
-}
-
-fn type_name(ty: Type) -> &'static str {
-    match ty {
-        Type::Real(_) => "Real",
-        Type::Integer => "Integer",
-        Type::Boolean => "Boolean",
-        Type::Enumeration(_) => "Enumeration",
-    }
 }
 
 #[cfg(test)]

@@ -39,15 +39,6 @@ fn default_of<S, O>(row: &Row<S, O>, types: &[EnumerationType]) -> String {
     }
 }
 
-fn type_name(ty: Type) -> &'static str {
-    match ty {
-        Type::Real(_) => "Real",
-        Type::Integer => "Integer",
-        Type::Boolean => "Boolean",
-        Type::Enumeration(_) => "Enumeration",
-    }
-}
-
 /// The documented rows of a table, in table order.
 pub fn rows<S, O>(table: &Table<S, O>, types: &[EnumerationType]) -> Vec<DocRow> {
     table
@@ -61,7 +52,7 @@ pub fn rows<S, O>(table: &Table<S, O>, types: &[EnumerationType]) -> Vec<DocRow>
             [
                 r.name.clone(),
                 causality,
-                type_name(r.ty).to_string(),
+                r.ty.name().to_string(),
                 r.unit().to_string(),
                 default_of(r, types),
                 r.allowed(),

@@ -7,10 +7,9 @@ use crate::law::ProgramState;
 use crate::params::{Mode, Settings};
 use fmu_core::snapshot::{Reader, Writer};
 use fmu_core::table::{format_real as fmt, Getter, ParameterSpec, Setter};
-use fmu_core::variables::{DefaultExperiment, EnumerationType};
+use fmu_core::variables::{DefaultExperiment, EnumerationType, ModelInfo};
 use fmu_core::{
-    Experiment, Identity, InstanceContext, Logger, Model, Range, Row, StepOutcome, Table, Type,
-    Value,
+    Experiment, InstanceContext, Logger, Model, Range, Row, StepOutcome, Table, Type, Value,
 };
 
 /// The largest magnitude of an input (m, m/s, N).
@@ -207,8 +206,8 @@ impl Model for ReelController {
     /// RK4 steps (about a second).
     const MAX_COMMUNICATION_STEP: f64 = 1e6;
 
-    fn identity() -> Identity {
-        Identity {
+    fn identity() -> ModelInfo {
+        ModelInfo {
             model_name: "ReelController".into(),
             model_identifier: "ReelController".into(),
             description: "Rupp-type tether deployment/retrieval controller for Tether.fmu: a nominal length program integrated inside the FMU (two-body pendulum of varying length, RK4) plus length and speed feedback, commanding the reel tension or rate".into(),
@@ -224,6 +223,7 @@ impl Model for ReelController {
                     ("rate", 2, "Command reel.rate (Tether reel.mode = rate)"),
                 ],
             )],
+            ..ModelInfo::default()
         }
     }
 
@@ -364,20 +364,6 @@ mod tests {
         c.model().program
     }
 
-    fn saved(c: &Fmu) -> Vec<u8> {
-        let mut out = Vec::new();
-        c.save_state(&mut Writer::new(&mut out));
-        out
-    }
-
-    fn restored(bytes: &[u8]) -> Result<Fmu, String> {
-        let mut c = Fmu::instantiate(&InstanceContext::default());
-        let mut r = Reader::new(bytes);
-        c.load_state(&mut r)?;
-        r.finish()?;
-        Ok(c)
-    }
-
     #[test]
     fn variable_table_is_valid_and_in_the_ledger() {
         if let Err(problems) = Fmu::model_info().validate() {
@@ -398,12 +384,12 @@ mod tests {
         let mut a = Fmu::instantiate(&ctx);
         a.exit_initialization_mode(&log).unwrap();
         assert_eq!(a.do_step(0.0, 10.0, &log), StepOutcome::Complete);
-        let state = saved(&a);
+        let state = a.snapshot();
         assert_eq!(a.do_step(10.0, 7.5, &log), StepOutcome::Complete);
-        let mut b = restored(&state).unwrap();
+        let mut b = Fmu::restored(&InstanceContext::default(), &state).unwrap();
         assert_eq!(b.do_step(10.0, 7.5, &log), StepOutcome::Complete);
         assert_eq!(program(&a), program(&b));
-        assert!(restored(&state[..state.len() - 1]).is_err());
+        assert!(Fmu::restored(&InstanceContext::default(), &state[..state.len() - 1]).is_err());
         // A 17.5 s program in 1 s steps, whether in one communication step or several.
         let mut c = Fmu::instantiate(&ctx);
         c.exit_initialization_mode(&log).unwrap();

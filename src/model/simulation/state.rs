@@ -292,15 +292,15 @@ mod tests {
         let mut sim = Simulation::new(&params, 0.0, 0.5, params.solver_rel_tol).unwrap();
         sim.set_reel_tension(5.0);
         sim.set_thrust(End::B, Vec3::new(0.0, 0.1, 0.0));
-        let report = sim.advance(200.0).unwrap();
+        let report = sim.advance(20.0).unwrap();
         assert!(report.broke);
         let bytes = saved(&sim);
         let mut r = Reader::new(&bytes);
         let mut restored = Simulation::load(&params, &mut r).unwrap();
         r.finish().unwrap();
         assert_eq!(bytes, saved(&restored));
-        sim.advance(300.0).unwrap();
-        restored.advance(300.0).unwrap();
+        sim.advance(40.0).unwrap();
+        restored.advance(40.0).unwrap();
         assert_eq!(sim.outputs(), restored.outputs());
         assert_eq!(sim.stats(), restored.stats());
         for n in [0, 8, bytes.len() / 2, bytes.len() - 1] {

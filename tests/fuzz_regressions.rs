@@ -322,3 +322,71 @@ fn a_state_of_the_previous_layout_is_refused_with_a_clear_message() {
     );
     assert_eq!(h.do_step(0.0, 1.0), Status::Ok);
 }
+
+/// fuzz/state_bytes, finding 6: a saved state's communication time (the
+/// FMI layer's) and the model's time were not compared, so a state forged
+/// to say 196608 s while the model stood at 3 s restored with fmi2OK, and
+/// the next fmi2DoStep integrated from 3 s to 196608 s. Now such a state
+/// is refused with fmi2Error naming both times.
+#[test]
+fn a_state_whose_two_times_differ_is_refused() {
+    let h = Host::new();
+    assert_eq!(h.enter(), Status::Ok);
+    assert_eq!(h.exit(), Status::Ok);
+    for k in 0..3 {
+        assert_eq!(h.do_step(f64::from(k), 1.0), Status::Ok);
+    }
+    let mut st: fmi2FMUstate = std::ptr::null_mut();
+    let mut size = 0usize;
+    // SAFETY: live instance; `st` and `size` are writable.
+    unsafe {
+        assert_eq!(ffi::get_fmu_state::<M>(h.c, &mut st), Status::Ok);
+        assert_eq!(
+            ffi::serialized_fmu_state_size::<M>(h.c, st, &mut size),
+            Status::Ok
+        );
+    }
+    let mut blob = vec![0u8; size];
+    // SAFETY: `blob` is writable for `size` bytes; `st` is this instance's.
+    unsafe {
+        assert_eq!(
+            ffi::serialize_fmu_state::<M>(h.c, st, blob.as_mut_ptr() as *mut fmi2Byte, size),
+            Status::Ok
+        );
+    }
+    let guid = fmi2::xml::guid(&M::model_info());
+    let magic = fmi2::instance::STATE_MAGIC;
+    let mut payload = fmi2::snapshot::open(&blob, &magic, &guid).unwrap().to_vec();
+    assert_eq!(
+        payload[..8],
+        3.0f64.to_le_bytes(),
+        "the face's time comes first"
+    );
+    payload[..8].copy_from_slice(&196608.0f64.to_le_bytes());
+    let forged = fmi2::snapshot::seal(&magic, &guid, &payload);
+    let mut bad: fmi2FMUstate = std::ptr::null_mut();
+    // SAFETY: `forged` is readable for its length; `bad` is writable.
+    let s = unsafe {
+        ffi::de_serialize_fmu_state::<M>(
+            h.c,
+            forged.as_ptr() as *const fmi2Byte,
+            forged.len(),
+            &mut bad,
+        )
+    };
+    assert_eq!(s, Status::Error);
+    assert!(bad.is_null());
+    assert!(
+        h.last_error()
+            .contains("communication time is 196608 s but the model's time is 3 s"),
+        "{}",
+        h.last_error()
+    );
+    // The genuine state still restores, and the instance steps on.
+    // SAFETY: `st` is this instance's live state.
+    unsafe {
+        assert_eq!(ffi::set_fmu_state::<M>(h.c, st), Status::Ok);
+        assert_eq!(ffi::free_fmu_state::<M>(h.c, &mut st), Status::Ok);
+    }
+    assert_eq!(h.do_step(3.0, 1.0), Status::Ok);
+}

@@ -248,6 +248,10 @@ impl Model for Tether {
         self.initialized
     }
 
+    fn time(&self) -> Option<f64> {
+        self.sim.as_ref().filter(|_| self.initialized).map(|s| s.t)
+    }
+
     fn outputs(&mut self, settings: &Settings) -> Result<&Outputs, String> {
         Ok(self.simulation(settings)?.outputs())
     }

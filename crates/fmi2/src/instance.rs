@@ -511,6 +511,20 @@ impl<M: CoSimulation> Instance<M> {
             .load_state(&mut r)
             .and_then(|()| r.finish())
             .map_err(|e| format!("the model rejected the FMU state: {e}"))?;
+        // Between steps the face's time is the model's (fuzz/state_bytes,
+        // finding 6: a forged time made the next step integrate from the
+        // model's time to the forged one).
+        if let Some(t) = model
+            .time()
+            .filter(|_| layer.state == FmiState::StepComplete)
+        {
+            if t.to_bits() != layer.time.to_bits() {
+                return Err(format!(
+                    "FMU state is inconsistent: its communication time is {} s but the model's time is {t} s",
+                    layer.time
+                ));
+            }
+        }
         Ok((layer, model))
     }
 

@@ -75,6 +75,12 @@ pub trait Model: Sized + Send + 'static {
     /// `Terminate`.
     fn terminate(&mut self) {}
 
+    /// The model's own time (s) once initialized (see
+    /// [`CoSimulation::time`]); `None` when it keeps none.
+    fn time(&self) -> Option<f64> {
+        None
+    }
+
     /// The dynamic state, after the settings in an FMU state.
     fn save(&self, w: &mut Writer);
 
@@ -288,6 +294,10 @@ impl<M: Model> CoSimulation for Component<M> {
 
     fn terminate(&mut self) {
         self.model.terminate();
+    }
+
+    fn time(&self) -> Option<f64> {
+        self.model.time()
     }
 
     fn save_state(&self, w: &mut Writer) {

@@ -130,6 +130,12 @@ pub trait CoSimulation: Sized + Send + 'static {
     /// `Terminate`.
     fn terminate(&mut self) {}
 
+    /// The unit's own time (s) once initialized, for the face to check a
+    /// restored state against its own; `None` when the unit keeps none.
+    fn time(&self) -> Option<f64> {
+        None
+    }
+
     /// The complete state: parameters, inputs, time, physics and solver
     /// state. Restoring it and continuing must reproduce the original
     /// continuation bit for bit. The face frames it (magic, layout version,

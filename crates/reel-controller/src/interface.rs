@@ -278,6 +278,10 @@ impl Model for ReelController {
         self.initialized
     }
 
+    fn time(&self) -> Option<f64> {
+        self.initialized.then_some(self.time)
+    }
+
     fn outputs(&mut self, settings: &Settings) -> Result<&Outputs, String> {
         if !self.initialized {
             self.restart_program(settings);

@@ -13,7 +13,7 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::hint::black_box;
 use tether_fmu::model::params::Params;
 use tether_fmu::model::Simulation;
-use tether_fmu::solver::{BorderedLu, BorderedMatrix, SecondOrderSystem, Vec3};
+use tether_fmu::solver::{BorderedLu, BorderedMatrix, Vec3};
 
 fn simulation(segments: i32) -> Simulation {
     let params = Params {

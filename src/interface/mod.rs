@@ -172,9 +172,10 @@ impl Model for Tether {
     const MAX_COMMUNICATION_STEP: f64 = 1e7;
 
     fn identity() -> ModelInfo {
-        let mu = 3.986004418e14_f64;
-        let a = 6378137.0 + 300e3_f64;
-        let period = std::f64::consts::TAU * (a.powi(3) / mu).sqrt();
+        // One orbit of the default system (its circular orbit's period).
+        let p = Params::default();
+        let a = p.planet_radius + p.orbit_altitude;
+        let period = std::f64::consts::TAU * (a.powi(3) / p.planet_mu).sqrt();
         ModelInfo {
             model_name: "Tether".into(),
             model_identifier: "Tether".into(),

@@ -18,6 +18,7 @@
 //! integrators' history.
 
 use super::params::Params;
+use super::problem::Problem;
 use super::rebase;
 use super::reel;
 use super::simulation::AdvanceReport;
@@ -28,7 +29,8 @@ use crate::solver::{StepHooks, Vec3, Verdict};
 /// reports, borrowed from the [`Simulation`](super::Simulation).
 pub struct StepEvents<'a> {
     params: &'a Params,
-    system: &'a mut TetherSystem,
+    /// The system and its error scales.
+    problem: Problem<'a>,
     /// Commanded reel rate (m/s), the `reel.rate` input.
     reel_command: f64,
     /// The retrieval stop at `reel.minLength` has been reported.
@@ -56,14 +58,14 @@ impl<'a> StepEvents<'a> {
     /// `reel_command` (m/s).
     pub fn new(
         params: &'a Params,
-        system: &'a mut TetherSystem,
+        problem: Problem<'a>,
         reel_command: f64,
         min_length_warned: &'a mut bool,
         report: &'a mut AdvanceReport,
     ) -> Self {
         Self {
             params,
-            system,
+            problem,
             reel_command,
             min_length_warned,
             report,
@@ -76,23 +78,23 @@ impl<'a> StepEvents<'a> {
     /// remeshing, the stop at `reel.minLength` and re-basing. Returns true
     /// when the system or the state changed.
     fn after_step(&mut self, t: f64, h: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
-        let paid = reel::settle(self.system, t, h, self.rate, q);
+        let paid = reel::settle(self.problem.system, t, h, self.rate, q);
         let mut changed = self.remesh(paid, q, p);
         if paid < 0.0 {
             changed |= self.stop_at_min_length(t, p);
         }
-        changed |= rebase::rebase_attitudes(self.system, q, p, false);
+        changed |= rebase::rebase_attitudes(self.problem.system, q, p, false);
         if changed {
-            self.system.recentre(t, q, p);
+            self.problem.system.recentre(t, q, p);
         }
-        changed |= rebase::rectify_reference(self.system, t, q, p);
+        changed |= rebase::rectify_reference(self.problem.system, t, q, p);
         changed
     }
 
     /// Insert or remove nodes at the reel after a payout of `paid` (m); the
     /// counts go to the report. Returns true when the mesh changed.
     fn remesh(&mut self, paid: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
-        let sys = &mut *self.system;
+        let sys = &mut *self.problem.system;
         if paid == 0.0 || sys.broken_segment.is_some() {
             return false;
         }
@@ -113,7 +115,7 @@ impl<'a> StepEvents<'a> {
     /// After a retrieval step to `t` (s): the stop at `reel.minLength`,
     /// warned once. Returns true when the reel locked.
     fn stop_at_min_length(&mut self, t: f64, p: &mut [Vec3]) -> bool {
-        let Some(stop) = reel::stop_at_floor(self.system, self.params, p) else {
+        let Some(stop) = reel::stop_at_floor(self.problem.system, self.params, p) else {
             return false;
         };
         if !*self.min_length_warned {
@@ -132,17 +134,17 @@ impl<'a> StepEvents<'a> {
     /// broke.
     fn detect_break(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
         let limit = self.params.tether_breaking_tension;
-        let (tension, segment) = max_tension(self.system, t, q, p);
+        let (tension, segment) = max_tension(self.problem.system, t, q, p);
         let reached = tension >= limit;
         if !reached {
             return false;
         }
-        self.system.broken_segment = Some(segment);
+        self.problem.system.broken_segment = Some(segment);
         self.breaking.tries = 0;
         self.report.events.push(format!(
             "tether broke at segment {} of {} (1 = at A) at t = {t} s: tension {tension:.6} N >= tether.breakingTension = {limit} N",
             segment + 1,
-            self.system.segments(),
+            self.problem.system.segments(),
         ));
         self.report.broke = true;
         true
@@ -154,7 +156,7 @@ impl<'a> StepEvents<'a> {
     fn break_retry(&mut self, t: f64, h: f64, q: &[Vec3], p: &[Vec3]) -> Option<f64> {
         let limit = self.params.tether_breaking_tension;
         let before = self.breaking.before;
-        let after = max_tension(self.system, t + h, q, p).0;
+        let after = max_tension(self.problem.system, t + h, q, p).0;
         if after > limit * (1.0 + 1e-3) && before < limit && self.breaking.tries < 40 {
             self.breaking.tries += 1;
             let frac = ((limit - before) / (after - before)).clamp(0.05, 0.9);
@@ -165,38 +167,40 @@ impl<'a> StepEvents<'a> {
     }
 }
 
-impl StepHooks for StepEvents<'_> {
-    type System = TetherSystem;
+impl<'a> StepHooks for StepEvents<'a> {
+    type System = Problem<'a>;
 
-    fn system(&self) -> &TetherSystem {
-        self.system
+    fn system(&self) -> &Problem<'a> {
+        &self.problem
     }
 
     fn begin_step(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
-        self.rate = reel::effective_rate(self.system, self.params, self.reel_command);
-        self.system.reel_rate = self.rate;
-        self.system.t_ref = t;
-        reel::unlock(self.system, t, q, p)
+        self.rate = reel::effective_rate(self.problem.system, self.params, self.reel_command);
+        self.problem.system.reel_rate = self.rate;
+        self.problem.system.t_ref = t;
+        reel::unlock(self.problem.system, t, q, p)
     }
 
     fn step_limit(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> f64 {
-        let payout_rate = self.system.payout(t, q, p).1;
-        reel::step_limit(self.system, self.params, payout_rate)
+        let payout_rate = self.problem.system.payout(t, q, p).1;
+        reel::step_limit(self.problem.system, self.params, payout_rate)
     }
 
     fn watch_attempt(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
-        let on = self.params.tether_breaking_tension > 0.0 && self.system.broken_segment.is_none();
+        let on = self.params.tether_breaking_tension > 0.0
+            && self.problem.system.broken_segment.is_none();
         self.breaking.on = on;
         self.breaking.before = if on {
-            max_tension(self.system, t, q, p).0
+            max_tension(self.problem.system, t, q, p).0
         } else {
             0.0
         };
-        on || self.system.tension_reel.is_some()
+        on || self.problem.system.tension_reel.is_some()
     }
 
     fn check_accepted(&mut self, t: f64, h: f64, q: &[Vec3], p: &[Vec3]) -> Verdict {
-        if self.system.tension_reel.is_some() && reel::overran(self.system, t, q, p) {
+        if self.problem.system.tension_reel.is_some() && reel::overran(self.problem.system, t, q, p)
+        {
             return Verdict::Retry { h: 0.25 * h };
         }
         if self.breaking.on {

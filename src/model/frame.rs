@@ -127,6 +127,34 @@ impl Reference {
     }
 }
 
+/// The reference trajectory and the cache of its frames: what the system's
+/// states are measured from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trajectory {
+    reference: Reference,
+    frames: FrameCache,
+}
+
+impl Trajectory {
+    /// The trajectory `reference`, nothing cached yet.
+    pub fn new(reference: Reference) -> Self {
+        Trajectory {
+            reference,
+            frames: FrameCache::default(),
+        }
+    }
+
+    /// The reference it follows.
+    pub fn reference(&self) -> Reference {
+        self.reference
+    }
+
+    /// The frame at `t` (s), from the cache when it holds that instant.
+    pub fn frame(&self, t: f64) -> FrameState {
+        self.frames.frame(&self.reference, t)
+    }
+}
+
 /// The last frame computed, with its time and reference: the Newton
 /// iterations of a stage, and the Jacobian and outputs, ask for the same
 /// instant several times, and each frame costs a Kepler solve. A cache, not

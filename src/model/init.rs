@@ -13,7 +13,7 @@
 use super::end::{End, Ends};
 use super::environment::Environment;
 use super::error_norm::ErrorScales;
-use super::frame::{FrameCache, FrameState, Reference};
+use super::frame::{FrameState, Reference, Trajectory};
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
 use super::params::{GravityModel, Params};
@@ -74,6 +74,8 @@ impl OrbitalFrame {
 /// The initial system, positions and velocities.
 pub struct InitialState {
     pub system: TetherSystem,
+    /// The scales of the integrator's error norm.
+    pub scales: ErrorScales,
     pub q: Vec<Vec3>,
     pub p: Vec<Vec3>,
 }
@@ -87,7 +89,7 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
     let mut system = tether_system(params, &origin, vec![l; n], t0, reel_rate);
     let (mut q, mut p, strains) = straight_line(params, &system, &origin, t0, reel_rate);
     // To components and rates in the reference's rotating frame.
-    let f = system.reference.frame_at(t0);
+    let f = system.trajectory.reference().frame_at(t0);
     for (x, v) in q.iter_mut().zip(p.iter_mut()) {
         (*x, *v) = f.from_inertial(x, v);
     }
@@ -110,7 +112,13 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
         ));
     }
     check_above_surface(params, &system, &f, &q, &strains)?;
-    Ok(InitialState { system, q, p })
+    let scales = ErrorScales::new(params, origin.omega_ref);
+    Ok(InitialState {
+        system,
+        scales,
+        q,
+        p,
+    })
 }
 
 /// Where the state is measured from at `t0`.
@@ -194,11 +202,10 @@ fn tether_system(
             rigid: None,
         })),
         seg_len,
-        reference: origin.reference,
+        trajectory: Trajectory::new(origin.reference),
         a_prescribed: params.end_a_fixed,
         t_ref: t0,
         reel_rate,
-        error_scales: ErrorScales::new(params, origin.omega_ref),
         environment: environment(params, 0.0),
         broken_segment: None,
         tension_reel: params.reel_tension_mode.then_some(TensionReel {
@@ -206,7 +213,6 @@ fn tether_system(
             inertia: params.reel_inertia,
             locked: false,
         }),
-        frames: FrameCache::default(),
     }
 }
 

@@ -30,6 +30,7 @@ pub mod init;
 pub mod orbit;
 pub mod outputs;
 pub mod params;
+pub mod problem;
 pub mod rebase;
 pub mod reel;
 pub mod rigid_body;

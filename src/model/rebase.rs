@@ -6,7 +6,7 @@
 //! [`REBASE_ANGLE`] (`rigid_body` module docs). Neither changes an absolute
 //! position, velocity, attitude or rate.
 
-use super::frame::{FrameState, Reference};
+use super::frame::{FrameState, Reference, Trajectory};
 use super::orbit::KeplerOrbit;
 use super::rigid_body::{self, REBASE_ANGLE};
 use super::system::{End, TetherSystem};
@@ -26,10 +26,10 @@ pub fn rectify_reference(sys: &mut TetherSystem, t: f64, q: &mut [Vec3], p: &mut
     if sys.a_prescribed || !drifted {
         return false;
     }
-    let Reference::Kepler(k) = sys.reference else {
+    let Reference::Kepler(k) = sys.trajectory.reference() else {
         return false;
     };
-    let old = sys.reference.frame_at(t);
+    let old = sys.trajectory.reference().frame_at(t);
     let (r, v) = old.to_inertial(&q[0], &p[0]);
     let Ok(orbit) = KeplerOrbit::from_state(k.mu, r, v, t) else {
         return false;
@@ -45,7 +45,7 @@ pub fn rectify_reference(sys: &mut TetherSystem, t: f64, q: &mut [Vec3], p: &mut
         (q[i], p[i]) = frame.from_inertial(&dx, &dv);
     }
     reframe_attitudes(sys, q, p, &old, &frame);
-    sys.reference = new;
+    sys.trajectory = Trajectory::new(new);
     q[0] = Vec3::zeros();
     p[0] = Vec3::zeros();
     true

@@ -240,9 +240,8 @@ pub fn stop_at_floor(sys: &mut TetherSystem, params: &Params, p: &mut [Vec3]) ->
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::error_norm::ErrorScales;
     use crate::model::gravity::Gravity;
-    use crate::model::system::{EndBody, Reference};
+    use crate::model::system::{EndBody, Reference, Trajectory};
     use crate::model::tether::Material;
 
     fn system(n: usize, l: f64) -> TetherSystem {
@@ -256,20 +255,13 @@ mod tests {
             density: 0.01,
             ends: crate::model::Ends::new(EndBody::point(100.0), EndBody::point(5.0)),
             seg_len: vec![l; n],
-            reference: Reference::Fixed,
+            trajectory: Trajectory::new(Reference::Fixed),
             a_prescribed: false,
             t_ref: 0.0,
             reel_rate: 0.0,
-            error_scales: ErrorScales {
-                omega_ref: 1e-3,
-                omega_wave: 1e-1,
-                length_scale: l * n as f64,
-                strain_scale: 1e-4,
-            },
             environment: crate::model::init::environment(&crate::model::Params::default(), 0.0),
             broken_segment: None,
             tension_reel: None,
-            frames: Default::default(),
         }
     }
 

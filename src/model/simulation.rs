@@ -24,10 +24,12 @@
 
 mod state;
 
+use super::error_norm::ErrorScales;
 use super::events::StepEvents;
 use super::init::initial_state;
 use super::outputs::{self, Outputs};
 use super::params::{automatic_max_steps, Params, SolverMethod};
+use super::problem::Problem;
 use super::system::{End, TetherSystem};
 use crate::solver::{Driver, Failure, Method, Settings, SolverStats, State, Vec3};
 
@@ -60,6 +62,8 @@ pub struct SolverFailure {
 pub struct Simulation {
     pub params: Params,
     pub system: TetherSystem,
+    /// The scales of the integrator's error norm.
+    pub scales: ErrorScales,
     /// Time (s).
     pub t: f64,
     pub q: Vec<Vec3>,
@@ -85,6 +89,7 @@ impl Simulation {
         let mut sim = Simulation {
             params: params.clone(),
             system: init.system,
+            scales: init.scales,
             t: t0,
             q: init.q,
             p: init.p,
@@ -133,7 +138,10 @@ impl Simulation {
         let settings = self.settings();
         let mut events = StepEvents::new(
             &self.params,
-            &mut self.system,
+            Problem {
+                system: &mut self.system,
+                scales: &self.scales,
+            },
             self.reel_rate_input,
             &mut self.min_length_warned,
             &mut report,
@@ -168,7 +176,7 @@ impl Simulation {
             },
             rtol: self.rel_tol,
             max_attempts: self.max_steps(),
-            max_first_step: self.system.error_scales.max_first_step(),
+            max_first_step: self.scales.max_first_step(),
         }
     }
 

@@ -40,13 +40,11 @@
 //! Total mass and momentum are conserved exactly, for pay-out and retrieval.
 
 use super::environment::Environment;
-use super::error_norm::{self, ErrorScales};
-use super::frame::FrameCache;
-pub use super::frame::{FrameState, Reference};
+pub use super::frame::{FrameState, Reference, Trajectory};
 use super::gravity::Gravity;
 use super::rigid_body::{self, Kinematics, Loads, RigidBody};
 use super::tether::{Material, SegmentForce};
-use crate::solver::{BorderedMatrix, Mat3, SecondOrderSystem, Vec3};
+use crate::solver::{BorderedMatrix, Mat3, Vec3};
 
 /// Everything that defines the system besides `(t, q, p)`: the physics, the
 /// run's discrete state (segment lengths, reference orbit, break, reel and
@@ -62,16 +60,14 @@ pub struct TetherSystem {
     pub(super) ends: Ends<EndBody>,
     /// Unstretched segment lengths at `t_ref` (m); segment 0 is at the reel.
     pub(super) seg_len: Vec<f64>,
-    /// The reference trajectory.
-    pub(super) reference: Reference,
+    /// The reference trajectory (with the cache of its frames).
+    pub(super) trajectory: Trajectory,
     /// A follows the reference exactly (`endA.fixed`).
     pub(super) a_prescribed: bool,
     /// Time at which `seg_len[0]` and A's mass hold (s).
     pub(super) t_ref: f64,
     /// Reel rate during the current step (m/s), positive paying out.
     pub(super) reel_rate: f64,
-    /// The scales of the integrator's error norm.
-    pub(super) error_scales: ErrorScales,
     /// Atmosphere, magnetic field and tether current.
     pub(super) environment: Environment,
     /// The segment where the tether has severed (it carries no force).
@@ -79,8 +75,6 @@ pub struct TetherSystem {
     /// The tension-controlled reel (`reel.mode = tension`), whose payout is
     /// a state; `None`: the reel follows `reel_rate`.
     pub(super) tension_reel: Option<TensionReel>,
-    /// The last reference frame computed.
-    pub(super) frames: FrameCache,
 }
 
 /// One end body: its mass, the thrust on it, its drag and, when rigid, its
@@ -143,7 +137,7 @@ pub use super::end::{End, Ends};
 impl TetherSystem {
     /// The reference frame at `t` (s), from the cache when it holds `t`.
     pub fn frame(&self, t: f64) -> FrameState {
-        self.frames.frame(&self.reference, t)
+        self.trajectory.frame(t)
     }
 
     /// The extra blocks of this system's state.
@@ -331,12 +325,17 @@ impl NodeMasses<'_> {
     }
 }
 
-impl SecondOrderSystem for TetherSystem {
-    fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
+impl TetherSystem {
+    /// Accelerations `a(t, q, p)` (m/s^2) into `a`.
+    #[inline]
+    pub fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
         self.acceleration_with(t, q, p, a, &self.masses(t, q, p))
     }
 
-    fn jacobian(
+    /// `da/dq` (1/s^2) and `da/dp` (1/s) at `(t, q, p)`, bordered block
+    /// tridiagonal.
+    #[inline]
+    pub fn jacobian(
         &self,
         t: f64,
         q: &[Vec3],
@@ -345,18 +344,6 @@ impl SecondOrderSystem for TetherSystem {
         da_dp: &mut BorderedMatrix,
     ) {
         self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses(t, q, p))
-    }
-
-    /// [`ErrorScales::weights`].
-    #[inline]
-    fn error_weights(&self, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
-        self.error_scales.weights(self, q, p, rtol, w)
-    }
-
-    /// [`error_norm::weighted_norm`].
-    #[inline]
-    fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
-        error_norm::weighted_norm(self, w, eq, ep)
     }
 }
 

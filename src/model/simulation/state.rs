@@ -5,7 +5,7 @@
 //! the state vectors and the integrator's carried data.
 
 use super::Simulation;
-use crate::model::frame::Reference;
+use crate::model::frame::{Reference, Trajectory};
 use crate::model::orbit::KeplerOrbit;
 use crate::model::params::Params;
 use crate::model::system::TetherSystem;
@@ -144,7 +144,7 @@ fn write_system(sys: &TetherSystem, w: &mut Writer) {
     w.f64(sys.t_ref);
     w.f64(sys.reel_rate);
     w.f64s(&sys.seg_len);
-    match sys.reference {
+    match sys.trajectory.reference() {
         Reference::Kepler(k) => {
             w.bool(true);
             write_vec3(w, &k.r0);
@@ -207,7 +207,7 @@ fn read_system(sys: &mut TetherSystem, params: &Params, r: &mut Reader) -> Resul
     }
     sys.ends[End::A].mass = mass_a_body;
     sys.seg_len = seg_len;
-    sys.reference = reference;
+    sys.trajectory = Trajectory::new(reference);
     sys.t_ref = t_ref;
     sys.reel_rate = reel_rate;
     Ok(())

@@ -1,0 +1,47 @@
+//! What the integrators see: the tether's equations of motion
+//! ([`TetherSystem`]) together with the scales of their error norm
+//! ([`ErrorScales`]), as one [`SecondOrderSystem`]. The system holds the
+//! physics; how precisely it is to be integrated is the problem's.
+
+use super::error_norm::{self, ErrorScales};
+use super::system::TetherSystem;
+use crate::solver::{BorderedMatrix, SecondOrderSystem, Vec3};
+
+/// The system to integrate, borrowed for one advance, and its error scales.
+pub struct Problem<'a> {
+    /// The equations (mutable between steps, for the step hooks).
+    pub system: &'a mut TetherSystem,
+    /// The natural scales the error norm measures against.
+    pub scales: &'a ErrorScales,
+}
+
+impl SecondOrderSystem for Problem<'_> {
+    #[inline]
+    fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
+        self.system.acceleration(t, q, p, a)
+    }
+
+    #[inline]
+    fn jacobian(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        da_dq: &mut BorderedMatrix,
+        da_dp: &mut BorderedMatrix,
+    ) {
+        self.system.jacobian(t, q, p, da_dq, da_dp)
+    }
+
+    /// [`ErrorScales::weights`].
+    #[inline]
+    fn error_weights(&self, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
+        self.scales.weights(self.system, q, p, rtol, w)
+    }
+
+    /// [`error_norm::weighted_norm`].
+    #[inline]
+    fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+        error_norm::weighted_norm(self.system, w, eq, ep)
+    }
+}

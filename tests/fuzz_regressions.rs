@@ -117,6 +117,27 @@ impl Host {
         unsafe { ffi::exit_initialization_mode::<M>(self.c) }
     }
 
+    /// A new FMU state of the instance and its serialized bytes.
+    fn serialized_state(&self) -> (fmi2FMUstate, Vec<u8>) {
+        let mut st: fmi2FMUstate = std::ptr::null_mut();
+        let mut size = 0usize;
+        // SAFETY: live instance; `st` and `size` are writable.
+        unsafe {
+            assert_eq!(ffi::get_fmu_state::<M>(self.c, &mut st), Status::Ok);
+            assert_eq!(
+                ffi::serialized_fmu_state_size::<M>(self.c, st, &mut size),
+                Status::Ok
+            );
+        }
+        let mut blob = vec![0u8; size];
+        // SAFETY: `blob` is writable for `size` bytes; `st` is this instance's.
+        let s = unsafe {
+            ffi::serialize_fmu_state::<M>(self.c, st, blob.as_mut_ptr() as *mut fmi2Byte, size)
+        };
+        assert_eq!(s, Status::Ok);
+        (st, blob)
+    }
+
     fn do_step(&self, t: f64, h: f64) -> Status {
         // SAFETY: a live instance.
         unsafe { ffi::do_step::<M>(self.c, t, h, FMI2_TRUE) }
@@ -248,25 +269,9 @@ fn saved_state_with_huge_block_counts_is_refused() {
     assert_eq!(h.enter(), Status::Ok);
     assert_eq!(h.exit(), Status::Ok);
     assert_eq!(h.do_step(0.0, 10.0), Status::Ok);
-    let mut st: fmi2FMUstate = std::ptr::null_mut();
-    let mut size = 0usize;
-    // SAFETY: live instance; `st` and `size` are writable.
-    unsafe {
-        assert_eq!(ffi::get_fmu_state::<M>(h.c, &mut st), Status::Ok);
-        assert_eq!(
-            ffi::serialized_fmu_state_size::<M>(h.c, st, &mut size),
-            Status::Ok
-        );
-    }
-    let mut blob = vec![0u8; size];
-    // SAFETY: `blob` is writable for `size` bytes; `st` is this instance's.
-    unsafe {
-        assert_eq!(
-            ffi::serialize_fmu_state::<M>(h.c, st, blob.as_mut_ptr() as *mut fmi2Byte, size),
-            Status::Ok
-        );
-        assert_eq!(ffi::free_fmu_state::<M>(h.c, &mut st), Status::Ok);
-    }
+    let (mut st, mut blob) = h.serialized_state();
+    // SAFETY: `st` is this instance's live state.
+    unsafe { assert_eq!(ffi::free_fmu_state::<M>(h.c, &mut st), Status::Ok) };
     // The carried data starts [jacobian 1, start acceleration 1, blocks 22,
     // h, age, chain blocks 22, extra blocks 0] (20 segments, point ends).
     let f = |x: f64| x.to_le_bytes();
@@ -336,24 +341,7 @@ fn a_state_whose_two_times_differ_is_refused() {
     for k in 0..3 {
         assert_eq!(h.do_step(f64::from(k), 1.0), Status::Ok);
     }
-    let mut st: fmi2FMUstate = std::ptr::null_mut();
-    let mut size = 0usize;
-    // SAFETY: live instance; `st` and `size` are writable.
-    unsafe {
-        assert_eq!(ffi::get_fmu_state::<M>(h.c, &mut st), Status::Ok);
-        assert_eq!(
-            ffi::serialized_fmu_state_size::<M>(h.c, st, &mut size),
-            Status::Ok
-        );
-    }
-    let mut blob = vec![0u8; size];
-    // SAFETY: `blob` is writable for `size` bytes; `st` is this instance's.
-    unsafe {
-        assert_eq!(
-            ffi::serialize_fmu_state::<M>(h.c, st, blob.as_mut_ptr() as *mut fmi2Byte, size),
-            Status::Ok
-        );
-    }
+    let (mut st, blob) = h.serialized_state();
     let guid = fmi2::xml::guid(&M::model_info());
     let magic = fmi2::instance::STATE_MAGIC;
     let mut payload = fmi2::snapshot::open(&blob, &magic, &guid).unwrap().to_vec();

@@ -468,30 +468,4 @@ mod tests {
             "{e}"
         );
     }
-
-    /// An initial state with non-finite outputs fails initialization naming
-    /// them (reel.rate = 1e154 made energy.total infinite before inputs had
-    /// ranges; the check stays for any other way there).
-    #[test]
-    fn non_finite_initial_outputs_fail_initialization() {
-        let log = Logger::null();
-        let mut s = Fmu::instantiate(&InstanceContext::default());
-        // Past every check: the largest allowed rate with a mass near the
-        // top of its range gives an infinite energy.
-        s.set_real(VR_REEL_RATE, 1e12).unwrap();
-        s.set_real(vr("tether.linearDensity"), 1e4).unwrap();
-        s.set_real(vr("tether.length"), 1e8).unwrap();
-        s.set_real(vr("endA.mass"), 1e12).unwrap();
-        s.set_real(vr("endB.mass"), 1e12).unwrap();
-        match s.exit_initialization_mode(&log) {
-            Err(e) => assert!(!e.is_empty()),
-            Ok(()) => {
-                for row in table().rows() {
-                    if let Ok(x) = s.get_real(row.vr) {
-                        assert!(x.is_finite(), "{} = {x}", row.name);
-                    }
-                }
-            }
-        }
-    }
 }

@@ -320,3 +320,160 @@ impl<M: Model> CoSimulation for Component<M> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::table::{Range, Type};
+
+    /// `y = gain / divisor`: an output that becomes infinite (divisor 0)
+    /// or NaN (both 0) with settings inside their ranges.
+    #[derive(Clone, Copy, Debug)]
+    struct Settings {
+        gain: f64,
+        divisor: f64,
+    }
+
+    impl Default for Settings {
+        fn default() -> Self {
+            Settings {
+                gain: 1.0,
+                divisor: 2.0,
+            }
+        }
+    }
+
+    #[derive(Default)]
+    struct Ratio {
+        initialized: bool,
+        y: f64,
+    }
+
+    impl Model for Ratio {
+        type Settings = Settings;
+        type Outputs = f64;
+
+        fn identity() -> ModelInfo {
+            ModelInfo {
+                model_name: "Ratio".into(),
+                model_identifier: "Ratio".into(),
+                ..ModelInfo::default()
+            }
+        }
+
+        fn table() -> Table<Settings, f64> {
+            Table::new(vec![
+                Row::parameter(
+                    1,
+                    "gain",
+                    Type::Real("1"),
+                    |s: &Settings, _| Value::Real(s.gain),
+                    |s, _, v| s.gain = v.real(),
+                )
+                .range(Range::symmetric(10.0)),
+                Row::parameter(
+                    2,
+                    "divisor",
+                    Type::Real("1"),
+                    |s: &Settings, _| Value::Real(s.divisor),
+                    |s, _, v| s.divisor = v.real(),
+                )
+                .range(Range::closed(0.0, 10.0)),
+                Row::output(3, "y", Type::Real("1"), |o: &f64, _| Value::Real(*o)),
+            ])
+        }
+
+        fn new(_ctx: &InstanceContext) -> Self {
+            Ratio::default()
+        }
+
+        fn setup_experiment(&mut self, _experiment: Experiment) {}
+
+        fn setting_changed(&mut self, _settings: &Settings, _row: &Row<Settings, f64>) {}
+
+        fn exit_initialization_mode(
+            &mut self,
+            _settings: &Settings,
+            _log: &Logger,
+        ) -> Result<(), String> {
+            self.initialized = true;
+            Ok(())
+        }
+
+        fn initialized(&self) -> bool {
+            self.initialized
+        }
+
+        fn outputs(&mut self, settings: &Settings) -> Result<&f64, String> {
+            self.y = settings.gain / settings.divisor;
+            Ok(&self.y)
+        }
+
+        fn do_step(
+            &mut self,
+            _settings: &Settings,
+            _t: f64,
+            _h: f64,
+            _log: &Logger,
+        ) -> StepOutcome {
+            StepOutcome::Complete
+        }
+
+        fn save(&self, w: &mut Writer) {
+            w.bool(self.initialized);
+        }
+
+        fn load(&mut self, _settings: &Settings, r: &mut Reader) -> Result<(), String> {
+            self.initialized = r.bool()?;
+            Ok(())
+        }
+    }
+
+    type C = Component<Ratio>;
+
+    /// An initial state with a non-finite output fails initialization
+    /// naming it, and leaves the instance before initialization with the
+    /// settings the host made (fuzz finding 5: such outputs were read with
+    /// OK); a non-finite output is never handed out.
+    #[test]
+    fn non_finite_outputs_fail_initialization_and_are_never_read() {
+        let log = Logger::null();
+        let mut c = C::instantiate(&InstanceContext::default());
+        assert_eq!(c.get_real(3), Ok(0.5));
+        c.set_real(2, 0.0).unwrap();
+        let e = c.get_real(3).unwrap_err();
+        assert!(e.contains("y = inf is not finite"), "{e}");
+        let e = c.exit_initialization_mode(&log).unwrap_err();
+        assert!(
+            e.contains("the initial state gives non-finite outputs (y = inf)"),
+            "{e}"
+        );
+        assert!(!c.model().initialized());
+        assert_eq!(c.settings().divisor, 0.0);
+        c.set_real(1, 0.0).unwrap();
+        assert!(c.get_real(3).unwrap_err().contains("y = NaN"));
+        c.set_real(2, 4.0).unwrap();
+        c.exit_initialization_mode(&log).unwrap();
+        assert_eq!(c.get_real(3), Ok(0.0));
+    }
+
+    /// Before initialization, outputs are not computed from an unsupported
+    /// setting; a fixed Real out of range is refused at initialization.
+    #[test]
+    fn outputs_are_not_computed_from_unsupported_settings() {
+        let mut c = C::instantiate(&InstanceContext::default());
+        c.set_real(2, 20.0).unwrap();
+        let e = c.get_real(3).unwrap_err();
+        assert!(
+            e.contains("y cannot be computed: divisor = 20 is outside the allowed range [0, 10]"),
+            "{e}"
+        );
+        let e = c.exit_initialization_mode(&Logger::null()).unwrap_err();
+        assert_eq!(e, "divisor = 20 is outside the allowed range [0, 10]");
+        assert!(c
+            .set_real(1, f64::NAN)
+            .unwrap_err()
+            .contains("gain = NaN is outside"));
+        assert_eq!(c.settings().gain, 1.0, "a refused value is not stored");
+    }
+}

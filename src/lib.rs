@@ -16,6 +16,7 @@
 // by the same index; iterator zips would hide the structure of the equations.
 #![allow(clippy::needless_range_loop)]
 
+pub mod analysis;
 pub mod interface;
 pub mod model;
 pub mod solver;

@@ -68,6 +68,18 @@ impl Gravity {
         }
     }
 
+    /// Gravity gradient `dg/dr` at `r` (1/s^2) including the J2 part, the
+    /// planet's spin axis along `axis` in the frame of `r`: the exact
+    /// gradient, for the linear analysis.
+    pub fn full_gradient(&self, r: &Vec3, axis: &Vec3) -> Mat3 {
+        match *self {
+            Gravity::Central { mu, radius, j2 } => {
+                self.gradient(r) + j2_gradient(mu, radius, j2, r, axis)
+            }
+            Gravity::Uniform { .. } => Mat3::zeros(),
+        }
+    }
+
     /// Gravity gradient `dg/dr` at `r` (1/s^2), point-mass part only (the J2
     /// part is three orders smaller and only feeds the Newton matrix).
     pub fn gradient(&self, r: &Vec3) -> Mat3 {
@@ -93,6 +105,29 @@ impl Gravity {
             Gravity::Uniform { g } => g * r.z,
         }
     }
+}
+
+/// Gradient of the J2 zonal acceleration at `r` (1/s^2), spin axis
+/// `axis` (unit): the derivative of [`j2_acceleration`], `a = f g` with
+/// `f = -3/2 J2 mu R^2 / r^5` and `g = (1 - 5 z^2 / r^2) r + 2 z e`,
+/// `z = r.e`.
+fn j2_gradient(mu: f64, radius: f64, j2: f64, r: &Vec3, axis: &Vec3) -> Mat3 {
+    if j2 == 0.0 {
+        return Mat3::zeros();
+    }
+    let r2 = r.norm_squared();
+    let rn = r2.sqrt();
+    let z = r.dot(axis);
+    let k = 1.5 * j2 * mu * radius * radius;
+    let f = -k / (r2 * r2 * rn);
+    let g = r * (1.0 - 5.0 * z * z / r2) + axis * (2.0 * z);
+    // d(z^2 / r^2)/dr = 2 z e / r^2 - 2 z^2 r / r^4.
+    let ratio_grad = axis * (2.0 * z / r2) - r * (2.0 * z * z / (r2 * r2));
+    let dg = Mat3::identity() * (1.0 - 5.0 * z * z / r2) - r * ratio_grad.transpose() * 5.0
+        + axis * axis.transpose() * 2.0;
+    // df/dr = 5 k r / r^7.
+    let df = r * (5.0 * k / (r2 * r2 * r2 * rn));
+    g * df.transpose() + dg * f
 }
 
 /// J2 zonal acceleration at `r` (m/s^2), the planet's spin axis along the
@@ -181,5 +216,31 @@ mod tests {
                 assert!((g[(i, j)] - col[i]).abs() < 1e-6 * g.norm());
             }
         }
+    }
+
+    #[test]
+    fn full_gradient_matches_finite_difference_with_j2() {
+        let r = Vec3::new(6.7e6, 1.0e5, 2.0e5);
+        let axis = Vec3::new(0.1, 0.3, 0.9).normalize();
+        let g = EARTH.full_gradient(&r, &axis);
+        let accel = |x: &Vec3| {
+            let Gravity::Central { mu, radius, j2 } = EARTH else {
+                unreachable!()
+            };
+            -x * (mu / x.norm().powi(3)) + j2_acceleration(mu, radius, j2, x, &axis)
+        };
+        // Central differences over 10 m of 6.7e6 m: truncation ~ (10 / r)^2,
+        // 1e-12 of the gradient; the J2 part is 1e-3 of it, so 1e-8 checks
+        // the J2 part to 1e-5.
+        for j in 0..3 {
+            let mut e = Vec3::zeros();
+            e[j] = 10.0;
+            let col = (accel(&(r + e)) - accel(&(r - e))) / 20.0;
+            for i in 0..3 {
+                assert!((g[(i, j)] - col[i]).abs() < 1e-8 * g.norm(), "{i} {j}");
+            }
+        }
+        let j2_part = g - EARTH.gradient(&r);
+        assert!(j2_part.norm() > 1e-4 * g.norm());
     }
 }

@@ -24,6 +24,7 @@ pub mod end;
 pub mod environment;
 pub mod error_norm;
 pub mod events;
+pub mod exact_jacobian;
 pub mod frame;
 pub mod gravity;
 pub mod init;

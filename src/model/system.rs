@@ -140,6 +140,21 @@ impl TetherSystem {
         self.trajectory.frame(t)
     }
 
+    /// A follows its prescribed path (`endA.fixed`): its node is not free.
+    pub fn a_prescribed(&self) -> bool {
+        self.a_prescribed
+    }
+
+    /// The tension-mode reel, if the reel is driven by a braking tension.
+    pub fn tension_reel(&self) -> Option<&TensionReel> {
+        self.tension_reel.as_ref()
+    }
+
+    /// The segment where the tether has severed, if it has.
+    pub fn broken_segment(&self) -> Option<usize> {
+        self.broken_segment
+    }
+
     /// The extra blocks of this system's state.
     pub fn extras(&self) -> ExtraBlocks {
         let mut next = self.segments() + 2;
@@ -343,7 +358,7 @@ impl TetherSystem {
         da_dq: &mut BorderedMatrix,
         da_dp: &mut BorderedMatrix,
     ) {
-        self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses(t, q, p))
+        self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses(t, q, p), false)
     }
 }
 
@@ -363,6 +378,43 @@ impl EnvironmentForces {
     }
 }
 
+/// The frame quantities the environment forces need at one instant.
+pub(super) struct AirFrame<'a> {
+    frame: &'a FrameState,
+    /// The reference point's offset (m) and rate (m/s), `q[0]`, `p[0]`.
+    q0: Vec3,
+    p0: Vec3,
+    /// The reference velocity (m/s), the frame's angular velocity (rad/s)
+    /// and the inertial x and y axes, frame components.
+    v_ref: Vec3,
+    w: Vec3,
+    ex: Vec3,
+    ey: Vec3,
+}
+
+impl<'a> AirFrame<'a> {
+    pub(super) fn new(f: &'a FrameState, q0: &Vec3, p0: &Vec3) -> Self {
+        AirFrame {
+            frame: f,
+            q0: *q0,
+            p0: *p0,
+            v_ref: f.rot.transpose() * f.vel,
+            w: f.omega_vec(),
+            ex: f.rot.transpose() * Vec3::x(),
+            ey: f.rot.transpose() * Vec3::y(),
+        }
+    }
+
+    /// Absolute position (m) and velocity relative to the atmosphere (m/s),
+    /// frame components, of a frame point `(x, v)`.
+    #[inline]
+    pub(super) fn of(&self, env: &Environment, x: &Vec3, v: &Vec3) -> (Vec3, Vec3) {
+        let r = self.frame.k + self.q0 + x;
+        let vel = self.v_ref + self.p0 + v + self.w.cross(&(self.q0 + x));
+        (r, vel - env.wind(&self.frame.axis, &r))
+    }
+}
+
 impl TetherSystem {
     /// Add the drag and electrodynamic forces on every node to `forces` (N,
     /// frame components; a segment's force is shared equally by its end
@@ -375,34 +427,12 @@ impl TetherSystem {
         p: &[Vec3],
         forces: &mut [Vec3],
     ) -> EnvironmentForces {
-        let env = &self.environment;
         let n = self.segments();
         let mut sums = EnvironmentForces::default();
-        let v_ref = f.rot.transpose() * f.vel;
-        let w = f.omega_vec();
-        // Absolute position and velocity relative to the atmosphere, in
-        // frame components, of a frame point (x, v).
-        let air = |x: &Vec3, v: &Vec3| -> (Vec3, Vec3) {
-            let r = f.k + q[0] + x;
-            let vel = v_ref + p[0] + v + w.cross(&(q[0] + x));
-            (r, vel - env.wind(&f.axis, &r))
-        };
-        let (ex, ey) = (f.rot.transpose() * Vec3::x(), f.rot.transpose() * Vec3::y());
+        let air = AirFrame::new(f, &q[0], &p[0]);
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
-            let d = q[j] - q[i];
-            let (r_mid, v_rel) = air(&((q[i] + q[j]) * 0.5), &((p[i] + p[j]) * 0.5));
-            let drag = env.segment_drag(&d, &r_mid, &v_rel);
-            let lorentz = if env.current != 0.0 {
-                let b = if f.ground {
-                    Vec3::zeros()
-                } else {
-                    env.magnetic_field(t, &r_mid, &f.axis, &ex, &ey)
-                };
-                env.segment_lorentz(&d, &b)
-            } else {
-                Vec3::zeros()
-            };
+            let (drag, lorentz) = self.segment_environment(t, &air, &q[i], &q[j], &p[i], &p[j]);
             let share = (drag + lorentz) * 0.5;
             if !(self.a_prescribed && i == 1) {
                 forces[i] += share;
@@ -414,14 +444,50 @@ impl TetherSystem {
             sums.electrodynamic += lorentz * 0.5;
         }
         if !self.a_prescribed {
-            let (r, v_rel) = air(&q[1], &p[1]);
-            sums.drag[End::A] = env.body_drag(self.ends[End::A].drag_area, &r, &v_rel);
+            sums.drag[End::A] = self.body_environment(End::A, &air, &q[1], &p[1]);
             forces[1] += sums.drag[End::A];
         }
-        let (r, v_rel) = air(&q[n + 1], &p[n + 1]);
-        sums.drag[End::B] = env.body_drag(self.ends[End::B].drag_area, &r, &v_rel);
+        sums.drag[End::B] = self.body_environment(End::B, &air, &q[n + 1], &p[n + 1]);
         forces[n + 1] += sums.drag[End::B];
         sums
+    }
+
+    /// The drag and the electrodynamic force (N, frame components) on the
+    /// segment from the node at `(xi, vi)` to the node at `(xj, vj)`.
+    #[inline]
+    pub(super) fn segment_environment(
+        &self,
+        t: f64,
+        air: &AirFrame,
+        xi: &Vec3,
+        xj: &Vec3,
+        vi: &Vec3,
+        vj: &Vec3,
+    ) -> (Vec3, Vec3) {
+        let env = &self.environment;
+        let d = xj - xi;
+        let (r_mid, v_rel) = air.of(env, &((xi + xj) * 0.5), &((vi + vj) * 0.5));
+        let drag = env.segment_drag(&d, &r_mid, &v_rel);
+        let lorentz = if env.current != 0.0 {
+            let b = if air.frame.ground {
+                Vec3::zeros()
+            } else {
+                env.magnetic_field(t, &r_mid, &air.frame.axis, &air.ex, &air.ey)
+            };
+            env.segment_lorentz(&d, &b)
+        } else {
+            Vec3::zeros()
+        };
+        (drag, lorentz)
+    }
+
+    /// The drag (N, frame components) on the body at `end`, whose node is
+    /// at `(x, v)`.
+    #[inline]
+    pub(super) fn body_environment(&self, end: End, air: &AirFrame, x: &Vec3, v: &Vec3) -> Vec3 {
+        let env = &self.environment;
+        let (r, v_rel) = air.of(env, x, v);
+        env.body_drag(self.ends[end].drag_area, &r, &v_rel)
     }
 
     fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &NodeMasses) {
@@ -614,8 +680,11 @@ impl TetherSystem {
         Some(gravity)
     }
 
+    /// The Jacobian; `complete` adds what the Newton iteration may leave
+    /// out (module `exact_jacobian`): the environment forces' part and the
+    /// J2 part of the gravity gradient.
     #[allow(clippy::too_many_arguments)]
-    fn jacobian_with(
+    pub(super) fn jacobian_with(
         &self,
         t: f64,
         q: &[Vec3],
@@ -623,6 +692,7 @@ impl TetherSystem {
         da_dq: &mut BorderedMatrix,
         da_dp: &mut BorderedMatrix,
         m: &NodeMasses,
+        complete: bool,
     ) {
         let n = self.segments();
         let nb = n + 2;
@@ -649,6 +719,9 @@ impl TetherSystem {
             *da_dp.block_mut(2, 2) -= f;
             *da_dp.block_mut(2, 1) += f;
         }
+        if complete && self.environment.active() {
+            self.environment_jacobian(t, q, p, da_dq, da_dp);
+        }
         let reel_row = self.reel_jacobian(t, q, p, da_dq, da_dp);
         // Accelerations: divide by the node masses (the reel's by its
         // inertia), or map through the rigid bodies' mobility.
@@ -669,7 +742,12 @@ impl TetherSystem {
         let coriolis = Mat3::new(0.0, 2.0 * w, 0.0, -2.0 * w, 0.0, 0.0, 0.0, 0.0, 0.0);
         for i in 0..=n + 1 {
             let rho = if i == 0 { q[0] } else { q[0] + q[i] };
-            *da_dq.block_mut(i, i) += self.gravity.gradient(&(f.k + rho)) + centrifugal;
+            let gradient = if complete {
+                self.gravity.full_gradient(&(f.k + rho), &f.axis)
+            } else {
+                self.gravity.gradient(&(f.k + rho))
+            };
+            *da_dq.block_mut(i, i) += gradient + centrifugal;
             *da_dp.block_mut(i, i) += coriolis;
         }
         if self.a_prescribed {

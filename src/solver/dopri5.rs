@@ -4,6 +4,8 @@
 //! system's fastest mode, however little that mode moves; it is here for
 //! comparison and for non-stiff systems.
 
+use nalgebra::Complex;
+
 use super::{add_scaled, fit, Attempt, OneStepMethod, SecondOrderSystem, SolverStats, Step, Vec3};
 
 const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
@@ -132,6 +134,50 @@ impl OneStepMethod for Dopri5 {
     fn reset_history(&mut self) {
         self.fsal_at = None;
     }
+}
+
+/// The stability function `R(z)` of the propagated (order-5) solution:
+/// one step of `y' = lambda y` from `y = 1` gives `R(h lambda)`. Computed
+/// from the tableau (the seventh stage is the solution, first-same-as-last).
+pub fn stability_function(z: Complex<f64>) -> Complex<f64> {
+    let one = Complex::new(1.0, 0.0);
+    let mut y = [one; 7];
+    for i in 1..7 {
+        let sum: Complex<f64> = (0..i).map(|j| y[j] * A[i][j]).sum();
+        y[i] = one + z * sum;
+    }
+    y[6]
+}
+
+/// The largest step `h` (s) for which `h lambda` and everything between it
+/// and 0 lies in the stability region (`|R| <= 1`), for an eigenvalue
+/// `lambda` (1/s) of the linearised system; infinite for `lambda = 0`.
+/// Along the imaginary axis this is `3.3 / |lambda|`. Found by marching
+/// out in steps of 0.01 / |lambda|, then bisecting to 1e-12 relative.
+pub fn stable_step(lambda: Complex<f64>) -> f64 {
+    let scale = lambda.norm();
+    if scale == 0.0 || !scale.is_finite() {
+        return f64::INFINITY;
+    }
+    let unstable = |h: f64| stability_function(lambda * h).norm() > 1.0 + 1e-12;
+    let dh = 0.01 / scale;
+    let mut h = dh;
+    while !unstable(h) {
+        h += dh;
+        if h > 10.0 / scale {
+            return f64::INFINITY;
+        }
+    }
+    let (mut lo, mut hi) = (h - dh, h);
+    while hi - lo > 1e-12 * hi {
+        let mid = 0.5 * (lo + hi);
+        if unstable(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    lo
 }
 
 #[cfg(test)]

@@ -1,0 +1,379 @@
+//! The modes of the linearised tether: eigenvalues of the state matrix
+//! ([`super::linear::StateMatrix`]) with their periods, damping ratios and
+//! a classification read from their shapes.
+//!
+//! ## Conventions
+//!
+//! - Each complex-conjugate pair is one mode; a real eigenvalue (an
+//!   overdamped or a divergent motion) is a mode of its own.
+//! - Period and damping ratio follow MATLAB's `damp`: the natural
+//!   frequency is `|lambda|`, the period `2 pi / |lambda|`, the damping
+//!   ratio `-Re(lambda) / |lambda|` (1 or more overdamped, negative
+//!   divergent). A lightly damped mode rings at `2 pi / |Im lambda|`,
+//!   longer by the factor `1 / sqrt(1 - zeta^2)`.
+//! - Eigenvalues below 1e-9 of the largest are neutral motions (a free
+//!   spin of a symmetric body about the tether line, for example), not
+//!   modes, and are not listed.
+//!
+//! ## Classification
+//!
+//! A mode's shape is weighed by kinetic energy: at each node `m |dx|^2`
+//! split along the local tether direction (axial), the in-plane normal
+//! and the out-of-plane normal; `dphi^H I dphi` for each rigid body's
+//! attitude; `m_r |ds|^2` for the reel. The largest share names the
+//! class. An in-plane (out-of-plane) mode is a pitch (roll) libration
+//! when more than half of its mass-weighted lateral motion is a rotation
+//! of the straight line about the CM, otherwise a lateral string mode.
+//! The order of a mode is its rank by frequency within its class: the
+//! first longitudinal mode is the bounce, lateral in-plane 2 the second
+//! in-plane string mode. The plane is the orbit plane (under uniform
+//! gravity, the ground frame's x-z plane).
+
+use super::linear::{Block, Coordinate, StateMatrix};
+use crate::model::end::End;
+use crate::model::system::TetherSystem;
+use crate::solver::{dopri5, Vec3};
+use faer::c64;
+use nalgebra::Complex;
+
+/// The class of a mode (`modes.kind`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Kind {
+    /// Not available: the analysis is off, could not be done, or found
+    /// fewer modes.
+    Unavailable = 0,
+    /// In-plane libration of the line about the CM.
+    Pitch = 1,
+    /// Out-of-plane libration.
+    Roll = 2,
+    /// Longitudinal (axial) modes; the first is the bounce.
+    Longitudinal = 3,
+    /// Lateral string modes in the orbit plane.
+    LateralInPlane = 4,
+    /// Lateral string modes out of the plane.
+    LateralOutOfPlane = 5,
+    /// The attitude of rigid A, or of rigid B.
+    AttitudeA = 6,
+    AttitudeB = 7,
+    /// The payout of a tension-mode reel.
+    Reel = 8,
+}
+
+impl Kind {
+    /// The classes in the order of their codes, for documentation.
+    pub const ALL: [Kind; 9] = [
+        Kind::Unavailable,
+        Kind::Pitch,
+        Kind::Roll,
+        Kind::Longitudinal,
+        Kind::LateralInPlane,
+        Kind::LateralOutOfPlane,
+        Kind::AttitudeA,
+        Kind::AttitudeB,
+        Kind::Reel,
+    ];
+
+    /// What the class means.
+    pub fn label(self) -> &'static str {
+        match self {
+            Kind::Unavailable => "not available",
+            Kind::Pitch => "pitch libration",
+            Kind::Roll => "roll libration",
+            Kind::Longitudinal => "longitudinal (the first: bounce)",
+            Kind::LateralInPlane => "lateral in-plane",
+            Kind::LateralOutOfPlane => "lateral out-of-plane",
+            Kind::AttitudeA => "attitude of A",
+            Kind::AttitudeB => "attitude of B",
+            Kind::Reel => "reel",
+        }
+    }
+}
+
+/// One mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mode {
+    /// The eigenvalue (1/s), with `Im >= 0`.
+    pub eigenvalue: Complex<f64>,
+    /// `2 pi / |lambda|` (s).
+    pub period: f64,
+    /// `-Re(lambda) / |lambda|` (1).
+    pub damping: f64,
+    pub kind: Kind,
+    /// Rank by frequency within its class, from 1.
+    pub order: u32,
+}
+
+/// The spectrum of one linearisation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spectrum {
+    /// Every mode, slowest first.
+    pub modes: Vec<Mode>,
+    /// Every eigenvalue (1/s), conjugates included, neutral ones too.
+    pub eigenvalues: Vec<Complex<f64>>,
+    /// The largest step of the explicit integrator (Dormand-Prince 5(4))
+    /// that is stable on every decaying mode (s): seed 002 eq. 8 for this
+    /// system, from its own spectrum.
+    pub explicit_step: f64,
+}
+
+impl Spectrum {
+    /// The fastest mode's period (s), 0 without modes.
+    pub fn fastest_period(&self) -> f64 {
+        self.modes.last().map_or(0.0, |m| m.period)
+    }
+}
+
+/// The eigenvalues and modes of `lin`, the linearisation of `sys` at
+/// `q` (dense eigen-decomposition: O(n^3) in the number of coordinates).
+pub fn spectrum(sys: &TetherSystem, q: &[Vec3], lin: &StateMatrix) -> Result<Spectrum, String> {
+    let eigen = lin.a.eigen().map_err(|e| {
+        format!(
+            "the eigen-decomposition of the {0}x{0} state matrix did not converge ({e:?})",
+            lin.a.nrows()
+        )
+    })?;
+    let values: Vec<Complex<f64>> = (0..lin.a.nrows())
+        .map(|k| {
+            let v: c64 = eigen.S()[k];
+            Complex::new(v.re, v.im)
+        })
+        .collect();
+    let largest = values.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let neutral = 1e-9 * largest;
+    let shapes = Shapes::new(sys, q, lin);
+    let mut modes: Vec<Mode> = Vec::new();
+    for (k, &lambda) in values.iter().enumerate() {
+        if lambda.im < 0.0 || lambda.norm() <= neutral {
+            continue;
+        }
+        let vector: Vec<Complex<f64>> = (0..lin.a.nrows())
+            .map(|r| {
+                let v: c64 = eigen.U()[(r, k)];
+                Complex::new(v.re, v.im)
+            })
+            .collect();
+        let w = lambda.norm();
+        modes.push(Mode {
+            eigenvalue: lambda,
+            period: std::f64::consts::TAU / w,
+            damping: -lambda.re / w,
+            kind: shapes.classify(&vector),
+            order: 0,
+        });
+    }
+    modes.sort_by(|a, b| a.eigenvalue.norm().total_cmp(&b.eigenvalue.norm()));
+    number_within_classes(&mut modes);
+    let explicit_step = explicit_step(&values, largest);
+    Ok(Spectrum {
+        modes,
+        eigenvalues: values,
+        explicit_step,
+    })
+}
+
+/// Give each mode its rank by frequency within its class.
+fn number_within_classes(modes: &mut [Mode]) {
+    let mut counts = std::collections::HashMap::new();
+    for m in modes.iter_mut() {
+        let c = counts.entry(m.kind).or_insert(0u32);
+        *c += 1;
+        m.order = *c;
+    }
+}
+
+/// The largest stable step of the explicit integrator over the decaying
+/// (or neutral) eigenvalues (s). Only those above half the largest can
+/// bind: the stability region of Dormand-Prince 5(4) reaches between 2.9
+/// and 3.7 from the origin in every direction of the left half-plane.
+fn explicit_step(values: &[Complex<f64>], largest: f64) -> f64 {
+    values
+        .iter()
+        .filter(|v| v.re <= 0.0 && v.norm() >= 0.5 * largest)
+        .map(|&v| dopri5::stable_step(v))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// What the classification needs of the operating point.
+struct Shapes<'a> {
+    lin: &'a StateMatrix,
+    /// Per coordinate of the state (and the eliminated node's after it):
+    /// the kinetic weight and the direction whose share it feeds.
+    nodes: Vec<NodeFrame>,
+    /// The attitude coordinates' inertia, by end.
+    inertia: [Option<crate::solver::Mat3>; 2],
+    reel_inertia: f64,
+}
+
+/// A node's mass, local directions and signed distance from the CM along
+/// the line.
+struct NodeFrame {
+    block: usize,
+    mass: f64,
+    axial: Vec3,
+    in_plane: Vec3,
+    out_of_plane: Vec3,
+    arm: f64,
+}
+
+impl<'a> Shapes<'a> {
+    fn new(sys: &TetherSystem, q: &[Vec3], lin: &'a StateMatrix) -> Self {
+        let t = lin.t;
+        let n = sys.segments();
+        let p0 = vec![Vec3::zeros(); q.len()];
+        let masses = sys.masses(t, q, &p0);
+        let plane_normal = if sys.frame(t).ground {
+            Vec3::y()
+        } else {
+            Vec3::z()
+        };
+        let (a, b) = (q[1], q[n + 1]);
+        let line = (b - a).try_normalize(0.0).unwrap_or_else(Vec3::x);
+        let (cm, _) = sys.centre_of_mass(t, q, &p0);
+        let nodes = (1..=n + 1)
+            .map(|i| {
+                let before = q[i.saturating_sub(1).max(1)];
+                let after = q[(i + 1).min(n + 1)];
+                let axial = (after - before).try_normalize(0.0).unwrap_or(line);
+                let out = (plane_normal - axial * plane_normal.dot(&axial))
+                    .try_normalize(1e-12)
+                    .unwrap_or_else(|| axial.cross(&Vec3::x()).normalize());
+                NodeFrame {
+                    block: i,
+                    mass: masses.at(i),
+                    axial,
+                    in_plane: out.cross(&axial),
+                    out_of_plane: out,
+                    arm: (q[i] - cm).dot(&line),
+                }
+            })
+            .collect();
+        let inertia = End::BOTH.map(|end| sys.rigid(end).map(|(body, _)| body.inertia));
+        Shapes {
+            lin,
+            nodes,
+            inertia,
+            reel_inertia: sys.tension_reel().map_or(0.0, |r| r.inertia),
+        }
+    }
+
+    /// The displacement of every block (complex, frame components) in the
+    /// eigenvector `y` (positions in its first half).
+    fn displacements(&self, y: &[Complex<f64>]) -> Vec<(Coordinate, Complex<f64>)> {
+        let n = self.lin.n();
+        let mut out: Vec<(Coordinate, Complex<f64>)> = self
+            .lin
+            .coordinates
+            .iter()
+            .zip(y)
+            .map(|(c, v)| (*c, *v))
+            .collect();
+        if let Some(e) = &self.lin.eliminated {
+            for axis in 0..3 {
+                let v: Complex<f64> = (0..2 * n).map(|k| y[k] * e.w[(axis, k)]).sum();
+                let coord = Coordinate {
+                    block: e.block,
+                    axis,
+                    kind: Block::Node(e.block - 1),
+                };
+                out.push((coord, v));
+            }
+        }
+        out
+    }
+
+    /// The class of the mode with eigenvector `y`.
+    fn classify(&self, y: &[Complex<f64>]) -> Kind {
+        let mut node = vec![[Complex::new(0.0, 0.0); 3]; self.nodes.len() + 2];
+        let mut attitude = [[Complex::new(0.0, 0.0); 3]; 2];
+        let mut reel = 0.0;
+        for (c, v) in self.displacements(y) {
+            match c.kind {
+                Block::Node(_) => node[c.block][c.axis] = v,
+                Block::Attitude(end) => attitude[end.index()][c.axis] = v,
+                Block::Reel => reel = self.reel_inertia * v.norm_sqr(),
+            }
+        }
+        let along = |d: &[Complex<f64>; 3], e: &Vec3| d[0] * e.x + d[1] * e.y + d[2] * e.z;
+        let (mut axial, mut inp, mut outp) = (0.0, 0.0, 0.0);
+        let (mut rot_in, mut rot_out, mut arm2) =
+            (Complex::new(0.0, 0.0), Complex::new(0.0, 0.0), 0.0);
+        for f in &self.nodes {
+            let d = &node[f.block];
+            let (wa, wi, wo) = (
+                along(d, &f.axial),
+                along(d, &f.in_plane),
+                along(d, &f.out_of_plane),
+            );
+            axial += f.mass * wa.norm_sqr();
+            inp += f.mass * wi.norm_sqr();
+            outp += f.mass * wo.norm_sqr();
+            rot_in += wi * (f.mass * f.arm);
+            rot_out += wo * (f.mass * f.arm);
+            arm2 += f.mass * f.arm * f.arm;
+        }
+        let rotational = |end: usize| {
+            self.inertia[end].map_or(0.0, |i| {
+                let d = &attitude[end];
+                (0..3)
+                    .flat_map(|r| (0..3).map(move |c| (r, c)))
+                    .map(|(r, c)| (d[r].conj() * d[c] * i[(r, c)]).re)
+                    .sum::<f64>()
+            })
+        };
+        let libration = |rot: Complex<f64>, lateral: f64| rot.norm_sqr() > 0.5 * lateral * arm2;
+        let shares = [
+            (axial, Kind::Longitudinal),
+            (
+                inp,
+                if libration(rot_in, inp) {
+                    Kind::Pitch
+                } else {
+                    Kind::LateralInPlane
+                },
+            ),
+            (
+                outp,
+                if libration(rot_out, outp) {
+                    Kind::Roll
+                } else {
+                    Kind::LateralOutOfPlane
+                },
+            ),
+            (rotational(0), Kind::AttitudeA),
+            (rotational(1), Kind::AttitudeB),
+            (reel, Kind::Reel),
+        ];
+        shares
+            .into_iter()
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .map_or(Kind::Unavailable, |s| s.1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Params, Simulation};
+
+    fn modes_of(params: &Params) -> Spectrum {
+        let sim = Simulation::new(params, 0.0, 0.0, 1e-6).expect("valid");
+        let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
+        spectrum(&sim.system, &sim.q, &lin).expect("converged")
+    }
+
+    #[test]
+    fn print_default_modes() {
+        let s = modes_of(&Params::default());
+        for m in s.modes.iter().take(12) {
+            println!(
+                "{:?} {} period {:.4} zeta {:.3e}",
+                m.kind, m.order, m.period, m.damping
+            );
+        }
+        println!(
+            "fastest {} explicit {}",
+            s.fastest_period(),
+            s.explicit_step
+        );
+    }
+}

@@ -302,7 +302,7 @@ fn saved_state_with_huge_block_counts_is_refused() {
     assert_eq!(h.do_step(10.0, 10.0), Status::Ok);
 }
 
-/// FMU-state layout 2 (one encoding throughout, issue 11): a state saved
+/// FMU-state layouts since 2 (one encoding throughout, issue 11): a state saved
 /// by the build before it (layout 1, 4 segments after a 1 s step; the
 /// fixture was serialized by that build's Tether.fmu) is refused with
 /// fmi2Error and a message that names both layout versions, and the
@@ -322,7 +322,11 @@ fn a_state_of_the_previous_layout_is_refused_with_a_clear_message() {
     assert!(st.is_null());
     let e = h.last_error();
     assert!(
-        e.contains("layout version 1") && e.contains("reads layout version 2"),
+        e.contains("layout version 1")
+            && e.contains(&format!(
+                "reads layout version {}",
+                fmu_core::snapshot::LAYOUT_VERSION
+            )),
         "{e}"
     );
     assert_eq!(h.do_step(0.0, 1.0), Status::Ok);

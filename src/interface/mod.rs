@@ -12,7 +12,7 @@ mod signals;
 pub use signals::INPUT_LIMIT;
 
 use crate::model::end::{End, Ends};
-use crate::model::outputs::Outputs;
+use crate::model::outputs::{ModesOutputs, Outputs};
 use crate::model::{Params, Simulation};
 use crate::solver::{SolverStats, Vec3};
 use fmu_core::snapshot::{Reader, Writer};
@@ -62,6 +62,7 @@ pub fn table() -> Table<Settings, Outputs> {
     rows.extend(signals::scalar_outputs());
     rows.extend(signals::end_outputs());
     rows.extend(signals::profiles());
+    rows.extend(signals::modes());
     rows.sort_by_key(|r| r.vr);
     Table::new(rows)
 }
@@ -131,6 +132,41 @@ impl Tether {
             self.experiment.tolerance = Some(tol.clamp(1e-12, 1e-2));
         }
         Ok(())
+    }
+
+    /// Make the linear analysis of the current state when it is on and due
+    /// (at initialization, then every `analysis.interval`). One that cannot
+    /// be done is logged as a warning, and its outputs say "not
+    /// available"; the simulation goes on untouched.
+    fn analyse_if_due(sim: &mut Simulation, params: &Params, at_init: bool, log: &Logger) {
+        if !params.analysis_modes {
+            return;
+        }
+        let due = match sim.modes() {
+            _ if at_init => true,
+            Some(last) => {
+                params.analysis_interval > 0.0
+                    && sim.t >= last.time + params.analysis_interval * (1.0 - 1e-12)
+            }
+            None => true,
+        };
+        if !due {
+            return;
+        }
+        let modes = crate::analysis::modes_outputs(sim).unwrap_or_else(|why| {
+            log.warning(&why);
+            ModesOutputs {
+                time: sim.t,
+                ..ModesOutputs::default()
+            }
+        });
+        if log.debug_enabled("logEvents") && modes.period[0] > 0.0 {
+            log.event(&format!(
+                "t = {} s: linear analysis: slowest period {:.6} s, fastest {:.6} s, explicit step {:.6} s",
+                sim.t, modes.period[0], modes.fastest_period, modes.explicit_step
+            ));
+        }
+        sim.set_modes(modes);
     }
 
     /// The events and solver counts of a completed communication step.
@@ -233,6 +269,7 @@ impl Model for Tether {
         self.check_tolerance(log)?;
         self.sim = None;
         let sim = self.simulation(settings)?;
+        Self::analyse_if_due(sim, &settings.params, true, log);
         if log.debug_enabled("logEvents") {
             let rel_tol = sim.rel_tol;
             let o = sim.outputs();
@@ -259,7 +296,7 @@ impl Model for Tether {
 
     fn do_step(
         &mut self,
-        _settings: &Settings,
+        settings: &Settings,
         current_time: f64,
         step: f64,
         log: &Logger,
@@ -272,6 +309,7 @@ impl Model for Tether {
         match sim.advance(t_end) {
             Ok(report) => {
                 Self::log_step(sim, t_end, &report, log);
+                Self::analyse_if_due(sim, &settings.params, false, log);
                 StepOutcome::Complete
             }
             Err(f) => {
@@ -467,5 +505,93 @@ mod tests {
             e.contains("orbit.eccentricity = 1 is outside the allowed range [0, 1)"),
             "{e}"
         );
+    }
+
+    /// A logger that keeps its warnings.
+    fn recording() -> (Logger, std::sync::Arc<std::sync::Mutex<Vec<String>>>) {
+        struct Keep(std::sync::Arc<std::sync::Mutex<Vec<String>>>);
+        impl fmu_core::logger::Sink for Keep {
+            fn write(&self, _: fmu_core::logger::Severity, _: &str, message: &str) {
+                if let Ok(mut v) = self.0.lock() {
+                    v.push(message.to_owned());
+                }
+            }
+        }
+        let kept = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let log = Logger::new(Some(Box::new(Keep(kept.clone()))), &[], true);
+        (log, kept)
+    }
+
+    /// The linear analysis is off by default (its outputs say "not
+    /// available"); switched on it reports the modes at initialization and
+    /// every `analysis.interval` (tunable) at the first communication
+    /// point at or after it, and an FMU state carries the last analysis.
+    #[test]
+    fn modes_are_reported_when_switched_on_and_follow_the_interval() {
+        let ctx = InstanceContext::default();
+        let log = Logger::null();
+        let mut off = Fmu::instantiate(&ctx);
+        off.exit_initialization_mode(&log).unwrap();
+        assert_eq!(off.get_real(vr("modes.period[1]")).unwrap(), 0.0);
+        assert_eq!(off.get_integer(vr("modes.kind[1]")).unwrap(), 0);
+
+        let mut on = Fmu::instantiate(&ctx);
+        on.set_boolean(vr("analysis.modes"), true).unwrap();
+        on.exit_initialization_mode(&log).unwrap();
+        let pitch = on.get_real(vr("modes.period[1]")).unwrap();
+        assert!(pitch > 3000.0 && pitch < 3300.0, "{pitch}");
+        assert_eq!(on.get_integer(vr("modes.kind[1]")).unwrap(), 1);
+        assert_eq!(on.get_integer(vr("modes.order[1]")).unwrap(), 1);
+        assert!(on.get_real(vr("modes.fastestPeriod")).unwrap() > 0.0);
+        assert!(on.get_real(vr("modes.explicitStep")).unwrap() > 0.0);
+        on.set_real(vr("analysis.interval"), 100.0).unwrap();
+        for (t, analysed) in [(0.0, 0.0), (60.0, 120.0), (120.0, 120.0), (180.0, 240.0)] {
+            assert_eq!(on.do_step(t, 60.0, &log), StepOutcome::Complete);
+            assert_eq!(
+                on.get_real(vr("modes.time")).unwrap(),
+                analysed,
+                "step from {t} s"
+            );
+        }
+        let state = on.snapshot();
+        let mut back = Fmu::restored(&ctx, &state).unwrap();
+        for name in [
+            "modes.period[1]",
+            "modes.period[8]",
+            "modes.damping[3]",
+            "modes.explicitStep",
+            "modes.time",
+        ] {
+            assert_eq!(
+                back.get_real(vr(name)).unwrap(),
+                on.get_real(vr(name)).unwrap(),
+                "{name}"
+            );
+        }
+        assert_eq!(
+            back.get_integer(vr("modes.kind[5]")).unwrap(),
+            on.get_integer(vr("modes.kind[5]")).unwrap()
+        );
+    }
+
+    /// A slack tether has no linear model: the analysis is refused with a
+    /// warning, its outputs say "not available", and the run goes on.
+    #[test]
+    fn the_modes_of_a_slack_tether_are_not_available_with_a_warning() {
+        let (log, kept) = recording();
+        let mut s = Fmu::instantiate(&InstanceContext::default());
+        s.set_boolean(vr("analysis.modes"), true).unwrap();
+        s.set_boolean(vr("init.equilibriumStretch"), false).unwrap();
+        s.exit_initialization_mode(&log).unwrap();
+        let warnings = kept.lock().unwrap().clone();
+        assert!(
+            warnings
+                .iter()
+                .any(|w| w.contains("t = 0 s: no linear analysis") && w.contains("slack")),
+            "{warnings:?}"
+        );
+        assert_eq!(s.get_real(vr("modes.period[1]")).unwrap(), 0.0);
+        assert_eq!(s.get_integer(vr("modes.kind[1]")).unwrap(), 0);
+        assert_eq!(s.do_step(0.0, 10.0, &log), StepOutcome::Complete);
     }
 }

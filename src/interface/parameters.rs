@@ -127,6 +127,8 @@ pub(super) fn system() -> Vec<R> {
             .range(Range::closed(0.0, 1e9))
             .tunable()
             .describe("Internal step attempts (accepted or rejected) allowed in one communication step before fmi2DoStep gives up with fmi2Discard; 0: automatic, 2e6 / (number of nodes) but at least 500 (90 909 for 20 segments), which bounds a hopeless step to seconds of CPU at any mesh size"),
+        boolean(72, "analysis.modes", boolean!(analysis_modes), "Linear analysis at initialization (and every analysis.interval): the modes of the simulated equations linearised about the current state in the CM orbital frame, outputs modes.*; off by default (it costs a dense eigen-decomposition, about 5 ms at 20 segments)"),
+        real(73, "analysis.interval", "s", Range::non_negative(1e9), real!(analysis_interval), "Simulated time between linear analyses after initialization, at the first communication point at or after each interval (the modes then follow a deployment); 0: at initialization only").tunable().row(),
 
     ]);
     rows

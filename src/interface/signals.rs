@@ -3,8 +3,9 @@
 //! from one row each, with both ends' value references.
 
 use super::R;
+use crate::analysis::modes::Kind;
 use crate::model::end::End;
-use crate::model::outputs::{Outputs, PROFILE_POINTS};
+use crate::model::outputs::{Outputs, MODES, PROFILE_POINTS};
 use fmu_core::table::OutputSpec;
 use fmu_core::{Range, Type, Value};
 
@@ -158,5 +159,33 @@ pub(super) fn profiles() -> Vec<R> {
                 .at(PROFILE_POINTS * c + k));
         }
     }
+    rows
+}
+
+/// The lowest modes of the linear analysis (296 to 330).
+#[rustfmt::skip]
+pub(super) fn modes() -> Vec<R> {
+    let kinds: Vec<String> = Kind::ALL.iter().map(|k| format!("{} {}", *k as i32, k.label())).collect();
+    let kinds = kinds.join(", ");
+    let mut rows = Vec::new();
+    for k in 0..MODES {
+        let nth = k + 1;
+        rows.push(real(296 + k as u32, format!("modes.period[{nth}]"), "s", |o, k| Value::Real(o.modes.period[k]),
+            format!("Undamped natural period 2 pi / abs(lambda) of mode {nth} of the linear analysis, slowest first; 0: not available")).at(k));
+        rows.push(real(304 + k as u32, format!("modes.damping[{nth}]"), "1", |o, k| Value::Real(o.modes.damping[k]),
+            format!("Damping ratio -Re(lambda) / abs(lambda) of mode {nth} (1 or more: overdamped, negative: divergent)")).at(k));
+        rows.push(R::output(312 + k as u32, format!("modes.kind[{nth}]"), Type::Integer, |o, k| Value::Integer(o.modes.kind[k]))
+            .describe(format!("Class of mode {nth}, from its shape: {kinds}")).at(k));
+        rows.push(R::output(320 + k as u32, format!("modes.order[{nth}]"), Type::Integer, |o, k| Value::Integer(o.modes.order[k]))
+            .describe(format!("Rank of mode {nth} by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available")).at(k));
+    }
+    rows.extend([
+        real(328, "modes.fastestPeriod", "s", |o, _| Value::Real(o.modes.fastest_period),
+            "Period of the fastest mode of the linear analysis (the fastest axial wave of the mesh); 0: not available"),
+        real(329, "modes.explicitStep", "s", |o, _| Value::Real(o.modes.explicit_step),
+            "Largest step of the explicit integrator (Dormand-Prince 5(4)) that is stable on every decaying mode of the linear analysis: seed 002 eq. 8 for this system; 0: not available"),
+        real(330, "modes.time", "s", |o, _| Value::Real(o.modes.time),
+            "Time of the operating point of the last linear analysis"),
+    ]);
     rows
 }

@@ -12,6 +12,29 @@ use nalgebra::{Rotation3, UnitQuaternion};
 /// Number of points of `tension.profile`.
 pub const PROFILE_POINTS: usize = 11;
 
+/// Number of modes reported by the linear analysis (`modes.period[k]`).
+pub const MODES: usize = 8;
+
+/// The lowest modes of the last linear analysis (`analysis.modes`), as
+/// the FMU reports them. A mode that is not available (no analysis yet,
+/// one that could not be done, fewer modes) has period 0 and kind 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ModesOutputs {
+    /// Time of the analysis' operating point (s).
+    pub time: f64,
+    /// Undamped natural period `2 pi / |lambda|` (s), slowest first.
+    pub period: [f64; MODES],
+    /// Damping ratio `-Re(lambda) / |lambda|` (1).
+    pub damping: [f64; MODES],
+    /// Class code (`analysis::modes::Kind`) and rank within the class.
+    pub kind: [i32; MODES],
+    pub order: [i32; MODES],
+    /// Period of the fastest mode (s).
+    pub fastest_period: f64,
+    /// Largest stable step of the explicit integrator on this spectrum (s).
+    pub explicit_step: f64,
+}
+
 /// What the FMU reports about one end.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EndOutputs {
@@ -94,6 +117,8 @@ pub struct Outputs {
     /// Accepted and rejected internal steps since initialization.
     pub solver_steps: i32,
     pub solver_rejected: i32,
+    /// The last linear analysis.
+    pub modes: ModesOutputs,
 }
 
 /// The segments' tensions, lengths and elastic energy.

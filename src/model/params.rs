@@ -105,6 +105,11 @@ pub struct Params {
     pub reel_tension_mode: bool,
     /// Equivalent inertia of the reel referred to the tether exit (kg).
     pub reel_inertia: f64,
+    /// The linear analysis (modes) is made at initialization.
+    pub analysis_modes: bool,
+    /// Simulated time between analyses after initialization (s); 0: at
+    /// initialization only. Tunable.
+    pub analysis_interval: f64,
 }
 
 /// The parameters of one end body (`endA.*`, `endB.*`).
@@ -255,6 +260,8 @@ impl Default for Params {
             reel_segment_length: 0.0,
             reel_tension_mode: false,
             reel_inertia: 10.0,
+            analysis_modes: false,
+            analysis_interval: 0.0,
         }
     }
 }

@@ -27,7 +27,7 @@ mod state;
 use super::error_norm::ErrorScales;
 use super::events::StepEvents;
 use super::init::initial_state;
-use super::outputs::{self, Outputs};
+use super::outputs::{self, ModesOutputs, Outputs};
 use super::params::{automatic_max_steps, Params, SolverMethod};
 use super::problem::Problem;
 use super::system::{End, TetherSystem};
@@ -76,6 +76,8 @@ pub struct Simulation {
     pub driver: Driver,
     /// The retrieval stop at `reel.minLength` has been reported.
     pub min_length_warned: bool,
+    /// The last linear analysis (`crate::analysis`), if one was made.
+    modes: Option<ModesOutputs>,
     outputs: Outputs,
     /// An input changed since `outputs` was computed.
     outputs_stale: bool,
@@ -97,6 +99,7 @@ impl Simulation {
             rel_tol,
             driver: Driver::default(),
             min_length_warned: false,
+            modes: None,
             outputs: Outputs::default(),
             outputs_stale: true,
         };
@@ -126,9 +129,21 @@ impl Simulation {
             &self.q,
             &self.p,
         );
+        self.outputs.modes = self.modes.unwrap_or_default();
         let stats = &self.driver.stats;
         self.outputs.solver_steps = i32::try_from(stats.steps).unwrap_or(i32::MAX);
         self.outputs.solver_rejected = i32::try_from(stats.rejected).unwrap_or(i32::MAX);
+    }
+
+    /// The last linear analysis, if one was made.
+    pub fn modes(&self) -> Option<&ModesOutputs> {
+        self.modes.as_ref()
+    }
+
+    /// Record a linear analysis (its outputs).
+    pub fn set_modes(&mut self, modes: ModesOutputs) {
+        self.modes = Some(modes);
+        self.outputs.modes = modes;
     }
 
     /// Integrate to `t_end` (s).

@@ -15,7 +15,8 @@
 ///
 /// Version 1: the layout before the core/face split (per-model encodings).
 /// Version 2: one encoding throughout (this module).
-pub const LAYOUT_VERSION: u32 = 2;
+/// Version 3: Tether's payload ends with its last linear analysis.
+pub const LAYOUT_VERSION: u32 = 3;
 
 /// Appends values to a byte buffer.
 #[derive(Debug)]
@@ -289,7 +290,7 @@ mod tests {
         old[8..12].copy_from_slice(&1u32.to_le_bytes());
         let e = open(&old, b"TESTSTAT", "{g}").unwrap_err();
         assert!(
-            e.contains("layout version 1") && e.contains("reads layout version 2"),
+            e.contains("layout version 1") && e.contains("reads layout version 3"),
             "{e}"
         );
         for n in 0..blob.len() {

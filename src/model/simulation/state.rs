@@ -7,6 +7,7 @@
 use super::Simulation;
 use crate::model::frame::{Reference, Trajectory};
 use crate::model::orbit::KeplerOrbit;
+use crate::model::outputs::{ModesOutputs, MODES};
 use crate::model::params::Params;
 use crate::model::system::TetherSystem;
 use crate::model::End;
@@ -213,6 +214,57 @@ fn read_system(sys: &mut TetherSystem, params: &Params, r: &mut Reader) -> Resul
     Ok(())
 }
 
+/// The last linear analysis, if any.
+fn write_modes(w: &mut Writer, modes: Option<&ModesOutputs>) {
+    w.bool(modes.is_some());
+    if let Some(m) = modes {
+        w.f64(m.time);
+        w.f64s(&m.period);
+        w.f64s(&m.damping);
+        for (k, o) in m.kind.iter().zip(&m.order) {
+            w.u64(*k as u64);
+            w.u64(*o as u64);
+        }
+        w.f64(m.fastest_period);
+        w.f64(m.explicit_step);
+    }
+}
+
+/// Read what [`write_modes`] wrote.
+fn read_modes(r: &mut Reader) -> Result<Option<ModesOutputs>, String> {
+    if !r.bool()? {
+        return Ok(None);
+    }
+    let mut m = ModesOutputs {
+        time: r.f64()?,
+        ..ModesOutputs::default()
+    };
+    let (period, damping) = (r.f64s()?, r.f64s()?);
+    if period.len() != MODES || damping.len() != MODES {
+        return Err("saved state holds a malformed modal analysis".to_string());
+    }
+    m.period.copy_from_slice(&period);
+    m.damping.copy_from_slice(&damping);
+    for k in 0..MODES {
+        let (kind, order) = (r.u64()?, r.u64()?);
+        m.kind[k] = i32::try_from(kind)
+            .map_err(|_| "saved state holds a malformed mode kind".to_string())?;
+        m.order[k] = i32::try_from(order)
+            .map_err(|_| "saved state holds a malformed mode order".to_string())?;
+    }
+    m.fastest_period = r.f64()?;
+    m.explicit_step = r.f64()?;
+    let finite = [m.time, m.fastest_period, m.explicit_step]
+        .iter()
+        .chain(&m.period)
+        .chain(&m.damping)
+        .all(|x| x.is_finite());
+    if !finite {
+        return Err("saved state holds a non-finite modal analysis".to_string());
+    }
+    Ok(Some(m))
+}
+
 impl Simulation {
     /// Serialize everything that does not follow from the parameters.
     pub fn save(&self, w: &mut Writer) {
@@ -221,6 +273,7 @@ impl Simulation {
         write_vec3s(w, &self.q);
         write_vec3s(w, &self.p);
         w.f64s(&self.driver.carried());
+        write_modes(w, self.modes.as_ref());
     }
 
     /// Restore a state written by [`Simulation::save`] of a simulation of
@@ -232,6 +285,7 @@ impl Simulation {
         read_system(&mut sim.system, params, r)?;
         let (q, p) = (read_vec3s(r)?, read_vec3s(r)?);
         let carried = r.f64s()?;
+        let modes = read_modes(r)?;
         let blocks = sim.system.segments() + 2 + sim.system.extras().count;
         let finite = q
             .iter()
@@ -260,6 +314,7 @@ impl Simulation {
         sim.min_length_warned = s.min_length_warned;
         sim.driver.control = s.control;
         sim.driver.stats = s.stats;
+        sim.modes = modes;
         sim.refresh_outputs();
         Ok(sim)
     }

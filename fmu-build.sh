@@ -1,12 +1,24 @@
 #!/usr/bin/env bash
 # Build the FMUs of the workspace: Tether.fmu (the model in the root crate)
-# and ReelController.fmu (crates/reel-controller). Compile their FMI 2.0
-# binaries (the cdylibs of crates/fmus/fmi2-*), package each with its
-# modelDescription.xml and documentation (crates/packer, the same code for
-# both), then check each binary's dynamic dependencies and exported FMI
-# symbols.
+# and ReelController.fmu (crates/reel-controller), each with two binaries:
 #
-# Usage: ./fmu-build.sh            (works from any directory)
+#   binaries/linux64/<id>.so   cargo-zigbuild, --target x86_64-unknown-linux-gnu.2.17:
+#                              loads on every glibc since 2.17 (RHEL 7/8, Ubuntu 20.04, ...)
+#   binaries/win64/<id>.dll    Debian's rustc-web 1.96 with -Zbuild-std, linked by
+#                              mingw-w64 (x86_64-pc-windows-gnu)
+#
+# It installs what it needs when missing: the zig tools (pinned, from PyPI) into
+# the project's .venv, and the Debian packages of the Windows build (apt-get, as
+# root or through sudo). Then it packages each FMU with its modelDescription.xml,
+# documentation and documentation/build-info.txt (which compiler built which
+# binary, from which sources), and checks each binary: linux64 needs no GLIBC_
+# symbol newer than 2.17 and only libraries of the allow-list; win64 imports only
+# Windows system DLLs; both export every FMI 2.0 function. docs/platforms.md has
+# the details.
+#
+# Usage: ./fmu-build.sh                 linux64 and win64 (works from any directory)
+#        ./fmu-build.sh --linux64-only  (or FMU_PLATFORMS=linux64) the quick build,
+#                                       for examples/run-default.sh
 # Output: target/fmu/Tether.fmu and target/fmu/ReelController.fmu (paths
 # printed on the last two lines)
 set -euo pipefail
@@ -15,60 +27,199 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 ROOT="$PWD"
 TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target}"
 
-for tool in cargo readelf nm; do
-    command -v "$tool" >/dev/null 2>&1 || { echo "fmu-build: '$tool' not found" >&2; exit 1; }
+PLATFORMS="${FMU_PLATFORMS:-linux64 win64}"
+case "${1:-}" in
+    --linux64-only) PLATFORMS=linux64 ;;
+    "") ;;
+    *) echo "usage: $0 [--linux64-only]" >&2; exit 2 ;;
+esac
+win64=false
+[[ " $PLATFORMS " == *" win64 "* ]] && win64=true
+
+# ---- pinned toolchains ------------------------------------------------------
+# linux64: the machine's rustup toolchain, driven by cargo-zigbuild and zig.
+RUSTC_LINUX=1.95.0
+ZIGLANG=0.17.0
+CARGO_ZIGBUILD=0.24.0
+LINUX_TARGET=x86_64-unknown-linux-gnu
+GLIBC_BASELINE=2.17
+# win64: Debian bookworm's rustc-web/cargo-web (security updates keep 1.96.x)
+# with its std sources (rust-web-src), and mingw-w64's gcc as the linker.
+RUSTC_WIN=1.96
+WIN_RUSTC=/usr/bin/rustc
+WIN_CARGO=/usr/bin/cargo
+WIN_TARGET=x86_64-pc-windows-gnu
+WIN_LINKER=x86_64-w64-mingw32-gcc
+WIN_OBJDUMP=x86_64-w64-mingw32-objdump
+WIN_APT=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64)
+VENV="$ROOT/.venv"
+
+say() { echo "fmu-build: $*" >&2; }
+die() { say "$*"; exit 1; }
+
+for tool in cargo rustc readelf nm objdump python3 git sha256sum; do
+    command -v "$tool" >/dev/null 2>&1 || die "'$tool' not found"
 done
 
-cargo build --release --lib -p fmi2-tether -p fmi2-reel-controller
-cargo build --release -q -p packer
+rustc_linux="$(rustc --version)"
+[[ "$rustc_linux" == "rustc $RUSTC_LINUX "* ]] || [[ -n "${FMU_BUILD_ANY_RUSTC:-}" ]] \
+    || die "the linux64 build is pinned to rustc $RUSTC_LINUX, found '$rustc_linux' (FMU_BUILD_ANY_RUSTC=1 builds anyway)"
 
-# check_so <lib.so>: only libc, libm, libgcc_s and the dynamic loader may be
-# needed, and every FMI 2.0 common and co-simulation function is exported.
+# ---- install what is missing --------------------------------------------------
+venv_has() { "$VENV/bin/python" -m pip show "$1" 2>/dev/null | grep -qx "Version: $2"; }
+if ! [[ -x "$VENV/bin/python" ]] || ! venv_has ziglang "$ZIGLANG" || ! venv_has cargo-zigbuild "$CARGO_ZIGBUILD"; then
+    [[ -x "$VENV/bin/python" ]] || { say "creating $VENV"; python3 -m venv "$VENV"; }
+    say "installing ziglang==$ZIGLANG cargo-zigbuild==$CARGO_ZIGBUILD into $VENV"
+    "$VENV/bin/python" -m pip install --disable-pip-version-check -q \
+        "ziglang==$ZIGLANG" "cargo-zigbuild==$CARGO_ZIGBUILD"
+fi
+# cargo-zigbuild runs `python3 -m ziglang` when there is no zig: the venv's.
+export PATH="$VENV/bin:$PATH"
+
+if $win64; then
+    missing=()
+    [[ -x "$WIN_RUSTC" ]] && "$WIN_RUSTC" --version | grep -q "^rustc $RUSTC_WIN\." || missing+=(rustc-web)
+    [[ -x "$WIN_CARGO" ]] || missing+=(cargo-web)
+    [[ -f /usr/lib/rustlib/src/rust/library/Cargo.lock ]] || missing+=(rust-web-src)
+    command -v "$WIN_LINKER" >/dev/null 2>&1 && command -v "$WIN_OBJDUMP" >/dev/null 2>&1 \
+        || missing+=(gcc-mingw-w64-x86-64)
+    if ((${#missing[@]})); then
+        sudo=""
+        [[ "$(id -u)" == 0 ]] || sudo=sudo
+        say "installing Debian packages for the win64 build: ${WIN_APT[*]}"
+        $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+        $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${WIN_APT[@]}" >/dev/null
+    fi
+    "$WIN_RUSTC" --version | grep -q "^rustc $RUSTC_WIN\." \
+        || die "the win64 build is pinned to Debian's rustc $RUSTC_WIN (rustc-web), found '$("$WIN_RUSTC" --version)'"
+fi
+
+# ---- the sources ---------------------------------------------------------------
+# A hash of every tracked file that goes into a binary, taken before the first
+# and after the last compilation: both binaries come from the same sources.
+source_sha() {
+    git ls-files -z -- Cargo.toml Cargo.lock src crates modelDescription assets \
+        | LC_ALL=C sort -z | xargs -0 sha256sum | sha256sum | cut -c1-16
+}
+sources="$(source_sha)"
+
+# ---- compile ---------------------------------------------------------------------
+# linux64: the two cdylibs, then the packer, which runs here; it is built for the
+# same target so that it shares the compiled model with the binaries (two cargo
+# runs, as before: the cdylibs' dependency features do not depend on the packer's).
+t0=$SECONDS
+cargo zigbuild --release --lib -p fmi2-tether -p fmi2-reel-controller \
+    --target "$LINUX_TARGET.$GLIBC_BASELINE"
+cargo zigbuild --release -q -p packer --target "$LINUX_TARGET.$GLIBC_BASELINE"
+say "linux64 compiled in $((SECONDS - t0)) s"
+LINUX_OUT="$TARGET_DIR/$LINUX_TARGET/release"
+
+WIN_TARGET_DIR="$TARGET_DIR/win64"
+WIN_OUT="$WIN_TARGET_DIR/$WIN_TARGET/release"
+if $win64; then
+    t0=$SECONDS
+    # Its own target dir: a second compiler, and a std built from source.
+    # --no-insert-timestamp: the PE header's link time would differ per build.
+    RUSTC_BOOTSTRAP=1 RUSTC="$WIN_RUSTC" \
+        CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER="$WIN_LINKER" \
+        CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="-C link-arg=-Wl,--no-insert-timestamp" \
+        "$WIN_CARGO" build --locked --release --lib -p fmi2-tether -p fmi2-reel-controller \
+        -Zbuild-std=std,panic_unwind --target "$WIN_TARGET" --target-dir "$WIN_TARGET_DIR"
+    say "win64 compiled in $((SECONDS - t0)) s"
+fi
+
+[[ "$(source_sha)" == "$sources" ]] || die "the sources changed during the build: build again"
+
+# ---- checks ------------------------------------------------------------------------
+FMI2_FUNCTIONS="fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate
+    fmi2FreeInstance fmi2SetupExperiment fmi2EnterInitializationMode
+    fmi2ExitInitializationMode fmi2Terminate fmi2Reset fmi2GetReal fmi2GetInteger
+    fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean fmi2SetString
+    fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
+    fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative
+    fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep
+    fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus
+    fmi2GetStringStatus"
+
+# missing_exports <binary> <exported names, one a line>: fails naming what is missing.
+missing_exports() {
+    local missing=""
+    for sym in $FMI2_FUNCTIONS; do
+        grep -qx "$sym" <<< "$2" || missing="$missing $sym"
+    done
+    [[ -z "$missing" ]] || die "$1 does not export:$missing"
+}
+
+# check_so <lib.so>: NEEDED only libc, libm, libpthread, libdl, libgcc_s and
+# the dynamic loader; no GLIBC_ symbol version newer than the baseline; every
+# FMI 2.0 function exported. Prints one summary line.
 check_so() {
-    local so="$1"
-    # Only libc, libm, libgcc_s and the dynamic loader may be needed.
+    local so="$1" needed bad="" glibc
     needed="$(readelf -d "$so" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')"
-    bad=""
     while IFS= read -r lib; do
-        [ -z "$lib" ] && continue
-        if ! [[ "$lib" =~ ^(libc|libm|libgcc_s)\.so\.[0-9]+$ || "$lib" =~ ^ld-linux[-a-z0-9_]*\.so\.[0-9]+$ ]]; then
+        [[ -z "$lib" ]] && continue
+        if ! [[ "$lib" =~ ^(libc|libm|libpthread|libdl|libgcc_s)\.so\.[0-9]+$ || "$lib" =~ ^ld-linux[-a-z0-9_]*\.so\.[0-9]+$ ]]; then
             bad="$bad $lib"
         fi
     done <<< "$needed"
-    if [ -n "$bad" ]; then
-        echo "fmu-build: $so needs libraries besides libc/libm/libgcc_s/ld-linux:$bad" >&2
-        exit 1
-    fi
-
-    # Every FMI 2.0 common and co-simulation function must be exported.
-    defined="$(nm -D --defined-only "$so" | awk '{print $NF}')"
-    missing=""
-    for sym in fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate \
-        fmi2FreeInstance fmi2SetupExperiment fmi2EnterInitializationMode \
-        fmi2ExitInitializationMode fmi2Terminate fmi2Reset fmi2GetReal fmi2GetInteger \
-        fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean fmi2SetString \
-        fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize \
-        fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative \
-        fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep \
-        fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus \
-        fmi2GetStringStatus; do
-        grep -qx "$sym" <<< "$defined" || missing="$missing $sym"
-    done
-    if [ -n "$missing" ]; then
-        echo "fmu-build: $so does not export:$missing" >&2
-        exit 1
-    fi
-
+    [[ -z "$bad" ]] || die "$so needs libraries besides libc/libm/libpthread/libdl/libgcc_s/ld-linux:$bad"
+    glibc="$(objdump -T "$so" | grep -o 'GLIBC_[0-9][0-9.]*' | sed 's/GLIBC_//' | sort -uV | tail -1)"
+    [[ -n "$glibc" ]] || die "$so has no GLIBC_ symbol versions: not a glibc build?"
+    [[ "$(printf '%s\n%s\n' "$glibc" "$GLIBC_BASELINE" | sort -V | tail -1)" == "$GLIBC_BASELINE" ]] \
+        || die "$so needs GLIBC_$glibc, newer than the baseline $GLIBC_BASELINE"
+    missing_exports "$so" "$(nm -D --defined-only "$so" | awk '{print $NF}')"
+    echo "newest GLIBC_$glibc; NEEDED $(echo $needed)"
 }
 
+# check_dll <lib.dll>: imports only Windows system DLLs (none of mingw's
+# runtime: libgcc_s_seh, libwinpthread, libstdc++), exports every FMI 2.0
+# function. Prints one summary line.
+WIN_SYSTEM_DLLS="kernel32.dll ntdll.dll msvcrt.dll advapi32.dll bcryptprimitives.dll
+    bcrypt.dll ws2_32.dll userenv.dll shell32.dll ole32.dll user32.dll secur32.dll
+    synchronization.dll api-ms-win-core-synch-l1-2-0.dll"
+check_dll() {
+    local dll="$1" dump imports bad=""
+    dump="$("$WIN_OBJDUMP" -p "$dll")"
+    imports="$(sed -n 's/^\s*DLL Name: //p' <<< "$dump")"
+    while IFS= read -r lib; do
+        [[ -z "$lib" ]] && continue
+        [[ " $(echo $WIN_SYSTEM_DLLS) " == *" ${lib,,} "* ]] || bad="$bad $lib"
+    done <<< "$imports"
+    [[ -z "$bad" ]] || die "$dll imports DLLs that are not Windows system DLLs:$bad"
+    missing_exports "$dll" "$(sed -n '/\[Ordinal\/Name Pointer\] Table/,/^$/s/^\s*\[ *[0-9]*\] //p' <<< "$dump")"
+    echo "imports $(echo $imports)"
+}
+
+# ---- build information, package ----------------------------------------------------------
+git_rev="$(git rev-parse HEAD 2>/dev/null || echo unknown)"
+git diff --quiet HEAD -- Cargo.toml Cargo.lock src crates modelDescription assets 2>/dev/null \
+    || git_rev="$git_rev with local changes"
+linux_compiler="$rustc_linux (rustup), cargo-zigbuild $CARGO_ZIGBUILD, zig $ZIGLANG (PyPI ziglang), --target $LINUX_TARGET.$GLIBC_BASELINE"
+if $win64; then
+    win_compiler="$("$WIN_RUSTC" --version) (Debian rustc-web $(dpkg-query -W -f '${Version}' rustc-web 2>/dev/null || echo '?')), -Zbuild-std=std,panic_unwind --target $WIN_TARGET, linker $("$WIN_LINKER" --version | head -1)"
+fi
+
+mkdir -p "$ROOT/target/fmu"
 # package <lib name> <FMU name>
 package() {
-    local so="$TARGET_DIR/release/lib$1.so" out="$ROOT/target/fmu/$2.fmu"
-    [ -f "$so" ] || { echo "fmu-build: $so was not built" >&2; exit 1; }
-    mkdir -p "$(dirname "$out")"
-    "$TARGET_DIR/release/packer" package "$2" --so "$so" --out "$out"
-    [ -f "$out" ] || { echo "fmu-build: the packer did not write $out" >&2; exit 1; }
-    check_so "$so"
+    local so="$LINUX_OUT/lib$1.so" dll="$WIN_OUT/$1.dll" out="$ROOT/target/fmu/$2.fmu"
+    local info="$TARGET_DIR/fmu-build-info-$2.txt" dll_args=() so_check dll_check
+    [[ -f "$so" ]] || die "$so was not built"
+    so_check="$(check_so "$so")"
+    {
+        echo "$2.fmu: built by fmu-build.sh"
+        echo "sources: git $git_rev, source tree sha256 $sources (the same for every binary)"
+        echo "binaries/linux64/$2.so: $linux_compiler; $so_check"
+    } > "$info"
+    if $win64; then
+        [[ -f "$dll" ]] || die "$dll was not built"
+        dll_check="$(check_dll "$dll")"
+        echo "binaries/win64/$2.dll: $win_compiler; $dll_check" >> "$info"
+        dll_args=(--dll "$dll")
+    fi
+    sed 's/^/fmu-build: /' "$info" >&2
+    "$LINUX_OUT/packer" package "$2" --so "$so" "${dll_args[@]}" --build-info "$info" --out "$out"
+    [[ -f "$out" ]] || die "the packer did not write $out"
     echo "$out"
 }
 

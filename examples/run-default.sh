@@ -7,5 +7,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 tests/setup-venv.sh
-./fmu-build.sh
+# linux64 only: the win64 binaries (./fmu-build.sh without the flag) would
+# about triple the first build's time, and fmpy here loads linux64.
+./fmu-build.sh --linux64-only
 exec .venv/bin/python examples/default_scenario.py "$@"

@@ -19,20 +19,21 @@ cargo clippy --workspace --all-targets -- -D warnings
 step "cargo test (release: the physics tests are heavy)"
 cargo test --workspace --release
 
-step "build and package the FMU"
+step "build and package the FMUs: linux64 (glibc 2.17 baseline) and win64"
 ./fmu-build.sh
 
-step "reproducible packaging: a rebuild from the same sources gives byte-identical FMUs"
+step "reproducible packaging: a rebuild from the same sources gives byte-identical FMUs and binaries, per platform"
 fmus=(target/fmu/Tether.fmu target/fmu/ReelController.fmu)
-first="$(sha256sum "${fmus[@]}" | cut -d' ' -f1)"
+first="$(tests/fmu-hashes.sh "${fmus[@]}")"
 touch src/lib.rs crates/reel-controller/src/lib.rs crates/fmus/*/src/lib.rs crates/packer/src/main.rs   # force the models, binaries and packer to recompile
 ./fmu-build.sh >/dev/null
-second="$(sha256sum "${fmus[@]}" | cut -d' ' -f1)"
+second="$(tests/fmu-hashes.sh "${fmus[@]}")"
 if [[ "$first" != "$second" ]]; then
-    echo "run-all: two builds differ: $(echo $first) vs $(echo $second)" >&2
+    echo "run-all: two builds differ:" >&2
+    diff <(echo "$first") <(echo "$second") >&2 || true
     exit 1
 fi
-paste <(printf '%s\n' "${fmus[@]}") <(echo "$first") | sed 's/^/sha256 (identical after a rebuild): /'
+echo "$first" | sed 's/^/sha256 (identical after a rebuild): /'
 
 step "pytest: the packaged FMU through fmpy"
 .venv/bin/python -m pytest -q tests/python

@@ -161,7 +161,11 @@ def test_dynamic_dependencies(unzipped):
     p = subprocess.run(["readelf", "-d", str(so)], capture_output=True, text=True, check=True)
     needed = re.findall(r"\(NEEDED\).*\[(.+?)\]", p.stdout)
     assert needed, p.stdout
-    allowed = re.compile(r"^(libc\.so\.6|libm\.so\.6|libgcc_s\.so\.1|ld-linux(-x86-64)?\.so\.2)$")
+    # libpthread and libdl: the glibc 2.17 baseline build (cargo-zigbuild), where
+    # they are still separate libraries; both exist on every glibc system.
+    allowed = re.compile(
+        r"^(libc\.so\.6|libm\.so\.6|libpthread\.so\.0|libdl\.so\.2|libgcc_s\.so\.1|ld-linux(-x86-64)?\.so\.2)$"
+    )
     extra = [n for n in needed if not allowed.match(n)]
     assert not extra, f"unexpected NEEDED entries: {extra} (all: {needed})"
 

@@ -2,7 +2,7 @@
 //! of it (documentation, plots, zip) is linked into an FMU's binary.
 //!
 //! ```text
-//! packer package <Tether|ReelController> --so <lib.so> --out <X.fmu>
+//! packer package <Tether|ReelController> --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>
 //! packer write-model-descriptions   # refresh the checked-in modelDescription.xml files
 //! packer write-docs                 # refresh docs/variables.md and docs/validation.md
 //! ```
@@ -131,19 +131,47 @@ fn write(path: &Path, text: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// `package <id> --so <lib.so> --out <X.fmu>`.
+/// `package <id> --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>`.
+///
+/// `--so` is the `binaries/linux64` binary; `--dll`, when given, goes to
+/// `binaries/win64/<id>.dll`, and `--build-info` (which compilers built the
+/// binaries, written by fmu-build.sh) to `documentation/build-info.txt`.
 fn package(args: &[String]) -> Result<(), String> {
-    let usage = "usage: packer package <Tether|ReelController> --so <lib.so> --out <X.fmu>";
-    let [id, so_flag, so, out_flag, out] = args else {
+    let usage = "usage: packer package <Tether|ReelController> --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>";
+    let Some((id, mut rest)) = args.split_first() else {
         return Err(usage.into());
     };
-    if so_flag != "--so" || out_flag != "--out" {
-        return Err(usage.into());
+    let (mut so, mut dll, mut build_info, mut out) = (None, None, None, None);
+    while let [flag, value, tail @ ..] = rest {
+        let slot = match flag.as_str() {
+            "--so" => &mut so,
+            "--dll" => &mut dll,
+            "--build-info" => &mut build_info,
+            "--out" => &mut out,
+            _ => return Err(usage.into()),
+        };
+        if slot.replace(value.as_str()).is_some() {
+            return Err(usage.into());
+        }
+        rest = tail;
     }
+    let (true, Some(so), Some(out)) = (rest.is_empty(), so, out) else {
+        return Err(usage.into());
+    };
     let f = fmu(id)?;
     let info = (f.info)();
-    let binary = std::fs::read(so).map_err(|e| format!("cannot read {so}: {e}"))?;
-    let extra = (f.extra_files)();
+    let read = |path: &str| std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"));
+    let binary = read(so)?;
+    let mut extra = (f.extra_files)();
+    if let Some(dll) = dll {
+        extra.push((
+            format!("binaries/win64/{}.dll", info.model_identifier),
+            read(dll)?,
+        ));
+    }
+    if let Some(build_info) = build_info {
+        extra.push(("documentation/build-info.txt".into(), read(build_info)?));
+    }
     let files: Vec<(&str, &[u8])> = extra
         .iter()
         .map(|(p, b)| (p.as_str(), b.as_slice()))
@@ -174,7 +202,7 @@ fn run(args: &[String]) -> Result<(), String> {
             let current = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
             write(&path, &validation_md(&current)?)
         }
-        _ => Err("usage: packer package <Tether|ReelController> --so <lib.so> --out <X.fmu> | write-model-descriptions | write-docs".into()),
+        _ => Err("usage: packer package <Tether|ReelController> --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu> | write-model-descriptions | write-docs".into()),
     }
 }
 

@@ -66,8 +66,13 @@ rustc_linux="$(rustc --version)"
     || die "the linux64 build is pinned to rustc $RUSTC_LINUX, found '$rustc_linux' (FMU_BUILD_ANY_RUSTC=1 builds anyway)"
 
 # ---- install what is missing --------------------------------------------------
-venv_has() { "$VENV/bin/python" -m pip show "$1" 2>/dev/null | grep -qx "Version: $2"; }
-if ! [[ -x "$VENV/bin/python" ]] || ! venv_has ziglang "$ZIGLANG" || ! venv_has cargo-zigbuild "$CARGO_ZIGBUILD"; then
+zig_tools_ok() {
+    "$VENV/bin/python" - "$ZIGLANG" "$CARGO_ZIGBUILD" 2>/dev/null <<'PY'
+import sys, importlib.metadata as m
+sys.exit(not (m.version("ziglang") == sys.argv[1] and m.version("cargo-zigbuild") == sys.argv[2]))
+PY
+}
+if ! [[ -x "$VENV/bin/python" ]] || ! zig_tools_ok; then
     [[ -x "$VENV/bin/python" ]] || { say "creating $VENV"; python3 -m venv "$VENV"; }
     say "installing ziglang==$ZIGLANG cargo-zigbuild==$CARGO_ZIGBUILD into $VENV"
     "$VENV/bin/python" -m pip install --disable-pip-version-check -q \
@@ -78,7 +83,7 @@ export PATH="$VENV/bin:$PATH"
 
 if $win64; then
     missing=()
-    [[ -x "$WIN_RUSTC" ]] && "$WIN_RUSTC" --version | grep -q "^rustc $RUSTC_WIN\." || missing+=(rustc-web)
+    [[ -x "$WIN_RUSTC" && "$("$WIN_RUSTC" --version)" == "rustc $RUSTC_WIN."* ]] || missing+=(rustc-web)
     [[ -x "$WIN_CARGO" ]] || missing+=(cargo-web)
     [[ -f /usr/lib/rustlib/src/rust/library/Cargo.lock ]] || missing+=(rust-web-src)
     command -v "$WIN_LINKER" >/dev/null 2>&1 && command -v "$WIN_OBJDUMP" >/dev/null 2>&1 \
@@ -90,7 +95,7 @@ if $win64; then
         $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
         $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${WIN_APT[@]}" >/dev/null
     fi
-    "$WIN_RUSTC" --version | grep -q "^rustc $RUSTC_WIN\." \
+    [[ "$("$WIN_RUSTC" --version)" == "rustc $RUSTC_WIN."* ]] \
         || die "the win64 build is pinned to Debian's rustc $RUSTC_WIN (rustc-web), found '$("$WIN_RUSTC" --version)'"
 fi
 
@@ -196,7 +201,7 @@ git diff --quiet HEAD -- Cargo.toml Cargo.lock src crates modelDescription asset
     || git_rev="$git_rev with local changes"
 linux_compiler="$rustc_linux (rustup), cargo-zigbuild $CARGO_ZIGBUILD, zig $ZIGLANG (PyPI ziglang), --target $LINUX_TARGET.$GLIBC_BASELINE"
 if $win64; then
-    win_compiler="$("$WIN_RUSTC" --version) (Debian rustc-web $(dpkg-query -W -f '${Version}' rustc-web 2>/dev/null || echo '?')), -Zbuild-std=std,panic_unwind --target $WIN_TARGET, linker $("$WIN_LINKER" --version | head -1)"
+    win_compiler="$("$WIN_RUSTC" --version) (Debian rustc-web $(dpkg-query -W -f '${Version}' rustc-web 2>/dev/null || echo '?')), -Zbuild-std=std,panic_unwind --target $WIN_TARGET, linker $("$WIN_LINKER" --version | sed -n 1p)"
 fi
 
 mkdir -p "$ROOT/target/fmu"

@@ -59,7 +59,9 @@ def test_exported_symbols_and_dependencies(tmp_path):
     assert not [f for f in FMI2_COMMON + FMI2_COSIM if f not in exported]
     p = subprocess.run(["readelf", "-d", str(so)], capture_output=True, text=True, check=True)
     needed = [line.split("[")[1].rstrip("]") for line in p.stdout.splitlines() if "(NEEDED)" in line]
-    bad = [n for n in needed if not (n.split(".so")[0] in ("libc", "libm", "libgcc_s") or n.startswith("ld-linux"))]
+    # libpthread and libdl: the glibc 2.17 baseline build (docs/platforms.md).
+    allowed = ("libc", "libm", "libpthread", "libdl", "libgcc_s")
+    bad = [n for n in needed if not (n.split(".so")[0] in allowed or n.startswith("ld-linux"))]
     assert not bad, needed
 
 

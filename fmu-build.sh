@@ -51,6 +51,7 @@ WIN_CARGO=/usr/bin/cargo
 WIN_TARGET=x86_64-pc-windows-gnu
 WIN_LINKER=x86_64-w64-mingw32-gcc
 WIN_OBJDUMP=x86_64-w64-mingw32-objdump
+WIN_STRIP=x86_64-w64-mingw32-strip
 WIN_APT=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64)
 VENV="$ROOT/.venv"
 
@@ -86,8 +87,9 @@ if $win64; then
     [[ -x "$WIN_RUSTC" && "$("$WIN_RUSTC" --version)" == "rustc $RUSTC_WIN."* ]] || missing+=(rustc-web)
     [[ -x "$WIN_CARGO" ]] || missing+=(cargo-web)
     [[ -f /usr/lib/rustlib/src/rust/library/Cargo.lock ]] || missing+=(rust-web-src)
-    command -v "$WIN_LINKER" >/dev/null 2>&1 && command -v "$WIN_OBJDUMP" >/dev/null 2>&1 \
-        || missing+=(gcc-mingw-w64-x86-64)
+    for tool in "$WIN_LINKER" "$WIN_OBJDUMP" "$WIN_STRIP"; do
+        command -v "$tool" >/dev/null 2>&1 || missing+=(gcc-mingw-w64-x86-64)
+    done
     if ((${#missing[@]})); then
         sudo=""
         [[ "$(id -u)" == 0 ]] || sudo=sudo
@@ -131,6 +133,14 @@ if $win64; then
         "$WIN_CARGO" build --locked --release --lib -p fmi2-tether -p fmi2-reel-controller \
         -Zbuild-std=std,panic_unwind --target "$WIN_TARGET" --target-dir "$WIN_TARGET_DIR"
     say "win64 compiled in $((SECONDS - t0)) s"
+    # The packaged DLLs have no COFF symbol table (a quarter smaller; its
+    # mangled names hash the checkout's path, so an unstripped DLL differs
+    # between checkouts). SOURCE_DATE_EPOCH=0: strip would stamp the PE
+    # header with the current time.
+    mkdir -p "$WIN_OUT/stripped"
+    for lib in tether_fmi2 reel_controller_fmi2; do
+        SOURCE_DATE_EPOCH=0 "$WIN_STRIP" --strip-all -o "$WIN_OUT/stripped/$lib.dll" "$WIN_OUT/$lib.dll"
+    done
 fi
 
 [[ "$(source_sha)" == "$sources" ]] || die "the sources changed during the build: build again"
@@ -207,7 +217,7 @@ fi
 mkdir -p "$ROOT/target/fmu"
 # package <lib name> <FMU name>
 package() {
-    local so="$LINUX_OUT/lib$1.so" dll="$WIN_OUT/$1.dll" out="$ROOT/target/fmu/$2.fmu"
+    local so="$LINUX_OUT/lib$1.so" dll="$WIN_OUT/stripped/$1.dll" out="$ROOT/target/fmu/$2.fmu"
     local info="$TARGET_DIR/fmu-build-info-$2.txt" dll_args=() so_check dll_check
     [[ -f "$so" ]] || die "$so was not built"
     so_check="$(check_so "$so")"

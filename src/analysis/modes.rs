@@ -18,9 +18,11 @@
 //! ## Classification
 //!
 //! A mode's shape is weighed by kinetic energy: at each node `m |dx|^2`
-//! split along the local tether direction (axial), the in-plane normal
-//! and the out-of-plane normal; `dphi^H I dphi` for each rigid body's
-//! attitude; `m_r |ds|^2` for the reel. The largest share names the
+//! of its tether mass, and for a rigid body `m |dx|^2` of its centre
+//! (node and attitude together), each split along the local tether
+//! direction (axial), the in-plane normal and the out-of-plane normal;
+//! `dphi^H I dphi` for each rigid body's attitude; `m_r |ds|^2` for the
+//! reel. The largest share names the
 //! class. An in-plane (out-of-plane) mode is a pitch (roll) libration
 //! when more than half of its mass-weighted lateral motion is a rotation
 //! of the straight line about the CM, otherwise a lateral string mode.
@@ -196,16 +198,15 @@ fn explicit_step(values: &[Complex<f64>], largest: f64) -> f64 {
 /// What the classification needs of the operating point.
 struct Shapes<'a> {
     lin: &'a StateMatrix,
-    /// Per coordinate of the state (and the eliminated node's after it):
-    /// the kinetic weight and the direction whose share it feeds.
+    /// The nodes: their tether mass, local directions and arm.
     nodes: Vec<NodeFrame>,
-    /// The attitude coordinates' inertia, by end.
-    inertia: [Option<crate::solver::Mat3>; 2],
+    /// The rigid bodies, by end.
+    bodies: [Option<BodyFrame>; 2],
     reel_inertia: f64,
 }
 
-/// A node's mass, local directions and signed distance from the CM along
-/// the line.
+/// A node's mass (kg), local directions and signed distance from the CM
+/// along the line (m).
 struct NodeFrame {
     block: usize,
     mass: f64,
@@ -215,20 +216,36 @@ struct NodeFrame {
     arm: f64,
 }
 
+/// A rigid end body: its mass sits at its centre, whose displacement is
+/// its node's plus `lever` times its attitude's (frame components).
+struct BodyFrame {
+    node: usize,
+    mass: f64,
+    inertia: crate::solver::Mat3,
+    lever: crate::solver::Mat3,
+}
+
 impl<'a> Shapes<'a> {
     fn new(sys: &TetherSystem, q: &[Vec3], lin: &'a StateMatrix) -> Self {
         let t = lin.t;
         let n = sys.segments();
         let p0 = vec![Vec3::zeros(); q.len()];
         let masses = sys.masses(t, q, &p0);
-        let plane_normal = if sys.frame(t).ground {
-            Vec3::y()
-        } else {
-            Vec3::z()
-        };
+        let f = sys.frame(t);
+        let plane_normal = if f.ground { Vec3::y() } else { Vec3::z() };
         let (a, b) = (q[1], q[n + 1]);
         let line = (b - a).try_normalize(0.0).unwrap_or_else(Vec3::x);
         let (cm, _) = sys.centre_of_mass(t, q, &p0);
+        let bodies = End::BOTH.map(|end| {
+            sys.body_kinematics(end, &f, q, &p0)
+                .map(|(body, _, kin)| BodyFrame {
+                    node: sys.node_of(end),
+                    mass: masses.body(end),
+                    inertia: body.inertia,
+                    // offset = -R d: d(offset) = R [d]x J_r dphi.
+                    lever: kin.rot * body.attachment.cross_matrix() * kin.jr,
+                })
+        });
         let nodes = (1..=n + 1)
             .map(|i| {
                 let before = q[i.saturating_sub(1).max(1)];
@@ -237,9 +254,14 @@ impl<'a> Shapes<'a> {
                 let out = (plane_normal - axial * plane_normal.dot(&axial))
                     .try_normalize(1e-12)
                     .unwrap_or_else(|| axial.cross(&Vec3::x()).normalize());
+                let body = bodies
+                    .iter()
+                    .flatten()
+                    .find(|b| b.node == i)
+                    .map_or(0.0, |b| b.mass);
                 NodeFrame {
                     block: i,
-                    mass: masses.at(i),
+                    mass: masses.at(i) - body,
                     axial,
                     in_plane: out.cross(&axial),
                     out_of_plane: out,
@@ -247,11 +269,10 @@ impl<'a> Shapes<'a> {
                 }
             })
             .collect();
-        let inertia = End::BOTH.map(|end| sys.rigid(end).map(|(body, _)| body.inertia));
         Shapes {
             lin,
             nodes,
-            inertia,
+            bodies,
             reel_inertia: sys.tension_reel().map_or(0.0, |r| r.inertia),
         }
     }
@@ -283,8 +304,9 @@ impl<'a> Shapes<'a> {
 
     /// The class of the mode with eigenvector `y`.
     fn classify(&self, y: &[Complex<f64>]) -> Kind {
-        let mut node = vec![[Complex::new(0.0, 0.0); 3]; self.nodes.len() + 2];
-        let mut attitude = [[Complex::new(0.0, 0.0); 3]; 2];
+        let zero = Complex::new(0.0, 0.0);
+        let mut node = vec![[zero; 3]; self.nodes.len() + 2];
+        let mut attitude = [[zero; 3]; 2];
         let mut reel = 0.0;
         for (c, v) in self.displacements(y) {
             match c.kind {
@@ -293,33 +315,44 @@ impl<'a> Shapes<'a> {
                 Block::Reel => reel = self.reel_inertia * v.norm_sqr(),
             }
         }
+        // Masses with their displacement and frame: the nodes' tether
+        // share, and each rigid body's mass at its centre.
+        let mut points: Vec<(f64, [Complex<f64>; 3], &NodeFrame)> = self
+            .nodes
+            .iter()
+            .map(|f| (f.mass, node[f.block], f))
+            .collect();
+        let mut rotational = [0.0; 2];
+        for (e, body) in self.bodies.iter().enumerate() {
+            let Some(b) = body else { continue };
+            let d = &attitude[e];
+            let mut centre = node[b.node];
+            for r in 0..3 {
+                for c in 0..3 {
+                    centre[r] += d[c] * b.lever[(r, c)];
+                    rotational[e] += (d[r].conj() * d[c] * b.inertia[(r, c)]).re;
+                }
+            }
+            if let Some(f) = self.nodes.iter().find(|f| f.block == b.node) {
+                points.push((b.mass, centre, f));
+            }
+        }
         let along = |d: &[Complex<f64>; 3], e: &Vec3| d[0] * e.x + d[1] * e.y + d[2] * e.z;
         let (mut axial, mut inp, mut outp) = (0.0, 0.0, 0.0);
-        let (mut rot_in, mut rot_out, mut arm2) =
-            (Complex::new(0.0, 0.0), Complex::new(0.0, 0.0), 0.0);
-        for f in &self.nodes {
-            let d = &node[f.block];
+        let (mut rot_in, mut rot_out, mut arm2) = (zero, zero, 0.0);
+        for (m, d, f) in points {
             let (wa, wi, wo) = (
-                along(d, &f.axial),
-                along(d, &f.in_plane),
-                along(d, &f.out_of_plane),
+                along(&d, &f.axial),
+                along(&d, &f.in_plane),
+                along(&d, &f.out_of_plane),
             );
-            axial += f.mass * wa.norm_sqr();
-            inp += f.mass * wi.norm_sqr();
-            outp += f.mass * wo.norm_sqr();
-            rot_in += wi * (f.mass * f.arm);
-            rot_out += wo * (f.mass * f.arm);
-            arm2 += f.mass * f.arm * f.arm;
+            axial += m * wa.norm_sqr();
+            inp += m * wi.norm_sqr();
+            outp += m * wo.norm_sqr();
+            rot_in += wi * (m * f.arm);
+            rot_out += wo * (m * f.arm);
+            arm2 += m * f.arm * f.arm;
         }
-        let rotational = |end: usize| {
-            self.inertia[end].map_or(0.0, |i| {
-                let d = &attitude[end];
-                (0..3)
-                    .flat_map(|r| (0..3).map(move |c| (r, c)))
-                    .map(|(r, c)| (d[r].conj() * d[c] * i[(r, c)]).re)
-                    .sum::<f64>()
-            })
-        };
         let libration = |rot: Complex<f64>, lateral: f64| rot.norm_sqr() > 0.5 * lateral * arm2;
         let shares = [
             (axial, Kind::Longitudinal),
@@ -339,8 +372,8 @@ impl<'a> Shapes<'a> {
                     Kind::LateralOutOfPlane
                 },
             ),
-            (rotational(0), Kind::AttitudeA),
-            (rotational(1), Kind::AttitudeB),
+            (rotational[0], Kind::AttitudeA),
+            (rotational[1], Kind::AttitudeB),
             (reel, Kind::Reel),
         ];
         shares

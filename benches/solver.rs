@@ -5,6 +5,9 @@
 //!   (implicit SDIRK4).
 //! - `rhs/<N>`: one evaluation of the accelerations.
 //! - `newton/<N>`: one Jacobian, Newton-matrix factorisation and solve.
+//! - `modes/<N>`: one linear analysis (`analysis.modes`): the state matrix
+//!   and the lowest modes with their classes (dense up to 25 segments,
+//!   Krylov-Schur on O(N) operators above).
 //!
 //! The per-segment cost of `rhs` and `newton` should be flat in `N` (O(N)
 //! work); BENCHMARKS.md keeps the latest numbers.
@@ -76,5 +79,17 @@ fn rhs_and_newton(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, orbit, rhs_and_newton);
+fn modes(c: &mut Criterion) {
+    let mut g = c.benchmark_group("modes");
+    g.sample_size(10);
+    for n in [20, 100, 200, 1000, 10000] {
+        let sim = simulation(n);
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| black_box(tether_fmu::analysis::modes_outputs(&sim).expect("analysable")))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, orbit, rhs_and_newton, modes);
 criterion_main!(benches);

@@ -79,25 +79,60 @@ pub struct Coordinate {
 pub struct Elimination {
     /// The eliminated node's block in the simulation's state.
     pub block: usize,
+    /// The index in the full coordinates of its first coordinate.
+    pub at: usize,
     /// Its three coordinates: position `x_e = w[0..3] y`, rate `w[3..6] y`
     /// (6 x 2n, for the reduced state `y`).
     pub w: Mat<f64>,
+}
+
+/// The coordinates of the linear model and how they make up the whole
+/// state: every coordinate (`full`), the kept ones (the state's), the CM
+/// constraint and the eliminated node.
+#[derive(Clone, Debug)]
+pub struct Reduction {
+    /// Time of the operating point (s).
+    pub t: f64,
+    /// Every coordinate, the eliminated node's included.
+    pub full: Vec<Coordinate>,
+    /// The kept coordinates: state `k < n` is the displacement of
+    /// `coordinates[k]`, state `n + k` its rate.
+    pub coordinates: Vec<Coordinate>,
+    /// The index in `full` of each kept coordinate.
+    pub kept: Vec<usize>,
+    /// The node that the CM constraint eliminates (none with `endA.fixed`).
+    pub eliminated: Option<Elimination>,
+    /// The CM constraint `C` (6 x 2 nf; [`cm_constraint`]), when free.
+    pub constraint: Option<Mat<f64>>,
 }
 
 /// The linear state equation `y' = A y` of the coordinates about the
 /// operating point (frozen time: see [`StateMatrix::new`]).
 #[derive(Clone, Debug)]
 pub struct StateMatrix {
-    /// Time of the operating point (s).
-    pub t: f64,
-    /// The coordinates: state `k < n` is the displacement of
-    /// `coordinates[k]`, state `n + k` its rate.
-    pub coordinates: Vec<Coordinate>,
+    /// The coordinates.
+    pub basis: Reduction,
     /// `A` (2n x 2n): the upper half `[0 1]`, the lower half the
     /// accelerations' Jacobian (1/s^2, 1/s).
     pub a: Mat<f64>,
-    /// The node that the CM constraint eliminates (none with `endA.fixed`).
-    pub eliminated: Option<Elimination>,
+}
+
+/// The accelerations' Jacobian at the operating point, bordered block
+/// tridiagonal over the simulation's state blocks.
+#[derive(Clone, Debug, Default)]
+pub struct Jacobian {
+    /// `da/dq` (1/s^2) and `da/dp` (1/s).
+    pub da_dq: BorderedMatrix,
+    pub da_dp: BorderedMatrix,
+}
+
+impl Jacobian {
+    /// [`TetherSystem::exact_jacobian`] at `(t, q, p)`.
+    pub fn new(sys: &TetherSystem, t: f64, q: &[Vec3], p: &[Vec3]) -> Self {
+        let mut j = Jacobian::default();
+        sys.exact_jacobian(t, q, p, &mut j.da_dq, &mut j.da_dp);
+        j
+    }
 }
 
 /// Every coordinate of the state in order, the eliminated node's included.
@@ -232,6 +267,105 @@ fn cm_derivative(
     ((up.0 - down.0) / (2.0 * H), (up.1 - down.1) / (2.0 * H))
 }
 
+impl Reduction {
+    /// The coordinates of `sys` at `(t, q, p)`; when A is free, the CM
+    /// constraint and the elimination of the heaviest node.
+    pub fn new(sys: &TetherSystem, t: f64, q: &[Vec3], p: &[Vec3]) -> Self {
+        let full = all_coordinates(sys);
+        if sys.a_prescribed() {
+            return Reduction {
+                t,
+                kept: (0..full.len()).collect(),
+                coordinates: full.clone(),
+                full,
+                eliminated: None,
+                constraint: None,
+            };
+        }
+        let c = cm_constraint(sys, t, q, p, &full);
+        let masses = sys.masses(t, q, p);
+        let e = (1..=sys.segments() + 1)
+            .max_by(|&a, &b| masses.at(a).total_cmp(&masses.at(b)))
+            .unwrap_or(1);
+        let nf = full.len();
+        let k0 = full.iter().position(|c| c.block == e).unwrap_or(0);
+        let kept: Vec<usize> = (0..nf).filter(|k| !(k0..k0 + 3).contains(k)).collect();
+        let n = kept.len();
+        let weight = c[(0, k0)];
+        // x_e = -(1/w) C[0..3, kept] y, v_e = -(1/w) C[3..6, kept] y.
+        let w = Mat::<f64>::from_fn(6, 2 * n, |i, r| {
+            let col = if r < n { kept[r] } else { nf + kept[r - n] };
+            -c[(i, col)] / weight
+        });
+        Reduction {
+            t,
+            coordinates: kept.iter().map(|&k| full[k]).collect(),
+            kept,
+            full,
+            eliminated: Some(Elimination {
+                block: e,
+                at: k0,
+                w,
+            }),
+            constraint: Some(c),
+        }
+    }
+
+    /// Number of kept coordinates `n` (the state has `2 n`).
+    pub fn n(&self) -> usize {
+        self.coordinates.len()
+    }
+
+    /// The column of the full first-order vector (2 nf) of reduced state
+    /// `k` (2 n).
+    fn full_column(&self, k: usize) -> usize {
+        let n = self.n();
+        if k < n {
+            self.kept[k]
+        } else {
+            self.full.len() + self.kept[k - n]
+        }
+    }
+
+    /// The whole first-order vector (2 nf: displacements, then rates, of
+    /// every coordinate) of the reduced state `y` (2 n): `V y`.
+    pub fn expand(&self, y: &[f64]) -> Vec<f64> {
+        let nf = self.full.len();
+        let mut x = vec![0.0; 2 * nf];
+        for (k, v) in y.iter().enumerate() {
+            x[self.full_column(k)] = *v;
+        }
+        if let Some(e) = &self.eliminated {
+            for i in 0..6 {
+                let v: f64 = (0..y.len()).map(|k| e.w[(i, k)] * y[k]).sum();
+                x[if i < 3 { e.at + i } else { nf + e.at + i - 3 }] = v;
+            }
+        }
+        x
+    }
+
+    /// `P x`: `x` (2 nf) less the uniform translation (of the nodes'
+    /// displacements and rates) that its CM's displacement and rate make.
+    pub fn project(&self, x: &mut [f64]) {
+        let Some(c) = &self.constraint else { return };
+        let nf = self.full.len();
+        let cx: Vec<f64> = (0..6)
+            .map(|i| (0..2 * nf).map(|k| c[(i, k)] * x[k]).sum())
+            .collect();
+        for (k, coord) in self.full.iter().enumerate() {
+            if let Block::Node(_) = coord.kind {
+                x[k] -= cx[coord.axis];
+                x[nf + k] -= cx[3 + coord.axis];
+            }
+        }
+    }
+
+    /// The kept entries of a whole first-order vector (`S x`).
+    pub fn select(&self, x: &[f64]) -> Vec<f64> {
+        (0..2 * self.n()).map(|k| x[self.full_column(k)]).collect()
+    }
+}
+
 impl StateMatrix {
     /// The linearisation of the simulated equations at `(t, q, p)`, with
     /// the inputs, segment lengths and reel in force at `t`.
@@ -245,57 +379,36 @@ impl StateMatrix {
     /// operating point itself changes; its eigenvalues are then the
     /// instantaneous spectrum, not a statement about stability.
     pub fn new(sys: &TetherSystem, t: f64, q: &[Vec3], p: &[Vec3]) -> Self {
-        let mut da_dq = BorderedMatrix::default();
-        let mut da_dp = BorderedMatrix::default();
-        sys.exact_jacobian(t, q, p, &mut da_dq, &mut da_dp);
-        let full = all_coordinates(sys);
-        let j = dense_jacobian(&full, &da_dq, &da_dp);
-        if sys.a_prescribed() {
-            return StateMatrix {
-                t,
-                coordinates: full,
-                a: j,
-                eliminated: None,
-            };
-        }
-        let c = cm_constraint(sys, t, q, p, &full);
-        let masses = sys.masses(t, q, p);
-        let heaviest = (1..=sys.segments() + 1)
-            .max_by(|&a, &b| masses.at(a).total_cmp(&masses.at(b)))
-            .unwrap_or(1);
-        reduce(t, j, &c, full, heaviest)
+        let jac = Jacobian::new(sys, t, q, p);
+        let basis = Reduction::new(sys, t, q, p);
+        let j = dense_jacobian(&basis.full, &jac.da_dq, &jac.da_dp);
+        let a = match (&basis.eliminated, &basis.constraint) {
+            (Some(e), Some(c)) => reduce(&basis, &j, c, e),
+            _ => j,
+        };
+        StateMatrix { basis, a }
     }
 
     /// Number of coordinates `n` (the state has `2 n`).
     pub fn n(&self) -> usize {
-        self.coordinates.len()
+        self.basis.n()
     }
 }
 
-/// `S P J V` (module docs): eliminate node block `e` through the CM
-/// constraint `c` from the full Jacobian `j` over `full`.
-fn reduce(t: f64, j: Mat<f64>, c: &Mat<f64>, full: Vec<Coordinate>, e: usize) -> StateMatrix {
-    let nf = full.len();
-    let k0 = full.iter().position(|c| c.block == e).unwrap_or(0);
-    let kept: Vec<usize> = (0..nf).filter(|k| !(k0..k0 + 3).contains(k)).collect();
-    let n = kept.len();
-    let cols: Vec<usize> = kept
-        .iter()
-        .copied()
-        .chain(kept.iter().map(|k| nf + k))
-        .collect();
-    let weight = c[(0, k0)];
-    // The eliminated node: x_e = -(1/w) C[0..3, kept] y, v_e = -(1/w) C[3..6, kept] y.
-    let w = Mat::<f64>::from_fn(6, 2 * n, |i, r| -c[(i, cols[r])] / weight);
+/// `S P J V` (module docs), densely.
+fn reduce(basis: &Reduction, j: &Mat<f64>, c: &Mat<f64>, e: &Elimination) -> Mat<f64> {
+    let nf = basis.full.len();
+    let n = basis.n();
+    let k0 = e.at;
     let e_cols = [k0, k0 + 1, k0 + 2, nf + k0, nf + k0 + 1, nf + k0 + 2];
-    let j_kept = Mat::<f64>::from_fn(2 * nf, 2 * n, |r, k| j[(r, cols[k])]);
+    let j_kept = Mat::<f64>::from_fn(2 * nf, 2 * n, |r, k| j[(r, basis.full_column(k))]);
     let j_e = Mat::<f64>::from_fn(2 * nf, 6, |r, k| j[(r, e_cols[k])]);
-    let jv = &j_kept + &j_e * &w;
+    let jv = &j_kept + &j_e * &e.w;
     // P = 1 - T C: subtract the CM's part as a uniform translation of the
     // nodes (their displacements for rows 0..3 of C, rates for 3..6).
     let cjv = c * &jv;
     let mut pjv = jv;
-    for (k, coord) in full.iter().enumerate() {
+    for (k, coord) in basis.full.iter().enumerate() {
         if let Block::Node(_) = coord.kind {
             for col in 0..2 * n {
                 pjv[(k, col)] -= cjv[(coord.axis, col)];
@@ -303,13 +416,7 @@ fn reduce(t: f64, j: Mat<f64>, c: &Mat<f64>, full: Vec<Coordinate>, e: usize) ->
             }
         }
     }
-    let a = Mat::<f64>::from_fn(2 * n, 2 * n, |r, col| pjv[(cols[r], col)]);
-    StateMatrix {
-        t,
-        coordinates: kept.iter().map(|&k| full[k]).collect(),
-        a,
-        eliminated: Some(Elimination { block: e, w }),
-    }
+    Mat::<f64>::from_fn(2 * n, 2 * n, |r, col| pjv[(basis.full_column(r), col)])
 }
 
 #[cfg(test)]
@@ -327,21 +434,11 @@ mod tests {
         s: f64,
     ) -> (Vec<Vec3>, Vec<Vec3>) {
         let (mut q, mut p) = (q.to_vec(), p.to_vec());
-        let n = lin.n();
-        for (k, c) in lin.coordinates.iter().enumerate() {
-            q[c.block][c.axis] += s * y[k];
-            p[c.block][c.axis] += s * y[n + k];
-        }
-        if let Some(e) = &lin.eliminated {
-            for axis in 0..3 {
-                let (mut dq, mut dp) = (0.0, 0.0);
-                for k in 0..2 * n {
-                    dq += e.w[(axis, k)] * y[k];
-                    dp += e.w[(3 + axis, k)] * y[k];
-                }
-                q[e.block][axis] += s * dq;
-                p[e.block][axis] += s * dp;
-            }
+        let x = lin.basis.expand(y);
+        let nf = lin.basis.full.len();
+        for (k, c) in lin.basis.full.iter().enumerate() {
+            q[c.block][c.axis] += s * x[k];
+            p[c.block][c.axis] += s * x[nf + k];
         }
         (q, p)
     }
@@ -361,7 +458,7 @@ mod tests {
             y[col] = 1.0;
             // Attitudes are perturbed by 1e-5 rad: their nonlinearity is of
             // order 1 per radian.
-            let h = match lin.coordinates[col % n].kind {
+            let h = match lin.basis.coordinates[col % n].kind {
                 Block::Attitude(_) => 1e-5,
                 _ if col < n => h_q,
                 _ => h_p,
@@ -394,7 +491,7 @@ mod tests {
                     }
                 }
             }
-            for (r, coord) in lin.coordinates.iter().enumerate() {
+            for (r, coord) in lin.basis.coordinates.iter().enumerate() {
                 let k = full.iter().position(|f| f == coord).unwrap();
                 a[(r, col)] = d[k];
                 a[(n + r, col)] = d[nf + k];

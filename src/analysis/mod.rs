@@ -4,14 +4,21 @@
 
 pub mod linear;
 pub mod modes;
+pub mod shift_invert;
 
 use crate::model::outputs::{ModesOutputs, MODES};
 use crate::model::Simulation;
-use linear::StateMatrix;
+use linear::{Jacobian, Reduction, StateMatrix};
 
-/// The largest state (twice the coordinates) decomposed densely: 2400
-/// states, 400 segments, about a second of CPU.
-pub const DENSE_LIMIT: usize = 2400;
+/// The largest state (twice the coordinates) decomposed densely: 300
+/// states, 25 segments, every mode in a few milliseconds. Larger states
+/// go to the Krylov-Schur iteration on O(N) operators (module
+/// [`shift_invert`]), which finds the lowest modes.
+pub const DENSE_STATES: usize = 300;
+
+/// The largest state analysed at all: 240 000 states (20 000 segments),
+/// about 200 MB of Krylov vectors.
+pub const MAX_STATES: usize = 240_000;
 
 /// Why the modes of the current state cannot be given.
 fn unavailable(sim: &Simulation) -> Option<String> {
@@ -41,14 +48,21 @@ pub fn modes_outputs(sim: &Simulation) -> Result<ModesOutputs, String> {
     if let Some(why) = unavailable(sim) {
         return Err(fail(why));
     }
-    let lin = StateMatrix::new(&sim.system, t, &sim.q, &sim.p);
-    if lin.a.nrows() > DENSE_LIMIT {
-        return Err(fail(format!(
-            "its state has {} coordinates, beyond the {DENSE_LIMIT} of the dense eigen-decomposition",
-            lin.a.nrows()
-        )));
+    let (sys, q, p) = (&sim.system, &sim.q, &sim.p);
+    let basis = Reduction::new(sys, t, q, p);
+    let states = 2 * basis.n();
+    let spectrum = if states <= DENSE_STATES {
+        let lin = StateMatrix::new(sys, t, q, p);
+        modes::spectrum(sys, q, &lin)
+    } else if states <= MAX_STATES {
+        let jac = Jacobian::new(sys, t, q, p);
+        modes::lowest_spectrum(sys, q, &basis, &jac, MODES)
+    } else {
+        Err(format!(
+            "its state has {states} coordinates, beyond the {MAX_STATES} analysed"
+        ))
     }
-    let spectrum = modes::spectrum(&sim.system, &sim.q, &lin).map_err(fail)?;
+    .map_err(fail)?;
     let mut out = ModesOutputs {
         time: t,
         fastest_period: spectrum.fastest_period(),

@@ -11,9 +11,9 @@
 //!   ratio `-Re(lambda) / |lambda|` (1 or more overdamped, negative
 //!   divergent). A lightly damped mode rings at `2 pi / |Im lambda|`,
 //!   longer by the factor `1 / sqrt(1 - zeta^2)`.
-//! - Eigenvalues below 1e-9 of the largest are neutral motions (a free
-//!   spin of a symmetric body about the tether line, for example), not
-//!   modes, and are not listed.
+//! - Eigenvalues below 1e-7 of the largest (and below 1e-2 of the orbit
+//!   rate) are neutral motions (a free spin of a symmetric body about the
+//!   tether line, for example), not modes, and are not listed.
 //!
 //! ## Classification
 //!
@@ -31,7 +31,8 @@
 //! in-plane string mode. The plane is the orbit plane (under uniform
 //! gravity, the ground frame's x-z plane).
 
-use super::linear::{Block, Coordinate, StateMatrix};
+use super::linear::{Block, Coordinate, Jacobian, Reduction, StateMatrix};
+use super::shift_invert;
 use crate::model::end::End;
 use crate::model::system::TetherSystem;
 use crate::solver::{dopri5, Vec3};
@@ -110,7 +111,8 @@ pub struct Mode {
 pub struct Spectrum {
     /// Every mode, slowest first.
     pub modes: Vec<Mode>,
-    /// Every eigenvalue (1/s), conjugates included, neutral ones too.
+    /// Every eigenvalue computed (1/s), conjugates included, neutral ones
+    /// too: all of them (dense), or the lowest and the fastest few.
     pub eigenvalues: Vec<Complex<f64>>,
     /// The largest step of the explicit integrator (Dormand-Prince 5(4))
     /// that is stable on every decaying mode (s): seed 002 eq. 8 for this
@@ -121,12 +123,22 @@ pub struct Spectrum {
 impl Spectrum {
     /// The fastest mode's period (s), 0 without modes.
     pub fn fastest_period(&self) -> f64 {
-        self.modes.last().map_or(0.0, |m| m.period)
+        let largest = self
+            .eigenvalues
+            .iter()
+            .map(|v| v.norm())
+            .fold(0.0, f64::max);
+        if largest > 0.0 {
+            std::f64::consts::TAU / largest
+        } else {
+            0.0
+        }
     }
 }
 
 /// The eigenvalues and modes of `lin`, the linearisation of `sys` at
-/// `q` (dense eigen-decomposition: O(n^3) in the number of coordinates).
+/// `q` (dense eigen-decomposition: O(n^3) in the number of coordinates):
+/// every mode.
 pub fn spectrum(sys: &TetherSystem, q: &[Vec3], lin: &StateMatrix) -> Result<Spectrum, String> {
     let eigen = lin.a.eigen().map_err(|e| {
         format!(
@@ -134,43 +146,117 @@ pub fn spectrum(sys: &TetherSystem, q: &[Vec3], lin: &StateMatrix) -> Result<Spe
             lin.a.nrows()
         )
     })?;
-    let values: Vec<Complex<f64>> = (0..lin.a.nrows())
+    let m = lin.a.nrows();
+    let values: Vec<Complex<f64>> = (0..m)
         .map(|k| {
             let v: c64 = eigen.S()[k];
             Complex::new(v.re, v.im)
         })
         .collect();
-    let largest = values.iter().map(|v| v.norm()).fold(0.0, f64::max);
-    let neutral = 1e-9 * largest;
-    let shapes = Shapes::new(sys, q, lin);
-    let mut modes: Vec<Mode> = Vec::new();
-    for (k, &lambda) in values.iter().enumerate() {
-        if lambda.im < 0.0 || lambda.norm() <= neutral {
-            continue;
-        }
-        let vector: Vec<Complex<f64>> = (0..lin.a.nrows())
+    let vector = |k: usize| -> Vec<Complex<f64>> {
+        (0..m)
             .map(|r| {
                 let v: c64 = eigen.U()[(r, k)];
                 Complex::new(v.re, v.im)
             })
-            .collect();
-        let w = lambda.norm();
-        modes.push(Mode {
-            eigenvalue: lambda,
-            period: std::f64::consts::TAU / w,
-            damping: -lambda.re / w,
-            kind: shapes.classify(&vector),
-            order: 0,
-        });
-    }
-    modes.sort_by(|a, b| a.eigenvalue.norm().total_cmp(&b.eigenvalue.norm()));
+            .collect()
+    };
+    Ok(assemble(
+        sys,
+        q,
+        &lin.basis,
+        &values,
+        vector,
+        values.clone(),
+        usize::MAX,
+    ))
+}
+
+/// The lowest `count` modes of the linearisation of `sys` at `(t, q, p)`
+/// and its fastest eigenvalues, by Krylov-Schur iteration on O(N)
+/// operators (module `shift_invert`).
+pub fn lowest_spectrum(
+    sys: &TetherSystem,
+    q: &[Vec3],
+    basis: &Reduction,
+    jac: &Jacobian,
+    count: usize,
+) -> Result<Spectrum, String> {
+    // Twice the modes (conjugates) and room for neutral motions and for
+    // the last pair of the set, which may come without its partner.
+    let sigma = shift_invert::shift(sys.frame(basis.t).omega);
+    let (values, vectors) = shift_invert::nearest_shift(basis, jac, 2 * count + 8, sigma)?;
+    let fastest = shift_invert::fastest_estimate(basis, jac);
+    let mut all = values.clone();
+    all.extend([fastest, fastest.conj()]);
+    Ok(assemble(
+        sys,
+        q,
+        basis,
+        &values,
+        |k| vectors[k].clone(),
+        all,
+        count,
+    ))
+}
+
+/// The modes of the eigenvalues `values` (eigenvectors by index from
+/// `vector`), the slowest `count` of them; `all` holds every eigenvalue
+/// known (for the neutral threshold, the fastest mode and the explicit
+/// step).
+fn assemble(
+    sys: &TetherSystem,
+    q: &[Vec3],
+    basis: &Reduction,
+    values: &[Complex<f64>],
+    vector: impl Fn(usize) -> Vec<Complex<f64>>,
+    all: Vec<Complex<f64>>,
+    count: usize,
+) -> Spectrum {
+    let largest = all.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let neutral = neutral_threshold(largest, sys.frame(basis.t).omega);
+    let shapes = Shapes::new(sys, q, basis);
+    let mut order: Vec<usize> = (0..values.len())
+        .filter(|&k| values[k].im >= 0.0 && values[k].norm() > neutral)
+        .collect();
+    order.sort_by(|&a, &b| values[a].norm().total_cmp(&values[b].norm()));
+    order.truncate(count);
+    let mut modes: Vec<Mode> = order
+        .into_iter()
+        .map(|k| {
+            let lambda = values[k];
+            let w = lambda.norm();
+            Mode {
+                eigenvalue: lambda,
+                period: std::f64::consts::TAU / w,
+                damping: -lambda.re / w,
+                kind: shapes.classify(&vector(k)),
+                order: 0,
+            }
+        })
+        .collect();
     number_within_classes(&mut modes);
-    let explicit_step = explicit_step(&values, largest);
-    Ok(Spectrum {
+    let explicit_step = explicit_step(&all, largest);
+    Spectrum {
         modes,
-        eigenvalues: values,
+        eigenvalues: all,
         explicit_step,
-    })
+    }
+}
+
+/// Below this (1/s) an eigenvalue is a neutral motion, not a mode:
+/// 1e-7 of the largest eigenvalue, 80 times the round-off that splits the
+/// double zero eigenvalue of a neutral motion in a dense decomposition
+/// (measured 1.3e-9 of the largest, a free spin about the tether line),
+/// but never above 1e-2 of the orbit rate `omega` (1/s, 0 under uniform
+/// gravity), so that a very fine mesh's fast modes cannot hide a libration.
+fn neutral_threshold(largest: f64, omega: f64) -> f64 {
+    let relative = 1e-7 * largest;
+    if omega > 0.0 {
+        relative.min(1e-2 * omega)
+    } else {
+        relative
+    }
 }
 
 /// Give each mode its rank by frequency within its class.
@@ -197,7 +283,7 @@ fn explicit_step(values: &[Complex<f64>], largest: f64) -> f64 {
 
 /// What the classification needs of the operating point.
 struct Shapes<'a> {
-    lin: &'a StateMatrix,
+    lin: &'a Reduction,
     /// The nodes: their tether mass, local directions and arm.
     nodes: Vec<NodeFrame>,
     /// The rigid bodies, by end.
@@ -205,8 +291,8 @@ struct Shapes<'a> {
     reel_inertia: f64,
 }
 
-/// A node's mass (kg), local directions and signed distance from the CM
-/// along the line (m).
+/// A node's mass (kg), local directions and signed distance along the
+/// line from the libration's pivot (m).
 struct NodeFrame {
     block: usize,
     mass: f64,
@@ -226,7 +312,7 @@ struct BodyFrame {
 }
 
 impl<'a> Shapes<'a> {
-    fn new(sys: &TetherSystem, q: &[Vec3], lin: &'a StateMatrix) -> Self {
+    fn new(sys: &TetherSystem, q: &[Vec3], lin: &'a Reduction) -> Self {
         let t = lin.t;
         let n = sys.segments();
         let p0 = vec![Vec3::zeros(); q.len()];
@@ -235,7 +321,12 @@ impl<'a> Shapes<'a> {
         let plane_normal = if f.ground { Vec3::y() } else { Vec3::z() };
         let (a, b) = (q[1], q[n + 1]);
         let line = (b - a).try_normalize(0.0).unwrap_or_else(Vec3::x);
-        let (cm, _) = sys.centre_of_mass(t, q, &p0);
+        // Librations turn the line about the CM, or about A when A is held.
+        let pivot = if sys.a_prescribed() {
+            q[1]
+        } else {
+            sys.centre_of_mass(t, q, &p0).0
+        };
         let bodies = End::BOTH.map(|end| {
             sys.body_kinematics(end, &f, q, &p0)
                 .map(|(body, _, kin)| BodyFrame {
@@ -265,7 +356,7 @@ impl<'a> Shapes<'a> {
                     axial,
                     in_plane: out.cross(&axial),
                     out_of_plane: out,
-                    arm: (q[i] - cm).dot(&line),
+                    arm: (q[i] - pivot).dot(&line),
                 }
             })
             .collect();
@@ -386,27 +477,86 @@ impl<'a> Shapes<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::end::End;
     use crate::model::{Params, Simulation};
 
-    fn modes_of(params: &Params) -> Spectrum {
-        let sim = Simulation::new(params, 0.0, 0.0, 1e-6).expect("valid");
-        let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
-        spectrum(&sim.system, &sim.q, &lin).expect("converged")
-    }
-
+    /// The Krylov-Schur path (shift-invert on the O(N) solve) finds the same
+    /// lowest modes and classes as the dense eigen-decomposition, to 1e-7
+    /// of each eigenvalue, on the default, rigid ends with a tension-mode
+    /// reel (a free spin about the tether line, a slow attitude mode of
+    /// B, and the uncontrolled reel's divergence, a real eigenvalue), and
+    /// a hanging cable with A fixed. Measured: 1e-12 on the librations,
+    /// 1.8e-8 on the divergent real eigenvalue (both methods' round-off
+    /// there: the dense one's is 1e-16 of the matrix norm, 1e2 1/s^2,
+    /// against an eigenvalue of 1.5e-3 1/s).
     #[test]
-    fn print_default_modes() {
-        let s = modes_of(&Params::default());
-        for m in s.modes.iter().take(12) {
-            println!(
-                "{:?} {} period {:.4} zeta {:.3e}",
-                m.kind, m.order, m.period, m.damping
+    fn the_krylov_path_agrees_with_the_dense_decomposition() {
+        let mut rigid = Params {
+            reel_tension_mode: true,
+            ..Params::default()
+        };
+        rigid.ends[End::A].body.rigid = true;
+        rigid.ends[End::A].body.attachment = [10.0, 0.0, 0.0];
+        rigid.ends[End::B].body.rigid = true;
+        rigid.ends[End::B].body.attachment = [-0.75, 0.0, 0.0];
+        rigid.ends[End::B].body.inertia = [125.0, 150.0, 175.0, 0.0, 0.0, 0.0];
+        let hanging = Params {
+            gravity_model: crate::model::params::GravityModel::Uniform,
+            end_a_fixed: true,
+            tether_length: 100.0,
+            init_deploy_up: false,
+            ..Params::default()
+        };
+        for (name, params) in [
+            ("default", Params::default()),
+            ("rigid", rigid),
+            ("hanging", hanging),
+        ] {
+            let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
+            let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
+            let dense = spectrum(&sim.system, &sim.q, &lin).expect("converged");
+            let jac = Jacobian::new(&sim.system, sim.t, &sim.q, &sim.p);
+            let sparse =
+                lowest_spectrum(&sim.system, &sim.q, &lin.basis, &jac, 8).expect("converged");
+            assert_eq!(sparse.modes.len(), 8, "{name}");
+            for (d, s) in dense.modes.iter().zip(&sparse.modes) {
+                let err = (d.eigenvalue - s.eigenvalue).norm() / d.eigenvalue.norm();
+                assert!(err < 1e-7, "{name}: {d:?} {s:?} {err:e}");
+                // A degenerate pair's shapes are any mix of the two (the
+                // hanging cable's swings in x and y): compare the class of
+                // distinct modes only.
+                let distinct = dense
+                    .modes
+                    .iter()
+                    .filter(|o| (o.eigenvalue - d.eigenvalue).norm() < 1e-6 * d.eigenvalue.norm())
+                    .count()
+                    == 1;
+                if distinct {
+                    assert_eq!((d.kind, d.order), (s.kind, s.order), "{name}: {d:?}");
+                }
+            }
+            // The fastest mode is the chain's Gershgorin estimate, which errs
+            // by up to (pi / (2 N))^2 = 6.2e-3 at 20 segments for a uniform
+            // chain (measured: 3.1e-3 on the lightly damped default, 6.8e-3
+            // on the hanging cable, whose fastest mode is overdamped).
+            let bound = 1.25 * (std::f64::consts::PI / 40.0).powi(2);
+            let err =
+                (dense.fastest_period() - sparse.fastest_period()).abs() / dense.fastest_period();
+            println!("{name}: fastest period {err:e}");
+            assert!(
+                err < bound,
+                "{name}: fastest {} {}",
+                dense.fastest_period(),
+                sparse.fastest_period()
+            );
+            let err = (dense.explicit_step - sparse.explicit_step).abs() / dense.explicit_step;
+            println!("{name}: explicit step {err:e}");
+            assert!(
+                err < bound,
+                "{name}: explicit step {} {}",
+                dense.explicit_step,
+                sparse.explicit_step
             );
         }
-        println!(
-            "fastest {} explicit {}",
-            s.fastest_period(),
-            s.explicit_step
-        );
     }
 }

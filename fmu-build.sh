@@ -21,6 +21,8 @@ done
 
 cargo build --release --lib -p fmi2-tether -p fmi2-reel-controller
 cargo build --release -q -p packer
+# The linear model's command-line tool (src/bin/tether-linear.rs).
+cargo build --release -q -p tether-fmu --bin tether-linear
 
 # check_so <lib.so>: only libc, libm, libgcc_s and the dynamic loader may be
 # needed, and every FMI 2.0 common and co-simulation function is exported.

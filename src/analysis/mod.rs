@@ -3,12 +3,16 @@
 //! ([`modes`]), the subject of seed 001 (PHYSICS.md section 9).
 
 pub mod linear;
+pub mod matfile;
 pub mod modes;
 pub mod shift_invert;
+pub mod state_space;
 
 use crate::model::outputs::{ModesOutputs, MODES};
 use crate::model::Simulation;
 use linear::{Jacobian, Reduction, StateMatrix};
+use modes::Spectrum;
+use state_space::StateSpace;
 
 /// The largest state (twice the coordinates) decomposed densely: 300
 /// states, 25 segments, every mode in a few milliseconds. Larger states
@@ -38,6 +42,37 @@ fn unavailable(sim: &Simulation) -> Option<String> {
         ));
     }
     None
+}
+
+/// The largest state exported (dense matrices): 2400 states, 400
+/// segments, 46 MB for `A`.
+pub const EXPORT_STATES: usize = 2400;
+
+/// The linear model of `sim` at its current state and its spectrum (every
+/// eigenvalue: the model is dense), or why there is none.
+pub fn linear_model(sim: &Simulation) -> Result<(StateSpace, Spectrum), String> {
+    let t = sim.t;
+    let fail = |why: String| format!("t = {t} s: no linear model: {why}");
+    if let Some(why) = unavailable(sim) {
+        return Err(fail(why));
+    }
+    let (sys, q, p) = (&sim.system, &sim.q, &sim.p);
+    let states = 2 * Reduction::new(sys, t, q, p).n();
+    if states > EXPORT_STATES {
+        return Err(fail(format!(
+            "its state has {states} coordinates, beyond the {EXPORT_STATES} of a dense export"
+        )));
+    }
+    let lin = StateMatrix::new(sys, t, q, p);
+    let spectrum = modes::spectrum(sys, q, &lin).map_err(fail)?;
+    Ok((StateSpace::new(sim, lin), spectrum))
+}
+
+/// Write the linear model of `sim` at its current state to the MAT-file
+/// `path` (module [`state_space`]); nothing is left behind on failure.
+pub fn export(sim: &Simulation, path: &std::path::Path) -> Result<(), String> {
+    let (model, spectrum) = linear_model(sim)?;
+    model.export(&spectrum, path)
 }
 
 /// The modes of `sim` at its current state, as the FMU reports them, or

@@ -99,6 +99,12 @@ pub struct Tether {
 }
 
 impl Tether {
+    /// The running simulation (after initialization), for tools such as
+    /// the linear model's export.
+    pub fn running(&self) -> Option<&Simulation> {
+        self.sim.as_ref().filter(|_| self.initialized)
+    }
+
     fn rel_tol(&self, params: &Params) -> f64 {
         self.experiment.tolerance.unwrap_or(params.solver_rel_tol)
     }

@@ -28,6 +28,7 @@ pub mod exact_jacobian;
 pub mod frame;
 pub mod gravity;
 pub mod init;
+pub mod inputs;
 pub mod orbit;
 pub mod outputs;
 pub mod params;

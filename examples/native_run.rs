@@ -75,14 +75,20 @@ fn main() {
         let row = table
             .named(name)
             .unwrap_or_else(|| panic!("unknown variable {name}"));
+        if let Access::Text { set, .. } = row.access {
+            set(&mut settings, value);
+            i += 1;
+            continue;
+        }
         let v = match row.base() {
             Base::Real => Value::Real(value.parse().expect("real")),
             Base::Integer => Value::Integer(value.parse().expect("int")),
             Base::Boolean => Value::Boolean(value == "true" || value == "1"),
+            Base::String => unreachable!("String rows are Text rows"),
         };
         match row.access {
             Access::Setting { set, .. } => set(&mut settings, row.index, v),
-            Access::Output(_) => panic!("{name} is an output"),
+            Access::Output(_) | Access::Text { .. } => panic!("{name} is an output"),
         }
         i += 1;
     }

@@ -52,17 +52,24 @@ pub static PARAMETERS: LazyLock<Vec<ParamSpec>> = LazyLock::new(|| {
     tether_fmu::interface::table()
         .rows()
         .iter()
+        // Numeric and Boolean parameters: the String one (a file to write,
+        // analysis.exportFile) has its cases in the misuse suite instead,
+        // so that fuzzing writes no files.
         .filter(|r| r.causality == Causality::Parameter && matches!(r.access, Access::Setting { .. }))
-        .map(|r| ParamSpec {
-            name: r.name.clone(),
-            vr: r.vr,
-            kind: match r.base() {
+        .filter_map(|r| {
+            let kind = match r.base() {
                 Base::Real => Kind::Real,
                 Base::Integer => Kind::Integer,
                 Base::Boolean => Kind::Boolean,
-            },
-            range: r.range.unwrap_or(Range::closed(0.0, 1.0)),
-            default: r.start.unwrap_or(Value::Boolean(false)),
+                Base::String => return None,
+            };
+            Some(ParamSpec {
+                name: r.name.clone(),
+                vr: r.vr,
+                kind,
+                range: r.range.unwrap_or(Range::closed(0.0, 1.0)),
+                default: r.start.unwrap_or(Value::Boolean(false)),
+            })
         })
         .collect()
 });

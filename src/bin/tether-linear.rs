@@ -74,6 +74,7 @@ fn set(fmu: &mut Fmu, name: &str, value: &str) -> Result<(), String> {
         Type::Integer | Type::Enumeration(_) => {
             fmu.set_integer(row.vr, value.parse().map_err(|_| bad())?)
         }
+        Type::String => fmu.set_string(row.vr, value),
         Type::Boolean => match value {
             "true" | "1" => fmu.set_boolean(row.vr, true),
             "false" | "0" => fmu.set_boolean(row.vr, false),

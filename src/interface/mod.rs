@@ -96,7 +96,14 @@ pub struct Tether {
     sim: Option<Simulation>,
     /// `ExitInitializationMode` succeeded.
     initialized: bool,
+    /// The linear model has been written for the present
+    /// `analysis.exportFile` and `analysis.exportTime`.
+    exported: bool,
 }
+
+/// Value references of the export's settings: a change re-arms it.
+const VR_EXPORT_FILE: u32 = 74;
+const VR_EXPORT_TIME: u32 = 75;
 
 impl Tether {
     /// The running simulation (after initialization), for tools such as
@@ -175,6 +182,41 @@ impl Tether {
         sim.set_modes(modes);
     }
 
+    /// Write the linear model to `analysis.exportFile` when it is set, not
+    /// yet written and due (`analysis.exportTime`). A state without a
+    /// linear model (slack, broken) is a warning and nothing is written;
+    /// a file that cannot be written is an error naming it.
+    fn export_if_due(
+        sim: &Simulation,
+        params: &Params,
+        exported: &mut bool,
+        log: &Logger,
+    ) -> Result<(), String> {
+        let path = &params.analysis_export_file;
+        if *exported || path.is_empty() || sim.t < params.analysis_export_time * (1.0 - 1e-12) {
+            return Ok(());
+        }
+        *exported = true;
+        match crate::analysis::linear_model(sim) {
+            Err(why) => {
+                log.warning(&format!("{why}; \"{path}\" is not written"));
+                Ok(())
+            }
+            Ok((model, spectrum)) => {
+                model
+                    .export(&spectrum, std::path::Path::new(path))
+                    .map_err(|e| format!("analysis.exportFile: {e}"))?;
+                if log.debug_enabled("logEvents") {
+                    log.event(&format!(
+                        "t = {} s: linear model written to \"{path}\"",
+                        sim.t
+                    ));
+                }
+                Ok(())
+            }
+        }
+    }
+
     /// The events and solver counts of a completed communication step.
     fn log_step(
         sim: &Simulation,
@@ -249,6 +291,10 @@ impl Model for Tether {
     }
 
     fn setting_changed(&mut self, settings: &Settings, row: &R) {
+        if row.vr == VR_EXPORT_FILE || row.vr == VR_EXPORT_TIME {
+            self.exported = false;
+            return;
+        }
         if row.causality == Causality::Input && self.initialized {
             if let Some(sim) = self.sim.as_mut() {
                 apply_inputs(sim, &settings.inputs);
@@ -276,6 +322,8 @@ impl Model for Tether {
         self.sim = None;
         let sim = self.simulation(settings)?;
         Self::analyse_if_due(sim, &settings.params, true, log);
+        let mut exported = false;
+        Self::export_if_due(sim, &settings.params, &mut exported, log)?;
         if log.debug_enabled("logEvents") {
             let rel_tol = sim.rel_tol;
             let o = sim.outputs();
@@ -284,6 +332,7 @@ impl Model for Tether {
                 o.segments, o.ends[End::A].tension, o.ends[End::B].tension, o.elongation, rel_tol
             ));
         }
+        self.exported = exported;
         self.initialized = true;
         Ok(())
     }
@@ -316,6 +365,10 @@ impl Model for Tether {
             Ok(report) => {
                 Self::log_step(sim, t_end, &report, log);
                 Self::analyse_if_due(sim, &settings.params, false, log);
+                if let Err(e) = Self::export_if_due(sim, &settings.params, &mut self.exported, log)
+                {
+                    return StepOutcome::Error(e);
+                }
                 StepOutcome::Complete
             }
             Err(f) => {
@@ -341,6 +394,7 @@ impl Model for Tether {
         w.opt_f64(self.experiment.tolerance);
         w.opt_f64(self.experiment.stop_time);
         w.bool(self.initialized);
+        w.bool(self.exported);
         w.bool(self.sim.is_some());
         if let Some(sim) = &self.sim {
             sim.save(w);
@@ -351,6 +405,7 @@ impl Model for Tether {
         let start_time = r.f64()?;
         let (tolerance, stop_time) = (r.opt_f64()?, r.opt_f64()?);
         let initialized = r.bool()?;
+        let exported = r.bool()?;
         let sim = if r.bool()? {
             Some(Simulation::load(&settings.params, r)?)
         } else {
@@ -370,6 +425,7 @@ impl Model for Tether {
             },
             sim,
             initialized,
+            exported,
         };
         Ok(())
     }
@@ -415,6 +471,7 @@ mod tests {
                 fmu_core::table::Base::Real => Value::Real(1000.0 + k as f64),
                 fmu_core::table::Base::Integer => Value::Integer(1000 + k as i32),
                 fmu_core::table::Base::Boolean => Value::Boolean(true),
+                fmu_core::table::Base::String => continue,
             };
             set(&mut s, row.index, v);
         }

@@ -129,6 +129,10 @@ pub(super) fn system() -> Vec<R> {
             .describe("Internal step attempts (accepted or rejected) allowed in one communication step before fmi2DoStep gives up with fmi2Discard; 0: automatic, 2e6 / (number of nodes) but at least 500 (90 909 for 20 segments), which bounds a hopeless step to seconds of CPU at any mesh size"),
         boolean(72, "analysis.modes", boolean!(analysis_modes), "Linear analysis at initialization (and every analysis.interval): the modes of the simulated equations linearised about the current state in the CM orbital frame, outputs modes.*; off by default (it costs a dense eigen-decomposition, about 5 ms at 20 segments)"),
         real(73, "analysis.interval", "s", Range::non_negative(1e9), real!(analysis_interval), "Simulated time between linear analyses after initialization, at the first communication point at or after each interval (the modes then follow a deployment); 0: at initialization only").tunable().row(),
+        R::text(74, "analysis.exportFile", |s| &s.params.analysis_export_file, |s, v| s.params.analysis_export_file = v.to_owned())
+            .tunable()
+            .describe("MAT-file (MATLAB Level 5: MATLAB load, scipy.io.loadmat) to write the linear model to at analysis.exportTime: A, B, C, D, the names and units of states, inputs and outputs, the operating point and the eigenvalues (docs/linear-analysis.md); empty: none. A path that cannot be written fails the call with fmi2Error"),
+        real(75, "analysis.exportTime", "s", Range::non_negative(1e12), real!(analysis_export_time), "When the linear model is written to analysis.exportFile: at the first communication point at or after this time, or at initialization when it is not after the start time").tunable().row(),
 
     ]);
     rows

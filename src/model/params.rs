@@ -110,6 +110,12 @@ pub struct Params {
     /// Simulated time between analyses after initialization (s); 0: at
     /// initialization only. Tunable.
     pub analysis_interval: f64,
+    /// The MAT-file the linear model is written to; empty: none. Tunable.
+    pub analysis_export_file: String,
+    /// When the linear model is written (s): at the first communication
+    /// point at or after it (at initialization if it is not after the
+    /// start). Tunable.
+    pub analysis_export_time: f64,
 }
 
 /// The parameters of one end body (`endA.*`, `endB.*`).
@@ -262,6 +268,8 @@ impl Default for Params {
             reel_inertia: 10.0,
             analysis_modes: false,
             analysis_interval: 0.0,
+            analysis_export_file: String::new(),
+            analysis_export_time: 0.0,
         }
     }
 }

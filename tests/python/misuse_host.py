@@ -288,6 +288,8 @@ def start_value(v):
         return float(s or 0.0)
     if v["type"] == "Boolean":
         return 1 if s == "true" else 0
+    if v["type"] == "String":
+        return (s or "").encode()
     return int(s or 0)
 
 
@@ -491,6 +493,8 @@ class Instance:
         ctype = ELEM[v["type"]]
         if ctype is c_int:
             value = int(value)
+        if ctype is c_char_p and isinstance(value, str):
+            value = value.encode()
         return self(SETTER[v["type"]], vrs(v["vr"]), 1, arr(ctype, [value]))
 
     def get(self, name):
@@ -1189,12 +1193,43 @@ class Cases:
         value inside it initializes to finite outputs (or is refused, with a
         message, by a relation between parameters) and steps."""
         for v in self.m.of("parameter"):
+            if v["type"] == "String":
+                for label, x in (("empty", ""), ("control-character", "a\nb"), ("too-long", "x" * 5000),
+                                 ("unwritable", "/nonexistent-misuse-dir/model.mat")):
+                    self.add(f"param/{v['name']}={label}", lambda h, v=v, x=x: self._string_value(h, v, x))
+                continue
             for label, x, inside in self.parameter_values(v):
                 self.add(f"param/{v['name']}={label}",
                          lambda h, v=v, x=x, inside=inside: self._param_value(h, v, x, inside, "Instantiated"))
             if v["type"] == "Real":  # also in initialization mode
                 self.add(f"param/{v['name']}=nan@InitializationMode",
                          lambda h, v=v: self._param_value(h, v, math.nan, False, "InitializationMode"))
+
+    def _string_value(self, h, v, x):
+        """A String parameter: printable text up to 4096 bytes is taken at
+        the set; longer text or a control character is refused there with
+        fmi2Error naming the variable; a value the model cannot use (a file
+        that cannot be written) is refused at fmi2ExitInitializationMode,
+        named, after which the instance resets and runs."""
+        inst = h.new()
+        name = v["name"]
+        inst.must("fmi2SetupExperiment", 0, 0.0, 0.0, 0, 0.0)
+        st = inst.set(name, x)
+        if len(x) > 4096 or any(ord(c) < 32 for c in x):
+            inst.expect(st, ERROR, name, fn="fmi2SetString")
+            check(any(name in m for m in inst.messages(ERROR)), inst.text())
+            return
+        inst.expect(st, OK, fn="fmi2SetString")
+        inst.must("fmi2EnterInitializationMode")
+        st = inst("fmi2ExitInitializationMode")
+        if x:
+            inst.expect(st, ERROR, name, fn="fmi2ExitInitializationMode")
+            check(any(name in m and x in m for m in inst.messages(ERROR)), inst.text())
+            inst.must("fmi2Reset")
+            inst.initialize()
+        else:
+            inst.expect(st, OK, fn="fmi2ExitInitializationMode")
+        check(inst.step(1.0) == OK, inst.text())
 
     def _param_value(self, h, v, x, inside, state):
         inst = h.new()

@@ -166,3 +166,49 @@ def test_export_after_a_deployment_step(tmp_path):
     assert float(m["t"][0, 0]) == 500.0
     nodes = {s.split("]")[0] for s in names["states"] if s.startswith("node[")}
     assert len(nodes) >= 20
+
+
+def test_the_importer_export_is_the_tools(tmp_path):
+    """From inside an importer (fmpy), analysis.exportFile writes at
+    initialization the same bytes as the command-line tool for the same
+    settings: one implementation behind both."""
+    path = tmp_path / "in-fmpy.mat"
+    settings = {"planet.J2": 0.0, "tether.segments": 12}
+    helpers.simulate({**settings, "analysis.exportFile": str(path)}, 10.0, 10.0, ["tension.A"])
+    res, out = export(tmp_path, settings, name="tool.mat")
+    assert res.returncode == 0, res.stderr
+    assert path.read_bytes() == out.read_bytes()
+
+
+def test_the_export_time_and_its_rearming(tmp_path):
+    """analysis.exportTime picks the first communication point at or after
+    it; setting the file (or time) again re-arms the export, so one run can
+    write several models; a file that cannot be written gives fmi2Error
+    with a message naming it, and nothing is left behind."""
+    first, second = tmp_path / "t500.mat", tmp_path / "t800.mat"
+    with helpers.Slave(logging_on=True) as s:
+        s.initialize({"tether.length": 2000.0, "reel.rate": 2.0, "analysis.exportFile": str(first), "analysis.exportTime": 450.0})
+        for k in range(5):
+            s.fmu.doStep(currentCommunicationPoint=100.0 * k, communicationStepSize=100.0)
+        assert float(scipy.io.loadmat(str(first))["t"][0, 0]) == 500.0
+        s.set({"analysis.exportFile": str(second), "analysis.exportTime": 800.0})
+        for k in range(5, 9):
+            s.fmu.doStep(currentCommunicationPoint=100.0 * k, communicationStepSize=100.0)
+        assert float(scipy.io.loadmat(str(second))["t"][0, 0]) == 800.0
+        bad = tmp_path / "missing" / "model.mat"
+        s.set({"analysis.exportFile": str(bad), "analysis.exportTime": 0.0})
+        with pytest.raises(Exception):
+            s.fmu.doStep(currentCommunicationPoint=900.0, communicationStepSize=100.0)
+        assert f'cannot write the linear model to "{bad}"' in s.log_text(), s.log_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["t500.mat", "t800.mat"]
+
+
+def test_a_slack_tether_warns_and_writes_nothing(tmp_path):
+    """An export when the tether is slack is a warning, not an error: the
+    run goes on and no file appears."""
+    path = tmp_path / "slack.mat"
+    with helpers.Slave(logging_on=True) as s:
+        s.initialize({"init.equilibriumStretch": False, "analysis.exportFile": str(path)})
+        s.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=10.0)
+        assert "no linear model" in s.log_text() and "slack" in s.log_text(), s.log_text()
+    assert not path.exists()

@@ -153,6 +153,7 @@ impl<M: Model> Component<M> {
         let get = match row.access {
             Access::Setting { get, .. } => return Ok(get(&self.settings, row.index)),
             Access::Output(get) => get,
+            Access::Text { .. } => return Err(format!("{} is a String variable", row.name)),
         };
         if !self.model.initialized() {
             // Outputs in initialization mode come from the initial state the
@@ -198,7 +199,7 @@ impl<M: Model> Component<M> {
                     Value::Real(x) if !x.is_finite() => Some(format!("{} = {x}", row.name)),
                     _ => None,
                 },
-                Access::Setting { .. } => None,
+                Access::Setting { .. } | Access::Text { .. } => None,
             })
             .collect())
     }
@@ -271,6 +272,19 @@ impl<M: Model> CoSimulation for Component<M> {
 
     fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
         self.set(vr, Base::Boolean, Value::Boolean(value))
+    }
+
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        let (_, get, _) = self.table.text(vr)?;
+        Ok(get(&self.settings).to_owned())
+    }
+
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
+        let (row, _, set) = self.table.text(vr)?;
+        row.check_text(value)?;
+        set(&mut self.settings, value);
+        self.model.setting_changed(&self.settings, row);
+        Ok(())
     }
 
     fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> StepOutcome {

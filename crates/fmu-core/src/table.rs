@@ -91,6 +91,8 @@ pub enum Type {
     Boolean,
     /// Enumeration of the named type (accessed as Integer).
     Enumeration(&'static str),
+    /// String (a parameter only: [`Access::Text`]).
+    String,
 }
 
 impl Type {
@@ -101,6 +103,7 @@ impl Type {
             Type::Integer => "Integer",
             Type::Boolean => "Boolean",
             Type::Enumeration(_) => "Enumeration",
+            Type::String => "String",
         }
     }
 }
@@ -187,6 +190,17 @@ pub type Getter<S> = fn(&S, usize) -> Value;
 /// Writes a setting's value into the settings, given the row's index.
 pub type Setter<S> = fn(&mut S, usize, Value);
 
+/// Reads a String setting from the settings.
+pub type TextGetter<S> = fn(&S) -> &str;
+/// Writes a String setting into the settings.
+pub type TextSetter<S> = fn(&mut S, &str);
+
+/// A String parameter's row with its accessors.
+pub type TextRow<'a, S, O> = (&'a Row<S, O>, TextGetter<S>, TextSetter<S>);
+
+/// The longest String a setting takes (bytes): far beyond any file path.
+pub const MAX_TEXT: usize = 4096;
+
 /// How a row reaches its value, given the row's index.
 pub enum Access<S, O> {
     /// A parameter or input, held in the settings.
@@ -198,6 +212,13 @@ pub enum Access<S, O> {
     },
     /// An output, computed into the outputs.
     Output(fn(&O, usize) -> Value),
+    /// A String parameter, held in the settings.
+    Text {
+        /// Read the value.
+        get: TextGetter<S>,
+        /// Write the value (already checked: [`Row::check_text`]).
+        set: TextSetter<S>,
+    },
 }
 
 /// One variable.
@@ -217,6 +238,8 @@ pub struct Row<S, O> {
     /// Start value (parameters and inputs): the value in the default
     /// settings.
     pub start: Option<Value>,
+    /// Start value of a String parameter.
+    pub start_text: Option<String>,
     /// Supported values (numeric parameters and inputs).
     pub range: Option<Range>,
     /// Where the value is.
@@ -243,9 +266,44 @@ impl<S, O> Row<S, O> {
             variability,
             ty,
             start,
+            start_text: None,
             range: None,
             access,
             index: 0,
+        }
+    }
+
+    /// A String parameter (fixed unless made [`Self::tunable`]); its start
+    /// value is its value in the default settings.
+    pub fn text(vr: u32, name: impl Into<String>, get: TextGetter<S>, set: TextSetter<S>) -> Self {
+        let access = Access::Text { get, set };
+        Self::with(
+            vr,
+            name,
+            Causality::Parameter,
+            Variability::Fixed,
+            Type::String,
+            None,
+            access,
+        )
+    }
+
+    /// Check a String value: at most [`MAX_TEXT`] bytes, no control
+    /// characters.
+    pub fn check_text(&self, value: &str) -> Result<(), String> {
+        if value.len() > MAX_TEXT {
+            Err(format!(
+                "{} is {} bytes long; allowed: at most {MAX_TEXT}",
+                self.name,
+                value.len()
+            ))
+        } else if let Some(c) = value.chars().find(|c| c.is_control()) {
+            Err(format!(
+                "{} = {value:?} holds the control character {c:?}; allowed: printable text",
+                self.name
+            ))
+        } else {
+            Ok(())
         }
     }
 
@@ -402,6 +460,7 @@ impl<S, O> Row<S, O> {
             Type::Real(_) => Base::Real,
             Type::Integer | Type::Enumeration(_) => Base::Integer,
             Type::Boolean => Base::Boolean,
+            Type::String => Base::String,
         }
     }
 
@@ -426,12 +485,16 @@ impl<S, O> Row<S, O> {
             }
             Type::Boolean => ScalarVariable::boolean(&self.name, self.vr),
             Type::Enumeration(t) => ScalarVariable::enumeration(&self.name, self.vr, t),
+            Type::String => ScalarVariable::string(&self.name, self.vr),
         };
         let v = match self.start {
             Some(Value::Real(x)) => v.start(x),
             Some(Value::Integer(i)) => v.start(i),
             Some(Value::Boolean(b)) => v.start(b),
-            None => v,
+            None => match &self.start_text {
+                Some(t) => v.start(t.as_str()),
+                None => v,
+            },
         };
         v.causality(self.causality)
             .variability(self.variability)
@@ -551,6 +614,8 @@ pub enum Base {
     Integer,
     /// Boolean calls.
     Boolean,
+    /// String calls.
+    String,
 }
 
 /// The variable table of one FMU: its rows in model-description order,
@@ -570,8 +635,10 @@ impl<S: Default, O> Table<S, O> {
     pub fn new(mut rows: Vec<Row<S, O>>) -> Self {
         let defaults = S::default();
         for row in &mut rows {
-            if let Access::Setting { get, .. } = row.access {
-                row.start = Some(get(&defaults, row.index));
+            match row.access {
+                Access::Setting { get, .. } => row.start = Some(get(&defaults, row.index)),
+                Access::Text { get, .. } => row.start_text = Some(get(&defaults).to_owned()),
+                Access::Output(_) => {}
             }
         }
         let mut by_vr: Vec<(u32, usize)> =
@@ -623,7 +690,15 @@ impl<S, O> Table<S, O> {
     pub fn settings(&self) -> impl Iterator<Item = (&Row<S, O>, Getter<S>, Setter<S>)> {
         self.rows.iter().filter_map(|r| match r.access {
             Access::Setting { get, set } => Some((r, get, set)),
-            Access::Output(_) => None,
+            Access::Output(_) | Access::Text { .. } => None,
+        })
+    }
+
+    /// The String parameters.
+    pub fn texts(&self) -> impl Iterator<Item = TextRow<'_, S, O>> {
+        self.rows.iter().filter_map(|r| match r.access {
+            Access::Text { get, set } => Some((r, get, set)),
+            _ => None,
         })
     }
 
@@ -671,6 +746,9 @@ impl<S, O> Table<S, O> {
                 Value::Boolean(b) => w.bool(b),
             }
         }
+        for (_, get, _) in self.texts() {
+            w.bytes(get(settings).as_bytes());
+        }
     }
 
     /// Read what [`Self::save`] wrote into `settings`. With `checked`, every
@@ -683,12 +761,21 @@ impl<S, O> Table<S, O> {
                 Base::Real => Value::Real(r.f64()?),
                 Base::Integer => Value::Integer(r.i32()?),
                 Base::Boolean => Value::Boolean(r.bool()?),
+                Base::String => continue,
             };
             if checked || row.checked_when_set(value) {
                 row.check(value)
                     .map_err(|e| format!("saved state holds {e}"))?;
             }
             set(settings, row.index, value);
+        }
+        for (row, _, set) in self.texts() {
+            let text = std::str::from_utf8(r.bytes()?)
+                .map_err(|_| format!("saved state holds {} that is not UTF-8", row.name))?
+                .to_owned();
+            row.check_text(&text)
+                .map_err(|e| format!("saved state holds {e}"))?;
+            set(settings, &text);
         }
         Ok(())
     }
@@ -706,7 +793,18 @@ impl<S, O> Table<S, O> {
         let row = self.typed(vr, base)?;
         match row.access {
             Access::Setting { set, .. } => Ok((row, set)),
-            Access::Output(_) => Err(format!("{} is an output and cannot be set", row.name)),
+            Access::Output(_) | Access::Text { .. } => {
+                Err(format!("{} is an output and cannot be set", row.name))
+            }
+        }
+    }
+
+    /// The String parameter of `vr` and its accessors.
+    pub fn text(&self, vr: u32) -> Result<TextRow<'_, S, O>, String> {
+        let row = self.typed(vr, Base::String)?;
+        match row.access {
+            Access::Text { get, set } => Ok((row, get, set)),
+            _ => Err(format!("{} is not a String parameter", row.name)),
         }
     }
 }
@@ -795,6 +893,7 @@ mod tests {
         count: i32,
         on: bool,
         force: f64,
+        label: String,
     }
 
     impl Default for Settings {
@@ -804,6 +903,7 @@ mod tests {
                 count: 2,
                 on: true,
                 force: 0.0,
+                label: "out.mat".into(),
             }
         }
     }
@@ -853,7 +953,49 @@ mod tests {
         rows.push(Row::output(200, "y", Type::Real("m"), |o: &f64, _| {
             Value::Real(*o)
         }));
+        rows.push(Row::text(
+            5,
+            "label",
+            |s: &Settings| &s.label,
+            |s, v| s.label = v.to_owned(),
+        ));
         Table::new(rows)
+    }
+
+    /// A String parameter: its start is the default's, it is reached by
+    /// the String calls only, saved with the settings, and refused with
+    /// its name when too long or holding control characters.
+    #[test]
+    fn string_parameters_have_their_start_accessors_and_checks() {
+        let t = table();
+        let row = t.row(5).expect("label");
+        assert_eq!(row.start_text.as_deref(), Some("out.mat"));
+        assert_eq!(row.base(), Base::String);
+        assert!(t.writable(5, Base::Real).is_err());
+        let (row, get, set) = t.text(5).expect("a String parameter");
+        let mut s = Settings::default();
+        set(&mut s, "/tmp/model 1.mat");
+        assert_eq!(get(&s), "/tmp/model 1.mat");
+        let e = row.check_text("a\nb").unwrap_err();
+        assert!(
+            e.contains("label") && e.contains("control character"),
+            "{e}"
+        );
+        let e = row.check_text(&"x".repeat(MAX_TEXT + 1)).unwrap_err();
+        assert!(
+            e.contains("label is 4097 bytes long; allowed: at most 4096"),
+            "{e}"
+        );
+        assert!(t.text(3).is_err());
+        let mut bytes = Vec::new();
+        t.save(&s, &mut Writer::new(&mut bytes));
+        let mut back = Settings::default();
+        let mut r = Reader::new(&bytes);
+        t.load(&mut back, &mut r, true).expect("round trip");
+        r.finish().expect("all read");
+        assert_eq!(back.label, "/tmp/model 1.mat");
+        let v = row.scalar_variable();
+        assert_eq!(v.name, "label");
     }
 
     #[test]

@@ -24,6 +24,10 @@ pub type DocRow = [String; 8];
 /// with their item name (`1 (central)`), "" for outputs.
 fn default_of<S, O>(row: &Row<S, O>, types: &[EnumerationType]) -> String {
     match (row.start, row.ty) {
+        (None, Type::String) => row
+            .start_text
+            .as_deref()
+            .map_or(String::new(), |t| format!("\"{t}\"")),
         (None, _) => String::new(),
         (Some(Value::Integer(i)), Type::Enumeration(t)) => {
             let item = types

@@ -31,7 +31,7 @@ use std::path::Path;
 
 /// The outputs of the linear model: the FMU outputs that matter for
 /// control, by name, unit and how to read them.
-const OUTPUTS: [(&str, &str); 9] = [
+const OUTPUTS: [(&str, &str); 10] = [
     ("tension.A", "N"),
     ("tension.B", "N"),
     ("elongation", "m"),
@@ -41,6 +41,7 @@ const OUTPUTS: [(&str, &str); 9] = [
     ("relative.alongTrack", "m"),
     ("relative.normal", "m"),
     ("reel.speed", "m/s"),
+    ("length.unstretched", "m"),
 ];
 
 fn read(o: &Outputs, k: usize) -> f64 {
@@ -51,7 +52,8 @@ fn read(o: &Outputs, k: usize) -> f64 {
         3 => o.pitch,
         4 => o.roll,
         5..=7 => o.relative[k - 5],
-        _ => o.reel_speed,
+        8 => o.reel_speed,
+        _ => o.length_unstretched,
     }
 }
 

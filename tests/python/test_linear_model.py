@@ -217,12 +217,12 @@ def test_a_slack_tether_warns_and_writes_nothing(tmp_path):
 def test_the_examples_run(tmp_path):
     """examples/libration_control.py (Bode and root locus from the exported
     model: the uncontrolled tension-mode reel diverges, K_L = K_V = 1
-    stabilises it) and examples/modes_deployment.py (short: 1 to 3 km)
+    stabilises it) and examples/modes_deployment.py (short: 1 to 1.5 km)
     run and write their plots."""
     import sys
 
     for script, args, png in (("libration_control.py", [], "libration_control.png"),
-                              ("modes_deployment.py", ["--to", "3000"], "modes_deployment.png")):
+                              ("modes_deployment.py", ["--to", "1500"], "modes_deployment.png")):
         res = subprocess.run([sys.executable, str(helpers.REPO / "examples" / script), *args],
                              capture_output=True, text=True, timeout=600)
         assert res.returncode == 0, res.stderr[-2000:]

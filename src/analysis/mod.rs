@@ -7,6 +7,7 @@ pub mod matfile;
 pub mod modes;
 pub mod shift_invert;
 pub mod state_space;
+pub mod trim;
 
 use crate::model::outputs::{ModesOutputs, MODES};
 use crate::model::Simulation;

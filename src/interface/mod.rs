@@ -99,6 +99,8 @@ pub struct Tether {
     /// The linear model has been written for the present
     /// `analysis.exportFile` and `analysis.exportTime`.
     exported: bool,
+    /// Why `init.trim` could not be done, to log at initialization.
+    trim_failure: Option<String>,
 }
 
 /// Value references of the export's settings: a change re-arms it.
@@ -124,6 +126,17 @@ impl Tether {
             let mut sim =
                 Simulation::new(&settings.params, t0, settings.inputs.reel_rate, rel_tol)?;
             apply_inputs(&mut sim, &settings.inputs);
+            self.trim_failure = None;
+            if settings.params.init_trim {
+                let (mut q, mut p) = (sim.q.clone(), sim.p.clone());
+                match crate::analysis::trim::trim(&sim.system, sim.t, &mut q, &mut p) {
+                    Ok(_) => sim.replace_state(&q, &p),
+                    Err(why) => {
+                        self.trim_failure =
+                            Some(format!("init.trim: {why}; starting from the straight line"))
+                    }
+                }
+            }
             self.sim = Some(sim);
         }
         self.sim.as_mut().ok_or_else(|| "no simulation".to_string())
@@ -320,7 +333,11 @@ impl Model for Tether {
     ) -> Result<(), String> {
         self.check_tolerance(log)?;
         self.sim = None;
-        let sim = self.simulation(settings)?;
+        self.simulation(settings)?;
+        if let Some(why) = &self.trim_failure {
+            log.warning(why);
+        }
+        let sim = self.sim.as_mut().ok_or("no simulation")?;
         Self::analyse_if_due(sim, &settings.params, true, log);
         let mut exported = false;
         Self::export_if_due(sim, &settings.params, &mut exported, log)?;
@@ -426,6 +443,7 @@ impl Model for Tether {
             sim,
             initialized,
             exported,
+            trim_failure: None,
         };
         Ok(())
     }

@@ -110,6 +110,9 @@ pub struct Params {
     /// Simulated time between analyses after initialization (s); 0: at
     /// initialization only. Tunable.
     pub analysis_interval: f64,
+    /// Start at the relative equilibrium under the initial inputs (the
+    /// linear analysis' trim) instead of the straight line.
+    pub init_trim: bool,
     /// The MAT-file the linear model is written to; empty: none. Tunable.
     pub analysis_export_file: String,
     /// When the linear model is written (s): at the first communication
@@ -268,6 +271,7 @@ impl Default for Params {
             reel_inertia: 10.0,
             analysis_modes: false,
             analysis_interval: 0.0,
+            init_trim: false,
             analysis_export_file: String::new(),
             analysis_export_time: 0.0,
         }

@@ -135,6 +135,14 @@ impl Simulation {
         self.outputs.solver_rejected = i32::try_from(stats.rejected).unwrap_or(i32::MAX);
     }
 
+    /// Move the state to `(q, p)` at the same time (the linear analysis'
+    /// trim); blocks as before.
+    pub fn replace_state(&mut self, q: &[Vec3], p: &[Vec3]) {
+        self.q.copy_from_slice(q);
+        self.p.copy_from_slice(p);
+        self.outputs_stale = true;
+    }
+
     /// The last linear analysis, if one was made.
     pub fn modes(&self) -> Option<&ModesOutputs> {
         self.modes.as_ref()

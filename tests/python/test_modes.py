@@ -284,3 +284,60 @@ def test_the_modes_follow_a_deployment(record):
         worst = max(worst, err)
         assert err < 3e-2, (t, period, expected)
     record("modes: first lateral mode over a 2 -> 6 km deployment, worst rel err against the string", f"{worst:.2e}")
+
+
+def test_trim_gives_the_curved_equilibrium_of_seed_001(record):
+    """init.trim: under the electrodynamic force of a 5 A current on a nearly
+    massless tether (0.2 kg against B's 500 kg: uniform tension) the
+    relative equilibrium is a parabola of midpoint sag L^2 f / (8 T) off the
+    chord (PHYSICS.md case 14, with f the force per metre, from
+    electrodynamic.force / L, and T the tension), within 2%: the sag is 1%
+    of L (the parabola's own error is of order (sag / L)^2) and the dipole
+    field varies by 3 L / r = 1% along the line. In an equatorial orbit
+    (the untilted dipole's field is then the same all around it) the
+    trimmed state stays put: over 2000 s its pitch moves by less than 1e-4
+    of the swing of the same line started straight (measured 5.4e-6 rad
+    against 0.067 rad). What moves it is the orbit: the net electrodynamic
+    force, 2.7 N, changes the CM's orbit and with it the equilibrium
+    (inclined, the load also changes around the orbit: a frozen-time
+    trim)."""
+    sv = {"planet.J2": 0.0, "tether.linearDensity": 1e-5, "tether.current": 5.0, "init.trim": True,
+          "orbit.inclination": 0.0}
+    shape = [f"shape.{a}[{k}]" for a in ("radial", "alongTrack", "normal") for k in (1, 6, 11)]
+    res = helpers.simulate(sv, 2000.0, 100.0, shape + ["tension.B", "tension.A", "electrodynamic.force", "libration.pitch", "length.stretched"])
+    row = res[0]
+    pt = lambda k: np.array([row[f"shape.{a}[{k}]"] for a in ("radial", "alongTrack", "normal")])
+    a, mid, b = pt(1), pt(6), pt(11)
+    chord = (b - a) / np.linalg.norm(b - a)
+    sag = np.linalg.norm((mid - a) - chord * np.dot(mid - a, chord))
+    length = float(row["length.stretched"])
+    tension = 0.5 * (row["tension.A"] + row["tension.B"])
+    f = row["electrodynamic.force"] / length
+    expected = length**2 * f / (8 * tension)
+    err = helpers.rel_err(sag, expected)
+    record(f"trim: electrodynamic sag [m] (L^2 f / (8 T) = {expected:.2f})", f"{sag:.2f}, rel err {err:.2e}")
+    assert err < 2e-2, (sag, expected)
+    drift = float(np.max(np.abs(res["libration.pitch"] - res["libration.pitch"][0])))
+    straight = helpers.simulate({**sv, "init.trim": False}, 2000.0, 100.0, ["libration.pitch"])
+    swing = float(np.max(np.abs(straight["libration.pitch"] - straight["libration.pitch"][0])))
+    record("trim: pitch drift over 2000 s, trimmed against straight start [rad]", f"{drift:.2e} against {swing:.2e}")
+    assert drift < 1e-4 * swing
+
+
+def test_trim_of_a_tension_reel_finds_its_length(record):
+    """A tension-mode reel braking at 45 N holds the tether where the
+    gravity gradient pulls 45 N: init.trim finds that deployed length.
+    With A at the CM (100 t) the heavy tether's tension at A is
+    3 Omega^2 (m_B L + rho L^2 / 2) (PHYSICS.md case 3), which gives L
+    within 1% (the CM is 100 m above A; the line stretches by 4e-4), and
+    the tether then stays: its length moves by less than 1 mm over 500 s."""
+    sv = {"planet.J2": 0.0, "reel.mode": 2, "reel.tensionCommand": 45.0, "init.trim": True}
+    res = helpers.simulate(sv, 500.0, 50.0, ["length.unstretched", "tension.A"])
+    length = float(res["length.unstretched"][0])
+    mb, rho, w2 = helpers.MASS_B, helpers.RHO_L, OMEGA**2
+    estimate = (-3 * mb * w2 + math.sqrt(9 * mb**2 * w2**2 + 6 * rho * w2 * 45.0)) / (3 * rho * w2)
+    err = helpers.rel_err(length, estimate)
+    record(f"trim: tension-reel length [m] (heavy-tether formula {estimate:.0f})", f"{length:.1f}, rel err {err:.2e}")
+    assert err < 1e-2
+    assert float(res["tension.A"][0]) == pytest.approx(45.0, rel=1e-9)
+    assert float(np.max(np.abs(res["length.unstretched"] - length))) < 1e-3

@@ -1582,7 +1582,7 @@ class Cases:
         for k in range(8):
             self.add(f"fmu-state/sealed-body-truncated@{k}/8", lambda h, k=k: self._blob_case(h, "sealed-cut", k))
         self.add("fmu-state/checksum-flip", lambda h: self._blob_case(h, "checksum", 0))
-        for label in ("version=0", "version=1", "version=3", "version=max", "guid-char", "guid-len+1",
+        for label in ("version=0", "version=1", "version=next", "version=max", "guid-char", "guid-len+1",
                       "guid-len-1", "guid-len=max", "payload-len+1", "payload-len-1", "payload-len=max",
                       "state=StepCanceled", "state=Fatal", "state=9", "terminated=2", "experiment=2",
                       "tolerance-flag=2", "time=nan", "time=inf", "last-time=nan", "tolerance=nan",
@@ -1854,7 +1854,10 @@ def _sealed_variant(blob, lay, label):
         return lay.with_payload(StateLayout.encode_face(f))
 
     if label.startswith("version="):
-        put("<I", lay.VERSION, {"version=0": 0, "version=1": 1, "version=3": 3, "version=max": 2**32 - 1}[label])
+        # version=next: the layout after this build's (read from the state itself).
+        current = struct.unpack_from("<I", b, lay.VERSION)[0]
+        put("<I", lay.VERSION, {"version=0": 0, "version=1": 1, "version=next": current + 1,
+                                "version=max": 2**32 - 1}[label])
     elif label == "guid-char":
         g = lay.GUID + lay.guid_len // 2
         b[g] = ord("0") if b[g] != ord("0") else ord("1")

@@ -110,6 +110,7 @@ class Library:
         self.set_real = fn("fmi2SetReal", c_int, C, POINTER(c_uint), c_size_t, POINTER(c_double))
         self.get_integer = fn("fmi2GetInteger", c_int, C, POINTER(c_uint), c_size_t, POINTER(c_int))
         self.set_integer = fn("fmi2SetInteger", c_int, C, POINTER(c_uint), c_size_t, POINTER(c_int))
+        self.set_string = fn("fmi2SetString", c_int, C, POINTER(c_uint), c_size_t, POINTER(c_char_p))
         self.set_boolean = fn("fmi2SetBoolean", c_int, C, POINTER(c_uint), c_size_t, POINTER(c_int))
         self.do_step = fn("fmi2DoStep", c_int, C, c_double, c_double, c_int)
         self.get_state = fn("fmi2GetFMUstate", c_int, C, POINTER(c_void_p))
@@ -166,6 +167,8 @@ class Instance:
             return self.L.set_real(self.c, vr, 1, (c_double * 1)(value))
         if v["type"] == "Boolean":
             return self.L.set_boolean(self.c, vr, 1, (c_int * 1)(int(value)))
+        if v["type"] == "String":
+            return self.L.set_string(self.c, vr, 1, (c_char_p * 1)(value.encode()))
         return self.L.set_integer(self.c, vr, 1, (c_int * 1)(int(value)))
 
     def get_reals(self, names):
@@ -655,6 +658,8 @@ def _hostile_inputs_probe():
         "Integer": [0, -1, 2**31 - 1, -(2**31)],
         "Enumeration": [0, 3, -1, 2**31 - 1],
         "Boolean": [2, -1],
+        # analysis.exportFile: too long, a control character, unwritable.
+        "String": ["x" * 5000, "a\nb", "/nonexistent-dir/x.mat"],
     }
 
     def emit(case, **kw):
@@ -737,7 +742,11 @@ def test_hostile_parameter_values_are_refused_with_a_message(hostile):
         if r["set"] == ERROR:
             assert r["errors"] and r["case"].split("=")[0] in r["errors"][0], r
         elif r["exit"] == ERROR:
-            assert r["get_in_init"] == ERROR, r  # outputs cannot be computed either
+            # Outputs cannot be computed from an unsupported value either; a
+            # file the linear model cannot be written to is no such value
+            # (the model is fine: it is the export at initialization that fails).
+            if not r["case"].startswith("analysis.exportFile="):
+                assert r["get_in_init"] == ERROR, r
             assert r["errors"] and r["case"].split("=")[0] in r["errors"][0], r
         else:  # accepted: a value inside the declared range (booleans, enumeration limits)
             assert r["step"] in (OK, DISCARD), r

@@ -35,7 +35,8 @@ if ! cargo fuzz --version >/dev/null 2>&1; then
 fi
 t_install="$(now)"
 
-if rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
+toolchains="$(rustup toolchain list 2>/dev/null || true)"
+if grep -q '^nightly' <<< "$toolchains"; then
     toolchain=(+nightly)
     sanitizer=()
     target_dir=(--target-dir target/smoke-asan)

@@ -23,7 +23,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 # Ask rustup what is installed first, so that `cargo +nightly` never tries to
 # fetch a toolchain.
-if ! rustup toolchain list 2>/dev/null | grep -q '^nightly-' || ! cargo +nightly --version >/dev/null 2>&1; then
+toolchains="$(rustup toolchain list 2>/dev/null || true)"
+if ! grep -q '^nightly-' <<< "$toolchains" || ! cargo +nightly --version >/dev/null 2>&1; then
     echo "asan: SKIPPED: no nightly Rust toolchain installed (rustup toolchain list); -Zsanitizer=address needs one" >&2
     exit 0
 fi
@@ -41,7 +42,11 @@ echo "asan: building the cdylib with -Zsanitizer=address ($(cargo +nightly --ver
 CARGO_TARGET_DIR=target/asan RUSTFLAGS="-Zsanitizer=address" \
     cargo +nightly build --release --lib -p fmi2-tether --target "$target"
 so="$PWD/target/asan/$target/release/libtether_fmi2.so"
-if ! nm -D --undefined-only "$so" | grep -q __asan_report; then
+# nm's output into a variable, not a pipe: `grep -q` exits at the first
+# match, and under pipefail the SIGPIPE it leaves nm with fails the test once
+# the listing outgrows the pipe's buffer (it did, at 4.5 MB of library).
+undefined="$(nm -D --undefined-only "$so")"
+if ! grep -q __asan_report <<< "$undefined"; then
     echo "asan: $so is not instrumented" >&2
     exit 1
 fi

@@ -506,9 +506,7 @@ mod tests {
         let mut sim = Simulation::new(params, 0.0, 0.0, 1e-6).expect("valid");
         sim.set_current(1.0);
         let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
-        let shortest = (0..sim.system.segments())
-            .map(|s| sim.system.segment_length(s, sim.t, &sim.q, &sim.p))
-            .fold(f64::INFINITY, f64::min);
+        let shortest = sim.system.shortest_segment(sim.t, &sim.q, &sim.p);
         let fd = finite_difference(&sim, &lin, 1e-6 * shortest, 1e-3);
         let m = lin.a.nrows();
         let mut worst = (0.0, 0, 0, 0.0, 0.0, 0.0);

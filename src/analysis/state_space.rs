@@ -217,7 +217,7 @@ fn input_matrix(
     let mut b = Mat::<f64>::zeros(2 * n, inputs.len());
     let mut acc = vec![Vec3::zeros(); q.len()];
     for (j, &input) in inputs.iter().enumerate() {
-        let h = if input == Input::ReelRate { 1e-2 } else { 1.0 };
+        let h = input_step(input);
         let mut rate = |value: f64| -> Vec<f64> {
             let mut s = sys.clone();
             s.set_input(input, value);
@@ -243,6 +243,22 @@ fn input_matrix(
     b
 }
 
+/// The central-difference step of an input (module docs): 1 in its unit,
+/// 1e-2 m/s for the reel rate.
+fn input_step(input: Input) -> f64 {
+    if input == Input::ReelRate {
+        1e-2
+    } else {
+        1.0
+    }
+}
+
+/// The values of [`OUTPUTS`] at `(t, q, p)`.
+fn output_values(s: &TetherSystem, radius: f64, t: f64, q: &[Vec3], p: &[Vec3]) -> Vec<f64> {
+    let o = outputs::compute(s, radius, t, q, p);
+    (0..OUTPUTS.len()).map(|k| read(&o, k)).collect()
+}
+
 /// The outputs' names, values, and `C V`, `D` by central differences.
 #[allow(clippy::type_complexity)]
 fn output_matrices(
@@ -250,35 +266,62 @@ fn output_matrices(
     basis: &Reduction,
     inputs: &[Input],
 ) -> (Mat<f64>, Mat<f64>, Vec<(String, &'static str)>, Vec<f64>) {
-    let (sys, t) = (&sim.system, sim.t);
-    let radius = sim.params.planet_radius;
-    let mut names: Vec<(String, &'static str)> =
-        OUTPUTS.iter().map(|(n, u)| (n.to_string(), *u)).collect();
+    let (sys, t, radius) = (&sim.system, sim.t, sim.params.planet_radius);
     let attitude: Vec<usize> = (0..basis.n())
         .filter(|&k| matches!(basis.coordinates[k].kind, Block::Attitude(_)))
         .collect();
-    for &k in &attitude {
-        names.push(coordinate_name(
-            basis.coordinates[k].kind,
-            basis.coordinates[k].axis,
-        ));
-    }
-    let values = |s: &TetherSystem, q: &[Vec3], p: &[Vec3]| -> Vec<f64> {
-        let o = outputs::compute(s, radius, t, q, p);
-        (0..OUTPUTS.len()).map(|k| read(&o, k)).collect()
-    };
-    let z0: Vec<f64> = values(sys, &sim.q, &sim.p)
+    let mut names: Vec<(String, &'static str)> =
+        OUTPUTS.iter().map(|(n, u)| (n.to_string(), *u)).collect();
+    names.extend(
+        attitude
+            .iter()
+            .map(|&k| coordinate_name(basis.coordinates[k].kind, basis.coordinates[k].axis)),
+    );
+    let z0: Vec<f64> = output_values(sys, radius, t, &sim.q, &sim.p)
         .into_iter()
         .chain(attitude.iter().map(|&k| {
             let c = basis.coordinates[k];
             sim.q[c.block][c.axis]
         }))
         .collect();
+    let full = output_gradient(sim, basis);
+    // C V: the kept columns plus the eliminated node's through W.
+    let (n, nf) = (basis.n(), basis.full.len());
+    let mut c = Mat::<f64>::zeros(names.len(), 2 * n);
+    for k in 0..2 * n {
+        let mut y = vec![0.0; 2 * n];
+        y[k] = 1.0;
+        let e = basis.expand(&y);
+        for r in 0..OUTPUTS.len() {
+            c[(r, k)] = (0..2 * nf).map(|j| full[(r, j)] * e[j]).sum();
+        }
+    }
+    for (i, &k) in attitude.iter().enumerate() {
+        c[(OUTPUTS.len() + i, k)] = 1.0;
+    }
+    let mut d = Mat::<f64>::zeros(names.len(), inputs.len());
+    for (j, &input) in inputs.iter().enumerate() {
+        let (h, u0) = (input_step(input), sys.input(input));
+        let eval = |v: f64| {
+            let mut s = sys.clone();
+            s.set_input(input, v);
+            output_values(&s, radius, t, &sim.q, &sim.p)
+        };
+        let (up, down) = (eval(u0 + h), eval(u0 - h));
+        for r in 0..OUTPUTS.len() {
+            d[(r, j)] = (up[r] - down[r]) / (2.0 * h);
+        }
+    }
+    (c, d, names, z0)
+}
+
+/// The derivatives of [`OUTPUTS`] with respect to every coordinate's
+/// displacement, then rate (`OUTPUTS.len()` x 2 nf), by central
+/// differences (module docs).
+fn output_gradient(sim: &Simulation, basis: &Reduction) -> Mat<f64> {
+    let (sys, t, radius) = (&sim.system, sim.t, sim.params.planet_radius);
     let nf = basis.full.len();
-    let shortest = (0..sys.segments())
-        .map(|s| sys.segment_length(s, t, &sim.q, &sim.p))
-        .fold(f64::INFINITY, f64::min);
-    // Derivatives over every coordinate (displacements, then rates).
+    let shortest = sys.shortest_segment(t, &sim.q, &sim.p);
     let mut full = Mat::<f64>::zeros(OUTPUTS.len(), 2 * nf);
     let (mut q, mut p) = (sim.q.clone(), sim.p.clone());
     for col in 0..2 * nf {
@@ -300,7 +343,7 @@ fn output_matrices(
             } else {
                 q[c.block][c.axis] = v;
             }
-            values(sys, q, p)
+            output_values(sys, radius, t, q, p)
         };
         let up = at(base + h, &mut q, &mut p);
         let down = at(base - h, &mut q, &mut p);
@@ -309,34 +352,5 @@ fn output_matrices(
             full[(r, col)] = (up[r] - down[r]) / (2.0 * h);
         }
     }
-    // C V: the kept columns plus the eliminated node's through W.
-    let n = basis.n();
-    let rows = names.len();
-    let mut c = Mat::<f64>::zeros(rows, 2 * n);
-    for k in 0..2 * n {
-        let mut y = vec![0.0; 2 * n];
-        y[k] = 1.0;
-        let e = basis.expand(&y);
-        for r in 0..OUTPUTS.len() {
-            c[(r, k)] = (0..2 * nf).map(|j| full[(r, j)] * e[j]).sum();
-        }
-    }
-    for (i, &k) in attitude.iter().enumerate() {
-        c[(OUTPUTS.len() + i, k)] = 1.0;
-    }
-    let mut d = Mat::<f64>::zeros(rows, inputs.len());
-    for (j, &input) in inputs.iter().enumerate() {
-        let h = if input == Input::ReelRate { 1e-2 } else { 1.0 };
-        let u0 = sys.input(input);
-        let eval = |v: f64| {
-            let mut s = sys.clone();
-            s.set_input(input, v);
-            values(&s, &sim.q, &sim.p)
-        };
-        let (up, down) = (eval(u0 + h), eval(u0 - h));
-        for r in 0..OUTPUTS.len() {
-            d[(r, j)] = (up[r] - down[r]) / (2.0 * h);
-        }
-    }
-    (c, d, names, z0)
+    full
 }

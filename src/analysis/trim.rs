@@ -67,9 +67,7 @@ pub fn trim(sys: &TetherSystem, t: f64, q: &mut [Vec3], p: &mut [Vec3]) -> Resul
         .map(|s| sys.segment_length(s, t, q, p))
         .sum();
     for iteration in 1..=MAX_ITERATIONS {
-        let shortest = (0..sys.segments())
-            .map(|s| sys.segment_length(s, t, q, p))
-            .fold(f64::INFINITY, f64::min);
+        let shortest = sys.shortest_segment(t, q, p);
         let basis = Reduction::new(sys, t, q, p);
         let jac = Jacobian::new(sys, t, q, p);
         let f = residual(sys, &basis, t, q, p);

@@ -243,6 +243,13 @@ impl TetherSystem {
         }
     }
 
+    /// The shortest unstretched segment at `(t, q, p)` (m).
+    pub fn shortest_segment(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> f64 {
+        (0..self.segments())
+            .map(|s| self.segment_length(s, t, q, p))
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// The force state of segment `s` at `t`: its tension law, or no force at
     /// all once the tether has broken there.
     pub fn segment_state(&self, s: usize, t: f64, q: &[Vec3], p: &[Vec3]) -> SegmentForce {

@@ -76,11 +76,15 @@ pub struct StateSpace {
 }
 
 /// The name and unit of a coordinate's displacement.
-fn coordinate_name(kind: Block, axis: usize) -> (String, &'static str) {
+fn coordinate_name(kind: Block, axis: usize, ground: bool) -> (String, &'static str) {
     const ORBITAL: [&str; 3] = ["radial", "alongTrack", "normal"];
+    // The ground frame's components are x, y, z with z up: the radial of
+    // the outputs (`relative.radial`) is z there, along-track x, normal y.
+    const GROUND: [&str; 3] = ["alongTrack", "normal", "radial"];
     const BODY: [&str; 3] = ["x", "y", "z"];
+    let node_axes = if ground { GROUND } else { ORBITAL };
     match kind {
-        Block::Node(i) => (format!("node[{i}].{}", ORBITAL[axis]), "m"),
+        Block::Node(i) => (format!("node[{i}].{}", node_axes[axis]), "m"),
         Block::Reel => ("reel.payout".into(), "m"),
         Block::Attitude(end) => (format!("{}.phi.{}", end.prefix(), BODY[axis]), "rad"),
     }
@@ -101,10 +105,11 @@ impl StateSpace {
     pub fn new(sim: &Simulation, lin: StateMatrix) -> Self {
         let (sys, t, q, p) = (&sim.system, sim.t, &sim.q, &sim.p);
         let basis = &lin.basis;
+        let ground = sys.frame(t).ground;
         let mut states: Vec<(String, &'static str)> = basis
             .coordinates
             .iter()
-            .map(|c| coordinate_name(c.kind, c.axis))
+            .map(|c| coordinate_name(c.kind, c.axis, ground))
             .collect();
         let rates: Vec<(String, &'static str)> = states
             .iter()
@@ -275,7 +280,7 @@ fn output_matrices(
     names.extend(
         attitude
             .iter()
-            .map(|&k| coordinate_name(basis.coordinates[k].kind, basis.coordinates[k].axis)),
+            .map(|&k| coordinate_name(basis.coordinates[k].kind, basis.coordinates[k].axis, false)),
     );
     let z0: Vec<f64> = output_values(sys, radius, t, &sim.q, &sim.p)
         .into_iter()

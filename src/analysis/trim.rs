@@ -50,6 +50,33 @@ fn residual(sys: &TetherSystem, basis: &Reduction, t: f64, q: &[Vec3], p: &[Vec3
 
 /// Move `(q, p)` onto the relative equilibrium of `sys` at time `t` (s).
 /// On failure `(q, p)` are left as they were and the message says why.
+/// The Newton matrix of the static problem: the shift-invert operator at
+/// sigma = 0, whose position block is the stiffness K = da/dq. Where that
+/// is singular (a slack line has no lateral stiffness: a start with zero
+/// tension, such as a free line under uniform gravity, whose straight start
+/// carries none), the operator at sigma = sqrt(|f|_inf / (0.1 ds)), whose
+/// position block is K + sigma D - sigma^2: a pseudo-transient step (a
+/// backward-Euler step of 1 / sigma) that moves an unstiffened node along
+/// its acceleration by about a tenth of the shortest segment `shortest`,
+/// until the line is taut and the plain Newton step takes over.
+fn newton_matrix<'a>(
+    basis: &'a Reduction,
+    jac: &'a Jacobian,
+    residual: &[f64],
+    shortest: f64,
+) -> Result<ShiftInvert<'a>, String> {
+    ShiftInvert::new(basis, jac, 0.0).or_else(|_| {
+        let worst = residual.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let sigma = (worst / (0.1 * shortest)).sqrt();
+        if !(sigma.is_finite() && sigma > 0.0) {
+            return Err(format!(
+                "the acceleration {worst:e} m/s2 gives no pseudo-time step"
+            ));
+        }
+        ShiftInvert::new(basis, jac, sigma)
+    })
+}
+
 pub fn trim(sys: &TetherSystem, t: f64, q: &mut [Vec3], p: &mut [Vec3]) -> Result<Trim, String> {
     if sys.tension_reel().is_none() && sys.input(crate::model::inputs::Input::ReelRate) != 0.0 {
         return Err("a reel paying out at a given reel.rate has no relative equilibrium".into());
@@ -71,7 +98,7 @@ pub fn trim(sys: &TetherSystem, t: f64, q: &mut [Vec3], p: &mut [Vec3]) -> Resul
         let basis = Reduction::new(sys, t, q, p);
         let jac = Jacobian::new(sys, t, q, p);
         let f = residual(sys, &basis, t, q, p);
-        let op = match ShiftInvert::new(&basis, &jac, 0.0) {
+        let op = match newton_matrix(&basis, &jac, &f, shortest) {
             Ok(op) => op,
             Err(e) => return undo(q, p, format!("the trim's Newton matrix is singular ({e})")),
         };
@@ -139,5 +166,55 @@ mod tests {
         let line = (b - a).normalize();
         let off = (mid - a) - line * (mid - a).dot(&line);
         assert!(off.norm() > 1.0, "{off:?}");
+    }
+
+    /// A free line held out horizontally under uniform gravity by its end
+    /// thrusts starts unstretched, in free fall: no tension, a singular
+    /// stiffness. The pseudo-transient steps take it taut, then Newton's
+    /// to the parabola of its weight, mid sag w L^2 / (8 T) (the nodes of a
+    /// chain under equal loads at equal spacing lie on it; the slope's
+    /// square, 6e-4 here, bounds the difference).
+    #[test]
+    fn a_slack_start_trims_to_the_sagged_line() {
+        use crate::model::inputs::Input;
+        use crate::model::params::GravityModel;
+        use crate::model::End;
+        let (g, rho, l, pull) = (9.80665, 0.005, 100.0, 49.0);
+        let mut params = Params {
+            gravity_model: GravityModel::Uniform,
+            tether_length: l,
+            tether_linear_density: rho,
+            tether_ea: 1e5,
+            tether_damping: 0.0,
+            tether_segments: 10,
+            init_pitch: 0.5 * std::f64::consts::PI,
+            init_deploy_up: false,
+            ..Params::default()
+        };
+        params.ends[End::A].mass = 1e3;
+        params.ends[End::B].mass = 2.5;
+        let mut sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
+        let half_line = 0.5 * rho * l * g;
+        for (end, along, mass) in [(End::A, pull, 1e3), (End::B, -pull, 2.5)] {
+            sim.system.set_input(Input::Thrust(end, 1), along);
+            sim.system
+                .set_input(Input::Thrust(end, 0), mass * g + half_line);
+        }
+        let (mut q, mut p) = (sim.q.clone(), sim.p.clone());
+        let start = Reduction::new(&sim.system, 0.0, &q, &p);
+        let jac = Jacobian::new(&sim.system, 0.0, &q, &p);
+        assert!(
+            ShiftInvert::new(&start, &jac, 0.0).is_err(),
+            "the start is not slack"
+        );
+        let report = trim(&sim.system, 0.0, &mut q, &mut p).expect("converges");
+        let n = sim.system.segments();
+        let (a, b, mid) = (q[1], q[n + 1], q[n / 2 + 1]);
+        let sag = (a + b) * 0.5 - mid;
+        let expected = rho * g * l * l / (8.0 * pull);
+        assert!(
+            (sag.z / expected - 1.0).abs() < 2e-3 && sag.x.abs() < 1e-3 * expected,
+            "sag {sag:?} against {expected} m after {report:?}"
+        );
     }
 }

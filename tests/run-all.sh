@@ -34,8 +34,8 @@ if [[ "$first" != "$second" ]]; then
 fi
 paste <(printf '%s\n' "${fmus[@]}") <(echo "$first") | sed 's/^/sha256 (identical after a rebuild): /'
 
-step "pytest: the packaged FMU through fmpy"
-.venv/bin/python -m pytest -q tests/python
+step "pytest: the packaged FMU through fmpy (both cores: pytest-xdist, one test file per worker)"
+.venv/bin/python -m pytest -q -n 2 --dist loadfile tests/python
 
 step "AddressSanitizer: the misuse suite on an ASan build (needs nightly Rust; skipped without it)"
 tests/asan.sh

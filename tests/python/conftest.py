@@ -4,6 +4,7 @@ The FMU is built by ./fmu-build.sh (tests/run-all.sh runs it first). If it is
 missing, every test that needs it fails with a clear message: nothing is skipped.
 """
 
+import importlib.util
 import json
 import sys
 from pathlib import Path
@@ -44,6 +45,23 @@ def record(request):
         _MEASUREMENTS.append((f"{request.node.name}: {label}", str(value)))
 
     return _record
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """Under pytest-xdist a worker hands its measured values to the
+    controller, which prints and writes them (pytest_testnodedown)."""
+    workeroutput = getattr(session.config, "workeroutput", None)
+    if workeroutput is not None:
+        workeroutput["measurements"] = json.dumps(_MEASUREMENTS)
+
+
+if importlib.util.find_spec("xdist") is not None:
+
+    def pytest_testnodedown(node, error):
+        """The controller collects a finished worker's measured values."""
+        output = getattr(node, "workeroutput", {}).get("measurements")
+        if output:
+            _MEASUREMENTS.extend(tuple(m) for m in json.loads(output))
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config):

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{9ebdb829-a87f-030a-fa15-1a26a7701628}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{db4784dd-6d09-6aed-9a8f-ae1354f71eaf}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -367,7 +367,7 @@
       <Integer min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="analysis.modes" valueReference="72" description="Linear analysis at initialization (and every analysis.interval): the modes of the simulated equations linearised about the current state in the CM orbital frame, outputs modes.*; off by default (it costs a dense eigen-decomposition, about 5 ms at 20 segments)" causality="parameter" variability="fixed">
+    <ScalarVariable name="analysis.modes" valueReference="72" description="Linear analysis at initialization (and every analysis.interval): the modes of the simulated equations linearised about the current state in the CM orbital frame, outputs modes.*; off by default (it costs about 3.5 ms at 20 segments, 70 ms at 1000)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 73 -->
@@ -959,7 +959,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="modes.fastestPeriod" valueReference="328" description="Period of the fastest mode of the linear analysis (the fastest axial wave of the mesh); 0: not available" causality="output" variability="continuous">
+    <ScalarVariable name="modes.fastestPeriod" valueReference="328" description="Period of the fastest mode of the linear analysis (the fastest axial wave of the mesh): exact up to 5 segments, beyond a block-Gershgorin bound of the chain, short by up to (pi / (2 N))^2 (3e-3 at 20 segments; the exported model has the exact value); 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 221 -->

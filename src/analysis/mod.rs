@@ -15,11 +15,15 @@ use linear::{Jacobian, Reduction, StateMatrix};
 use modes::Spectrum;
 use state_space::StateSpace;
 
-/// The largest state (twice the coordinates) decomposed densely: 300
-/// states, 25 segments, every mode in a few milliseconds. Larger states
+/// The largest state (twice the coordinates) whose modes outputs come
+/// from a dense eigen-decomposition: 60 states, 5 segments. Larger states
 /// go to the Krylov-Schur iteration on O(N) operators (module
-/// [`shift_invert`]), which finds the lowest modes.
-pub const DENSE_STATES: usize = 300;
+/// [`shift_invert`]), which finds the lowest modes; it is the faster from
+/// about 10 segments on (measured at 20 segments, `cargo bench --bench
+/// solver -- modes`: 3.5 ms against 7.0 ms for faer's dense decomposition
+/// of the 120 x 120 matrix, 5.4 ms of it for the eigenvalues alone). The
+/// exported model is always decomposed densely (every mode).
+pub const DENSE_STATES: usize = 60;
 
 /// The largest state analysed at all: 240 000 states (20 000 segments),
 /// about 200 MB of Krylov vectors.

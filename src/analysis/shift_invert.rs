@@ -334,8 +334,8 @@ fn largest<T: Apply>(op: &T, count: usize, tolerance: f64) -> Result<Eigenpairs,
     let n = op.dim();
     let count = count.min(n);
     let params = PartialEigenParams {
-        min_dim: (2 * count).max(20).min(n),
-        max_dim: (4 * count).max(40).min(n),
+        min_dim: (count + 4).min(n),
+        max_dim: (3 * count / 2 + 8).min(n),
         max_restarts: 200,
         ..PartialEigenParams::default()
     };
@@ -385,7 +385,7 @@ pub fn nearest_shift(
     sigma: f64,
 ) -> Result<Eigenpairs, String> {
     let op = ShiftInvert::new(basis, jac, sigma)?;
-    let (mu, vecs) = largest(&op, count, 1e-12)?;
+    let (mu, vecs) = largest(&op, count, 1e-10)?;
     let one = Complex::new(1.0, 0.0);
     Ok((mu.iter().map(|m| one / m + sigma).collect(), vecs))
 }

@@ -181,7 +181,7 @@ pub(super) fn modes() -> Vec<R> {
     }
     rows.extend([
         real(328, "modes.fastestPeriod", "s", |o, _| Value::Real(o.modes.fastest_period),
-            "Period of the fastest mode of the linear analysis (the fastest axial wave of the mesh); 0: not available"),
+            "Period of the fastest mode of the linear analysis (the fastest axial wave of the mesh): exact up to 5 segments, beyond a block-Gershgorin bound of the chain, short by up to (pi / (2 N))^2 (3e-3 at 20 segments; the exported model has the exact value); 0: not available"),
         real(329, "modes.explicitStep", "s", |o, _| Value::Real(o.modes.explicit_step),
             "Largest step of the explicit integrator (Dormand-Prince 5(4)) that is stable on every decaying mode of the linear analysis: seed 002 eq. 8 for this system; 0: not available"),
         real(330, "modes.time", "s", |o, _| Value::Real(o.modes.time),

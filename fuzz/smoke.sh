@@ -38,22 +38,29 @@ t_install="$(now)"
 toolchains="$(rustup toolchain list 2>/dev/null || true)"
 if grep -q '^nightly' <<< "$toolchains"; then
     toolchain=(+nightly)
-    sanitizer=()
+    fuzz_flags=()
     target_dir=(--target-dir target/smoke-asan)
 else
     echo "fuzz/smoke.sh: no nightly toolchain; stable with RUSTC_BOOTSTRAP=1, no sanitizer" >&2
     toolchain=()
-    sanitizer=(-s none)
+    fuzz_flags=(-s none)
     target_dir=(--target-dir target/smoke-nosan)
     export RUSTC_BOOTSTRAP=1
 fi
 
+# Four codegen units instead of cargo-fuzz's one: the build (which compiles
+# the model and faer with coverage instrumentation) takes 220 s instead of
+# 256 s on 2 cores, at some cost in executions per second, which a 20 s
+# smoke run can afford. Every `cargo fuzz` call below passes the same flags,
+# or it would rebuild.
+fuzz_flags+=(--codegen-units 4)
+
 if (($# == 0)); then
     # Every target in one cargo invocation.
-    cargo "${toolchain[@]}" fuzz build "${sanitizer[@]}" "${target_dir[@]}"
+    cargo "${toolchain[@]}" fuzz build "${fuzz_flags[@]}" "${target_dir[@]}"
 else
     for t in "${targets[@]}"; do
-        cargo "${toolchain[@]}" fuzz build "${sanitizer[@]}" "${target_dir[@]}" "$t"
+        cargo "${toolchain[@]}" fuzz build "${fuzz_flags[@]}" "${target_dir[@]}" "$t"
     done
 fi
 t_build="$(now)"
@@ -83,7 +90,7 @@ for t in "${targets[@]}"; do
     echo "==> $t: replay the $(ls "$scratch/$t" | wc -l) corpus inputs, then fuzz for ${seconds} s"
     # 1. The committed corpus, strictly: every input must pass, and fast
     #    (the corpus holds no input slower than 0.3 s).
-    if ! cargo "${toolchain[@]}" fuzz run "${sanitizer[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
+    if ! cargo "${toolchain[@]}" fuzz run "${fuzz_flags[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
         -runs=0 -timeout=60 -rss_limit_mb=4096 "${len_opts[@]}" \
         -artifact_prefix="$scratch/artifacts/$t/" >"$scratch/$t.replay.log" 2>&1; then
         fail "$t" "$scratch/$t.replay.log"
@@ -92,7 +99,7 @@ for t in "${targets[@]}"; do
     #    corner of the parameter space can cost minutes per step, see
     #    docs/fuzzing.md) is reported, not a failure: any crash, panic, sanitizer
     #    report, leak or out-of-memory fails.
-    cargo "${toolchain[@]}" fuzz run "${sanitizer[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
+    cargo "${toolchain[@]}" fuzz run "${fuzz_flags[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
         -fork=1 -ignore_timeouts=1 -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 \
         "${len_opts[@]}" -artifact_prefix="$scratch/artifacts/$t/" >"$scratch/$t.log" 2>&1 || true
     totals="$(grep -oE 'oom/timeout/crash: [0-9]+/[0-9]+/[0-9]+' "$scratch/$t.log" | tail -n 1)"

@@ -5,7 +5,9 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-step() { printf '\n==> %s\n' "$*"; }
+# Each step's header says how long the run has taken so far (s), so that a
+# CI log shows where its time goes.
+step() { printf '\n==> [%4d s] %s\n' "$SECONDS" "$*"; }
 
 step "Python environment (.venv)"
 tests/setup-venv.sh
@@ -35,7 +37,7 @@ fi
 paste <(printf '%s\n' "${fmus[@]}") <(echo "$first") | sed 's/^/sha256 (identical after a rebuild): /'
 
 step "pytest: the packaged FMU through fmpy (both cores: pytest-xdist, one test file per worker)"
-.venv/bin/python -m pytest -q -n 2 --dist loadfile tests/python
+.venv/bin/python -m pytest -q -n 2 --dist loadfile --durations=15 tests/python
 
 step "AddressSanitizer: the misuse suite on an ASan build (needs nightly Rust; skipped without it)"
 tests/asan.sh
@@ -45,3 +47,5 @@ benches/run-all.sh --smoke
 
 step "fuzz smoke: each cargo-fuzz target for 20 s on its committed corpus (fuzz/smoke.sh)"
 fuzz/smoke.sh
+
+step "done"

@@ -18,7 +18,8 @@ curvature couples the lateral modes with the longitudinal bounce instead
 (seed 001 Fig. 6b).
 
 Writes target/results/seed001_fig6.csv and target/results/seed001_fig6.png.
-Usage: .venv/bin/python examples/seed001_fig6.py [path/to/Tether.fmu]
+Usage: .venv/bin/python examples/seed001_fig6.py [path/to/Tether.fmu] [--quick]
+(--quick: the continuum on 12 instead of 50 values of lambda^2 per panel)
 """
 
 import sys
@@ -57,7 +58,9 @@ def fmu_points(fmu_dir, rbar, lambdas, scratch):
 
 
 def main():
-    fmu = Path(sys.argv[1] if len(sys.argv) > 1 else REPO / "target" / "fmu" / "Tether.fmu")
+    args = [a for a in sys.argv[1:] if a != "--quick"]
+    curve_points = 12 if "--quick" in sys.argv[1:] else 50
+    fmu = Path(args[0] if args else REPO / "target" / "fmu" / "Tether.fmu")
     if not fmu.is_file():
         sys.exit(f"{fmu} not found: build it with ./fmu-build.sh")
     OUT.mkdir(parents=True, exist_ok=True)
@@ -66,7 +69,7 @@ def main():
     with tempfile.TemporaryDirectory() as scratch:
         fmu_dir = extract(str(fmu), unzipdir=str(Path(scratch) / "fmu"))
         for ax, (rbar, (lo, hi)) in zip(axes, PANELS.items()):
-            fine = np.geomspace(lo, hi, 50)
+            fine = np.geomspace(lo, hi, curve_points)
             for consistent, style, label in ((True, "-", "eq. 19, consistent end"), (False, "--", "eq. 19-20c as printed")):
                 xs, ys = [], []
                 for l2 in fine:

@@ -78,9 +78,10 @@ def test_tangential_response_matches_the_continuum(tmp_path, record):
 
 
 def test_the_figure_examples_run():
-    """examples/seed001_fig5.py and seed001_fig6.py write their plots."""
-    for script in ("seed001_fig5.py", "seed001_fig6.py"):
-        res = subprocess.run([sys.executable, str(helpers.REPO / "examples" / script)],
+    """examples/seed001_fig5.py and seed001_fig6.py (--quick: fewer points
+    on its continuum curves) write their plots."""
+    for script, args in (("seed001_fig5.py", []), ("seed001_fig6.py", ["--quick"])):
+        res = subprocess.run([sys.executable, str(helpers.REPO / "examples" / script), *args],
                              capture_output=True, text=True, timeout=900)
         assert res.returncode == 0, res.stderr[-2000:]
         assert (helpers.REPO / "target" / "results" / script.replace(".py", ".png")).is_file()

@@ -1,7 +1,12 @@
 //! Deterministic FMU packaging: a zip with `modelDescription.xml` first,
-//! then every other entry sorted by path, deflate-compressed, timestamp
-//! 1980-01-01 00:00:00 and Unix permissions 0644. The same inputs give
-//! byte-identical archives.
+//! then every other entry sorted by path, timestamp 1980-01-01 00:00:00
+//! and Unix permissions 0644. The same inputs give byte-identical archives.
+//!
+//! The shared library is stored, everything else deflated: importers such
+//! as fmpy's `simulate_fmu` unpack the FMU on every run, and inflating the
+//! 4.5 MB library took 20 ms of the 25 ms of unpacking (measured with
+//! Python's zipfile), more than the default scenario's simulation loses to
+//! any change of the model; the archive is 3.4 MB larger for it.
 
 use std::collections::BTreeMap;
 use std::io::{self, Cursor, Write};
@@ -50,15 +55,23 @@ pub fn fmu_bytes(
             return Err(invalid(format!("duplicate path in FMU: {path:?}")));
         }
     }
-    let options = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .last_modified_time(DateTime::default())
-        .unix_permissions(0o644)
-        .large_file(false);
+    let options = |method| {
+        SimpleFileOptions::default()
+            .compression_method(method)
+            .last_modified_time(DateTime::default())
+            .unix_permissions(0o644)
+            .large_file(false)
+    };
     let mut zip = ZipWriter::new(Cursor::new(Vec::new()));
     let all = std::iter::once((MODEL_DESCRIPTION, model_description_xml.as_bytes())).chain(entries);
     for (path, bytes) in all {
-        zip.start_file(path, options).map_err(io::Error::other)?;
+        let method = if path == binary_path_in_fmu {
+            CompressionMethod::Stored
+        } else {
+            CompressionMethod::Deflated
+        };
+        zip.start_file(path, options(method))
+            .map_err(io::Error::other)?;
         zip.write_all(bytes)?;
     }
     Ok(zip.finish().map_err(io::Error::other)?.into_inner())
@@ -135,6 +148,10 @@ mod tests {
         let f = zip.by_name("resources/b.txt").unwrap();
         assert_eq!(f.compression(), CompressionMethod::Deflated);
         assert_eq!(f.unix_mode(), Some(0o100644));
+        drop(f);
+        let so = zip.by_name("binaries/linux64/M.so").unwrap();
+        assert_eq!(so.compression(), CompressionMethod::Stored);
+        assert_eq!(so.unix_mode(), Some(0o100644));
     }
 
     #[test]

@@ -43,17 +43,16 @@ if grep -q '^nightly' <<< "$toolchains"; then
 else
     echo "fuzz/smoke.sh: no nightly toolchain; stable with RUSTC_BOOTSTRAP=1, no sanitizer" >&2
     toolchain=()
-    fuzz_flags=(-s none)
+    # Four codegen units instead of cargo-fuzz's one: this build (the model
+    # and faer with coverage instrumentation) takes 220 s instead of 256 s
+    # on 2 cores, at some cost in executions per second, which a 20 s smoke
+    # run can afford. (Not measured faster with ASan on nightly, which
+    # keeps the default.) Every `cargo fuzz` call below passes the same
+    # flags, or it would rebuild.
+    fuzz_flags=(-s none --codegen-units 4)
     target_dir=(--target-dir target/smoke-nosan)
     export RUSTC_BOOTSTRAP=1
 fi
-
-# Four codegen units instead of cargo-fuzz's one: the build (which compiles
-# the model and faer with coverage instrumentation) takes 220 s instead of
-# 256 s on 2 cores, at some cost in executions per second, which a 20 s
-# smoke run can afford. Every `cargo fuzz` call below passes the same flags,
-# or it would rebuild.
-fuzz_flags+=(--codegen-units 4)
 
 if (($# == 0)); then
     # Every target in one cargo invocation.

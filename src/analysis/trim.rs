@@ -48,8 +48,6 @@ fn residual(sys: &TetherSystem, basis: &Reduction, t: f64, q: &[Vec3], p: &[Vec3
     basis.select(&x)
 }
 
-/// Move `(q, p)` onto the relative equilibrium of `sys` at time `t` (s).
-/// On failure `(q, p)` are left as they were and the message says why.
 /// The Newton matrix of the static problem: the shift-invert operator at
 /// sigma = 0, whose position block is the stiffness K = da/dq. Where that
 /// is singular (a slack line has no lateral stiffness: a start with zero
@@ -77,6 +75,8 @@ fn newton_matrix<'a>(
     })
 }
 
+/// Move `(q, p)` onto the relative equilibrium of `sys` at time `t` (s).
+/// On failure `(q, p)` are left as they were and the message says why.
 pub fn trim(sys: &TetherSystem, t: f64, q: &mut [Vec3], p: &mut [Vec3]) -> Result<Trim, String> {
     if sys.tension_reel().is_none() && sys.input(crate::model::inputs::Input::ReelRate) != 0.0 {
         return Err("a reel paying out at a given reel.rate has no relative equilibrium".into());

@@ -60,7 +60,7 @@ def test_tangential_response_matches_the_continuum(tmp_path, record):
     eps, rbar = 1e-3, 10.0
     settings = ct.fmu_settings(eps, rbar, free_a_mass=fig5.A_MASS)
     model = ct.linear_model(helpers.require_fmu(), settings, tmp_path / "m.mat")
-    w, t = ct.in_plane_frequencies(model)
+    _, t = ct.in_plane_frequencies(model)
     r_actual = t / (ct.DENSITY * ct.G * ct.LENGTH)
     e_actual = t / settings["tether.EA"]
     poles = ct.natural_frequencies(e_actual, r_actual, wmax=12.0)

@@ -37,12 +37,10 @@ win64=false
 [[ " $PLATFORMS " == *" win64 "* ]] && win64=true
 
 # ---- pinned toolchains ------------------------------------------------------
-# linux64: the machine's rustup toolchain, driven by cargo-zigbuild and zig.
-RUSTC_LINUX=1.95.0
-ZIGLANG=0.17.0
-CARGO_ZIGBUILD=0.24.0
-LINUX_TARGET=x86_64-unknown-linux-gnu
-GLIBC_BASELINE=2.17
+# linux64: toolchain/linux64-cargo.sh (the machine's rustup toolchain, linked
+# by zig through cargo-zigbuild; it holds those pins and installs the zig tools).
+LINUX64_CARGO="$ROOT/toolchain/linux64-cargo.sh"
+eval "$("$LINUX64_CARGO" --env)"   # LINUX_TARGET, GLIBC_BASELINE
 # win64: Debian bookworm's rustc-web/cargo-web (security updates keep 1.96.x)
 # with its std sources (rust-web-src), and mingw-w64's gcc as the linker.
 RUSTC_WIN=1.96
@@ -53,7 +51,6 @@ WIN_LINKER=x86_64-w64-mingw32-gcc
 WIN_OBJDUMP=x86_64-w64-mingw32-objdump
 WIN_STRIP=x86_64-w64-mingw32-strip
 WIN_APT=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64)
-VENV="$ROOT/.venv"
 
 say() { echo "fmu-build: $*" >&2; }
 die() { say "$*"; exit 1; }
@@ -62,26 +59,7 @@ for tool in cargo rustc readelf nm objdump python3 git sha256sum; do
     command -v "$tool" >/dev/null 2>&1 || die "'$tool' not found"
 done
 
-rustc_linux="$(rustc --version)"
-[[ "$rustc_linux" == "rustc $RUSTC_LINUX "* ]] || [[ -n "${FMU_BUILD_ANY_RUSTC:-}" ]] \
-    || die "the linux64 build is pinned to rustc $RUSTC_LINUX, found '$rustc_linux' (FMU_BUILD_ANY_RUSTC=1 builds anyway)"
-
 # ---- install what is missing --------------------------------------------------
-zig_tools_ok() {
-    "$VENV/bin/python" - "$ZIGLANG" "$CARGO_ZIGBUILD" 2>/dev/null <<'PY'
-import sys, importlib.metadata as m
-sys.exit(not (m.version("ziglang") == sys.argv[1] and m.version("cargo-zigbuild") == sys.argv[2]))
-PY
-}
-if ! [[ -x "$VENV/bin/python" ]] || ! zig_tools_ok; then
-    [[ -x "$VENV/bin/python" ]] || { say "creating $VENV"; python3 -m venv "$VENV"; }
-    say "installing ziglang==$ZIGLANG cargo-zigbuild==$CARGO_ZIGBUILD into $VENV"
-    "$VENV/bin/python" -m pip install --disable-pip-version-check -q \
-        "ziglang==$ZIGLANG" "cargo-zigbuild==$CARGO_ZIGBUILD"
-fi
-# cargo-zigbuild runs `python3 -m ziglang` when there is no zig: the venv's.
-export PATH="$VENV/bin:$PATH"
-
 if $win64; then
     missing=()
     [[ -x "$WIN_RUSTC" && "$("$WIN_RUSTC" --version)" == "rustc $RUSTC_WIN."* ]] || missing+=(rustc-web)
@@ -115,9 +93,10 @@ sources="$(source_sha)"
 # same target so that it shares the compiled model with the binaries (two cargo
 # runs, as before: the cdylibs' dependency features do not depend on the packer's).
 t0=$SECONDS
-cargo zigbuild --release --lib -p fmi2-tether -p fmi2-reel-controller \
-    --target "$LINUX_TARGET.$GLIBC_BASELINE"
-cargo zigbuild --release -q -p packer --target "$LINUX_TARGET.$GLIBC_BASELINE"
+"$LINUX64_CARGO" zigbuild --release --lib -p fmi2-tether -p fmi2-reel-controller
+"$LINUX64_CARGO" zigbuild --release -q -p packer
+# The linear model's command-line tool (src/bin/tether-linear.rs).
+"$LINUX64_CARGO" zigbuild --release -q -p tether-fmu --bin tether-linear
 say "linux64 compiled in $((SECONDS - t0)) s"
 LINUX_OUT="$TARGET_DIR/$LINUX_TARGET/release"
 
@@ -209,7 +188,7 @@ check_dll() {
 git_rev="$(git rev-parse HEAD 2>/dev/null || echo unknown)"
 git diff --quiet HEAD -- Cargo.toml Cargo.lock src crates modelDescription assets 2>/dev/null \
     || git_rev="$git_rev with local changes"
-linux_compiler="$rustc_linux (rustup), cargo-zigbuild $CARGO_ZIGBUILD, zig $ZIGLANG (PyPI ziglang), --target $LINUX_TARGET.$GLIBC_BASELINE"
+linux_compiler="$("$LINUX64_CARGO" --describe)"
 if $win64; then
     win_compiler="$("$WIN_RUSTC" --version) (Debian rustc-web $(dpkg-query -W -f '${Version}' rustc-web 2>/dev/null || echo '?')), -Zbuild-std=std,panic_unwind --target $WIN_TARGET, linker $("$WIN_LINKER" --version | sed -n 1p)"
 fi

@@ -3,15 +3,31 @@
 //! ([`modes`]), the subject of seed 001 (PHYSICS.md section 9).
 
 pub mod linear;
+pub mod matfile;
 pub mod modes;
+pub mod shift_invert;
+pub mod state_space;
+pub mod trim;
 
 use crate::model::outputs::{ModesOutputs, MODES};
 use crate::model::Simulation;
-use linear::StateMatrix;
+use linear::{Jacobian, Reduction, StateMatrix};
+use modes::Spectrum;
+use state_space::StateSpace;
 
-/// The largest state (twice the coordinates) decomposed densely: 2400
-/// states, 400 segments, about a second of CPU.
-pub const DENSE_LIMIT: usize = 2400;
+/// The largest state (twice the coordinates) whose modes outputs come
+/// from a dense eigen-decomposition: 60 states, 5 segments. Larger states
+/// go to the Krylov-Schur iteration on O(N) operators (module
+/// [`shift_invert`]), which finds the lowest modes; it is the faster from
+/// about 10 segments on (measured at 20 segments, `cargo bench --bench
+/// solver -- modes`: 3.5 ms against 7.0 ms for faer's dense decomposition
+/// of the 120 x 120 matrix, 5.4 ms of it for the eigenvalues alone). The
+/// exported model is always decomposed densely (every mode).
+pub const DENSE_STATES: usize = 60;
+
+/// The largest state analysed at all: 240 000 states (20 000 segments),
+/// about 200 MB of Krylov vectors.
+pub const MAX_STATES: usize = 240_000;
 
 /// Why the modes of the current state cannot be given.
 fn unavailable(sim: &Simulation) -> Option<String> {
@@ -33,6 +49,37 @@ fn unavailable(sim: &Simulation) -> Option<String> {
     None
 }
 
+/// The largest state exported (dense matrices): 2400 states, 400
+/// segments, 46 MB for `A`.
+pub const EXPORT_STATES: usize = 2400;
+
+/// The linear model of `sim` at its current state and its spectrum (every
+/// eigenvalue: the model is dense), or why there is none.
+pub fn linear_model(sim: &Simulation) -> Result<(StateSpace, Spectrum), String> {
+    let t = sim.t;
+    let fail = |why: String| format!("t = {t} s: no linear model: {why}");
+    if let Some(why) = unavailable(sim) {
+        return Err(fail(why));
+    }
+    let (sys, q, p) = (&sim.system, &sim.q, &sim.p);
+    let states = 2 * Reduction::new(sys, t, q, p).n();
+    if states > EXPORT_STATES {
+        return Err(fail(format!(
+            "its state has {states} coordinates, beyond the {EXPORT_STATES} of a dense export"
+        )));
+    }
+    let lin = StateMatrix::new(sys, t, q, p);
+    let spectrum = modes::spectrum(sys, q, &lin).map_err(fail)?;
+    Ok((StateSpace::new(sim, lin), spectrum))
+}
+
+/// Write the linear model of `sim` at its current state to the MAT-file
+/// `path` (module [`state_space`]); nothing is left behind on failure.
+pub fn export(sim: &Simulation, path: &std::path::Path) -> Result<(), String> {
+    let (model, spectrum) = linear_model(sim)?;
+    model.export(&spectrum, path)
+}
+
 /// The modes of `sim` at its current state, as the FMU reports them, or
 /// why there are none.
 pub fn modes_outputs(sim: &Simulation) -> Result<ModesOutputs, String> {
@@ -41,14 +88,21 @@ pub fn modes_outputs(sim: &Simulation) -> Result<ModesOutputs, String> {
     if let Some(why) = unavailable(sim) {
         return Err(fail(why));
     }
-    let lin = StateMatrix::new(&sim.system, t, &sim.q, &sim.p);
-    if lin.a.nrows() > DENSE_LIMIT {
-        return Err(fail(format!(
-            "its state has {} coordinates, beyond the {DENSE_LIMIT} of the dense eigen-decomposition",
-            lin.a.nrows()
-        )));
+    let (sys, q, p) = (&sim.system, &sim.q, &sim.p);
+    let basis = Reduction::new(sys, t, q, p);
+    let states = 2 * basis.n();
+    let spectrum = if states <= DENSE_STATES {
+        let lin = StateMatrix::new(sys, t, q, p);
+        modes::spectrum(sys, q, &lin)
+    } else if states <= MAX_STATES {
+        let jac = Jacobian::new(sys, t, q, p);
+        modes::lowest_spectrum(sys, q, &basis, &jac, MODES)
+    } else {
+        Err(format!(
+            "its state has {states} coordinates, beyond the {MAX_STATES} analysed"
+        ))
     }
-    let spectrum = modes::spectrum(&sim.system, &sim.q, &lin).map_err(fail)?;
+    .map_err(fail)?;
     let mut out = ModesOutputs {
         time: t,
         fastest_period: spectrum.fastest_period(),

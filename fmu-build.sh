@@ -194,6 +194,8 @@ if $win64; then
 fi
 
 mkdir -p "$ROOT/target/fmu"
+# The linear model's command-line tool, beside the FMUs (docs/linear-analysis.md).
+cp "$LINUX_OUT/tether-linear" "$ROOT/target/fmu/tether-linear"
 # package <lib name> <FMU name>
 package() {
     local so="$LINUX_OUT/lib$1.so" dll="$WIN_OUT/stripped/$1.dll" out="$ROOT/target/fmu/$2.fmu"

@@ -9,7 +9,7 @@ it with dT_cmd = K_L dL + K_V dL' (ReelController.fmu's gains K_L = K_V =
 1). The script
 
 1. reads the equilibrium tension at A from the FMU,
-2. exports the linear model there with target/release/tether-linear,
+2. exports the linear model there with target/fmu/tether-linear,
 3. builds it in python-control, takes the transfer functions from
    reel.tensionCommand to length.unstretched and libration.pitch,
 4. plots the Bode diagram of the loop k (1 + tau s) G_L(s) (tau = K_V / K_L
@@ -36,7 +36,7 @@ from fmpy import simulate_fmu  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 OUT = REPO / "target" / "results"
-TOOL = REPO / "target" / "release" / "tether-linear"
+TOOL = REPO / "target" / "fmu" / "tether-linear"
 SETTINGS = {"planet.J2": 0.0, "reel.mode": 2}
 
 

@@ -9,8 +9,13 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # CI log shows where its time goes.
 step() { printf '\n==> [%4d s] %s\n' "$SECONDS" "$*"; }
 
-step "Python environment (.venv)"
-tests/setup-venv.sh
+# Downloads and installs overlap the first compile: the Python environment
+# here, and (from .ci/run) the Debian packages that fmu-build.sh and pytest
+# need, whose exit status .ci/run writes to $TETHER_APT_STATUS.
+mkdir -p target
+step "Python environment (.venv): in the background, beside fmt and clippy (log: target/setup-venv.log)"
+tests/setup-venv.sh >target/setup-venv.log 2>&1 &
+venv_pid=$!
 
 step "cargo fmt --check"
 cargo fmt --all -- --check
@@ -18,8 +23,28 @@ cargo fmt --all -- --check
 step "cargo clippy"
 cargo clippy --workspace --all-targets -- -D warnings
 
-step "cargo test (release: the physics tests are heavy)"
-cargo test --workspace --release
+step "waiting for the Python environment"
+if ! wait "$venv_pid"; then
+    cat target/setup-venv.log >&2
+    echo "run-all: tests/setup-venv.sh failed" >&2
+    exit 1
+fi
+cat target/setup-venv.log
+
+# Release (the physics tests are heavy), and built as the FMUs' linux64 binaries
+# are (zig linker, glibc 2.17 target), so that fmu-build.sh reuses every crate.
+step "cargo test (release; the linux64 toolchain: toolchain/linux64-cargo.sh)"
+toolchain/linux64-cargo.sh test --workspace --release
+
+if [[ -n "${TETHER_APT_STATUS:-}" ]]; then
+    step "waiting for .ci/run's Debian packages"
+    while [[ ! -s "$TETHER_APT_STATUS" ]]; do sleep 2; done
+    if [[ "$(cat "$TETHER_APT_STATUS")" != 0 ]]; then
+        cat "$TETHER_APT_STATUS.log" >&2
+        echo "run-all: installing the Debian packages failed" >&2
+        exit 1
+    fi
+fi
 
 step "build and package the FMUs: linux64 (glibc 2.17 baseline) and win64"
 ./fmu-build.sh

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Run a cargo command for the FMUs' linux64 binaries: the machine's rustup
 # toolchain, linked by zig through cargo-zigbuild against the glibc 2.17
-# baseline (docs/platforms.md). Installs the pinned zig tools into the
-# project's .venv when they are missing.
+# baseline (docs/platforms.md). Installs the zig tools pinned in
+# toolchain/requirements.txt into the project's .venv when they are missing.
 #
 #   toolchain/linux64-cargo.sh zigbuild --release --lib -p fmi2-tether
 #   toolchain/linux64-cargo.sh test --workspace --release
@@ -18,8 +18,10 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$ROOT/.venv"
 RUSTC_LINUX=1.95.0
-ZIGLANG=0.17.0
-CARGO_ZIGBUILD=0.24.0
+REQUIREMENTS="$ROOT/toolchain/requirements.txt"
+pin() { sed -n "s/^$1==\(.*\)$/\1/p" "$REQUIREMENTS"; }
+ZIGLANG="$(pin ziglang)"
+CARGO_ZIGBUILD="$(pin cargo-zigbuild)"
 LINUX_TARGET=x86_64-unknown-linux-gnu
 GLIBC_BASELINE=2.17
 
@@ -49,9 +51,8 @@ PY
 }
 if ! [[ -x "$VENV/bin/python" ]] || ! zig_tools_ok; then
     [[ -x "$VENV/bin/python" ]] || { say "creating $VENV"; python3 -m venv "$VENV"; }
-    say "installing ziglang==$ZIGLANG cargo-zigbuild==$CARGO_ZIGBUILD into $VENV"
-    "$VENV/bin/python" -m pip install --disable-pip-version-check -q \
-        "ziglang==$ZIGLANG" "cargo-zigbuild==$CARGO_ZIGBUILD"
+    say "installing $REQUIREMENTS into $VENV"
+    "$VENV/bin/python" -m pip install --disable-pip-version-check -q -r "$REQUIREMENTS"
 fi
 # cargo-zigbuild runs `python3 -m ziglang` when there is no zig: the venv's.
 export PATH="$VENV/bin:$PATH"

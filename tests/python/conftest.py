@@ -47,6 +47,29 @@ def record(request):
     return _record
 
 
+# The longest test files (pytest --durations, in seconds on 2 cores:
+# memcheck 99, reference 90, soak 54, cosim 54, seed001_curvature 40,
+# controller 30, reel_tension 26, misuse 24) are collected first, so that the
+# two xdist workers (--dist loadfile) start them first and finish together,
+# instead of one worker running memcheck alone at the end. The other files
+# keep their order.
+SLOW_FILES_FIRST = (
+    "test_memcheck.py",
+    "test_reference.py",
+    "test_soak.py",
+    "test_cosim.py",
+    "test_seed001_curvature.py",
+    "test_controller.py",
+    "test_reel_tension.py",
+    "test_misuse.py",
+)
+
+
+def pytest_collection_modifyitems(session, config, items):
+    rank = {name: i for i, name in enumerate(SLOW_FILES_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))
+
+
 def pytest_sessionfinish(session, exitstatus):
     """Under pytest-xdist a worker hands its measured values to the
     controller, which prints and writes them (pytest_testnodedown)."""

@@ -1,5 +1,5 @@
 """The exported linear model (src/analysis/state_space.rs) through the
-command-line tool target/release/tether-linear (built by fmu-build.sh): the
+command-line tool target/fmu/tether-linear (built by fmu-build.sh): the
 MAT-file loads in scipy, its matrices are the analysis' (eigenvalues against
 the FMU's modes outputs), python-control builds a state-space system from
 it, and its response to a small thrust step is the nonlinear FMU's.
@@ -15,7 +15,7 @@ import scipy.signal
 
 import helpers
 
-TOOL = helpers.REPO / "target" / "release" / "tether-linear"
+TOOL = helpers.REPO / "target" / "fmu" / "tether-linear"
 
 
 def export(tmp_path, settings, time=None, name="model.mat"):

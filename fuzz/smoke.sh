@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CI smoke run of the fuzz targets (see docs/fuzzing.md):
-# installs cargo-fuzz if it is missing, builds the targets, and runs each one
+# builds the targets, and runs each one
 # for FUZZ_SMOKE_SECONDS (default 20) on a scratch copy of its committed
 # corpus (fuzz/corpus/<target>, left untouched). Fails on any crash, panic,
 # sanitizer report, leak or out-of-memory, and on a corpus input that fails
@@ -10,13 +10,14 @@
 #   fuzz/smoke.sh                       # all targets, 20 s each
 #   FUZZ_SMOKE_SECONDS=5 fuzz/smoke.sh parameters
 #
-# Toolchain: `cargo +nightly` when rustup has a nightly toolchain, with
-# AddressSanitizer. Without one (this project's CI machines have a single
-# stable toolchain and cannot download another), it builds with the stable
-# toolchain, RUSTC_BOOTSTRAP=1 (cargo-fuzz passes flags that stable rustc
-# accepts only so) and no sanitizer (`-s none`): the coverage-guided search
-# and every Rust check (panics, overflow checks, bounds) stay; only ASan's
-# checks of the unsafe FFI code are lost.
+# Toolchain: `cargo +nightly fuzz` (cargo-fuzz, installed if missing) when
+# rustup has a nightly toolchain, with AddressSanitizer. Without one (this
+# project's CI machines have a single stable toolchain and cannot download
+# another), it makes cargo-fuzz's `-s none` build with the stable toolchain and
+# plain cargo, RUSTC_BOOTSTRAP=1 (the instrumentation flags are accepted only
+# so) and no sanitizer: the coverage-guided search and every Rust check
+# (panics, overflow checks, bounds) stay; only ASan's checks of the unsafe FFI
+# code are lost.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -29,37 +30,53 @@ fi
 now() { date +%s; }
 t0="$(now)"
 
-if ! cargo fuzz --version >/dev/null 2>&1; then
-    echo "fuzz/smoke.sh: installing cargo-fuzz" >&2
-    cargo install --locked cargo-fuzz --version 0.13.2
-fi
-t_install="$(now)"
-
 toolchains="$(rustup toolchain list 2>/dev/null || true)"
 if grep -q '^nightly' <<< "$toolchains"; then
-    toolchain=(+nightly)
-    fuzz_flags=()
-    target_dir=(--target-dir target/smoke-asan)
+    nightly=true
 else
+    nightly=false
     echo "fuzz/smoke.sh: no nightly toolchain; stable with RUSTC_BOOTSTRAP=1, no sanitizer" >&2
-    toolchain=()
-    # Four codegen units instead of cargo-fuzz's one: this build (the model
-    # and faer with coverage instrumentation) takes 220 s instead of 256 s
-    # on 2 cores, at some cost in executions per second, which a 20 s smoke
-    # run can afford. (Not measured faster with ASan on nightly, which
-    # keeps the default.) Every `cargo fuzz` call below passes the same
-    # flags, or it would rebuild.
-    fuzz_flags=(-s none --codegen-units 4)
-    target_dir=(--target-dir target/smoke-nosan)
+fi
+
+if $nightly; then
+    # cargo-fuzz, with AddressSanitizer.
+    if ! cargo fuzz --version >/dev/null 2>&1; then
+        echo "fuzz/smoke.sh: installing cargo-fuzz" >&2
+        cargo install --locked cargo-fuzz --version 0.13.2
+    fi
+    t_install="$(now)"
+    fuzz_build=(cargo +nightly fuzz build --target-dir target/smoke-asan)
+    # fuzz_run <target> <libFuzzer arguments...>
+    fuzz_run() { local t="$1"; shift; cargo +nightly fuzz run --target-dir target/smoke-asan "$t" -- "$@"; }
+else
+    # The build `cargo fuzz build -s none --codegen-units 4` makes (cargo-fuzz
+    # 0.13.2, src/project.rs: its RUSTFLAGS, --release with line tables, the
+    # explicit --target), without installing cargo-fuzz (a 50 s compile on CI's
+    # fresh machine); the targets' main is libfuzzer-sys's, so they run as
+    # plain executables with libFuzzer's arguments, as cargo fuzz run does.
+    # Four codegen units instead of cargo-fuzz's one: the model and faer
+    # with coverage instrumentation build in 220 s instead of 256 s on 2
+    # cores, at some cost in executions per second, which a 20 s smoke run
+    # can afford.
+    t_install="$(now)"
     export RUSTC_BOOTSTRAP=1
+    host="$(rustc -vV | sed -n 's/^host: //p')"
+    sancov="-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4"
+    sancov+=" -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table"
+    sancov+=" -Cllvm-args=-sanitizer-coverage-trace-compares --cfg fuzzing"
+    sancov+=" -Cllvm-args=-simplifycfg-branch-fold-threshold=0 -Cllvm-args=-sanitizer-coverage-stack-depth"
+    sancov+=" -Cdebug-assertions -Ccodegen-units=4"
+    fuzz_build=(env RUSTFLAGS="$sancov" cargo build --release --config 'profile.release.debug="line-tables-only"'
+        --target "$host" --target-dir target/smoke-nosan --bins)
+    fuzz_run() { local t="$1"; shift; "target/smoke-nosan/$host/release/$t" "$@"; }
 fi
 
 if (($# == 0)); then
     # Every target in one cargo invocation.
-    cargo "${toolchain[@]}" fuzz build "${fuzz_flags[@]}" "${target_dir[@]}"
+    "${fuzz_build[@]}"
 else
     for t in "${targets[@]}"; do
-        cargo "${toolchain[@]}" fuzz build "${fuzz_flags[@]}" "${target_dir[@]}" "$t"
+        "${fuzz_build[@]}" --bin "$t"
     done
 fi
 t_build="$(now)"
@@ -89,7 +106,7 @@ for t in "${targets[@]}"; do
     echo "==> $t: replay the $(ls "$scratch/$t" | wc -l) corpus inputs, then fuzz for ${seconds} s"
     # 1. The committed corpus, strictly: every input must pass, and fast
     #    (the corpus holds no input slower than 0.3 s).
-    if ! cargo "${toolchain[@]}" fuzz run "${fuzz_flags[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
+    if ! fuzz_run "$t" "$scratch/$t" \
         -runs=0 -timeout=60 -rss_limit_mb=4096 "${len_opts[@]}" \
         -artifact_prefix="$scratch/artifacts/$t/" >"$scratch/$t.replay.log" 2>&1; then
         fail "$t" "$scratch/$t.replay.log"
@@ -98,7 +115,7 @@ for t in "${targets[@]}"; do
     #    corner of the parameter space can cost minutes per step, see
     #    docs/fuzzing.md) is reported, not a failure: any crash, panic, sanitizer
     #    report, leak or out-of-memory fails.
-    cargo "${toolchain[@]}" fuzz run "${fuzz_flags[@]}" "${target_dir[@]}" "$t" "$scratch/$t" -- \
+    fuzz_run "$t" "$scratch/$t" \
         -fork=1 -ignore_timeouts=1 -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 \
         "${len_opts[@]}" -artifact_prefix="$scratch/artifacts/$t/" >"$scratch/$t.log" 2>&1 || true
     totals="$(grep -oE 'oom/timeout/crash: [0-9]+/[0-9]+/[0-9]+' "$scratch/$t.log" | tail -n 1)"

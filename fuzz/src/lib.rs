@@ -498,6 +498,7 @@ pub enum ParamValue {
 
 impl ParamValue {
     /// The Real value for a parameter of range `r` and default `d`.
+    #[allow(clippy::disallowed_methods)] // the harness's value spacing, not model code
     pub fn real(self, r: &Range, d: f64) -> f64 {
         match self {
             ParamValue::Default => d,

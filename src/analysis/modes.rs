@@ -519,16 +519,33 @@ mod tests {
             let sparse =
                 lowest_spectrum(&sim.system, &sim.q, &lin.basis, &jac, 8).expect("converged");
             assert_eq!(sparse.modes.len(), 8, "{name}");
-            for (d, s) in dense.modes.iter().zip(&sparse.modes) {
+            // Each dense mode against the nearest Krylov one: both lists are
+            // sorted by |eigenvalue|, and the rigid case's divergence is a
+            // +-lambda pair whose two norms agree to 4e-8, so their order
+            // is round-off (it flipped when the elementary functions moved
+            // to libm).
+            let mut unmatched: Vec<&Mode> = sparse.modes.iter().collect();
+            for d in dense.modes.iter().take(sparse.modes.len()) {
+                let nearest = (0..unmatched.len())
+                    .min_by(|&i, &j| {
+                        let di = (d.eigenvalue - unmatched[i].eigenvalue).norm();
+                        let dj = (d.eigenvalue - unmatched[j].eigenvalue).norm();
+                        di.total_cmp(&dj)
+                    })
+                    .expect("one Krylov mode per dense one");
+                let s = unmatched.swap_remove(nearest);
                 let err = (d.eigenvalue - s.eigenvalue).norm() / d.eigenvalue.norm();
                 assert!(err < 1e-7, "{name}: {d:?} {s:?} {err:e}");
                 // A degenerate pair's shapes are any mix of the two (the
-                // hanging cable's swings in x and y): compare the class of
-                // distinct modes only.
+                // hanging cable's swings in x and y), and the order within a
+                // class of two modes of one |eigenvalue| (the +-lambda pair)
+                // is round-off: compare the class of modes of distinct
+                // |eigenvalue| only.
+                let norm = d.eigenvalue.norm();
                 let distinct = dense
                     .modes
                     .iter()
-                    .filter(|o| (o.eigenvalue - d.eigenvalue).norm() < 1e-6 * d.eigenvalue.norm())
+                    .filter(|o| (o.eigenvalue.norm() - norm).abs() < 1e-6 * norm)
                     .count()
                     == 1;
                 if distinct {

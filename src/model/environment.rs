@@ -60,7 +60,7 @@ pub fn density(h: f64) -> f64 {
         .partition_point(|&(h0, _, _)| h0 <= km)
         .saturating_sub(1);
     let (h0, rho0, scale) = LAYERS[i];
-    rho0 * (-(km - h0) / scale).exp()
+    rho0 * libm::exp(-(km - h0) / scale)
 }
 
 /// Environment parameters and inputs.
@@ -128,9 +128,9 @@ impl Environment {
     /// are `ex`, `ey`.
     fn dipole(&self, t: f64, axis: &Vec3, ex: &Vec3, ey: &Vec3) -> Vec3 {
         let lon = self.tilt_longitude + self.rotation_rate * t;
-        let (st, ct) = self.tilt.sin_cos();
+        let (st, ct) = libm::sincos(self.tilt);
         // The dipole moment points south: its northern end is at (tilt, lon).
-        -(ex * (st * lon.cos()) + ey * (st * lon.sin()) + axis * ct)
+        -(ex * (st * libm::cos(lon)) + ey * (st * libm::sin(lon)) + axis * ct)
     }
 
     /// Magnetic field (T) at `r` (m from the planet's centre) at time `t`.
@@ -159,7 +159,7 @@ mod tests {
         for w in LAYERS.windows(2) {
             let (h0, rho0, scale) = w[0];
             let (h1, rho1, _) = w[1];
-            let at_top = rho0 * (-(h1 - h0) / scale).exp();
+            let at_top = rho0 * libm::exp(-(h1 - h0) / scale);
             assert!(
                 (at_top / rho1 - 1.0).abs() < 5e-3,
                 "layer {h0} km: {at_top:e} vs {rho1:e}"

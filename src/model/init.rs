@@ -62,8 +62,8 @@ impl OrbitalFrame {
     /// Unit vector at pitch `theta` and roll `phi` from the radial direction
     /// (PHYSICS.md section 4), and its derivatives with respect to both.
     pub fn direction(&self, theta: f64, phi: f64) -> (Vec3, Vec3, Vec3) {
-        let (st, ct) = theta.sin_cos();
-        let (sp, cp) = phi.sin_cos();
+        let (st, ct) = libm::sincos(theta);
+        let (sp, cp) = libm::sincos(phi);
         let u = self.radial * (cp * ct) + self.along_track * (cp * st) + self.normal * sp;
         let du_dtheta = (self.along_track * ct - self.radial * st) * cp;
         let du_dphi = self.normal * cp - (self.radial * ct + self.along_track * st) * sp;

@@ -34,7 +34,7 @@ impl KeplerOrbit {
     pub fn from_elements(mu: f64, el: &Elements, epoch: f64) -> Self {
         let e = el.eccentricity;
         let p = el.perigee_radius * (1.0 + e);
-        let (sn, cn) = el.true_anomaly.sin_cos();
+        let (sn, cn) = libm::sincos(el.true_anomaly);
         let r = p / (1.0 + e * cn);
         let r_pf = Vec3::new(r * cn, r * sn, 0.0);
         let v_pf = Vec3::new(-sn, e + cn, 0.0) * (mu / p).sqrt();
@@ -92,8 +92,8 @@ impl KeplerOrbit {
         let esin = sigma0 / sa;
         let m = n * dt;
         let de = solve_kepler(m, ecos, esin);
-        let (s, c) = de.sin_cos();
-        let one_minus_c = 2.0 * (de / 2.0).sin().powi(2);
+        let (s, c) = libm::sincos(de);
+        let one_minus_c = 2.0 * libm::sin(de / 2.0).powi(2);
         let r = a + (r0 - a) * c + sigma0 * sa * s;
         let f = 1.0 - a / r0 * one_minus_c;
         let g = dt - (de - s) / n;
@@ -108,7 +108,7 @@ impl KeplerOrbit {
 /// the left side is increasing (its derivative is r/a > 0), so a bracket is
 /// kept and bisection takes over when a Newton step leaves it.
 fn solve_kepler(m: f64, ecos: f64, esin: f64) -> f64 {
-    let f = |e: f64| e - ecos * e.sin() + esin * (1.0 - e.cos()) - m;
+    let f = |e: f64| e - ecos * libm::sin(e) + esin * (1.0 - libm::cos(e)) - m;
     let (mut lo, mut hi) = (0.0_f64, TAU);
     let mut x = m;
     for _ in 0..100 {
@@ -121,7 +121,7 @@ fn solve_kepler(m: f64, ecos: f64, esin: f64) -> f64 {
         } else {
             hi = x;
         }
-        let d = 1.0 - ecos * x.cos() + esin * x.sin();
+        let d = 1.0 - ecos * libm::cos(x) + esin * libm::sin(x);
         let mut next = x - fx / d;
         if !(next > lo && next < hi) {
             next = 0.5 * (lo + hi);

@@ -255,8 +255,8 @@ fn line_of_sight(out: &mut Outputs, frame: &OrbitalFrame, ab: Vec3) {
         if u.dot(&frame.radial) < 0.0 {
             u = -u;
         }
-        out.pitch = u.dot(&frame.along_track).atan2(u.dot(&frame.radial));
-        out.roll = u.dot(&frame.normal).clamp(-1.0, 1.0).asin();
+        out.pitch = libm::atan2(u.dot(&frame.along_track), u.dot(&frame.radial));
+        out.roll = libm::asin(u.dot(&frame.normal).clamp(-1.0, 1.0));
     }
 }
 

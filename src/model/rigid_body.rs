@@ -71,8 +71,8 @@ fn coefficients(theta: f64) -> [f64; 4] {
             -1.0 / 60.0 + t2 / 1260.0 - t2 * t2 / 60480.0,
         ];
     }
-    let s = theta.sin();
-    let one_minus_cos = 2.0 * (0.5 * theta).sin().powi(2);
+    let s = libm::sin(theta);
+    let one_minus_cos = 2.0 * libm::sin(0.5 * theta).powi(2);
     let a = one_minus_cos / t2;
     let b = (theta - s) / (t2 * theta);
     let da = (theta * s - 2.0 * one_minus_cos) / (t2 * t2);
@@ -95,7 +95,7 @@ pub fn right_jacobian_inverse(phi: &Vec3) -> Mat3 {
         let t2 = theta * theta;
         1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0
     } else {
-        1.0 / (theta * theta) - 1.0 / (2.0 * theta * (0.5 * theta).tan())
+        1.0 / (theta * theta) - 1.0 / (2.0 * theta * libm::tan(0.5 * theta))
     };
     let k = phi.cross_matrix();
     Mat3::identity() + k * 0.5 + k * k * c

@@ -56,7 +56,7 @@ impl Material {
     /// `(kappa^2 EA)^(1/3)` (N): the tension at zero strain of the
     /// low-tension law.
     fn zero_strain_tension(&self) -> f64 {
-        (self.kappa * self.kappa * self.ea).cbrt()
+        libm::cbrt(self.kappa * self.kappa * self.ea)
     }
 
     /// Whether the low-tension law applies: `kappa > 0` and large enough
@@ -100,7 +100,7 @@ impl Material {
                 lo = t;
             }
             let slope = 1.0 / self.ea + 2.0 * self.kappa * self.kappa / (t * t * t);
-            let mut next = t * (-g / (t * slope)).exp();
+            let mut next = t * libm::exp(-g / (t * slope));
             if !(next > lo && next < hi) {
                 next = (lo * hi).sqrt();
             }

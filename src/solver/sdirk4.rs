@@ -544,6 +544,8 @@ mod tests {
 }
 
 #[cfg(test)]
+// The measured orders of convergence: test arithmetic, not model code.
+#[allow(clippy::disallowed_methods)]
 mod convergence {
     use super::*;
     use crate::solver::Mat3;

@@ -38,7 +38,7 @@ impl StepControl {
     pub fn accepted(&mut self, h: f64, err: f64, order: u32) -> f64 {
         let alpha = 1.0 / order as f64 - 0.75 * BETA;
         let err = err.max(1e-10);
-        let fac = SAFETY * err.powf(-alpha) * self.last_error.powf(BETA);
+        let fac = SAFETY * libm::pow(err, -alpha) * libm::pow(self.last_error, BETA);
         self.last_error = err.max(1e-4);
         let h_new = h * fac.clamp(MIN_SHRINK, MAX_GROWTH);
         self.next = Some(h_new);
@@ -48,7 +48,7 @@ impl StepControl {
     /// Step after a rejected step (no growth allowed).
     pub fn rejected(&mut self, h: f64, err: f64, order: u32) -> f64 {
         let fac = if err.is_finite() {
-            (SAFETY * err.powf(-1.0 / order as f64)).clamp(MIN_SHRINK, 0.9)
+            (SAFETY * libm::pow(err, -1.0 / order as f64)).clamp(MIN_SHRINK, 0.9)
         } else {
             MIN_SHRINK
         };
@@ -107,7 +107,7 @@ pub fn starting_step<S: SecondOrderSystem>(
     let h1 = if d1.max(d2) <= 1e-15 {
         (h0 * 1e-3).max(1e-6)
     } else {
-        (0.01 / d1.max(d2)).powf(1.0 / (order as f64 + 1.0))
+        libm::pow(0.01 / d1.max(d2), 1.0 / (order as f64 + 1.0))
     };
     (100.0 * h0).min(h1).min(h_max)
 }

@@ -9,15 +9,13 @@ printed bit patterns of every Real output:
 - the API life cycle (version, instantiate with logging, setup, initialize,
   100 steps, terminate, reset, initialize again, one step, free);
 - the default experiment (DefaultExperiment of modelDescription.xml), every
-  Real output at every communication point: bit-identical or within 1e-12
-  of each output's largest magnitude, or else (Tether) of the size that a
-  one-ulp change of tether.length gives on linux64 alone. Both binaries are
-  the same Rust code on the same SSE2 arithmetic, but sin, atan2, pow, exp,
-  tan, asin and hypot come from the platform's math library (glibc's libm,
-  msvcrt.dll), which may differ in the last bit; the tether amplifies one
-  such difference over an orbit (measured: bit-identical for the first 165
-  steps, then 3.4e-10, while one ulp of tether.length gives 3.1e-10;
-  ReelController: 1.5e-16). The numbers are printed in the summary;
+  Real output at every communication point: bit-identical, or within 1e-12
+  of each output's largest magnitude (reported). Both binaries are the same
+  Rust code on the same SSE2 arithmetic, and the model takes sin, exp, pow,
+  atan2, ... from the libm crate, not from the platform's math library
+  (glibc's libm and msvcrt.dll differ in the last bit, and the tether
+  amplified one such bit to 3.3e-10 over an orbit when it did: Cargo.toml,
+  docs/platforms.md);
 - an FMU state round trip (serialize, deserialize into a new instance, set
   back after a detour: both continue bit-identically);
 - a wrong GUID: refused, with the FMU's log message naming both GUIDs. The
@@ -32,7 +30,6 @@ never in an FMU. wine64, mingw-w64 and cc are required, never skipped:
 
 from __future__ import annotations
 
-import math
 import os
 import re
 import shutil
@@ -161,10 +158,6 @@ def _largest_difference(a, b, names):
     return worst
 
 
-def _bits(x: float) -> str:
-    return struct.pack(">d", x).hex()
-
-
 @pytest.mark.parametrize("fmu_id", IDS)
 def test_default_experiment_matches_linux64(hosts, fmu_id, record):
     root = _md(fmu_id)
@@ -185,26 +178,9 @@ def test_default_experiment_matches_linux64(hosts, fmu_id, record):
     largest = max(worst.values())
     record(f"{fmu_id} default experiment win64 vs linux64: bit-identical up to point", first)
     record(f"{fmu_id} default experiment win64 vs linux64: largest relative difference", f"{largest:.3g}")
-    if largest <= REL_TOL:
-        return
-    # More than REL_TOL. The binaries are the same code; what differs is the
-    # math library (msvcrt's sin, atan2, pow, ... against glibc's, which can
-    # differ in the last bit), and the tether's dynamics amplify a one-ulp
-    # difference over an orbit (Tether: bit-identical for the first ~165
-    # steps, then ~3e-10). Accepted when it is of the size that a one-ulp
-    # change of a parameter gives on linux64 alone, within a factor 10.
-    length = next((sv for sv in root.iter("ScalarVariable") if sv.get("name") == "tether.length"), None)
-    assert length is not None, f"win64 differs from linux64 by more than {REL_TOL}: {worst}"
-    ulp_up = math.nextafter(float(length.find("Real").get("start")), math.inf)
-    d, _, _ = hosts
-    p, _ = _run([str(d / "linux" / "fmu_run"), "run", str(d / "linux" / f"{fmu_id}.so"), root.get("guid"),
-                 stop, step, f"set:{length.get('valueReference')}:{_bits(ulp_up)}", *vrs])
-    assert p.returncode == 0, p.stderr
-    sensitivity = max(_largest_difference(a, _data_lines(p.stdout), names).values())
-    record(f"{fmu_id} linux64 with tether.length one ulp up vs linux64: largest relative difference", f"{sensitivity:.3g}")
-    bad = {k: v for k, v in worst.items() if not v <= 10 * sensitivity}
-    assert not bad, (
-        f"win64 differs from linux64 by more than 10x the one-ulp sensitivity {sensitivity:.3g}: {bad}"
+    assert largest <= REL_TOL, (
+        f"win64 differs from linux64 by more than {REL_TOL} of an output's largest magnitude "
+        f"(from point {first} on): {worst}"
     )
 
 

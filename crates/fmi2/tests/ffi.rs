@@ -594,7 +594,9 @@ fn run(h: &Host, t0: f64, n: usize, dt: f64) -> Vec<Vec<u64>> {
     let mut t = t0;
     let mut out = Vec::new();
     for i in 0..n {
-        assert_eq!(h.set_real(&[VR_F], &[(i as f64 * 0.3).sin()]), Status::Ok);
+        #[allow(clippy::disallowed_methods)] // a test input, not model code
+        let input = (i as f64 * 0.3).sin();
+        assert_eq!(h.set_real(&[VR_F], &[input]), Status::Ok);
         assert_eq!(h.do_step(t, dt), Status::Ok);
         t += dt;
         out.push(outputs(h));

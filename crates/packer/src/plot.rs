@@ -168,6 +168,7 @@ fn draw_panel(s: &mut String, y0: f64, panel: &Panel, t: &[f64], t_max: f64) {
 }
 
 /// A tick label with as many decimals as the panel's range needs.
+#[allow(clippy::disallowed_methods)] // the plot's labels, not model code
 fn tick(v: f64, range: f64) -> String {
     let decimals = (2.0 - range.log10().floor()).clamp(0.0, 6.0) as usize;
     format!("{v:.decimals$}")

@@ -48,7 +48,7 @@ impl Law {
         let w0 = self.omega;
         let tension = self.nominal(self.m_red, length, speed, target).max(0.0);
         let w = th_dot + w0;
-        let (s, c) = th.sin_cos();
+        let (s, c) = libm::sincos(th);
         let accel = length * (w * w - w0 * w0 + 3.0 * w0 * w0 * c * c) - tension / self.m_red;
         let th_acc = -2.0 * speed / length * w - 3.0 * w0 * w0 * s * c;
         [speed, accel, th_dot, th_acc]

@@ -150,8 +150,81 @@ pub unsafe fn instantiate<M: CoSimulation>(
     fmu_guid: fmi2String,
     fmu_resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        instantiate_with_guid::<M>(
+            instance_name,
+            fmu_type,
+            fmu_guid,
+            fmu_resource_location,
+            functions,
+            visible,
+            logging_on,
+            fresh_guid::<M>,
+        )
+    }
+}
+
+/// The model's GUID, computed afresh: its model description rendered and
+/// hashed ([`guid`]; about 7 million instructions for the tether).
+pub fn fresh_guid<M: CoSimulation>() -> String {
+    guid(&M::model_info())
+}
+
+/// Length of a GUID as [`guid`] writes it: `{8-4-4-4-12}`.
+const GUID_LEN: usize = 38;
+
+/// A once-per-process memo of [`fresh_guid`] for `export_fmi2!`'s static:
+/// the GUID is a constant of the build. It holds the bytes inline, not on
+/// the heap, so that a host that unloads the library (dlclose) loses no
+/// allocation to a static that is never dropped (valgrind's memcheck of
+/// 1000 life cycles reports one).
+pub struct GuidMemo(std::sync::OnceLock<Option<[u8; GUID_LEN]>>);
+
+impl GuidMemo {
+    /// An empty memo, for a `static`.
+    pub const fn new() -> Self {
+        Self(std::sync::OnceLock::new())
+    }
+
+    /// The GUID of `M`: from the memo, or computed and kept.
+    pub fn get<M: CoSimulation>(&self) -> String {
+        let kept = self
+            .0
+            .get_or_init(|| fresh_guid::<M>().as_bytes().try_into().ok());
+        match kept.and_then(|b| std::str::from_utf8(&b).ok().map(str::to_owned)) {
+            Some(g) => g,
+            // Not of the usual shape (never, by construction): no memo.
+            None => fresh_guid::<M>(),
+        }
+    }
+}
+
+impl Default for GuidMemo {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// [`instantiate`], with the expected GUID from `expected_guid`, which
+/// `export_fmi2!` takes from a [`GuidMemo`]: the GUID is a constant of the
+/// build, and computing it was three quarters of an instantiation's cost.
+///
+/// # Safety
+/// As [`instantiate`].
+#[allow(clippy::too_many_arguments)] // the seven of fmi2Instantiate, and the GUID
+pub unsafe fn instantiate_with_guid<M: CoSimulation>(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
+    expected_guid: fn() -> String,
 ) -> fmi2Component {
     if functions.is_null() {
         return std::ptr::null_mut();
@@ -169,6 +242,7 @@ pub unsafe fn instantiate<M: CoSimulation>(
                 fmu_resource_location,
                 &cbs,
                 logging_on != 0,
+                expected_guid,
             )
         }
     });
@@ -222,6 +296,7 @@ unsafe fn instantiate_inner<M: CoSimulation>(
     fmu_resource_location: fmi2String,
     cbs: &fmi2CallbackFunctions,
     logging_on: bool,
+    expected_guid: fn() -> String,
 ) -> fmi2Component {
     let info = M::model_info();
     let categories = info.all_log_categories();
@@ -238,7 +313,7 @@ unsafe fn instantiate_inner<M: CoSimulation>(
         logger.error("fmi2Instantiate: instanceName is NULL");
         return std::ptr::null_mut();
     };
-    let expected = guid(&info);
+    let expected = expected_guid();
     // SAFETY: NULL or NUL-terminated by the caller's contract.
     let received = unsafe { host_str(fmu_guid) };
     if let Err(e) = check_type_and_guid(fmu_type, received.as_deref(), &expected) {

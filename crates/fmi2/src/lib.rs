@@ -92,8 +92,15 @@ macro_rules! export_fmi2 {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
+                /// The GUID, computed at the first instantiation: a constant
+                /// of the build (a write-once memo, not state any instance
+                /// can change).
+                fn expected_guid() -> String {
+                    static GUID: $crate::ffi::GuidMemo = $crate::ffi::GuidMemo::new();
+                    GUID.get::<M>()
+                }
                 unsafe {
-                    $crate::ffi::instantiate::<M>(
+                    $crate::ffi::instantiate_with_guid::<M>(
                         instance_name,
                         fmu_type,
                         guid,
@@ -101,6 +108,7 @@ macro_rules! export_fmi2 {
                         functions,
                         visible,
                         logging_on,
+                        expected_guid,
                     )
                 }
             }

@@ -968,3 +968,15 @@ fn instances_run_in_parallel_threads() {
         assert_eq!(th.join().unwrap(), reference);
     }
 }
+
+/// `export_fmi2!`'s GUID memo gives the GUID of the model description, on
+/// the first call and after.
+#[test]
+fn the_guid_memo_gives_the_model_description_guid() {
+    let memo = ffi::GuidMemo::new();
+    let fresh = fmi2::xml::guid(&Mock::model_info());
+    assert_eq!(fresh.len(), 38);
+    assert_eq!(memo.get::<Mock>(), fresh);
+    assert_eq!(memo.get::<Mock>(), fresh);
+    assert_eq!(ffi::fresh_guid::<Mock>(), fresh);
+}

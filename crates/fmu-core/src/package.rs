@@ -2,11 +2,13 @@
 //! then every other entry sorted by path, timestamp 1980-01-01 00:00:00
 //! and Unix permissions 0644. The same inputs give byte-identical archives.
 //!
-//! The shared library is stored, everything else deflated: importers such
-//! as fmpy's `simulate_fmu` unpack the FMU on every run, and inflating the
-//! 4.5 MB library took 20 ms of the 25 ms of unpacking (measured with
-//! Python's zipfile), more than the default scenario's simulation loses to
-//! any change of the model; the archive is 3.4 MB larger for it.
+//! The shared libraries (every entry under `binaries/`) are stored,
+//! everything else deflated: importers such as fmpy's `simulate_fmu` unpack
+//! the whole FMU on every run, the binaries of other platforms included, and
+//! inflating the 4.5 MB library took 20 ms of the 25 ms of unpacking
+//! (measured with Python's zipfile), more than the default scenario's
+//! simulation loses to any change of the model; the archive is 3.4 MB larger
+//! for it. The win64 DLL, deflated, added 50 ms to every `simulate_fmu`.
 
 use std::collections::BTreeMap;
 use std::io::{self, Cursor, Write};
@@ -65,7 +67,7 @@ pub fn fmu_bytes(
     let mut zip = ZipWriter::new(Cursor::new(Vec::new()));
     let all = std::iter::once((MODEL_DESCRIPTION, model_description_xml.as_bytes())).chain(entries);
     for (path, bytes) in all {
-        let method = if path == binary_path_in_fmu {
+        let method = if path == binary_path_in_fmu || path.starts_with("binaries/") {
             CompressionMethod::Stored
         } else {
             CompressionMethod::Deflated
@@ -152,6 +154,28 @@ mod tests {
         let so = zip.by_name("binaries/linux64/M.so").unwrap();
         assert_eq!(so.compression(), CompressionMethod::Stored);
         assert_eq!(so.unix_mode(), Some(0o100644));
+    }
+
+    #[test]
+    fn every_binary_stored() {
+        let fmu = fmu_bytes(
+            "<x/>",
+            "binaries/linux64/M.so",
+            b"\x7fELF...",
+            &[
+                ("binaries/win64/M.dll", b"MZ..."),
+                ("documentation/a.txt", b"a"),
+            ],
+        )
+        .unwrap();
+        let mut zip = zip::ZipArchive::new(Cursor::new(fmu)).unwrap();
+        for (name, method) in [
+            ("binaries/linux64/M.so", CompressionMethod::Stored),
+            ("binaries/win64/M.dll", CompressionMethod::Stored),
+            ("documentation/a.txt", CompressionMethod::Deflated),
+        ] {
+            assert_eq!(zip.by_name(name).unwrap().compression(), method, "{name}");
+        }
     }
 
     #[test]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{db4784dd-6d09-6aed-9a8f-ae1354f71eaf}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{1c1f3b9a-f6b5-bd77-e379-e1781f0f15b1}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -970,6 +970,18 @@
     <ScalarVariable name="modes.time" valueReference="330" description="Time of the operating point of the last linear analysis" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="tension.peak" valueReference="331" description="Largest segment tension over the last communication step, its start and every internal step included: a snap between communication points shows here, not in tension.max" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 224 -->
+    <ScalarVariable name="tension.peakTime" valueReference="332" description="Time of tension.peak" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="solver.newtonFailures" valueReference="333" description="Internal step attempts whose Newton iteration failed (implicit method; counted among solver.rejectedSteps) since initialization" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1104,6 +1116,9 @@
       <Unknown index="220" dependencies=""/>
       <Unknown index="221" dependencies=""/>
       <Unknown index="222" dependencies=""/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="92"/>
@@ -1237,6 +1252,9 @@
       <Unknown index="220"/>
       <Unknown index="221"/>
       <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -106,6 +106,9 @@ const SCALAR_OUTPUTS: &[OutputSpec<Outputs>] = &[
     out(245, "broken", Type::Boolean, |o, _| Value::Boolean(o.broken), "The tether has severed at a segment whose tension reached tether.breakingTension"),
     out(246, "solver.steps", Type::Integer, |o, _| Value::Integer(o.solver_steps), "Accepted internal integrator steps since initialization"),
     out(247, "solver.rejectedSteps", Type::Integer, |o, _| Value::Integer(o.solver_rejected), "Rejected internal integrator steps (error test or Newton failure) since initialization"),
+    out(331, "tension.peak", Type::Real("N"), |o, _| Value::Real(o.tension_peak), "Largest segment tension over the last communication step, its start and every internal step included: a snap between communication points shows here, not in tension.max"),
+    out(332, "tension.peakTime", Type::Real("s"), |o, _| Value::Real(o.tension_peak_time), "Time of tension.peak"),
+    out(333, "solver.newtonFailures", Type::Integer, |o, _| Value::Integer(o.solver_newton_failures), "Internal step attempts whose Newton iteration failed (implicit method; counted among solver.rejectedSteps) since initialization"),
     out(248, "reel.speed", Type::Real("m/s"), |o, _| Value::Real(o.reel_speed), "Payout speed at the reel, positive paying out: the applied reel.rate (zero once retrieval stops at reel.minLength), or the state of a tension-mode reel"),
 ];
 

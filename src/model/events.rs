@@ -22,7 +22,6 @@ use super::problem::Problem;
 use super::rebase;
 use super::reel;
 use super::simulation::AdvanceReport;
-use super::system::TetherSystem;
 use crate::solver::{StepHooks, Vec3, Verdict};
 
 /// The hooks of one advance: the simulation's system and what the advance
@@ -39,6 +38,10 @@ pub struct StepEvents<'a> {
     /// Reel rate in force during the current step (m/s).
     rate: f64,
     breaking: BreakWatch,
+    /// The largest tension over the advance's steps so far.
+    peak: &'a mut Peak,
+    /// The start of the step in progress, for the tensions within it.
+    start: StepStart,
 }
 
 /// The watch on `tether.breakingTension` during one advance.
@@ -53,15 +56,87 @@ struct BreakWatch {
     tries: u32,
 }
 
+/// The state at the start of the step in progress, and its most loaded
+/// segment when known (not after a remesh).
+#[derive(Clone, Debug, Default)]
+struct StepStart {
+    t: f64,
+    q: Vec<Vec3>,
+    p: Vec<Vec3>,
+    largest: Option<(f64, usize)>,
+}
+
+/// The largest segment tension over the internal steps of one advance (its
+/// start included), and when: what happened between two communication
+/// points, which an importer sampling the outputs there would miss (a
+/// snap lasts milliseconds).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Peak {
+    /// Tension (N).
+    pub tension: f64,
+    /// Time (s).
+    pub time: f64,
+}
+
+impl Peak {
+    /// The peak of an advance starting at `t` (s) with the largest
+    /// tension `tension` (N).
+    pub fn start(t: f64, tension: f64) -> Self {
+        Self { tension, time: t }
+    }
+
+    /// Take a tension `tension` (N) at `t` (s).
+    fn record(&mut self, t: f64, tension: f64) {
+        if tension > self.tension {
+            *self = Self { tension, time: t };
+        }
+    }
+}
+
+/// Samples of a step in [`interior_maximum`], its ends included.
+const SAMPLES: usize = 8;
+
+/// The largest value of `f` on [0, 1] given `f(0) = f0` and `f(1) = f1`:
+/// the best of `SAMPLES + 1` equally spaced samples, refined by the vertex
+/// of the parabola through it and its neighbours (the step resolves the
+/// motion, so near a maximum the function is smooth on this scale).
+/// Returns the argument and the value.
+fn interior_maximum(f0: f64, f1: f64, f: impl Fn(f64) -> f64) -> (f64, f64) {
+    let dx = 1.0 / SAMPLES as f64;
+    let y: Vec<f64> = (0..=SAMPLES)
+        .map(|k| match k {
+            0 => f0,
+            SAMPLES => f1,
+            _ => f(k as f64 * dx),
+        })
+        .collect();
+    let best = (0..=SAMPLES).fold(0, |b, k| if y[k] > y[b] { k } else { b });
+    let mid = best.clamp(1, SAMPLES - 1);
+    let (y0, y1, y2) = (y[mid - 1], y[mid], y[mid + 1]);
+    let curvature = y0 - 2.0 * y1 + y2;
+    if curvature < 0.0 {
+        let x = (mid as f64 + 0.5 * (y0 - y2) / curvature) * dx;
+        if (0.0..=1.0).contains(&x) {
+            let v = f(x);
+            if v > y[best] {
+                return (x, v);
+            }
+        }
+    }
+    (best as f64 * dx, y[best])
+}
+
 impl<'a> StepEvents<'a> {
     /// The hooks for one advance of `system` with the reel commanded at
-    /// `reel_command` (m/s).
+    /// `reel_command` (m/s), recording the largest tension in `peak`,
+    /// which holds the start's.
     pub fn new(
         params: &'a Params,
         problem: Problem<'a>,
         reel_command: f64,
         min_length_warned: &'a mut bool,
         report: &'a mut AdvanceReport,
+        peak: &'a mut Peak,
     ) -> Self {
         Self {
             params,
@@ -71,7 +146,33 @@ impl<'a> StepEvents<'a> {
             report,
             rate: 0.0,
             breaking: BreakWatch::default(),
+            peak,
+            start: StepStart::default(),
         }
+    }
+
+    /// Record the largest tension of a step from `self.start` to `(t, q,
+    /// p)`, before the book-keeping after it: at its end and within it,
+    /// for the segments most loaded at either end. Returns the end's.
+    fn record_peak(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> (f64, usize) {
+        let sys = &*self.problem.system;
+        let end = sys.largest_tension(t, q, p);
+        self.peak.record(t, end.0);
+        let start = &self.start;
+        let candidates = [
+            Some(end.1),
+            start.largest.map(|x| x.1).filter(|&s| s != end.1),
+        ];
+        // Only a step near the running peak can hold a new one (an
+        // accepted step resolves the motion: its interior tension is
+        // within a few percent of its ends').
+        let near = end.0.max(start.largest.map_or(0.0, |x| x.0)) >= 0.8 * self.peak.tension;
+        for s in candidates.into_iter().flatten().filter(|_| near) {
+            let at = |theta| sys.tension_within(s, start.t, &start.q, &start.p, t, q, p, theta);
+            let (theta, tension) = interior_maximum(at(0.0), at(1.0), at);
+            self.peak.record(start.t + theta * (t - start.t), tension);
+        }
+        end
     }
 
     /// Book-keeping after a step of `h` (s) to `t` (s): the reel's payout,
@@ -129,12 +230,11 @@ impl<'a> StepEvents<'a> {
         stop == reel::AtFloor::Locked
     }
 
-    /// After a step to `t` (s): the tether breaks at its most loaded
-    /// segment when that carries the breaking tension. Returns true when it
-    /// broke.
-    fn detect_break(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
+    /// After a step to `t` (s) whose largest tension is `tension` (N), in
+    /// `segment`: the tether breaks there when that is the breaking
+    /// tension. Returns true when it broke.
+    fn detect_break(&mut self, t: f64, tension: f64, segment: usize) -> bool {
         let limit = self.params.tether_breaking_tension;
-        let (tension, segment) = max_tension(self.problem.system, t, q, p);
         let reached = tension >= limit;
         if !reached {
             return false;
@@ -156,7 +256,7 @@ impl<'a> StepEvents<'a> {
     fn break_retry(&mut self, t: f64, h: f64, q: &[Vec3], p: &[Vec3]) -> Option<f64> {
         let limit = self.params.tether_breaking_tension;
         let before = self.breaking.before;
-        let after = max_tension(self.problem.system, t + h, q, p).0;
+        let after = self.problem.system.largest_tension(t + h, q, p).0;
         if after > limit * (1.0 + 1e-3) && before < limit && self.breaking.tries < 40 {
             self.breaking.tries += 1;
             let frac = ((limit - before) / (after - before)).clamp(0.05, 0.9);
@@ -175,6 +275,11 @@ impl<'a> StepHooks for StepEvents<'a> {
     }
 
     fn begin_step(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
+        self.start.t = t;
+        self.start.q.clear();
+        self.start.q.extend_from_slice(q);
+        self.start.p.clear();
+        self.start.p.extend_from_slice(p);
         self.rate = reel::effective_rate(self.problem.system, self.params, self.reel_command);
         self.problem.system.reel_rate = self.rate;
         self.problem.system.t_ref = t;
@@ -191,7 +296,7 @@ impl<'a> StepHooks for StepEvents<'a> {
             && self.problem.system.broken_segment.is_none();
         self.breaking.on = on;
         self.breaking.before = if on {
-            max_tension(self.problem.system, t, q, p).0
+            self.problem.system.largest_tension(t, q, p).0
         } else {
             0.0
         };
@@ -212,18 +317,13 @@ impl<'a> StepHooks for StepEvents<'a> {
     }
 
     fn after_accepted(&mut self, t: f64, h: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
+        let largest = self.record_peak(t, q, p);
         let changed = self.after_step(t, h, q, p);
-        let broke = self.breaking.on && self.detect_break(t, q, p);
+        let broke = self.breaking.on && {
+            let (tension, segment) = self.problem.system.largest_tension(t, q, p);
+            self.detect_break(t, tension, segment)
+        };
+        self.start.largest = (!changed && !broke).then_some(largest);
         changed || broke
     }
-}
-
-/// Largest segment tension (N) of `sys` at `(t, q, p)`, and its segment.
-fn max_tension(sys: &TetherSystem, t: f64, q: &[Vec3], p: &[Vec3]) -> (f64, usize) {
-    (0..sys.segments())
-        .map(|s| (sys.segment_state(s, t, q, p).tension, s))
-        .fold(
-            (f64::NEG_INFINITY, 0),
-            |best, x| if x.0 > best.0 { x } else { best },
-        )
 }

@@ -26,7 +26,7 @@
 //! its tether attachment (the torque of its rate about the centre of mass,
 //! of order 1e-7 N s/m times the attachment offset, is left out).
 
-use super::system::{AirFrame, End, TetherSystem};
+use super::system::{AirFrame, Branches, End, TetherSystem};
 use crate::solver::{BorderedMatrix, Mat3, Vec3};
 
 /// A central difference of `f` in the direction `e` over step `h`.
@@ -45,7 +45,8 @@ impl TetherSystem {
         da_dq: &mut BorderedMatrix,
         da_dp: &mut BorderedMatrix,
     ) {
-        self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses(t, q, p), true);
+        let m = self.masses(t, q, p);
+        self.jacobian_with(t, q, p, da_dq, da_dp, &m, true, Branches::Own);
         let x = self.extras();
         if let (Some(r), Some(reel)) = (x.reel, self.tension_reel()) {
             if !reel.locked {

@@ -114,9 +114,15 @@ pub struct Outputs {
     /// unstretched arc length from A, relative to the tether's end at A, in
     /// the CM orbital frame (m): radial, along-track, normal.
     pub shape: [Vec3; PROFILE_POINTS],
-    /// Accepted and rejected internal steps since initialization.
+    /// The largest segment tension over the internal steps of the last
+    /// communication step, its start included (N), and when (s).
+    pub tension_peak: f64,
+    pub tension_peak_time: f64,
+    /// Accepted and rejected internal steps, and Newton failures, since
+    /// initialization.
     pub solver_steps: i32,
     pub solver_rejected: i32,
+    pub solver_newton_failures: i32,
     /// The last linear analysis.
     pub modes: ModesOutputs,
 }

@@ -33,6 +33,51 @@ impl SecondOrderSystem for Problem<'_> {
         self.system.jacobian(t, q, p, da_dq, da_dp)
     }
 
+    /// Whether each segment is taut.
+    #[inline]
+    fn branches(&self, t: f64, q: &[Vec3], p: &[Vec3], b: &mut Vec<bool>) {
+        self.system.taut_segments(t, q, p, b)
+    }
+
+    #[inline]
+    fn acceleration_held(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        b: &[bool],
+        a: &mut [Vec3],
+    ) -> usize {
+        self.system.acceleration_held(t, q, p, b, a)
+    }
+
+    #[inline]
+    fn first_switch(
+        &self,
+        t0: f64,
+        q0: &[Vec3],
+        p0: &[Vec3],
+        t1: f64,
+        q1: &[Vec3],
+        p1: &[Vec3],
+        b: &[bool],
+    ) -> Option<f64> {
+        self.system.first_switch(t0, q0, p0, t1, q1, p1, b)
+    }
+
+    #[inline]
+    fn jacobian_held(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        b: &[bool],
+        da_dq: &mut BorderedMatrix,
+        da_dp: &mut BorderedMatrix,
+    ) {
+        self.system.jacobian_held(t, q, p, b, da_dq, da_dp)
+    }
+
     /// [`ErrorScales::weights`].
     #[inline]
     fn error_weights(&self, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {

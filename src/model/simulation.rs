@@ -15,9 +15,16 @@
 //!   hundreds of steps let the energy drift by 0.059 J, every 10 steps by
 //!   0.009 J, as with a fresh one each step; on the seed-002 case the
 //!   refresh costs 1221 Jacobians instead of 22.
-//! - The slack kink: when a stage's Newton iteration stops converging
-//!   (typically a slack segment became taut, or the reverse), SDIRK4 takes
-//!   the Jacobian once at the current iterate before the step is cut.
+//! - The slack kink: SDIRK4 holds each segment on the branch of its
+//!   tension law (taut or slack) that it had where the Jacobian was taken,
+//!   so that Newton solves smooth equations with their own Jacobian; a
+//!   segment within round-off of zero tension is held taut (an unstretched
+//!   line in free fall). A segment found on the other branch at a stage
+//!   costs a switching error, and a step whose switch costs more than the
+//!   tolerance is retried to end just past the interpolated switching time
+//!   (`solver::sdirk4`, "Switching"). The 1000-segment unstretched release
+//!   of the MoorDyn bench went from 5000 step attempts per 0.1 s, half of
+//!   them Newton failures, to 300 steps for 10 s without one.
 //! - SDIRK4's Newton unknown is the stage's position increment, not the
 //!   position: node offsets of ~1e4 m would otherwise put their round-off
 //!   into the stage velocities at small steps and tight tolerances.
@@ -25,7 +32,7 @@
 mod state;
 
 use super::error_norm::ErrorScales;
-use super::events::StepEvents;
+use super::events::{Peak, StepEvents};
 use super::init::initial_state;
 use super::outputs::{self, ModesOutputs, Outputs};
 use super::params::{automatic_max_steps, Params, SolverMethod};
@@ -81,6 +88,9 @@ pub struct Simulation {
     outputs: Outputs,
     /// An input changed since `outputs` was computed.
     outputs_stale: bool,
+    /// The largest tension over the last advance (at initialization: the
+    /// initial state's).
+    pub(crate) peak: Peak,
 }
 
 impl Simulation {
@@ -102,7 +112,9 @@ impl Simulation {
             modes: None,
             outputs: Outputs::default(),
             outputs_stale: true,
+            peak: Peak::start(t0, 0.0),
         };
+        sim.peak = sim.peak_at_start();
         sim.refresh_outputs();
         Ok(sim)
     }
@@ -133,6 +145,16 @@ impl Simulation {
         let stats = &self.driver.stats;
         self.outputs.solver_steps = i32::try_from(stats.steps).unwrap_or(i32::MAX);
         self.outputs.solver_rejected = i32::try_from(stats.rejected).unwrap_or(i32::MAX);
+        self.outputs.solver_newton_failures =
+            i32::try_from(stats.newton_failures).unwrap_or(i32::MAX);
+        self.outputs.tension_peak = self.peak.tension;
+        self.outputs.tension_peak_time = self.peak.time;
+    }
+
+    /// The peak of an advance from the current state: its largest tension.
+    fn peak_at_start(&self) -> Peak {
+        let tension = self.system.largest_tension(self.t, &self.q, &self.p).0;
+        Peak::start(self.t, tension.max(0.0))
     }
 
     /// Move the state to `(q, p)` at the same time (the linear analysis'
@@ -159,6 +181,7 @@ impl Simulation {
         let mut report = AdvanceReport::default();
         let start_stats = self.driver.stats;
         let settings = self.settings();
+        self.peak = self.peak_at_start();
         let mut events = StepEvents::new(
             &self.params,
             Problem {
@@ -168,6 +191,7 @@ impl Simulation {
             self.reel_rate_input,
             &mut self.min_length_warned,
             &mut report,
+            &mut self.peak,
         );
         let state = State {
             t: &mut self.t,

@@ -43,7 +43,7 @@ use super::environment::Environment;
 pub use super::frame::{FrameState, Reference, Trajectory};
 use super::gravity::Gravity;
 use super::rigid_body::{self, Kinematics, Loads, RigidBody};
-use super::tether::{Material, SegmentForce};
+use super::tether::{Material, SegmentForce, TautBranch};
 use crate::solver::{BorderedMatrix, Mat3, Vec3};
 
 /// Everything that defines the system besides `(t, q, p)`: the physics, the
@@ -75,6 +75,33 @@ pub struct TetherSystem {
     /// The tension-controlled reel (`reel.mode = tension`), whose payout is
     /// a state; `None`: the reel follows `reel_rate`.
     pub(super) tension_reel: Option<TensionReel>,
+}
+
+/// Which branch of its tension law each segment is on in an evaluation
+/// (the slack kink: module `tether`).
+#[derive(Clone, Copy, Debug)]
+pub enum Branches<'a> {
+    /// Each segment's own, at the state evaluated.
+    Own,
+    /// Held, segment by segment (true: taut), whatever the state
+    /// ([`Material::segment_on`]).
+    Held(&'a [bool]),
+}
+
+/// The cubic Hermite interpolant at the fraction `theta` of a step of `h`
+/// (s) between the positions (m) and velocities (m/s) `(x0, v0)` and
+/// `(x1, v1)`: position and velocity.
+fn hermite(theta: f64, h: f64, (x0, v0): (&Vec3, &Vec3), (x1, v1): (&Vec3, &Vec3)) -> (Vec3, Vec3) {
+    let (s, s2) = (theta, theta * theta);
+    let s3 = s2 * s;
+    let x = x0 * (2.0 * s3 - 3.0 * s2 + 1.0)
+        + v0 * (h * (s3 - 2.0 * s2 + s))
+        + x1 * (-2.0 * s3 + 3.0 * s2)
+        + v1 * (h * (s3 - s2));
+    let v = (x0 - x1) * ((6.0 * s2 - 6.0 * s) / h)
+        + v0 * (3.0 * s2 - 4.0 * s + 1.0)
+        + v1 * (3.0 * s2 - 2.0 * s);
+    (x, v)
 }
 
 /// One end body: its mass, the thrust on it, its drag and, when rigid, its
@@ -253,23 +280,209 @@ impl TetherSystem {
     /// The force state of segment `s` at `t`: its tension law, or no force at
     /// all once the tether has broken there.
     pub fn segment_state(&self, s: usize, t: f64, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
-        let l_dot = if s == 0 { self.payout(t, q, p).1 } else { 0.0 };
-        self.segment_with(s, self.segment_length(s, t, q, p), l_dot, q, p)
+        self.segment_state_on(s, t, q, p, Branches::Own)
     }
 
-    /// [`Self::segment_state`] for a known unstretched length `l` (m) and
-    /// its rate `l_dot` (m/s).
-    #[inline]
-    fn segment_with(&self, s: usize, l: f64, l_dot: f64, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
+    /// [`Self::segment_state`] with the law on `branches`.
+    fn segment_state_on(
+        &self,
+        s: usize,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        branches: Branches,
+    ) -> SegmentForce {
+        let l_dot = if s == 0 { self.payout(t, q, p).1 } else { 0.0 };
+        let l = self.segment_length(s, t, q, p);
+        self.segment_with(s, l, l_dot, q, p, branches).0
+    }
+
+    /// The largest segment tension at `(t, q, p)` (N), and its segment.
+    pub fn largest_tension(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> (f64, usize) {
+        let (l0, rate) = (self.segment_length(0, t, q, p), self.payout(t, q, p).1);
+        let mut best = (f64::NEG_INFINITY, 0);
+        for s in 0..self.segments() {
+            let (l, l_dot) = if s == 0 {
+                (l0, rate)
+            } else {
+                (self.seg_len[s], 0.0)
+            };
+            let tension = self
+                .segment_with(s, l, l_dot, q, p, Branches::Own)
+                .0
+                .tension;
+            if tension > best.0 {
+                best = (tension, s);
+            }
+        }
+        best
+    }
+
+    /// The tension (N) of segment `s` at the fraction `theta` of a step
+    /// from `(t0, q0, p0)` to `(t1, q1, p1)`, within which the system did
+    /// not change: its nodes (and a tension-mode reel's payout)
+    /// interpolated by cubic Hermite polynomials from their positions and
+    /// velocities at both ends, which is as accurate as the integration
+    /// for the smooth motion of a step.
+    #[allow(clippy::too_many_arguments)]
+    pub fn tension_within(
+        &self,
+        s: usize,
+        t0: f64,
+        q0: &[Vec3],
+        p0: &[Vec3],
+        t1: f64,
+        q1: &[Vec3],
+        p1: &[Vec3],
+        theta: f64,
+    ) -> f64 {
+        if self.broken_segment == Some(s) {
+            return 0.0;
+        }
+        let h = t1 - t0;
+        let hermite = |k: usize| hermite(theta, h, (&q0[k], &p0[k]), (&q1[k], &p1[k]));
         let (i, j) = (s + 1, s + 2);
-        let mut seg = self
-            .material
-            .segment(&(q[j] - q[i]), &(p[j] - p[i]), l, l_dot);
+        let ((xi, vi), (xj, vj)) = (hermite(i), hermite(j));
+        let (l, l_dot) = if s == 0 {
+            let t = t0 + theta * h;
+            let payout = match (self.tension_reel, self.extras().reel) {
+                (Some(reel), Some(r)) if !reel.locked => {
+                    let (x, v) = hermite(r);
+                    (x.x, v.x)
+                }
+                (Some(_), _) => (0.0, 0.0),
+                (None, _) => (self.reel_rate * (t - self.t_ref), self.reel_rate),
+            };
+            let l0 = self.seg_len[0];
+            ((l0 + payout.0).max(1e-6 * l0), payout.1)
+        } else {
+            (self.seg_len[s], 0.0)
+        };
+        self.material
+            .segment(&(xj - xi), &(vj - vi), l, l_dot)
+            .tension
+    }
+
+    /// The branch to hold each segment on from `(t, q, p)`, into `taut`:
+    /// its own, except that a segment whose taut branch is within
+    /// round-off of zero tension ([`Self::roundoff_tension`]) is held taut,
+    /// for the branches are then the same force. An unstretched line in
+    /// free fall is all such segments: held taut, it carries the front of a
+    /// release on smooth equations instead of switching one segment after
+    /// another.
+    pub fn taut_segments(&self, t: f64, q: &[Vec3], p: &[Vec3], taut: &mut Vec<bool>) {
+        taut.clear();
+        let branches = self.taut_branches(t, q, p);
+        taut.extend(branches.map(|(_, b, roundoff)| b.own || b.tension.abs() <= roundoff));
+    }
+
+    /// Each segment's taut branch at `(t, q, p)`, with its round-off
+    /// tension (N); a broken segment's is that of a collapsed one (slack).
+    fn taut_branches<'a>(
+        &'a self,
+        t: f64,
+        q: &'a [Vec3],
+        p: &'a [Vec3],
+    ) -> impl Iterator<Item = (usize, TautBranch, f64)> + 'a {
+        let (l0, rate) = (self.segment_length(0, t, q, p), self.payout(t, q, p).1);
+        (0..self.segments()).map(move |s| {
+            let (l, l_dot) = if s == 0 {
+                (l0, rate)
+            } else {
+                (self.seg_len[s], 0.0)
+            };
+            let (i, j) = (s + 1, s + 2);
+            let (d, d_dot) = (q[j] - q[i], p[j] - p[i]);
+            let (_, branch) = self.material.segment_on(&d, &d_dot, l, l_dot, true);
+            if self.broken_segment == Some(s) {
+                // Slack, and never within round-off of taut.
+                return (s, TautBranch::COLLAPSED, -1.0);
+            }
+            (s, branch, self.roundoff_tension(s, l, q, p))
+        })
+    }
+
+    /// When the first segment left its branch in `taut` over a step from
+    /// `(t0, q0, p0)` to `(t1, q1, p1)`: the fraction of the step, in
+    /// [0, 1], at which its switching function ([`TautBranch::switching`])
+    /// crossed zero, interpolated linearly; 0 for a segment already off
+    /// its branch at the start. `None` when every segment is on its held
+    /// branch at the end, to round-off.
+    #[allow(clippy::too_many_arguments)]
+    pub fn first_switch(
+        &self,
+        t0: f64,
+        q0: &[Vec3],
+        p0: &[Vec3],
+        t1: f64,
+        q1: &[Vec3],
+        p1: &[Vec3],
+        taut: &[bool],
+    ) -> Option<f64> {
+        if taut.len() != self.segments() {
+            return None;
+        }
+        let start: Vec<f64> = self
+            .taut_branches(t0, q0, p0)
+            .map(|(_, b, _)| b.switching)
+            .collect();
+        self.taut_branches(t1, q1, p1)
+            .filter(|&(s, b, roundoff)| b.own != taut[s] && b.tension.abs() > roundoff)
+            .map(|(s, b, _)| {
+                let (g0, g1) = (start[s], b.switching);
+                let on_held_side = (g0 > 0.0) == taut[s];
+                if on_held_side && g0 != g1 {
+                    (g0 / (g0 - g1)).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                }
+            })
+            .reduce(f64::min)
+    }
+
+    /// The tension (N) that is round-off in segment `s` of unstretched
+    /// length `l` (m) at `(q, p)`: that of 64 rounding units of its nodes'
+    /// positions and velocities in its strain and strain rate. Below it,
+    /// the taut and slack branches are the same force.
+    fn roundoff_tension(&self, s: usize, l: f64, q: &[Vec3], p: &[Vec3]) -> f64 {
+        let (i, j) = (s + 1, s + 2);
+        let units = 64.0 * f64::EPSILON / l;
+        let strain = units * (q[i].amax() + q[j].amax());
+        let rate = units * (p[i].amax() + p[j].amax());
+        self.material.ea * strain + self.material.damping * rate
+    }
+
+    /// [`Self::segment_state_on`] for a known unstretched length `l` (m)
+    /// and its rate `l_dot` (m/s), and whether the branch used differs from
+    /// the segment's own.
+    #[inline]
+    fn segment_with(
+        &self,
+        s: usize,
+        l: f64,
+        l_dot: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        branches: Branches,
+    ) -> (SegmentForce, bool) {
+        let (i, j) = (s + 1, s + 2);
+        let (d, d_dot) = (q[j] - q[i], p[j] - p[i]);
+        let (mut seg, switched) = match branches {
+            Branches::Own => (self.material.segment(&d, &d_dot, l, l_dot), false),
+            Branches::Held(taut) => {
+                let (seg, branch) = self.material.segment_on(&d, &d_dot, l, l_dot, taut[s]);
+                let other = branch.own != taut[s]
+                    && branch.tension.abs() > self.roundoff_tension(s, l, q, p);
+                (seg, other)
+            }
+        };
         if self.broken_segment == Some(s) {
             seg.tension = 0.0;
             seg.stiffness = 0.0;
+            seg.taut = false;
+            return (seg, false);
         }
-        seg
+        (seg, switched)
     }
 
     /// The lumped node masses at `(t, q, p)`, computed on demand.
@@ -351,7 +564,34 @@ impl TetherSystem {
     /// Accelerations `a(t, q, p)` (m/s^2) into `a`.
     #[inline]
     pub fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
-        self.acceleration_with(t, q, p, a, &self.masses(t, q, p))
+        self.acceleration_with(t, q, p, a, &self.masses(t, q, p), Branches::Own);
+    }
+
+    /// Accelerations with each segment held on its branch in `taut`
+    /// ([`Branches::Held`]), into `a`; returns how many segments are on
+    /// another branch than their own.
+    #[inline]
+    pub fn acceleration_held(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        taut: &[bool],
+        a: &mut [Vec3],
+    ) -> usize {
+        let m = self.masses(t, q, p);
+        self.acceleration_with(t, q, p, a, &m, self.held(taut))
+    }
+
+    /// `taut` as the branches of an evaluation: held where it has one flag
+    /// per segment, each segment's own otherwise (a flag vector of another
+    /// mesh, which a restored state from a host could hold).
+    fn held<'a>(&self, taut: &'a [bool]) -> Branches<'a> {
+        if taut.len() == self.segments() {
+            Branches::Held(taut)
+        } else {
+            Branches::Own
+        }
     }
 
     /// `da/dq` (1/s^2) and `da/dp` (1/s) at `(t, q, p)`, bordered block
@@ -365,7 +605,31 @@ impl TetherSystem {
         da_dq: &mut BorderedMatrix,
         da_dp: &mut BorderedMatrix,
     ) {
-        self.jacobian_with(t, q, p, da_dq, da_dp, &self.masses(t, q, p), false)
+        self.jacobian_with(
+            t,
+            q,
+            p,
+            da_dq,
+            da_dp,
+            &self.masses(t, q, p),
+            false,
+            Branches::Own,
+        )
+    }
+
+    /// [`Self::jacobian`] with each segment held on its branch in `taut`.
+    #[inline]
+    pub fn jacobian_held(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        taut: &[bool],
+        da_dq: &mut BorderedMatrix,
+        da_dp: &mut BorderedMatrix,
+    ) {
+        let m = self.masses(t, q, p);
+        self.jacobian_with(t, q, p, da_dq, da_dp, &m, false, self.held(taut))
     }
 }
 
@@ -497,13 +761,23 @@ impl TetherSystem {
         env.body_drag(self.ends[end].drag_area, &r, &v_rel)
     }
 
-    fn acceleration_with(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3], m: &NodeMasses) {
+    /// The accelerations with the segments on `branches`, into `a`;
+    /// returns how many segments are on another branch than their own.
+    fn acceleration_with(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        a: &mut [Vec3],
+        m: &NodeMasses,
+        branches: Branches,
+    ) -> usize {
         let n = self.segments();
         for ai in a.iter_mut() {
             *ai = Vec3::zeros();
         }
         // Forces on the nodes (N), then accelerations.
-        let t0 = self.tether_forces(t, q, p, a);
+        let (t0, switched) = self.tether_forces(t, q, p, a, branches);
         let f = self.frame(t);
         let (external, at_centre) = self.external_forces(t, &f, q, p, a);
         // Accelerations in the non-rotating frame of the reference point,
@@ -553,26 +827,37 @@ impl TetherSystem {
             }
             a[0] = mean + f.fictitious(&q[0], &p[0]);
         }
+        switched
     }
 
-    /// Add the segments' tensions and the payout's thrust and momentum flux
-    /// to the node forces `a` (N). Returns the tension of segment 0 at the
-    /// reel (N).
+    /// Add the segments' tensions on `branches` and the payout's thrust and
+    /// momentum flux to the node forces `a` (N). Returns the tension of
+    /// segment 0 at the reel (N) and how many segments are on another
+    /// branch than their own.
     #[inline]
-    fn tether_forces(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) -> f64 {
+    fn tether_forces(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        a: &mut [Vec3],
+        branches: Branches,
+    ) -> (f64, usize) {
         let n = self.segments();
         let (_, rate) = self.payout(t, q, p);
         let l0 = self.segment_length(0, t, q, p);
         let rho = self.density;
         let mut u0 = Vec3::zeros();
         let mut t0 = 0.0;
+        let mut switched = 0;
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
-            let seg = if s == 0 {
-                self.segment_with(0, l0, rate, q, p)
+            let (seg, other) = if s == 0 {
+                self.segment_with(0, l0, rate, q, p, branches)
             } else {
-                self.segment_with(s, self.seg_len[s], 0.0, q, p)
+                self.segment_with(s, self.seg_len[s], 0.0, q, p, branches)
             };
+            switched += usize::from(other);
             let f = seg.direction * seg.tension;
             a[i] += f;
             a[j] -= f;
@@ -585,7 +870,7 @@ impl TetherSystem {
             a[1] -= u0 * (0.5 * rho * rate * rate);
             a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
         }
-        t0
+        (t0, switched)
     }
 
     /// Add the thrusts, drag and electrodynamic forces to the node forces
@@ -700,6 +985,7 @@ impl TetherSystem {
         da_dp: &mut BorderedMatrix,
         m: &NodeMasses,
         complete: bool,
+        branches: Branches,
     ) {
         let n = self.segments();
         let nb = n + 2;
@@ -710,7 +996,7 @@ impl TetherSystem {
         let (_, rate) = self.payout(t, q, p);
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
-            let seg = self.segment_state(s, t, q, p);
+            let seg = self.segment_state_on(s, t, q, p, branches);
             let (k, c) = self
                 .material
                 .segment_jacobian(&seg, self.segment_length(s, t, q, p));
@@ -729,7 +1015,7 @@ impl TetherSystem {
         if complete && self.environment.active() {
             self.environment_jacobian(t, q, p, da_dq, da_dp);
         }
-        let reel_row = self.reel_jacobian(t, q, p, da_dq, da_dp);
+        let reel_row = self.reel_jacobian(t, q, p, da_dq, da_dp, branches);
         // Accelerations: divide by the node masses (the reel's by its
         // inertia), or map through the rigid bodies' mobility.
         let f = self.frame(t);
@@ -778,18 +1064,19 @@ impl TetherSystem {
         p: &[Vec3],
         da_dq: &mut BorderedMatrix,
         da_dp: &mut BorderedMatrix,
+        branches: Branches,
     ) -> Option<(usize, f64)> {
         let reel = self.tension_reel?;
         let r = self.extras().reel?;
         if reel.locked {
             return None;
         }
-        let seg = self.segment_state(0, t, q, p);
+        let seg = self.segment_state_on(0, t, q, p, branches);
         let l0 = self.segment_length(0, t, q, p);
         let u = seg.direction;
         // The reel's payout s only enters through l0 = l_ref + s: dT/ds =
         // -(dT/de) |d| / l0^2, and the damping term through l0' = s'.
-        let (dt_ds, dt_du) = if seg.tension > 0.0 {
+        let (dt_ds, dt_du) = if seg.taut {
             let de_ds = -seg.length / (l0 * l0);
             (seg.stiffness * de_ds, self.material.damping * de_ds)
         } else {

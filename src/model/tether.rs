@@ -14,14 +14,17 @@
 //! Kelvin-Voigt damping adds `c de/dt`; it may lower the tension but never
 //! below zero: `T = max(0, T_static(e) + c de/dt)`.
 //!
-//! The slack kink: the bilinear law is only piecewise smooth at `e = 0` (and
-//! the damped tension where it touches zero). The Newton iteration of the
-//! implicit integrator uses the derivative of the branch the iterate is on;
-//! when the iterate crosses a kink and convergence stalls, the Jacobian is
-//! re-taken at the current iterate (once per stage) and, failing that, the
-//! step is shortened. The embedded error estimate sees the kink as a large
-//! local error, so steps that straddle a slack transition are rejected and
-//! shortened until the transition is resolved to tolerance.
+//! The slack kink: the bilinear law is only piecewise smooth at `e = 0`, and
+//! the damped tension jumps there by `c de/dt` (it is switched on with the
+//! strain). Each segment is therefore on one of two branches, taut or slack
+//! ([`Material::taut_branch`]). The implicit integrator holds every segment
+//! on the branch it had at the start of a step, so that the equations it
+//! solves within the step are smooth: the taut branch is the law extended
+//! past zero (`T = T_static(e) + c de/dt`, negative when compressed), the
+//! slack branch is zero. Where a segment's own branch differs at a stage,
+//! the integrator measures what holding it cost and shortens the step until
+//! that is within tolerance (the switching time is then resolved); see
+//! `solver::sdirk4`, "Switching".
 
 use crate::solver::{Mat3, Vec3};
 
@@ -50,6 +53,9 @@ pub struct SegmentForce {
     pub direction: Vec3,
     /// Stretched length |d| (m).
     pub length: f64,
+    /// The branch of the law the force was computed on: taut (the law's
+    /// smooth taut branch) or slack (no force).
+    pub taut: bool,
 }
 
 impl Material {
@@ -137,6 +143,28 @@ impl Material {
         }
     }
 
+    /// The law on its taut branch at strain `e` and strain rate `e_dot`
+    /// (1/s), extended smoothly past the kink: the static tension of the
+    /// bilinear law is `EA e` at every strain, and damping may make the
+    /// tension negative. Where the segment is taut by its own law
+    /// ([`Self::tension`]), this is that law to the bit.
+    #[inline]
+    pub fn taut_branch(&self, e: f64, e_dot: f64) -> TautBranch {
+        let (t, k) = if self.low_tension() {
+            self.static_tension(e)
+        } else {
+            (self.ea * e, self.ea)
+        };
+        let damped = t + self.damping * e_dot;
+        let switching = t.min(damped);
+        TautBranch {
+            tension: damped,
+            stiffness: k,
+            switching,
+            own: switching > 0.0,
+        }
+    }
+
     /// Elastic strain energy of a segment of unstretched length `l` (J),
     /// zero at zero strain: `EA e^2 l / 2` for the bilinear law (e > 0),
     /// `l [T^2/(2 EA) - 2 kappa^2/T]` from `T(0)` to `T(e)` for the
@@ -158,38 +186,49 @@ impl Material {
     /// `d_dot` (m/s), unstretched length `l` (m) changing at `l_dot` (m/s).
     #[inline]
     pub fn segment(&self, d: &Vec3, d_dot: &Vec3, l: f64, l_dot: f64) -> SegmentForce {
-        let length = d.norm();
-        if length <= 1e-12 * l {
-            return SegmentForce {
-                tension: 0.0,
-                stiffness: 0.0,
-                strain: -1.0,
-                direction: Vec3::zeros(),
-                length,
-            };
+        match Kinematics::of(d, d_dot, l, l_dot) {
+            None => SegmentForce::collapsed(d.norm()),
+            Some(k) => {
+                let (tension, stiffness) = self.tension(k.strain, k.strain_rate);
+                k.force(tension, stiffness, tension > 0.0)
+            }
         }
-        // Two divisions rather than six: they dominate the cost of the
-        // right-hand side's inner loop.
-        let inv_length = 1.0 / length;
-        let inv_l = 1.0 / l;
-        let u = d * inv_length;
-        let strain = length * inv_l - 1.0;
-        let strain_rate = (u.dot(d_dot) - length * l_dot * inv_l) * inv_l;
-        let (tension, stiffness) = self.tension(strain, strain_rate);
-        SegmentForce {
-            tension,
-            stiffness,
-            strain,
-            direction: u,
-            length,
+    }
+
+    /// [`Self::segment`] with the law held on a branch: taut (the taut
+    /// branch extended past the kink, [`Self::taut_branch`]) or slack (no
+    /// force). Also returns the taut branch itself, which says whether the
+    /// segment is taut by its own law. A segment of no length has no force
+    /// on either branch (its direction is undefined) and counts as slack.
+    #[inline]
+    pub fn segment_on(
+        &self,
+        d: &Vec3,
+        d_dot: &Vec3,
+        l: f64,
+        l_dot: f64,
+        taut: bool,
+    ) -> (SegmentForce, TautBranch) {
+        match Kinematics::of(d, d_dot, l, l_dot) {
+            None => (SegmentForce::collapsed(d.norm()), TautBranch::COLLAPSED),
+            Some(k) => {
+                let branch = self.taut_branch(k.strain, k.strain_rate);
+                let force = if taut {
+                    k.force(branch.tension, branch.stiffness, true)
+                } else {
+                    k.force(0.0, 0.0, false)
+                };
+                (force, branch)
+            }
         }
     }
 
     /// Jacobian blocks of the force `T u` on the first node with respect to
     /// `d` (N/m) and `d_dot` (N s/m), at the state `s` of a segment of
-    /// unstretched length `l`. Zero when slack.
+    /// unstretched length `l`: the derivative of the branch the force was
+    /// computed on, zero on the slack branch.
     pub fn segment_jacobian(&self, s: &SegmentForce, l: f64) -> (Mat3, Mat3) {
-        if s.tension <= 0.0 {
+        if !s.taut {
             return (Mat3::zeros(), Mat3::zeros());
         }
         let uu = s.direction * s.direction.transpose();
@@ -198,6 +237,97 @@ impl Material {
         let k = uu * (axial - geometric) + Mat3::identity() * geometric;
         let c = uu * (self.damping / l);
         (k, c)
+    }
+}
+
+/// The tension law's taut branch at a segment's strain and strain rate
+/// ([`Material::taut_branch`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TautBranch {
+    /// Tension on the branch (N), negative where the extended law
+    /// compresses.
+    pub tension: f64,
+    /// Its stiffness dT/de (N).
+    pub stiffness: f64,
+    /// The switching function (N): positive where the segment is taut by
+    /// its own law, negative where slack, its zeros the switching times:
+    /// the smaller of the static and the damped tension of the branch
+    /// (both must be positive for the law to pull).
+    pub switching: f64,
+    /// Whether the segment is taut by its own law.
+    pub own: bool,
+}
+
+impl TautBranch {
+    /// A segment collapsed to a point: slack, no force on either branch.
+    pub const COLLAPSED: TautBranch = TautBranch {
+        tension: 0.0,
+        stiffness: 0.0,
+        switching: 0.0,
+        own: false,
+    };
+}
+
+/// The geometry of a segment of nonzero length: what its force is made
+/// from.
+#[derive(Clone, Copy, Debug)]
+struct Kinematics {
+    /// Stretched length (m).
+    length: f64,
+    /// Unit vector from the first node to the second.
+    direction: Vec3,
+    /// Strain (1) and its rate (1/s).
+    strain: f64,
+    strain_rate: f64,
+}
+
+impl Kinematics {
+    /// The geometry of end-to-end vector `d` (m) with rate `d_dot` (m/s),
+    /// unstretched length `l` (m) changing at `l_dot` (m/s); `None` for a
+    /// segment collapsed to a point (below 1e-12 of `l`).
+    #[inline]
+    fn of(d: &Vec3, d_dot: &Vec3, l: f64, l_dot: f64) -> Option<Self> {
+        let length = d.norm();
+        if length <= 1e-12 * l {
+            return None;
+        }
+        // Two divisions rather than six: they dominate the cost of the
+        // right-hand side's inner loop.
+        let inv_length = 1.0 / length;
+        let inv_l = 1.0 / l;
+        let direction = d * inv_length;
+        Some(Self {
+            length,
+            direction,
+            strain: length * inv_l - 1.0,
+            strain_rate: (direction.dot(d_dot) - length * l_dot * inv_l) * inv_l,
+        })
+    }
+
+    #[inline]
+    fn force(&self, tension: f64, stiffness: f64, taut: bool) -> SegmentForce {
+        SegmentForce {
+            tension,
+            stiffness,
+            strain: self.strain,
+            direction: self.direction,
+            length: self.length,
+            taut,
+        }
+    }
+}
+
+impl SegmentForce {
+    /// A segment collapsed to a point: no force, no direction.
+    fn collapsed(length: f64) -> Self {
+        Self {
+            tension: 0.0,
+            stiffness: 0.0,
+            strain: -1.0,
+            direction: Vec3::zeros(),
+            length,
+            taut: false,
+        }
     }
 }
 

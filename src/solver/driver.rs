@@ -304,6 +304,10 @@ impl Driver {
                 self.stats.rejected += 1;
                 self.control.newton_failed(h);
             }
+            Attempt::Switched { h: retry } => {
+                self.stats.rejected += 1;
+                self.control.next = Some(retry);
+            }
         }
     }
 

@@ -50,6 +50,62 @@ pub trait SecondOrderSystem {
         da_dp: &mut BorderedMatrix,
     );
 
+    /// Piecewise-smooth systems (a tether's slack kink) have elements that
+    /// switch between smooth branches. Which branch each is on at
+    /// `(t, q, p)`, into `b`: empty, the default, for a smooth system.
+    fn branches(&self, _t: f64, _q: &[Vec3], _p: &[Vec3], b: &mut Vec<bool>) {
+        b.clear();
+    }
+
+    /// `a(t, q, p)` with every element held on its branch in `b` (as
+    /// [`Self::branches`] gave them, each branch extended smoothly past its
+    /// switching surface), into `a`. Returns how many elements are on
+    /// another branch at `(t, q, p)`: where none is, this is
+    /// [`Self::acceleration`] to the bit. The default, for a smooth system,
+    /// is [`Self::acceleration`].
+    fn acceleration_held(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        _b: &[bool],
+        a: &mut [Vec3],
+    ) -> usize {
+        self.acceleration(t, q, p, a);
+        0
+    }
+
+    /// When the first element left its branch in `b` over a step from
+    /// `(t0, q0, p0)` to `(t1, q1, p1)`, as a fraction of the step in
+    /// [0, 1] (0: off it at the start already); `None` when none did. The
+    /// default, for a smooth system, is `None`.
+    #[allow(clippy::too_many_arguments)]
+    fn first_switch(
+        &self,
+        _t0: f64,
+        _q0: &[Vec3],
+        _p0: &[Vec3],
+        _t1: f64,
+        _q1: &[Vec3],
+        _p1: &[Vec3],
+        _b: &[bool],
+    ) -> Option<f64> {
+        None
+    }
+
+    /// The Jacobian of [`Self::acceleration_held`], as [`Self::jacobian`].
+    fn jacobian_held(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        _b: &[bool],
+        da_dq: &mut BorderedMatrix,
+        da_dp: &mut BorderedMatrix,
+    ) {
+        self.jacobian(t, q, p, da_dq, da_dp)
+    }
+
     /// The weights of the error norm at the state `(q, p)` for relative
     /// tolerance `rtol` (1), into `w`, for [`Self::weighted_norm`]: the part
     /// of the norm that depends on the state only, computed once per step
@@ -79,6 +135,10 @@ pub struct SolverStats {
     pub newton_iterations: u64,
     /// Newton failures that forced a smaller step.
     pub newton_failures: u64,
+    /// Step attempts refused because an element of a piecewise-smooth
+    /// system switched branch inside them and holding it on its old branch
+    /// cost more than the tolerance (implicit method only).
+    pub switch_rejections: u64,
 }
 
 impl SolverStats {
@@ -91,6 +151,7 @@ impl SolverStats {
             jacobians: self.jacobians - earlier.jacobians,
             newton_iterations: self.newton_iterations - earlier.newton_iterations,
             newton_failures: self.newton_failures - earlier.newton_failures,
+            switch_rejections: self.switch_rejections - earlier.switch_rejections,
         }
     }
 }
@@ -111,6 +172,11 @@ pub enum Attempt {
     /// The Newton iteration did not converge or the Newton matrix was
     /// singular; the state is unchanged. Retry with a smaller step.
     NewtonFailed,
+    /// An element of a piecewise-smooth system switched branch inside the
+    /// step, and holding it on the old one cost more than the tolerance;
+    /// the state is unchanged. Retry with step `h` (s), which ends just
+    /// past the estimated switching time.
+    Switched { h: f64 },
 }
 
 /// One step to try: from time `t` (s) over `h` (s) at relative tolerance

@@ -18,6 +18,21 @@
 //! `(I - h g J)^{-1}` (Shampine's device) so that stiff, fast-decaying
 //! components do not force tiny steps.
 //!
+//! Switching. A piecewise-smooth system (a tether's segments going slack
+//! and taut) has elements that switch between smooth branches
+//! ([`SecondOrderSystem::branches`]). Within an attempt every element is
+//! held on the branch it had where the Jacobian was taken, at the start of a
+//! step, so that the stage equations are smooth, the Jacobian is that of
+//! the equations solved, and Newton converges as it does without switches.
+//! Where a stage finds an element on another branch, holding it there
+//! changed the acceleration by `da`; since the element switched somewhere
+//! inside the step, that is a local error of at most `da h^2 / 2` in
+//! position and `da h` in velocity, which is filtered and measured like the
+//! embedded estimate. An attempt whose switching error exceeds the
+//! tolerance is refused, and shortened until the switch is located to
+//! tolerance; the next step starts on the new branches. Where nothing
+//! switches, this is the plain method to the bit.
+//!
 //! Reuse. Until `reset_history` (which the caller issues whenever it changes
 //! the system under the integrator), the Jacobian is kept while Newton
 //! converges fast, for at most `MAX_AGE` attempts (refactored only when the
@@ -82,6 +97,11 @@ pub struct Sdirk4 {
     tmp: Vec<Vec3>,
     /// Error-norm weights at the start of the step.
     weights: Vec<f64>,
+    /// The acceleration of a stage on the elements' own branches, where
+    /// they differ from the held ones.
+    a_own: Vec<Vec3>,
+    /// Elements on another branch than the held one at the last evaluation.
+    switched: usize,
     /// What may be carried to the next attempt (module docs, "Reuse").
     carry: Carry,
 }
@@ -105,6 +125,9 @@ struct Carry {
     theta_max: f64,
     /// `tmp` holds the acceleration at the start of the next step.
     start_acceleration: bool,
+    /// The branches the Jacobian was taken on, which every stage holds
+    /// (module docs, "Switching"); empty for a smooth system.
+    branches: Vec<bool>,
 }
 
 /// The Jacobian is kept for the next attempt when every stage's Newton
@@ -134,6 +157,7 @@ impl Sdirk4 {
             &mut self.eq,
             &mut self.ep,
             &mut self.tmp,
+            &mut self.a_own,
         ] {
             fit(w, n);
         }
@@ -151,7 +175,10 @@ impl Sdirk4 {
         self.lu.factor(&self.newton).is_ok()
     }
 
-    /// Jacobian at `(t, q, p)` and the Newton matrix for step `h`.
+    /// Jacobian at `(t, q, p)` and the Newton matrix for step `h`. At the
+    /// start of a step (`new_branches`) the held branches become those of
+    /// `(t, q, p)`; within one (at a Newton iterate) they stay.
+    #[allow(clippy::too_many_arguments)]
     fn factor_at<S: SecondOrderSystem>(
         &mut self,
         sys: &S,
@@ -159,9 +186,14 @@ impl Sdirk4 {
         h: f64,
         q: &[Vec3],
         p: &[Vec3],
+        new_branches: bool,
         stats: &mut SolverStats,
     ) -> bool {
-        sys.jacobian(t, q, p, &mut self.da_dq, &mut self.da_dp);
+        if new_branches {
+            sys.branches(t, q, p, &mut self.carry.branches);
+        }
+        let b = &self.carry.branches;
+        sys.jacobian_held(t, q, p, b, &mut self.da_dq, &mut self.da_dp);
         stats.jacobians += 1;
         self.carry.age = 0;
         self.carry.blocks = q.len();
@@ -195,7 +227,7 @@ impl Sdirk4 {
             }
             refreshed = true;
             let (x, v) = (std::mem::take(&mut self.x), std::mem::take(&mut self.v));
-            let ok = self.factor_at(sys, t_stage, h, &x, &v, stats);
+            let ok = self.factor_at(sys, t_stage, h, &x, &v, false, stats);
             self.x = x;
             self.v = v;
             if !ok {
@@ -232,7 +264,8 @@ impl Sdirk4 {
                 *x = xt + z;
                 *v = z / hg;
             }
-            sys.acceleration(t_stage, &self.x, &self.v, &mut self.acc);
+            let b = &self.carry.branches;
+            self.switched = sys.acceleration_held(t_stage, &self.x, &self.v, b, &mut self.acc);
             stats.rhs_evaluations += 1;
             stats.newton_iterations += 1;
             let mut finite = true;
@@ -285,8 +318,6 @@ impl Sdirk4 {
         n: usize,
         rtol: f64,
     ) -> f64 {
-        let hg = h * GAMMA;
-        // z_q = N^-1 (e_q + h g (e_p - Jp e_q)), z_p = (z_q - e_q) / (h g).
         for k in 0..n {
             self.eq[k] = Vec3::zeros();
             self.ep[k] = Vec3::zeros();
@@ -296,6 +327,14 @@ impl Sdirk4 {
             add_scaled(&mut self.eq, w, &self.stage_v[i]);
             add_scaled(&mut self.ep, w, &self.stage_a[i]);
         }
+        self.filtered_norm(sys, h, n, rtol)
+    }
+
+    /// The error `(eq, ep)` of a step of `h` (s) over `n` blocks, filtered
+    /// by `(I - h g J)^-1`, relative to `rtol`. Uses `tmp`, `dx`, `dv`.
+    fn filtered_norm<S: SecondOrderSystem>(&mut self, sys: &S, h: f64, n: usize, rtol: f64) -> f64 {
+        let hg = h * GAMMA;
+        // z_q = N^-1 (e_q + h g (e_p - Jp e_q)), z_p = (z_q - e_q) / (h g).
         self.da_dp.mul_vec(&self.eq, &mut self.tmp);
         for k in 0..n {
             self.dx[k] = self.eq[k] + (self.ep[k] - self.tmp[k]) * hg;
@@ -305,6 +344,46 @@ impl Sdirk4 {
             self.dv[k] = (self.dx[k] - self.eq[k]) / hg;
         }
         sys.weighted_norm(&self.weights, &self.dx, &self.dv) / rtol
+    }
+
+    /// What holding the branches cost at stage `i` of the attempt `step`
+    /// from `(q, p)`, just solved (module docs, "Switching"), when some
+    /// element was found on another branch than the held one: the
+    /// switching error relative to the tolerance, and the step that would
+    /// end just past the switch with about half the tolerance. The element
+    /// switched at the interpolated time `t_s`; since then holding it
+    /// changed the acceleration by `da` (from the stage's acceleration on
+    /// its own branches, left in `a_own`), which is a local error of
+    /// `da (t_i - t_s)^2 / 2` in position and `da (t_i - t_s)` in velocity.
+    #[allow(clippy::too_many_arguments)]
+    fn switch_cost<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        step: Step,
+        i: usize,
+        q: &[Vec3],
+        p: &[Vec3],
+        n: usize,
+        stats: &mut SolverStats,
+    ) -> (f64, f64) {
+        let Step { t, h, rtol } = step;
+        let t_stage = t + C[i] * h;
+        sys.acceleration(t_stage, &self.x, &self.v, &mut self.a_own);
+        stats.rhs_evaluations += 1;
+        let b = &self.carry.branches;
+        let fraction = sys
+            .first_switch(t, q, p, t_stage, &self.x, &self.v, b)
+            .unwrap_or(1.0);
+        let since = C[i] * h * (1.0 - fraction);
+        for k in 0..n {
+            let da = self.a_own[k] - self.acc[k];
+            self.eq[k] = da * (0.5 * since * since);
+            self.ep[k] = da * since;
+        }
+        let error = self.filtered_norm(sys, h, n, rtol);
+        // The error grows as (t_i - t_s)^2 past a jump of the acceleration.
+        let retry = C[i] * h * fraction + since * 0.7 / error.sqrt();
+        (error, retry.clamp(1e-4 * h, 0.9 * h))
     }
 
     fn finish_stage(&mut self, hg: f64, n: usize) -> bool {
@@ -327,6 +406,7 @@ impl Sdirk4 {
         if !c.jacobian && !c.start_acceleration {
             return Vec::new();
         }
+        let branches = if c.jacobian { c.branches.len() } else { 0 };
         let mut v = vec![
             f64::from(u8::from(c.jacobian)),
             f64::from(u8::from(c.start_acceleration)),
@@ -335,11 +415,13 @@ impl Sdirk4 {
             c.age as f64,
             self.da_dq.n_chain() as f64,
             self.da_dq.n_extra() as f64,
+            branches as f64,
         ];
         if c.start_acceleration {
             v.extend(self.tmp.iter().flat_map(|x| x.iter().copied()));
         }
         if c.jacobian {
+            v.extend(c.branches.iter().map(|&b| f64::from(u8::from(b))));
             v.extend(self.da_dq.to_flat());
             v.extend(self.da_dp.to_flat());
         }
@@ -354,21 +436,23 @@ impl Sdirk4 {
             return Ok(());
         }
         let bad = || "saved integrator state is inconsistent".to_string();
-        if data.len() < 7 || !data.iter().all(|x| x.is_finite()) {
+        if data.len() < 8 || !data.iter().all(|x| x.is_finite()) {
             return Err(bad());
         }
         let (jacobian, start) = (data[0] == 1.0, data[1] == 1.0);
         let age = data[4] as usize;
         let (n_chain, n_extra) = (data[5] as usize, data[6] as usize);
+        let n_branches = data[7] as usize;
         // Checked: the counts come from the host's bytes, and `as usize`
         // saturates (found by fuzzing: 1e300 + 1 overflowed).
         if data[2] as usize != blocks
             || n_chain.checked_add(n_extra) != Some(blocks)
             || data[3] <= 0.0
+            || (!jacobian && n_branches != 0)
         {
             return Err(bad());
         }
-        let mut rest = &data[7..];
+        let mut rest = &data[8..];
         self.fit_all(blocks);
         if start {
             let (acc, tail) = rest.split_at_checked(3 * blocks).ok_or_else(bad)?;
@@ -377,7 +461,14 @@ impl Sdirk4 {
             }
             rest = tail;
         }
+        let mut branches = Vec::new();
         if jacobian {
+            let (flags, tail) = rest.split_at_checked(n_branches).ok_or_else(bad)?;
+            if !flags.iter().all(|&f| f == 0.0 || f == 1.0) {
+                return Err(bad());
+            }
+            branches.extend(flags.iter().map(|&f| f == 1.0));
+            rest = tail;
             let half = rest.len() / 2;
             self.da_dq =
                 BorderedMatrix::from_flat(n_chain, n_extra, &rest[..half]).ok_or_else(bad)?;
@@ -395,6 +486,7 @@ impl Sdirk4 {
             age,
             theta_max: 0.0,
             start_acceleration: start,
+            branches,
         };
         if jacobian && !self.refactor(data[3]) {
             self.carry.jacobian = false;
@@ -422,7 +514,7 @@ impl OneStepMethod for Sdirk4 {
         sys.error_weights(q, p, rtol, &mut self.weights);
         let keep = self.carry.jacobian && self.carry.blocks == n && self.carry.age < MAX_AGE;
         let factored = if !keep {
-            self.factor_at(sys, t, h, q, p, stats)
+            self.factor_at(sys, t, h, q, p, true, stats)
         } else if (h - self.carry.factored_h).abs() > 1e-12 * h {
             // (Equal steps to a communication point differ in the last bits.)
             self.refactor(h)
@@ -442,6 +534,8 @@ impl OneStepMethod for Sdirk4 {
         }
         self.carry.start_acceleration = false;
         let hg = h * GAMMA;
+        // The largest switching error of the stages, and the retry step.
+        let (mut switching, mut retry) = (0.0f64, h);
         for i in 0..5 {
             self.xt.copy_from_slice(q);
             self.vt.copy_from_slice(p);
@@ -464,19 +558,41 @@ impl OneStepMethod for Sdirk4 {
             }
             self.stage_v[i].copy_from_slice(&self.v);
             self.stage_a[i].copy_from_slice(&self.acc);
+            if self.switched > 0 {
+                let (error, h_retry) = self.switch_cost(sys, step, i, q, p, n, stats);
+                switching = switching.max(error);
+                if error > 1.0 {
+                    retry = retry.min(h_retry);
+                }
+            }
         }
+        // Whether the end state is on other branches than the held ones.
+        let end_switched = self.switched > 0;
         let error = self.error_estimate(sys, h, n, rtol);
-        self.carry.jacobian = self.carry.theta_max <= THETA_REUSE;
+        // A switch moves the next steps onto new branches: a new Jacobian.
+        self.carry.jacobian = self.carry.theta_max <= THETA_REUSE && switching == 0.0;
         self.carry.age += 1;
+        if !switching.is_finite() || switching > 1.0 {
+            stats.switch_rejections += 1;
+            let h = if retry.is_finite() { retry } else { 0.25 * h };
+            return Attempt::Switched { h };
+        }
         if !error.is_finite() || error > 1.0 {
             return Attempt::Rejected { error };
         }
         // The state at t + h is the last stage (stiffly accurate).
         q.copy_from_slice(&self.x);
         p.copy_from_slice(&self.v);
-        self.tmp.copy_from_slice(&self.stage_a[4]);
+        let start = if end_switched {
+            &self.a_own
+        } else {
+            &self.stage_a[4]
+        };
+        self.tmp.copy_from_slice(start);
         self.carry.start_acceleration = true;
-        Attempt::Accepted { error }
+        Attempt::Accepted {
+            error: error.max(switching),
+        }
     }
 
     fn reset_history(&mut self) {
@@ -642,7 +758,9 @@ mod convergence {
                 &mut stats,
             ) {
                 Attempt::Accepted { error } | Attempt::Rejected { error } => est.push(error),
-                Attempt::NewtonFailed => panic!("newton"),
+                Attempt::NewtonFailed | Attempt::Switched { .. } => {
+                    panic!("{:?}", m.carry.jacobian)
+                }
             }
         }
         let p1 = (est[0] / est[1]).log2();

@@ -5,6 +5,7 @@
 //! the state vectors and the integrator's carried data.
 
 use super::Simulation;
+use crate::model::events::Peak;
 use crate::model::frame::{Reference, Trajectory};
 use crate::model::orbit::KeplerOrbit;
 use crate::model::outputs::{ModesOutputs, MODES};
@@ -39,7 +40,7 @@ fn read_vec3s(r: &mut Reader) -> Result<Vec<Vec3>, String> {
 }
 
 /// The counters of [`SolverStats`], in saved order.
-fn counters(s: &SolverStats) -> [u64; 6] {
+fn counters(s: &SolverStats) -> [u64; 7] {
     [
         s.steps,
         s.rejected,
@@ -47,6 +48,7 @@ fn counters(s: &SolverStats) -> [u64; 6] {
         s.jacobians,
         s.newton_iterations,
         s.newton_failures,
+        s.switch_rejections,
     ]
 }
 
@@ -62,6 +64,7 @@ struct Scalars {
     min_length_warned: bool,
     control: StepControl,
     stats: SolverStats,
+    peak: Peak,
 }
 
 impl Scalars {
@@ -76,6 +79,7 @@ impl Scalars {
             min_length_warned: sim.min_length_warned,
             control: sim.driver.control,
             stats: sim.driver.stats,
+            peak: sim.peak,
         }
     }
 
@@ -93,6 +97,8 @@ impl Scalars {
         for c in counters(&self.stats) {
             w.u64(c);
         }
+        w.f64(self.peak.tension);
+        w.f64(self.peak.time);
     }
 
     fn read(r: &mut Reader) -> Result<Self, String> {
@@ -102,15 +108,28 @@ impl Scalars {
         let broken = r.u64()?;
         let (rel_tol, min_length_warned) = (r.f64()?, r.bool()?);
         let (next, last_error) = (r.f64()?, r.f64()?);
-        let mut c = [0u64; 6];
+        let mut c = [0u64; 7];
         for x in c.iter_mut() {
             *x = r.u64()?;
         }
-        let [steps, rejected, rhs_evaluations, jacobians, newton_iterations, newton_failures] = c;
-        let finite = [t, reel_rate_input, current, rel_tol, last_error]
-            .iter()
-            .chain(thrust.iter().flat_map(|v| v.iter()))
-            .all(|x| x.is_finite());
+        let [steps, rejected, rhs_evaluations, jacobians, newton_iterations, newton_failures, switch_rejections] =
+            c;
+        let peak = Peak {
+            tension: r.f64()?,
+            time: r.f64()?,
+        };
+        let finite = [
+            t,
+            reel_rate_input,
+            current,
+            rel_tol,
+            last_error,
+            peak.tension,
+            peak.time,
+        ]
+        .iter()
+        .chain(thrust.iter().flat_map(|v| v.iter()))
+        .all(|x| x.is_finite());
         if !finite || rel_tol <= 0.0 {
             return Err("saved state holds non-finite or non-positive values".to_string());
         }
@@ -133,7 +152,9 @@ impl Scalars {
                 jacobians,
                 newton_iterations,
                 newton_failures,
+                switch_rejections,
             },
+            peak,
         })
     }
 }
@@ -314,6 +335,7 @@ impl Simulation {
         sim.min_length_warned = s.min_length_warned;
         sim.driver.control = s.control;
         sim.driver.stats = s.stats;
+        sim.peak = s.peak;
         sim.modes = modes;
         sim.refresh_outputs();
         Ok(sim)

@@ -129,7 +129,7 @@ fn interior_maximum(f0: f64, f1: f64, f: impl Fn(f64) -> f64) -> (f64, f64) {
 impl<'a> StepEvents<'a> {
     /// The hooks for one advance of `system` with the reel commanded at
     /// `reel_command` (m/s), recording the largest tension in `peak`,
-    /// which holds the start's.
+    /// which holds the start's, in segment `largest`.
     pub fn new(
         params: &'a Params,
         problem: Problem<'a>,
@@ -137,7 +137,12 @@ impl<'a> StepEvents<'a> {
         min_length_warned: &'a mut bool,
         report: &'a mut AdvanceReport,
         peak: &'a mut Peak,
+        largest: usize,
     ) -> Self {
+        let start = StepStart {
+            largest: Some((peak.tension, largest)),
+            ..StepStart::default()
+        };
         Self {
             params,
             problem,
@@ -147,30 +152,37 @@ impl<'a> StepEvents<'a> {
             rate: 0.0,
             breaking: BreakWatch::default(),
             peak,
-            start: StepStart::default(),
+            start,
         }
     }
 
     /// Record the largest tension of a step from `self.start` to `(t, q,
-    /// p)`, before the book-keeping after it: at its end and within it,
-    /// for the segments most loaded at either end. Returns the end's.
+    /// p)`, before the book-keeping after it: at its end (from the
+    /// integrator's last evaluation, [`Problem::last_largest`]) and, where
+    /// the step may hold a maximum of the most loaded segment, within it.
+    /// Returns the end's, and its segment.
     fn record_peak(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> (f64, usize) {
-        let sys = &*self.problem.system;
-        let end = sys.largest_tension(t, q, p);
+        let end = self.problem.last_largest.get();
         self.peak.record(t, end.0);
+        let sys = &*self.problem.system;
         let start = &self.start;
-        let candidates = [
-            Some(end.1),
-            start.largest.map(|x| x.1).filter(|&s| s != end.1),
-        ];
-        // Only a step near the running peak can hold a new one (an
-        // accepted step resolves the motion: its interior tension is
-        // within a few percent of its ends').
-        let near = end.0.max(start.largest.map_or(0.0, |x| x.0)) >= 0.8 * self.peak.tension;
-        for s in candidates.into_iter().flatten().filter(|_| near) {
-            let at = |theta| sys.tension_within(s, start.t, &start.q, &start.p, t, q, p, theta);
-            let (theta, tension) = interior_maximum(at(0.0), at(1.0), at);
-            self.peak.record(start.t + theta * (t - start.t), tension);
+        let Some((before, s_before)) = start.largest.filter(|&(_, s)| s == end.1) else {
+            return end;
+        };
+        // Only a step near the running peak can hold a new one, and only
+        // if its tension is falling at its end or its middle stands above
+        // both ends (a maximum missed by both tests lies within an eighth
+        // of a step of the start, which the previous step's end saw
+        // rising towards).
+        if before.max(end.0) < 0.5 * self.peak.tension {
+            return end;
+        }
+        let at = |theta| sys.tension_within(s_before, start.t, &start.q, &start.p, t, q, p, theta);
+        let late = at(1.0 - 1.0 / SAMPLES as f64);
+        if late > end.0 || at(0.5) > before.max(end.0) {
+            let (theta, tension) = interior_maximum(before, end.0, at);
+            self.peak
+                .record(start.t + theta * (t - start.t), tension.max(late));
         }
         end
     }

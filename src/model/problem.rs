@@ -4,8 +4,9 @@
 //! physics; how precisely it is to be integrated is the problem's.
 
 use super::error_norm::{self, ErrorScales};
-use super::system::TetherSystem;
+use super::system::{Evaluation, TetherSystem};
 use crate::solver::{BorderedMatrix, SecondOrderSystem, Vec3};
+use std::cell::Cell;
 
 /// The system to integrate, borrowed for one advance, and its error scales.
 pub struct Problem<'a> {
@@ -13,12 +14,34 @@ pub struct Problem<'a> {
     pub system: &'a mut TetherSystem,
     /// The natural scales the error norm measures against.
     pub scales: &'a ErrorScales,
+    /// The largest segment tension (N) of the last evaluation of the
+    /// accelerations, and its segment: after an accepted step, that of its
+    /// end (the explicit method's last stage is the end state, the
+    /// implicit method's last Newton iterate is within its tolerance of
+    /// it), for the peak tension at no cost.
+    pub last_largest: Cell<(f64, usize)>,
+}
+
+impl<'a> Problem<'a> {
+    /// The problem of `system` with error scales `scales`.
+    pub fn new(system: &'a mut TetherSystem, scales: &'a ErrorScales) -> Self {
+        Self {
+            system,
+            scales,
+            last_largest: Cell::new((0.0, 0)),
+        }
+    }
+
+    fn note(&self, found: Evaluation) -> Evaluation {
+        self.last_largest.set(found.largest);
+        found
+    }
 }
 
 impl SecondOrderSystem for Problem<'_> {
     #[inline]
     fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
-        self.system.acceleration(t, q, p, a)
+        self.note(self.system.acceleration(t, q, p, a));
     }
 
     #[inline]
@@ -48,7 +71,8 @@ impl SecondOrderSystem for Problem<'_> {
         b: &[bool],
         a: &mut [Vec3],
     ) -> usize {
-        self.system.acceleration_held(t, q, p, b, a)
+        self.note(self.system.acceleration_held(t, q, p, b, a))
+            .switched
     }
 
     #[inline]

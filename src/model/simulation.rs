@@ -114,7 +114,7 @@ impl Simulation {
             outputs_stale: true,
             peak: Peak::start(t0, 0.0),
         };
-        sim.peak = sim.peak_at_start();
+        sim.peak = sim.peak_at_start().0;
         sim.refresh_outputs();
         Ok(sim)
     }
@@ -151,10 +151,11 @@ impl Simulation {
         self.outputs.tension_peak_time = self.peak.time;
     }
 
-    /// The peak of an advance from the current state: its largest tension.
-    fn peak_at_start(&self) -> Peak {
-        let tension = self.system.largest_tension(self.t, &self.q, &self.p).0;
-        Peak::start(self.t, tension.max(0.0))
+    /// The peak of an advance from the current state: its largest tension,
+    /// and that segment.
+    fn peak_at_start(&self) -> (Peak, usize) {
+        let (tension, segment) = self.system.largest_tension(self.t, &self.q, &self.p);
+        (Peak::start(self.t, tension.max(0.0)), segment)
     }
 
     /// Move the state to `(q, p)` at the same time (the linear analysis'
@@ -181,17 +182,16 @@ impl Simulation {
         let mut report = AdvanceReport::default();
         let start_stats = self.driver.stats;
         let settings = self.settings();
-        self.peak = self.peak_at_start();
+        let (peak, segment) = self.peak_at_start();
+        self.peak = peak;
         let mut events = StepEvents::new(
             &self.params,
-            Problem {
-                system: &mut self.system,
-                scales: &self.scales,
-            },
+            Problem::new(&mut self.system, &self.scales),
             self.reel_rate_input,
             &mut self.min_length_warned,
             &mut report,
             &mut self.peak,
+            segment,
         );
         let state = State {
             t: &mut self.t,

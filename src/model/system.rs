@@ -77,6 +77,15 @@ pub struct TetherSystem {
     pub(super) tension_reel: Option<TensionReel>,
 }
 
+/// What an evaluation of the accelerations found on the way.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluation {
+    /// Segments on another branch than their own ([`Branches::Held`]).
+    pub switched: usize,
+    /// The largest segment tension (N) of the evaluation, and its segment.
+    pub largest: (f64, usize),
+}
+
 /// Which branch of its tension law each segment is on in an evaluation
 /// (the slack kink: module `tether`).
 #[derive(Clone, Copy, Debug)]
@@ -373,11 +382,15 @@ impl TetherSystem {
     pub fn taut_segments(&self, t: f64, q: &[Vec3], p: &[Vec3], taut: &mut Vec<bool>) {
         taut.clear();
         let branches = self.taut_branches(t, q, p);
-        taut.extend(branches.map(|(_, b, roundoff)| b.own || b.tension.abs() <= roundoff));
+        taut.extend(branches.map(|(s, b, l)| {
+            // Round-off decides only where the law's own branch is slack.
+            let within = || b.tension.abs() <= self.roundoff_tension(s, l, q, p);
+            b.own || (self.broken_segment != Some(s) && within())
+        }));
     }
 
-    /// Each segment's taut branch at `(t, q, p)`, with its round-off
-    /// tension (N); a broken segment's is that of a collapsed one (slack).
+    /// Each segment's taut branch at `(t, q, p)`, with its unstretched
+    /// length (m); a broken segment's is that of a collapsed one (slack).
     fn taut_branches<'a>(
         &'a self,
         t: f64,
@@ -391,14 +404,13 @@ impl TetherSystem {
             } else {
                 (self.seg_len[s], 0.0)
             };
+            if self.broken_segment == Some(s) {
+                return (s, TautBranch::COLLAPSED, l);
+            }
             let (i, j) = (s + 1, s + 2);
             let (d, d_dot) = (q[j] - q[i], p[j] - p[i]);
             let (_, branch) = self.material.segment_on(&d, &d_dot, l, l_dot, true);
-            if self.broken_segment == Some(s) {
-                // Slack, and never within round-off of taut.
-                return (s, TautBranch::COLLAPSED, -1.0);
-            }
-            (s, branch, self.roundoff_tension(s, l, q, p))
+            (s, branch, l)
         })
     }
 
@@ -427,7 +439,9 @@ impl TetherSystem {
             .map(|(_, b, _)| b.switching)
             .collect();
         self.taut_branches(t1, q1, p1)
-            .filter(|&(s, b, roundoff)| b.own != taut[s] && b.tension.abs() > roundoff)
+            .filter(|&(s, b, l)| {
+                b.own != taut[s] && b.tension.abs() > self.roundoff_tension(s, l, q1, p1)
+            })
             .map(|(s, b, _)| {
                 let (g0, g1) = (start[s], b.switching);
                 let on_held_side = (g0 > 0.0) == taut[s];
@@ -563,13 +577,12 @@ impl NodeMasses<'_> {
 impl TetherSystem {
     /// Accelerations `a(t, q, p)` (m/s^2) into `a`.
     #[inline]
-    pub fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
-        self.acceleration_with(t, q, p, a, &self.masses(t, q, p), Branches::Own);
+    pub fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) -> Evaluation {
+        self.acceleration_with(t, q, p, a, &self.masses(t, q, p), Branches::Own)
     }
 
     /// Accelerations with each segment held on its branch in `taut`
-    /// ([`Branches::Held`]), into `a`; returns how many segments are on
-    /// another branch than their own.
+    /// ([`Branches::Held`]), into `a`.
     #[inline]
     pub fn acceleration_held(
         &self,
@@ -578,7 +591,7 @@ impl TetherSystem {
         p: &[Vec3],
         taut: &[bool],
         a: &mut [Vec3],
-    ) -> usize {
+    ) -> Evaluation {
         let m = self.masses(t, q, p);
         self.acceleration_with(t, q, p, a, &m, self.held(taut))
     }
@@ -761,8 +774,8 @@ impl TetherSystem {
         env.body_drag(self.ends[end].drag_area, &r, &v_rel)
     }
 
-    /// The accelerations with the segments on `branches`, into `a`;
-    /// returns how many segments are on another branch than their own.
+    /// The accelerations with the segments on `branches`, into `a`, and
+    /// what the evaluation found on the way.
     fn acceleration_with(
         &self,
         t: f64,
@@ -771,13 +784,13 @@ impl TetherSystem {
         a: &mut [Vec3],
         m: &NodeMasses,
         branches: Branches,
-    ) -> usize {
+    ) -> Evaluation {
         let n = self.segments();
         for ai in a.iter_mut() {
             *ai = Vec3::zeros();
         }
         // Forces on the nodes (N), then accelerations.
-        let (t0, switched) = self.tether_forces(t, q, p, a, branches);
+        let (t0, found) = self.tether_forces(t, q, p, a, branches);
         let f = self.frame(t);
         let (external, at_centre) = self.external_forces(t, &f, q, p, a);
         // Accelerations in the non-rotating frame of the reference point,
@@ -827,13 +840,12 @@ impl TetherSystem {
             }
             a[0] = mean + f.fictitious(&q[0], &p[0]);
         }
-        switched
+        found
     }
 
     /// Add the segments' tensions on `branches` and the payout's thrust and
     /// momentum flux to the node forces `a` (N). Returns the tension of
-    /// segment 0 at the reel (N) and how many segments are on another
-    /// branch than their own.
+    /// segment 0 at the reel (N) and what the evaluation found.
     #[inline]
     fn tether_forces(
         &self,
@@ -842,14 +854,17 @@ impl TetherSystem {
         p: &[Vec3],
         a: &mut [Vec3],
         branches: Branches,
-    ) -> (f64, usize) {
+    ) -> (f64, Evaluation) {
         let n = self.segments();
         let (_, rate) = self.payout(t, q, p);
         let l0 = self.segment_length(0, t, q, p);
         let rho = self.density;
         let mut u0 = Vec3::zeros();
         let mut t0 = 0.0;
-        let mut switched = 0;
+        let mut found = Evaluation {
+            switched: 0,
+            largest: (f64::NEG_INFINITY, 0),
+        };
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
             let (seg, other) = if s == 0 {
@@ -857,7 +872,10 @@ impl TetherSystem {
             } else {
                 self.segment_with(s, self.seg_len[s], 0.0, q, p, branches)
             };
-            switched += usize::from(other);
+            found.switched += usize::from(other);
+            if seg.tension > found.largest.0 {
+                found.largest = (seg.tension, s);
+            }
             let f = seg.direction * seg.tension;
             a[i] += f;
             a[j] -= f;
@@ -870,7 +888,7 @@ impl TetherSystem {
             a[1] -= u0 * (0.5 * rho * rate * rate);
             a[2] += (p[1] + u0 * rate - p[2]) * (0.5 * rho * rate);
         }
-        (t0, switched)
+        (t0, found)
     }
 
     /// Add the thrusts, drag and electrodynamic forces to the node forces

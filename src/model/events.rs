@@ -22,6 +22,7 @@ use super::problem::Problem;
 use super::rebase;
 use super::reel;
 use super::simulation::AdvanceReport;
+use super::system::SegmentEnds;
 use crate::solver::{StepHooks, Vec3, Verdict};
 
 /// The hooks of one advance: the simulation's system and what the advance
@@ -56,14 +57,13 @@ struct BreakWatch {
     tries: u32,
 }
 
-/// The state at the start of the step in progress, and its most loaded
-/// segment when known (not after a remesh).
-#[derive(Clone, Debug, Default)]
+/// The start of the step in progress: its time, its most loaded segment
+/// when known (not after a remesh) and that segment's blocks.
+#[derive(Clone, Copy, Debug, Default)]
 struct StepStart {
     t: f64,
-    q: Vec<Vec3>,
-    p: Vec<Vec3>,
     largest: Option<(f64, usize)>,
+    ends: SegmentEnds,
 }
 
 /// The largest segment tension over the internal steps of one advance (its
@@ -91,6 +91,29 @@ impl Peak {
             *self = Self { tension, time: t };
         }
     }
+}
+
+/// The largest value of the parabola through three points (with
+/// increasing abscissae), at its vertex when that lies between the outer
+/// two, else at the best point.
+fn parabola_peak((x0, y0): (f64, f64), (x1, y1): (f64, f64), (x2, y2): (f64, f64)) -> f64 {
+    let best = y0.max(y1).max(y2);
+    let (d0, d2) = ((x1 - x0) * (y1 - y2), (x1 - x2) * (y1 - y0));
+    let denominator = d0 - d2;
+    // Concave (a maximum) exactly when the middle point lies above the
+    // chord: then the denominator is positive.
+    if denominator.is_nan() || denominator <= 0.0 {
+        return best;
+    }
+    let x = x1 - 0.5 * ((x1 - x0) * d0 - (x1 - x2) * d2) / denominator;
+    if !(x > x0 && x < x2) {
+        return best;
+    }
+    // The parabola's value at x from its Lagrange form.
+    let l0 = (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2));
+    let l1 = (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2));
+    let l2 = (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+    (y0 * l0 + y1 * l1 + y2 * l2).max(best)
 }
 
 /// Samples of a step in [`interior_maximum`], its ends included.
@@ -156,6 +179,12 @@ impl<'a> StepEvents<'a> {
         }
     }
 
+    /// The largest tension (N) of the state the advance reached, and its
+    /// segment, when known (not after a remesh or a break).
+    pub fn largest_at_end(&self) -> Option<(f64, usize)> {
+        self.start.largest
+    }
+
     /// Record the largest tension of a step from `self.start` to `(t, q,
     /// p)`, before the book-keeping after it: at its end (from the
     /// integrator's last evaluation, [`Problem::last_largest`]) and, where
@@ -170,19 +199,26 @@ impl<'a> StepEvents<'a> {
             return end;
         };
         // Only a step near the running peak can hold a new one, and only
-        // if its tension is falling at its end or its middle stands above
-        // both ends (a maximum missed by both tests lies within an eighth
-        // of a step of the start, which the previous step's end saw
-        // rising towards).
+        // if a parabola through its ends and a sample near its end (where
+        // the tension falls after a late maximum) or in its middle puts a
+        // maximum above the running peak (a maximum that both miss lies
+        // within an eighth of a step of the start, which the previous
+        // step's end saw rising towards).
         if before.max(end.0) < 0.5 * self.peak.tension {
             return end;
         }
-        let at = |theta| sys.tension_within(s_before, start.t, &start.q, &start.p, t, q, p, theta);
-        let late = at(1.0 - 1.0 / SAMPLES as f64);
-        if late > end.0 || at(0.5) > before.max(end.0) {
+        let end_blocks = sys.segment_ends(s_before, q, p);
+        let step = (start.t, t - start.t);
+        let at = |theta| sys.tension_within(s_before, step, &start.ends, &end_blocks, theta);
+        let late = 1.0 - 1.0 / SAMPLES as f64;
+        let above = |theta: f64, y: f64| {
+            parabola_peak((0.0, before), (theta, y), (1.0, end.0)) > self.peak.tension
+        };
+        let y_late = at(late);
+        if above(late, y_late) || above(0.5, at(0.5)) {
             let (theta, tension) = interior_maximum(before, end.0, at);
             self.peak
-                .record(start.t + theta * (t - start.t), tension.max(late));
+                .record(start.t + theta * (t - start.t), tension.max(y_late));
         }
         end
     }
@@ -288,10 +324,9 @@ impl<'a> StepHooks for StepEvents<'a> {
 
     fn begin_step(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
         self.start.t = t;
-        self.start.q.clear();
-        self.start.q.extend_from_slice(q);
-        self.start.p.clear();
-        self.start.p.extend_from_slice(p);
+        if let Some((_, s)) = self.start.largest {
+            self.start.ends = self.problem.system.segment_ends(s, q, p);
+        }
         self.rate = reel::effective_rate(self.problem.system, self.params, self.reel_command);
         self.problem.system.reel_rate = self.rate;
         self.problem.system.t_ref = t;

@@ -91,6 +91,9 @@ pub struct Simulation {
     /// The largest tension over the last advance (at initialization: the
     /// initial state's).
     pub(crate) peak: Peak,
+    /// The largest tension of the current state (N) and its segment, when
+    /// the last advance ended with it known.
+    pub(crate) largest_now: Option<(f64, usize)>,
 }
 
 impl Simulation {
@@ -113,6 +116,7 @@ impl Simulation {
             outputs: Outputs::default(),
             outputs_stale: true,
             peak: Peak::start(t0, 0.0),
+            largest_now: None,
         };
         sim.peak = sim.peak_at_start().0;
         sim.refresh_outputs();
@@ -153,8 +157,11 @@ impl Simulation {
 
     /// The peak of an advance from the current state: its largest tension,
     /// and that segment.
-    fn peak_at_start(&self) -> (Peak, usize) {
-        let (tension, segment) = self.system.largest_tension(self.t, &self.q, &self.p);
+    fn peak_at_start(&mut self) -> (Peak, usize) {
+        let (tension, segment) = match self.largest_now.take() {
+            Some(known) => known,
+            None => self.system.largest_tension(self.t, &self.q, &self.p),
+        };
         (Peak::start(self.t, tension.max(0.0)), segment)
     }
 
@@ -164,6 +171,7 @@ impl Simulation {
         self.q.copy_from_slice(q);
         self.p.copy_from_slice(p);
         self.outputs_stale = true;
+        self.largest_now = None;
     }
 
     /// The last linear analysis, if one was made.
@@ -199,6 +207,7 @@ impl Simulation {
             p: &mut self.p,
         };
         let result = self.driver.advance(&mut events, state, t_end, &settings);
+        self.largest_now = events.largest_at_end();
         self.system.t_ref = self.t;
         self.refresh_outputs();
         report.stats = self.driver.stats.since(&start_stats);

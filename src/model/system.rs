@@ -97,6 +97,16 @@ pub enum Branches<'a> {
     Held(&'a [bool]),
 }
 
+/// The blocks a segment moves with at one time ([`TetherSystem::segment_ends`]):
+/// position (m) and velocity (m/s) of its first and second node and, for
+/// segment 0 with a tension-mode reel, of the reel's payout block.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SegmentEnds {
+    pub first: (Vec3, Vec3),
+    pub second: (Vec3, Vec3),
+    pub reel: Option<(Vec3, Vec3)>,
+}
+
 /// The cubic Hermite interpolant at the fraction `theta` of a step of `h`
 /// (s) between the positions (m) and velocities (m/s) `(x0, v0)` and
 /// `(x1, v1)`: position and velocity.
@@ -327,40 +337,53 @@ impl TetherSystem {
         best
     }
 
-    /// The tension (N) of segment `s` at the fraction `theta` of a step
-    /// from `(t0, q0, p0)` to `(t1, q1, p1)`, within which the system did
-    /// not change: its nodes (and a tension-mode reel's payout)
-    /// interpolated by cubic Hermite polynomials from their positions and
-    /// velocities at both ends, which is as accurate as the integration
-    /// for the smooth motion of a step.
-    #[allow(clippy::too_many_arguments)]
+    /// The blocks segment `s` moves with at `(q, p)`, for
+    /// [`Self::tension_within`]: its two nodes and, for segment 0, a
+    /// tension-mode reel's payout.
+    pub fn segment_ends(&self, s: usize, q: &[Vec3], p: &[Vec3]) -> SegmentEnds {
+        let at = |k: usize| (q[k], p[k]);
+        let reel = self.extras().reel.filter(|_| s == 0).map(at);
+        SegmentEnds {
+            first: at(s + 1),
+            second: at(s + 2),
+            reel,
+        }
+    }
+
+    /// The tension (N) of segment `s` at the fraction `theta` of a step of
+    /// `h` (s) from `t0` (s), between its blocks `start` and `end`
+    /// ([`Self::segment_ends`]), within which the system did not change:
+    /// the blocks interpolated by cubic Hermite polynomials from their
+    /// positions and velocities at both ends, which is as accurate as the
+    /// integration for the smooth motion of a step.
     pub fn tension_within(
         &self,
         s: usize,
-        t0: f64,
-        q0: &[Vec3],
-        p0: &[Vec3],
-        t1: f64,
-        q1: &[Vec3],
-        p1: &[Vec3],
+        (t0, h): (f64, f64),
+        start: &SegmentEnds,
+        end: &SegmentEnds,
         theta: f64,
     ) -> f64 {
         if self.broken_segment == Some(s) {
             return 0.0;
         }
-        let h = t1 - t0;
-        let hermite = |k: usize| hermite(theta, h, (&q0[k], &p0[k]), (&q1[k], &p1[k]));
-        let (i, j) = (s + 1, s + 2);
-        let ((xi, vi), (xj, vj)) = (hermite(i), hermite(j));
+        let between =
+            |a: &(Vec3, Vec3), b: &(Vec3, Vec3)| hermite(theta, h, (&a.0, &a.1), (&b.0, &b.1));
+        let ((xi, vi), (xj, vj)) = (
+            between(&start.first, &end.first),
+            between(&start.second, &end.second),
+        );
         let (l, l_dot) = if s == 0 {
-            let t = t0 + theta * h;
-            let payout = match (self.tension_reel, self.extras().reel) {
-                (Some(reel), Some(r)) if !reel.locked => {
-                    let (x, v) = hermite(r);
+            let payout = match (self.tension_reel, start.reel.zip(end.reel)) {
+                (Some(reel), Some((a, b))) if !reel.locked => {
+                    let (x, v) = between(&a, &b);
                     (x.x, v.x)
                 }
                 (Some(_), _) => (0.0, 0.0),
-                (None, _) => (self.reel_rate * (t - self.t_ref), self.reel_rate),
+                (None, _) => {
+                    let t = t0 + theta * h;
+                    (self.reel_rate * (t - self.t_ref), self.reel_rate)
+                }
             };
             let l0 = self.seg_len[0];
             ((l0 + payout.0).max(1e-6 * l0), payout.1)
@@ -469,7 +492,7 @@ impl TetherSystem {
     /// [`Self::segment_state_on`] for a known unstretched length `l` (m)
     /// and its rate `l_dot` (m/s), and whether the branch used differs from
     /// the segment's own.
-    #[inline]
+    #[inline(always)]
     fn segment_with(
         &self,
         s: usize,

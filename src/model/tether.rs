@@ -184,7 +184,7 @@ impl Material {
 
     /// Force state of a segment with end-to-end vector `d` (m), its rate
     /// `d_dot` (m/s), unstretched length `l` (m) changing at `l_dot` (m/s).
-    #[inline]
+    #[inline(always)]
     pub fn segment(&self, d: &Vec3, d_dot: &Vec3, l: f64, l_dot: f64) -> SegmentForce {
         match Kinematics::of(d, d_dot, l, l_dot) {
             None => SegmentForce::collapsed(d.norm()),
@@ -285,7 +285,7 @@ impl Kinematics {
     /// The geometry of end-to-end vector `d` (m) with rate `d_dot` (m/s),
     /// unstretched length `l` (m) changing at `l_dot` (m/s); `None` for a
     /// segment collapsed to a point (below 1e-12 of `l`).
-    #[inline]
+    #[inline(always)]
     fn of(d: &Vec3, d_dot: &Vec3, l: f64, l_dot: f64) -> Option<Self> {
         let length = d.norm();
         if length <= 1e-12 * l {

@@ -65,6 +65,7 @@ struct Scalars {
     control: StepControl,
     stats: SolverStats,
     peak: Peak,
+    largest_now: Option<(f64, usize)>,
 }
 
 impl Scalars {
@@ -80,6 +81,7 @@ impl Scalars {
             control: sim.driver.control,
             stats: sim.driver.stats,
             peak: sim.peak,
+            largest_now: sim.largest_now,
         }
     }
 
@@ -99,6 +101,10 @@ impl Scalars {
         }
         w.f64(self.peak.tension);
         w.f64(self.peak.time);
+        w.bool(self.largest_now.is_some());
+        let (tension, segment) = self.largest_now.unwrap_or((0.0, 0));
+        w.f64(tension);
+        w.u64(segment as u64);
     }
 
     fn read(r: &mut Reader) -> Result<Self, String> {
@@ -118,6 +124,8 @@ impl Scalars {
             tension: r.f64()?,
             time: r.f64()?,
         };
+        let (known, largest, segment) = (r.bool()?, r.f64()?, r.u64()?);
+        let largest_now = known.then_some((largest, segment as usize));
         let finite = [
             t,
             reel_rate_input,
@@ -126,6 +134,7 @@ impl Scalars {
             last_error,
             peak.tension,
             peak.time,
+            largest,
         ]
         .iter()
         .chain(thrust.iter().flat_map(|v| v.iter()))
@@ -155,6 +164,7 @@ impl Scalars {
                 switch_rejections,
             },
             peak,
+            largest_now,
         })
     }
 }
@@ -336,6 +346,7 @@ impl Simulation {
         sim.driver.control = s.control;
         sim.driver.stats = s.stats;
         sim.peak = s.peak;
+        sim.largest_now = s.largest_now.filter(|&(_, s)| s < sim.system.segments());
         sim.modes = modes;
         sim.refresh_outputs();
         Ok(sim)

@@ -7,6 +7,17 @@ another 1000 s, in 10 s communication steps. The Coriolis force on the
 paying-out tether swings it back from the vertical, the faster the rate the
 more; the stiffness sets how hard the tether snaps when the reel stops.
 
+The reel rate is set after initialization, at the first communication
+step: B starts at rest while the reel pays out at once, so every case
+starts with a slackening tether that snaps taut when B is pulled along
+(setting reel.rate before initialization instead puts the payout into the
+initial state, a quiet start). The peak tension is the largest
+tension.peak, the largest segment tension over each communication step's
+internal steps: a snap lasts far less than the 10 s between samples, and
+tension.max at the communication points misses it (the case at 5 m/s and
+EA 1e7 N read 0 N there: slack at every sample, between snaps; tension.peak
+gives 1.4e4 N).
+
 The cases run on a dask.distributed cluster: a LocalCluster by default, or an
 existing one with --scheduler tcp://host:port. The FMU's bytes are sent to
 every worker once; each worker unpacks them and keeps one FMU instance,
@@ -42,7 +53,7 @@ OUT = REPO / "target" / "results"
 DEPLOY = 1000.0  # s of payout at the case's rate
 COAST = 1000.0  # s after the reel stops
 STEP = 10.0  # s, communication step
-OUTPUTS = ["tension.max", "libration.pitch", "libration.roll", "length.unstretched"]
+OUTPUTS = ["tension.peak", "libration.pitch", "libration.roll", "length.unstretched"]
 
 
 class TetherRunner:
@@ -64,8 +75,9 @@ class TetherRunner:
         self.cases_run = 0
 
     def run(self, rate: float, ea: float) -> dict:
-        """One case: the peak tension.max (N) over the run, and the pitch and
-        roll (deg) and deployed length (m) at the end."""
+        """One case: the peak tension (N) over the run, the largest
+        tension.peak, and the pitch and roll (deg) and deployed length (m)
+        at the end."""
         fmu = self.fmu
         if not self.fresh:
             fmu.reset()
@@ -159,7 +171,7 @@ def write_outputs(results, out: Path, rates, eas):
     grid = {(r["rate_m_s"], r["EA_N"]): r for r in results}
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), constrained_layout=True)
     for ax, key, label, cmap in [
-        (axes[0], "peak_tension_N", "peak tension.max [N]", "viridis"),
+        (axes[0], "peak_tension_N", "peak tension (tension.peak) [N]", "viridis"),
         (axes[1], "final_pitch_deg", "libration.pitch at the end [deg]", "coolwarm"),
     ]:
         z = np.array([[grid[(r, e)][key] for r in rates] for e in eas])

@@ -69,13 +69,58 @@ impl Material {
     /// that its zero-strain tension is a positive number. A kappa whose
     /// square underflows (below about 1e-154 N) is the bilinear law to
     /// every digit, and the low-tension formulas would divide 0 by 0.
+    #[inline]
     fn low_tension(&self) -> bool {
-        self.kappa > 0.0 && self.zero_strain_tension() > 0.0
+        // cbrt(x) > 0 exactly when x > 0: no cube root needed to tell.
+        self.kappa > 0.0 && self.kappa * self.kappa * self.ea > 0.0
     }
 
     /// Strain of the static law at tension `t` > 0 (1): seed 001 eq. 1.
     pub fn strain_at(&self, t: f64) -> f64 {
         t / self.ea - (self.kappa / t).powi(2)
+    }
+
+    /// The tension of the low-tension law at strain `e` (N): the positive
+    /// root of `T^3 - a T^2 - b = 0` (seed 001 eq. 1 times `EA T^2`), with
+    /// `a = EA e` and `b = EA kappa^2`, which is unique since the cubic is
+    /// negative at zero and increasing beyond its positive extremum.
+    ///
+    /// In closed form (Cardano) where the cubic has one real root, `D =
+    /// b (a^3/27 + b/4) >= 0`, which is every stretched strain and every
+    /// slack one down to `a^3 = -27 b / 4`: with `u = cbrt(a^3/27 + b/2 +
+    /// sqrt(D))`, `T = u + a/3 + a^2 / (9u)`, a sum whose numerator `(3u +
+    /// a/2)^2 + 3a^2/4` cancels nothing. Further down (three real roots),
+    /// from the slack asymptote `sqrt(b / -a)`, above the root, whence
+    /// Newton's iteration on the convex cubic falls monotonically to it.
+    /// Either way Newton's iteration on the cubic polishes the root to
+    /// rounding: one step from the closed form, a few from the asymptote
+    /// (or where `D` underflows, for a kappa below 1e-77 N).
+    /// No `exp`, no bracket: about a cube root and a square root.
+    fn low_tension_root(&self, e: f64) -> f64 {
+        let a = self.ea * e;
+        let b = self.ea * self.kappa * self.kappa;
+        let c = a * a * a / 27.0;
+        let d = b * (c + 0.25 * b);
+        let mut t = if d >= 0.0 {
+            let u = libm::cbrt(c + 0.5 * b + d.sqrt());
+            u + a / 3.0 + a * a / (9.0 * u)
+        } else {
+            (b / -a).sqrt()
+        };
+        for _ in 0..8 {
+            let f = t * t * (t - a) - b;
+            let slope = t * (3.0 * t - 2.0 * a);
+            let next = t - f / slope;
+            if next.is_nan() || next <= 0.0 || next.is_infinite() {
+                break;
+            }
+            let change = (next - t).abs();
+            t = next;
+            if change <= 1e-15 * t {
+                break;
+            }
+        }
+        t
     }
 
     /// Static tension (N) at strain `e`, and its stiffness dT/de (N).
@@ -88,39 +133,7 @@ impl Material {
                 (0.0, 0.0)
             };
         }
-        let t0 = self.zero_strain_tension();
-        // Bracket: g(T) = T/EA - (kappa/T)^2 - e is increasing; g(t0) = -e.
-        let (mut lo, mut hi) = if e > 0.0 {
-            (t0.max(self.ea * e), t0 + self.ea * e)
-        } else {
-            (self.kappa / (t0 / self.ea - e).sqrt(), t0)
-        };
-        // Newton on x = ln T: g'(x) = T (1/EA + 2 kappa^2 / T^3).
-        let mut t = (lo * hi).sqrt();
-        let mut last_change = f64::INFINITY;
-        for _ in 0..60 {
-            let g = self.strain_at(t) - e;
-            if g > 0.0 {
-                hi = t;
-            } else {
-                lo = t;
-            }
-            let slope = 1.0 / self.ea + 2.0 * self.kappa * self.kappa / (t * t * t);
-            let mut next = t * libm::exp(-g / (t * slope));
-            if !(next > lo && next < hi) {
-                next = (lo * hi).sqrt();
-            }
-            let change = (next - t).abs();
-            // Converged, or stalled at round-off (Newton no longer halves
-            // its change: at extreme EA and kappa the strain's rounding
-            // exceeds 1e-15 of T).
-            let done = change <= 1e-15 * t || (change <= 1e-12 * t && change >= 0.5 * last_change);
-            last_change = change;
-            t = next;
-            if done || hi - lo <= 1e-15 * hi {
-                break;
-            }
-        }
+        let t = self.low_tension_root(e);
         (
             t,
             1.0 / (1.0 / self.ea + 2.0 * self.kappa * self.kappa / (t * t * t)),

@@ -16,7 +16,10 @@
 /// Version 1: the layout before the core/face split (per-model encodings).
 /// Version 2: one encoding throughout (this module).
 /// Version 3: Tether's payload ends with its last linear analysis.
-pub const LAYOUT_VERSION: u32 = 3;
+/// Version 4: Tether's counters include the switch rejections, its scalars
+/// the last peak tension and the state's largest tension, and the implicit
+/// integrator's carried data the branches its Jacobian holds.
+pub const LAYOUT_VERSION: u32 = 4;
 
 /// Appends values to a byte buffer.
 #[derive(Debug)]
@@ -290,7 +293,8 @@ mod tests {
         old[8..12].copy_from_slice(&1u32.to_le_bytes());
         let e = open(&old, b"TESTSTAT", "{g}").unwrap_err();
         assert!(
-            e.contains("layout version 1") && e.contains("reads layout version 3"),
+            e.contains("layout version 1")
+                && e.contains(&format!("reads layout version {LAYOUT_VERSION}")),
             "{e}"
         );
         for n in 0..blob.len() {

@@ -5,7 +5,7 @@
 
 use super::error_norm::{self, ErrorScales};
 use super::system::{Evaluation, TetherSystem};
-use crate::solver::{BorderedMatrix, SecondOrderSystem, Vec3};
+use crate::solver::{BorderedMatrix, SecondOrderSystem, Span, Vec3};
 use std::cell::Cell;
 
 /// The system to integrate, borrowed for one advance, and its error scales.
@@ -76,17 +76,8 @@ impl SecondOrderSystem for Problem<'_> {
     }
 
     #[inline]
-    fn first_switch(
-        &self,
-        t0: f64,
-        q0: &[Vec3],
-        p0: &[Vec3],
-        t1: f64,
-        q1: &[Vec3],
-        p1: &[Vec3],
-        b: &[bool],
-    ) -> Option<f64> {
-        self.system.first_switch(t0, q0, p0, t1, q1, p1, b)
+    fn first_switch(&self, span: &Span, b: &[bool]) -> Option<f64> {
+        self.system.first_switch(span, b)
     }
 
     #[inline]

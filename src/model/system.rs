@@ -44,7 +44,7 @@ pub use super::frame::{FrameState, Reference, Trajectory};
 use super::gravity::Gravity;
 use super::rigid_body::{self, Kinematics, Loads, RigidBody};
 use super::tether::{Material, SegmentForce, TautBranch};
-use crate::solver::{BorderedMatrix, Mat3, Vec3};
+use crate::solver::{BorderedMatrix, Mat3, Span, Vec3};
 
 /// Everything that defines the system besides `(t, q, p)`: the physics, the
 /// run's discrete state (segment lengths, reference orbit, break, reel and
@@ -437,23 +437,20 @@ impl TetherSystem {
         })
     }
 
-    /// When the first segment left its branch in `taut` over a step from
-    /// `(t0, q0, p0)` to `(t1, q1, p1)`: the fraction of the step, in
-    /// [0, 1], at which its switching function ([`TautBranch::switching`])
-    /// crossed zero, interpolated linearly; 0 for a segment already off
-    /// its branch at the start. `None` when every segment is on its held
-    /// branch at the end, to round-off.
-    #[allow(clippy::too_many_arguments)]
-    pub fn first_switch(
-        &self,
-        t0: f64,
-        q0: &[Vec3],
-        p0: &[Vec3],
-        t1: f64,
-        q1: &[Vec3],
-        p1: &[Vec3],
-        taut: &[bool],
-    ) -> Option<f64> {
+    /// When the first segment left its branch in `taut` over `span`: the
+    /// fraction of it, in [0, 1], at which its switching function
+    /// ([`TautBranch::switching`]) crossed zero, interpolated linearly; 0
+    /// for a segment already off its branch at the start. `None` when every
+    /// segment is on its held branch at the end, to round-off.
+    pub fn first_switch(&self, span: &Span, taut: &[bool]) -> Option<f64> {
+        let Span {
+            t0,
+            q0,
+            p0,
+            t1,
+            q1,
+            p1,
+        } = *span;
         if taut.len() != self.segments() {
             return None;
         }

@@ -75,21 +75,10 @@ pub trait SecondOrderSystem {
         0
     }
 
-    /// When the first element left its branch in `b` over a step from
-    /// `(t0, q0, p0)` to `(t1, q1, p1)`, as a fraction of the step in
-    /// [0, 1] (0: off it at the start already); `None` when none did. The
-    /// default, for a smooth system, is `None`.
-    #[allow(clippy::too_many_arguments)]
-    fn first_switch(
-        &self,
-        _t0: f64,
-        _q0: &[Vec3],
-        _p0: &[Vec3],
-        _t1: f64,
-        _q1: &[Vec3],
-        _p1: &[Vec3],
-        _b: &[bool],
-    ) -> Option<f64> {
+    /// When the first element left its branch in `b` over `span`, as a
+    /// fraction of it in [0, 1] (0: off it at the start already); `None`
+    /// when none did. The default, for a smooth system, is `None`.
+    fn first_switch(&self, _span: &Span, _b: &[bool]) -> Option<f64> {
         None
     }
 
@@ -118,6 +107,18 @@ pub trait SecondOrderSystem {
     /// (dimensionless). The solver accepts a step when this norm of the
     /// local error is below the relative tolerance.
     fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64;
+}
+
+/// Part of a step: the state `(q0, p0)` at its start `t0` (s) and `(q1,
+/// p1)` at `t1` (s), a stage within it.
+#[derive(Clone, Copy, Debug)]
+pub struct Span<'a> {
+    pub t0: f64,
+    pub q0: &'a [Vec3],
+    pub p0: &'a [Vec3],
+    pub t1: f64,
+    pub q1: &'a [Vec3],
+    pub p1: &'a [Vec3],
 }
 
 /// Counters of one integration, cumulative.

@@ -44,7 +44,7 @@
 
 use super::{
     add_scaled, fit, Attempt, BorderedLu, BorderedMatrix, OneStepMethod, SecondOrderSystem,
-    SolverStats, Step, Vec3,
+    SolverStats, Span, Step, Vec3,
 };
 
 /// Diagonal coefficient.
@@ -371,9 +371,15 @@ impl Sdirk4 {
         sys.acceleration(t_stage, &self.x, &self.v, &mut self.a_own);
         stats.rhs_evaluations += 1;
         let b = &self.carry.branches;
-        let fraction = sys
-            .first_switch(t, q, p, t_stage, &self.x, &self.v, b)
-            .unwrap_or(1.0);
+        let span = Span {
+            t0: t,
+            q0: q,
+            p0: p,
+            t1: t_stage,
+            q1: &self.x,
+            p1: &self.v,
+        };
+        let fraction = sys.first_switch(&span, b).unwrap_or(1.0);
         let since = C[i] * h * (1.0 - fraction);
         for k in 0..n {
             let da = self.a_own[k] - self.acc[k];
@@ -384,6 +390,55 @@ impl Sdirk4 {
         // The error grows as (t_i - t_s)^2 past a jump of the acceleration.
         let retry = C[i] * h * fraction + since * 0.7 / error.sqrt();
         (error, retry.clamp(1e-4 * h, 0.9 * h))
+    }
+
+    /// Solve the five stages of `step` from `(q, p)` (over `n` blocks),
+    /// with the start's acceleration in `tmp`. Returns the largest
+    /// switching error of the stages and the step to retry with when it
+    /// exceeds the tolerance; `None` when a stage's Newton iteration
+    /// failed.
+    fn stages<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        step: Step,
+        q: &[Vec3],
+        p: &[Vec3],
+        n: usize,
+        stats: &mut SolverStats,
+    ) -> Option<(f64, f64)> {
+        let Step { t, h, rtol } = step;
+        let hg = h * GAMMA;
+        let (mut switching, mut retry) = (0.0f64, h);
+        for i in 0..5 {
+            self.xt.copy_from_slice(q);
+            self.vt.copy_from_slice(p);
+            for j in 0..i {
+                add_scaled(&mut self.xt, h * A[i][j], &self.stage_v[j]);
+                add_scaled(&mut self.vt, h * A[i][j], &self.stage_a[j]);
+            }
+            // Predictor: the stage keeps the previous stage's acceleration.
+            let a_guess: &[Vec3] = if i == 0 {
+                &self.tmp
+            } else {
+                &self.stage_a[i - 1]
+            };
+            for k in 0..n {
+                self.z[k] = (self.vt[k] + a_guess[k] * hg) * hg;
+            }
+            if !self.solve_stage(sys, t + C[i] * h, h, n, rtol, stats) {
+                return None;
+            }
+            self.stage_v[i].copy_from_slice(&self.v);
+            self.stage_a[i].copy_from_slice(&self.acc);
+            if self.switched > 0 {
+                let (error, h_retry) = self.switch_cost(sys, step, i, q, p, n, stats);
+                switching = switching.max(error);
+                if error > 1.0 {
+                    retry = retry.min(h_retry);
+                }
+            }
+        }
+        Some((switching, retry))
     }
 
     fn finish_stage(&mut self, hg: f64, n: usize) -> bool {
@@ -533,39 +588,10 @@ impl OneStepMethod for Sdirk4 {
             stats.rhs_evaluations += 1;
         }
         self.carry.start_acceleration = false;
-        let hg = h * GAMMA;
-        // The largest switching error of the stages, and the retry step.
-        let (mut switching, mut retry) = (0.0f64, h);
-        for i in 0..5 {
-            self.xt.copy_from_slice(q);
-            self.vt.copy_from_slice(p);
-            for j in 0..i {
-                add_scaled(&mut self.xt, h * A[i][j], &self.stage_v[j]);
-                add_scaled(&mut self.vt, h * A[i][j], &self.stage_a[j]);
-            }
-            // Predictor: the stage keeps the previous stage's acceleration.
-            let a_guess: &[Vec3] = if i == 0 {
-                &self.tmp
-            } else {
-                &self.stage_a[i - 1]
-            };
-            for k in 0..n {
-                self.z[k] = (self.vt[k] + a_guess[k] * hg) * hg;
-            }
-            if !self.solve_stage(sys, t + C[i] * h, h, n, rtol, stats) {
-                stats.newton_failures += 1;
-                return Attempt::NewtonFailed;
-            }
-            self.stage_v[i].copy_from_slice(&self.v);
-            self.stage_a[i].copy_from_slice(&self.acc);
-            if self.switched > 0 {
-                let (error, h_retry) = self.switch_cost(sys, step, i, q, p, n, stats);
-                switching = switching.max(error);
-                if error > 1.0 {
-                    retry = retry.min(h_retry);
-                }
-            }
-        }
+        let Some((switching, retry)) = self.stages(sys, step, q, p, n, stats) else {
+            stats.newton_failures += 1;
+            return Attempt::NewtonFailed;
+        };
         // Whether the end state is on other branches than the held ones.
         let end_switched = self.switched > 0;
         let error = self.error_estimate(sys, h, n, rtol);

@@ -794,3 +794,173 @@ mod convergence {
         assert!(p1 > 3.5 && p2 > 3.5, "estimate orders {p1} {p2}: {est:?}");
     }
 }
+
+#[cfg(test)]
+// The exact bounce: test arithmetic, not model code.
+#[allow(clippy::disallowed_methods)]
+mod switching {
+    //! The switching machinery on the simplest piecewise-smooth system: a
+    //! ball dropped from rest at height H onto a one-sided spring of
+    //! stiffness K per unit mass (`x'' = -g` above the ground, `-g - K x`
+    //! below it). The spring pushes only while compressed, the kink the
+    //! tether's slack law has, with a closed-form solution: contact at
+    //! `t1 = sqrt(2 H / g)` with speed `v1 = sqrt(2 g H)`, contact for
+    //! `(2 pi - 2 atan(v1 w / g)) / w` with `w = sqrt(K)`, and back at rest
+    //! at H after another `t1`.
+    use super::*;
+    use crate::solver::{Driver, Mat3, Method, Settings, State, StepHooks, Verdict};
+    use std::f64::consts::PI;
+
+    const G: f64 = 9.81;
+    /// Spring stiffness per unit mass (1/s^2): w = 100 rad/s.
+    const K: f64 = 1e4;
+    /// Drop height (m).
+    const H: f64 = 1.0;
+
+    struct Bounce;
+
+    fn in_contact(x: f64) -> bool {
+        x < 0.0
+    }
+
+    fn accel(x: f64, contact: bool) -> Vec3 {
+        Vec3::new(if contact { -G - K * x } else { -G }, 0.0, 0.0)
+    }
+
+    impl SecondOrderSystem for Bounce {
+        fn acceleration(&self, _t: f64, q: &[Vec3], _p: &[Vec3], a: &mut [Vec3]) {
+            a[0] = accel(q[0].x, in_contact(q[0].x));
+        }
+        fn jacobian(
+            &self,
+            t: f64,
+            q: &[Vec3],
+            p: &[Vec3],
+            dq: &mut BorderedMatrix,
+            dp: &mut BorderedMatrix,
+        ) {
+            self.jacobian_held(t, q, p, &[in_contact(q[0].x)], dq, dp)
+        }
+        fn branches(&self, _t: f64, q: &[Vec3], _p: &[Vec3], b: &mut Vec<bool>) {
+            b.clear();
+            b.push(in_contact(q[0].x));
+        }
+        fn acceleration_held(
+            &self,
+            _t: f64,
+            q: &[Vec3],
+            _p: &[Vec3],
+            b: &[bool],
+            a: &mut [Vec3],
+        ) -> usize {
+            a[0] = accel(q[0].x, b[0]);
+            usize::from(b[0] != in_contact(q[0].x) && q[0].x != 0.0)
+        }
+        fn jacobian_held(
+            &self,
+            _t: f64,
+            _q: &[Vec3],
+            _p: &[Vec3],
+            b: &[bool],
+            dq: &mut BorderedMatrix,
+            dp: &mut BorderedMatrix,
+        ) {
+            dq.resize_zeroed(1, 0);
+            dp.resize_zeroed(1, 0);
+            let k = if b[0] { -K } else { 0.0 };
+            *dq.block_mut(0, 0) = Mat3::new(k, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        }
+        fn first_switch(&self, span: &Span, b: &[bool]) -> Option<f64> {
+            // The switching function: positive in contact.
+            let (g0, g1) = (-span.q0[0].x, -span.q1[0].x);
+            if (g1 > 0.0) == b[0] {
+                return None;
+            }
+            let from_held = (g0 > 0.0) == b[0] && g0 != g1;
+            Some(if from_held {
+                (g0 / (g0 - g1)).clamp(0.0, 1.0)
+            } else {
+                0.0
+            })
+        }
+        fn error_weights(&self, _q: &[Vec3], _p: &[Vec3], _rtol: f64, _w: &mut Vec<f64>) {}
+        fn weighted_norm(&self, _w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+            // Against the drop height and the impact speed.
+            let (x, v) = (eq[0].x / H, ep[0].x / (2.0 * G * H).sqrt());
+            ((x * x + v * v) / 2.0).sqrt()
+        }
+    }
+
+    /// No events between steps.
+    struct Plain(Bounce);
+
+    impl StepHooks for Plain {
+        type System = Bounce;
+        fn system(&self) -> &Bounce {
+            &self.0
+        }
+        fn begin_step(&mut self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> bool {
+            false
+        }
+        fn step_limit(&self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> f64 {
+            f64::INFINITY
+        }
+        fn watch_attempt(&mut self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> bool {
+            false
+        }
+        fn check_accepted(&mut self, _t: f64, _h: f64, _q: &[Vec3], _p: &[Vec3]) -> Verdict {
+            Verdict::Keep
+        }
+        fn after_accepted(
+            &mut self,
+            _t: f64,
+            _h: f64,
+            _q: &mut Vec<Vec3>,
+            _p: &mut Vec<Vec3>,
+        ) -> bool {
+            false
+        }
+    }
+
+    /// Integrated to the exact time of the next apex, the ball is back at
+    /// rest at H: energy is conserved through both switches, which are
+    /// located without Newton failures or a storm of refused steps. Each
+    /// accepted step errs by at most relTol in the norm above, and this
+    /// non-chaotic motion does not amplify the errors, so the bound on
+    /// the height and speed is the number of steps times relTol.
+    #[test]
+    fn a_ball_on_a_one_sided_spring_bounces_back_to_its_height() {
+        let v1 = (2.0 * G * H).sqrt();
+        let t1 = (2.0 * H / G).sqrt();
+        let w = K.sqrt();
+        let contact = (2.0 * PI - 2.0 * (v1 * w / G).atan()) / w;
+        let t_apex = 2.0 * t1 + contact;
+        let rtol = 1e-8;
+        let settings = Settings {
+            method: Method::Implicit,
+            rtol,
+            max_attempts: 100_000,
+            max_first_step: 0.01,
+        };
+        let mut driver = Driver::default();
+        let mut hooks = Plain(Bounce);
+        let (mut t, mut q, mut p) = (0.0, vec![Vec3::new(H, 0.0, 0.0)], vec![Vec3::zeros()]);
+        let state = State {
+            t: &mut t,
+            q: &mut q,
+            p: &mut p,
+        };
+        driver
+            .advance(&mut hooks, state, t_apex, &settings)
+            .unwrap();
+        let s = driver.stats;
+        let bound = s.steps as f64 * rtol;
+        let (dx, dv) = ((q[0].x - H).abs() / H, p[0].x.abs() / v1);
+        assert!(
+            dx <= bound && dv <= bound,
+            "height {dx:e}, speed {dv:e}, bound {bound:e}: {s:?}"
+        );
+        assert_eq!(s.newton_failures, 0, "{s:?}");
+        assert!(s.switch_rejections <= 10, "{s:?}");
+    }
+}

@@ -519,39 +519,7 @@ mod tests {
             let sparse =
                 lowest_spectrum(&sim.system, &sim.q, &lin.basis, &jac, 8).expect("converged");
             assert_eq!(sparse.modes.len(), 8, "{name}");
-            // Each dense mode against the nearest Krylov one: both lists are
-            // sorted by |eigenvalue|, and the rigid case's divergence is a
-            // +-lambda pair whose two norms agree to 4e-8, so their order
-            // is round-off (it flipped when the elementary functions moved
-            // to libm).
-            let mut unmatched: Vec<&Mode> = sparse.modes.iter().collect();
-            for d in dense.modes.iter().take(sparse.modes.len()) {
-                let nearest = (0..unmatched.len())
-                    .min_by(|&i, &j| {
-                        let di = (d.eigenvalue - unmatched[i].eigenvalue).norm();
-                        let dj = (d.eigenvalue - unmatched[j].eigenvalue).norm();
-                        di.total_cmp(&dj)
-                    })
-                    .expect("one Krylov mode per dense one");
-                let s = unmatched.swap_remove(nearest);
-                let err = (d.eigenvalue - s.eigenvalue).norm() / d.eigenvalue.norm();
-                assert!(err < 1e-7, "{name}: {d:?} {s:?} {err:e}");
-                // A degenerate pair's shapes are any mix of the two (the
-                // hanging cable's swings in x and y), and the order within a
-                // class of two modes of one |eigenvalue| (the +-lambda pair)
-                // is round-off: compare the class of modes of distinct
-                // |eigenvalue| only.
-                let norm = d.eigenvalue.norm();
-                let distinct = dense
-                    .modes
-                    .iter()
-                    .filter(|o| (o.eigenvalue.norm() - norm).abs() < 1e-6 * norm)
-                    .count()
-                    == 1;
-                if distinct {
-                    assert_eq!((d.kind, d.order), (s.kind, s.order), "{name}: {d:?}");
-                }
-            }
+            assert_modes_agree(name, &dense.modes, &sparse.modes);
             // The fastest mode is the chain's Gershgorin estimate, which errs
             // by up to (pi / (2 N))^2 = 6.2e-3 at 20 segments for a uniform
             // chain (measured: 3.1e-3 on the lightly damped default, 6.8e-3
@@ -574,6 +542,39 @@ mod tests {
                 dense.explicit_step,
                 sparse.explicit_step
             );
+        }
+    }
+
+    /// Each of the first dense modes against the nearest Krylov one, to 1e-7
+    /// of its eigenvalue, and of the same class where its |eigenvalue| is
+    /// distinct. Both lists are sorted by |eigenvalue|, but the rigid
+    /// case's divergence is a +-lambda pair whose two norms agree to 4e-8,
+    /// so their order is round-off (it flipped when the elementary
+    /// functions moved to libm). A degenerate pair's shapes are any mix of
+    /// the two (the hanging cable's swings in x and y), and the order
+    /// within a class of two modes of one |eigenvalue| is round-off too.
+    fn assert_modes_agree(name: &str, dense: &[Mode], sparse: &[Mode]) {
+        let mut unmatched: Vec<&Mode> = sparse.iter().collect();
+        for d in dense.iter().take(sparse.len()) {
+            let nearest = (0..unmatched.len())
+                .min_by(|&i, &j| {
+                    let di = (d.eigenvalue - unmatched[i].eigenvalue).norm();
+                    let dj = (d.eigenvalue - unmatched[j].eigenvalue).norm();
+                    di.total_cmp(&dj)
+                })
+                .expect("one Krylov mode per dense one");
+            let s = unmatched.swap_remove(nearest);
+            let err = (d.eigenvalue - s.eigenvalue).norm() / d.eigenvalue.norm();
+            assert!(err < 1e-7, "{name}: {d:?} {s:?} {err:e}");
+            let norm = d.eigenvalue.norm();
+            let distinct = dense
+                .iter()
+                .filter(|o| (o.eigenvalue.norm() - norm).abs() < 1e-6 * norm)
+                .count()
+                == 1;
+            if distinct {
+                assert_eq!((d.kind, d.order), (s.kind, s.order), "{name}: {d:?}");
+            }
         }
     }
 }

@@ -93,60 +93,67 @@ impl Peak {
     }
 }
 
-/// The largest value of the parabola through three points (with
-/// increasing abscissae), at its vertex when that lies between the outer
-/// two, else at the best point.
-fn parabola_peak((x0, y0): (f64, f64), (x1, y1): (f64, f64), (x2, y2): (f64, f64)) -> f64 {
-    let best = y0.max(y1).max(y2);
+/// The vertex of the parabola through three points with increasing
+/// abscissae, when it is a maximum lying between the outer two: its
+/// argument and value.
+fn parabola_vertex(
+    (x0, y0): (f64, f64),
+    (x1, y1): (f64, f64),
+    (x2, y2): (f64, f64),
+) -> Option<(f64, f64)> {
     let (d0, d2) = ((x1 - x0) * (y1 - y2), (x1 - x2) * (y1 - y0));
     let denominator = d0 - d2;
     // Concave (a maximum) exactly when the middle point lies above the
     // chord: then the denominator is positive.
     if denominator.is_nan() || denominator <= 0.0 {
-        return best;
+        return None;
     }
     let x = x1 - 0.5 * ((x1 - x0) * d0 - (x1 - x2) * d2) / denominator;
     if !(x > x0 && x < x2) {
-        return best;
+        return None;
     }
     // The parabola's value at x from its Lagrange form.
     let l0 = (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2));
     let l1 = (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2));
     let l2 = (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
-    (y0 * l0 + y1 * l1 + y2 * l2).max(best)
+    Some((x, y0 * l0 + y1 * l1 + y2 * l2))
+}
+
+/// The largest value of the parabola through three points: at its vertex
+/// ([`parabola_vertex`]), else at the best point.
+fn parabola_peak(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> f64 {
+    let best = a.1.max(b.1).max(c.1);
+    parabola_vertex(a, b, c).map_or(best, |(_, y)| y.max(best))
 }
 
 /// Samples of a step in [`interior_maximum`], its ends included.
 const SAMPLES: usize = 8;
 
 /// The largest value of `f` on [0, 1] given `f(0) = f0` and `f(1) = f1`:
-/// the best of `SAMPLES + 1` equally spaced samples, refined by the vertex
+/// the best of `SAMPLES + 1` equally spaced samples, refined at the vertex
 /// of the parabola through it and its neighbours (the step resolves the
 /// motion, so near a maximum the function is smooth on this scale).
 /// Returns the argument and the value.
 fn interior_maximum(f0: f64, f1: f64, f: impl Fn(f64) -> f64) -> (f64, f64) {
     let dx = 1.0 / SAMPLES as f64;
-    let y: Vec<f64> = (0..=SAMPLES)
-        .map(|k| match k {
+    let mut y = [0.0; SAMPLES + 1];
+    for (k, yk) in y.iter_mut().enumerate() {
+        *yk = match k {
             0 => f0,
             SAMPLES => f1,
             _ => f(k as f64 * dx),
-        })
-        .collect();
+        };
+    }
     let best = (0..=SAMPLES).fold(0, |b, k| if y[k] > y[b] { k } else { b });
     let mid = best.clamp(1, SAMPLES - 1);
-    let (y0, y1, y2) = (y[mid - 1], y[mid], y[mid + 1]);
-    let curvature = y0 - 2.0 * y1 + y2;
-    if curvature < 0.0 {
-        let x = (mid as f64 + 0.5 * (y0 - y2) / curvature) * dx;
-        if (0.0..=1.0).contains(&x) {
-            let v = f(x);
-            if v > y[best] {
-                return (x, v);
-            }
+    let point = |k: usize| (k as f64 * dx, y[k]);
+    if let Some((x, _)) = parabola_vertex(point(mid - 1), point(mid), point(mid + 1)) {
+        let v = f(x);
+        if v > y[best] {
+            return (x, v);
         }
     }
-    (best as f64 * dx, y[best])
+    point(best)
 }
 
 impl<'a> StepEvents<'a> {
@@ -278,11 +285,12 @@ impl<'a> StepEvents<'a> {
         stop == reel::AtFloor::Locked
     }
 
-    /// After a step to `t` (s) whose largest tension is `tension` (N), in
-    /// `segment`: the tether breaks there when that is the breaking
-    /// tension. Returns true when it broke.
-    fn detect_break(&mut self, t: f64, tension: f64, segment: usize) -> bool {
+    /// After a step to `t` (s): the tether breaks at its most loaded
+    /// segment when that carries the breaking tension. Returns true when it
+    /// broke.
+    fn detect_break(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
         let limit = self.params.tether_breaking_tension;
+        let (tension, segment) = self.problem.system.largest_tension(t, q, p);
         let reached = tension >= limit;
         if !reached {
             return false;
@@ -366,10 +374,7 @@ impl<'a> StepHooks for StepEvents<'a> {
     fn after_accepted(&mut self, t: f64, h: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
         let largest = self.record_peak(t, q, p);
         let changed = self.after_step(t, h, q, p);
-        let broke = self.breaking.on && {
-            let (tension, segment) = self.problem.system.largest_tension(t, q, p);
-            self.detect_break(t, tension, segment)
-        };
+        let broke = self.breaking.on && self.detect_break(t, q, p);
         self.start.largest = (!changed && !broke).then_some(largest);
         changed || broke
     }

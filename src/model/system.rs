@@ -318,14 +318,10 @@ impl TetherSystem {
 
     /// The largest segment tension at `(t, q, p)` (N), and its segment.
     pub fn largest_tension(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> (f64, usize) {
-        let (l0, rate) = (self.segment_length(0, t, q, p), self.payout(t, q, p).1);
+        let lengths = self.lengths(t, q, p);
         let mut best = (f64::NEG_INFINITY, 0);
         for s in 0..self.segments() {
-            let (l, l_dot) = if s == 0 {
-                (l0, rate)
-            } else {
-                (self.seg_len[s], 0.0)
-            };
+            let (l, l_dot) = lengths(s);
             let tension = self
                 .segment_with(s, l, l_dot, q, p, Branches::Own)
                 .0
@@ -420,21 +416,36 @@ impl TetherSystem {
         q: &'a [Vec3],
         p: &'a [Vec3],
     ) -> impl Iterator<Item = (usize, TautBranch, f64)> + 'a {
-        let (l0, rate) = (self.segment_length(0, t, q, p), self.payout(t, q, p).1);
+        let lengths = self.lengths(t, q, p);
         (0..self.segments()).map(move |s| {
-            let (l, l_dot) = if s == 0 {
+            let (l, l_dot) = lengths(s);
+            (s, self.taut_branch(s, (l, l_dot), q, p), l)
+        })
+    }
+
+    /// Segment `s`'s taut branch at `(q, p)` for its unstretched length and
+    /// rate `(l, l_dot)` (m, m/s); a broken segment's is that of a
+    /// collapsed one (slack).
+    fn taut_branch(&self, s: usize, (l, l_dot): (f64, f64), q: &[Vec3], p: &[Vec3]) -> TautBranch {
+        if self.broken_segment == Some(s) {
+            return TautBranch::COLLAPSED;
+        }
+        let (i, j) = (s + 1, s + 2);
+        let (d, d_dot) = (q[j] - q[i], p[j] - p[i]);
+        self.material.segment_on(&d, &d_dot, l, l_dot, true).1
+    }
+
+    /// The unstretched length (m) and its rate (m/s) of each segment at
+    /// `(t, q, p)`, by index: segment 0 changes with the reel.
+    fn lengths(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> impl Fn(usize) -> (f64, f64) + '_ {
+        let (l0, rate) = (self.segment_length(0, t, q, p), self.payout(t, q, p).1);
+        move |s| {
+            if s == 0 {
                 (l0, rate)
             } else {
                 (self.seg_len[s], 0.0)
-            };
-            if self.broken_segment == Some(s) {
-                return (s, TautBranch::COLLAPSED, l);
             }
-            let (i, j) = (s + 1, s + 2);
-            let (d, d_dot) = (q[j] - q[i], p[j] - p[i]);
-            let (_, branch) = self.material.segment_on(&d, &d_dot, l, l_dot, true);
-            (s, branch, l)
-        })
+        }
     }
 
     /// When the first segment left its branch in `taut` over `span`: the
@@ -454,16 +465,14 @@ impl TetherSystem {
         if taut.len() != self.segments() {
             return None;
         }
-        let start: Vec<f64> = self
-            .taut_branches(t0, q0, p0)
-            .map(|(_, b, _)| b.switching)
-            .collect();
+        let start_lengths = self.lengths(t0, q0, p0);
         self.taut_branches(t1, q1, p1)
             .filter(|&(s, b, l)| {
                 b.own != taut[s] && b.tension.abs() > self.roundoff_tension(s, l, q1, p1)
             })
             .map(|(s, b, _)| {
-                let (g0, g1) = (start[s], b.switching);
+                let g0 = self.taut_branch(s, start_lengths(s), q0, p0).switching;
+                let g1 = b.switching;
                 let on_held_side = (g0 > 0.0) == taut[s];
                 if on_held_side && g0 != g1 {
                     (g0 / (g0 - g1)).clamp(0.0, 1.0)

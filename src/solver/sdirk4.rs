@@ -25,13 +25,15 @@
 //! step, so that the stage equations are smooth, the Jacobian is that of
 //! the equations solved, and Newton converges as it does without switches.
 //! Where a stage finds an element on another branch, holding it there
-//! changed the acceleration by `da`; since the element switched somewhere
-//! inside the step, that is a local error of at most `da h^2 / 2` in
-//! position and `da h` in velocity, which is filtered and measured like the
+//! changed the acceleration by `da` since the switching time `t_s`, which
+//! the system interpolates ([`SecondOrderSystem::first_switch`]): a local
+//! error of `da (t_i - t_s)^2 / 2` in position and `da (t_i - t_s)` in
+//! velocity at the stage time `t_i`, filtered and measured like the
 //! embedded estimate. An attempt whose switching error exceeds the
-//! tolerance is refused, and shortened until the switch is located to
-//! tolerance; the next step starts on the new branches. Where nothing
-//! switches, this is the plain method to the bit.
+//! tolerance is refused and retried with a step that ends just past `t_s`
+//! ([`Attempt::Switched`]); the next step starts on the new branches with
+//! a new Jacobian. Where nothing switches, this is the plain method to the
+//! bit.
 //!
 //! Reuse. Until `reset_history` (which the caller issues whenever it changes
 //! the system under the integrator), the Jacobian is kept while Newton

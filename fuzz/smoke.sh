@@ -14,10 +14,9 @@
 # rustup has a nightly toolchain, with AddressSanitizer. Without one (this
 # project's CI machines have a single stable toolchain and cannot download
 # another), it makes cargo-fuzz's `-s none` build with the stable toolchain and
-# plain cargo, RUSTC_BOOTSTRAP=1 (the instrumentation flags are accepted only
-# so) and no sanitizer: the coverage-guided search and every Rust check
-# (panics, overflow checks, bounds) stay; only ASan's checks of the unsafe FFI
-# code are lost.
+# plain cargo, and no sanitizer: the coverage-guided search and every Rust
+# check (panics, overflow checks, bounds) stay; only ASan's checks of the
+# unsafe FFI code are lost.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -35,7 +34,7 @@ if grep -q '^nightly' <<< "$toolchains"; then
     nightly=true
 else
     nightly=false
-    echo "fuzz/smoke.sh: no nightly toolchain; stable with RUSTC_BOOTSTRAP=1, no sanitizer" >&2
+    echo "fuzz/smoke.sh: no nightly toolchain; stable toolchain, no sanitizer" >&2
 fi
 
 if $nightly; then
@@ -54,21 +53,28 @@ else
     # explicit --target), without installing cargo-fuzz (a 50 s compile on CI's
     # fresh machine); the targets' main is libfuzzer-sys's, so they run as
     # plain executables with libFuzzer's arguments, as cargo fuzz run does.
-    # Four codegen units instead of cargo-fuzz's one: the model and faer
-    # with coverage instrumentation build in 220 s instead of 256 s on 2
-    # cores, at some cost in executions per second, which a 20 s smoke run
-    # can afford.
+    # Differences, all for the build time on CI's 2 cores (issue 13):
+    # - the instrumentation (and --cfg fuzzing) goes on the project's own
+    #   crates only (rustc-sancov.sh, a RUSTC_WRAPPER), debug assertions and
+    #   line tables too (fuzz/Cargo.toml's per-package profile); the coverage
+    #   the search follows is the project's;
+    # - the dependencies (faer, nalgebra, ...) are plain release code, built
+    #   with the main workspace's profile and linux64 toolchain
+    #   (toolchain/linux64-cargo.sh) in its target dir, so that after
+    #   `cargo test` (tests/run-all.sh) only the project's crates and
+    #   libFuzzer are compiled: about 60 s instead of 160 s;
+    # - four codegen units instead of cargo-fuzz's one.
+    # The targets are therefore linked by zig against the glibc 2.17 baseline,
+    # libFuzzer with zig's libc++, like the shipped binaries.
     t_install="$(now)"
-    export RUSTC_BOOTSTRAP=1
-    host="$(rustc -vV | sed -n 's/^host: //p')"
     sancov="-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4"
     sancov+=" -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table"
     sancov+=" -Cllvm-args=-sanitizer-coverage-trace-compares --cfg fuzzing"
     sancov+=" -Cllvm-args=-simplifycfg-branch-fold-threshold=0 -Cllvm-args=-sanitizer-coverage-stack-depth"
-    sancov+=" -Cdebug-assertions -Ccodegen-units=4"
-    fuzz_build=(env RUSTFLAGS="$sancov" cargo build --release --config 'profile.release.debug="line-tables-only"'
-        --target "$host" --target-dir target/smoke-nosan --bins)
-    fuzz_run() { local t="$1"; shift; "target/smoke-nosan/$host/release/$t" "$@"; }
+    fuzz_build=(env RUSTC_WRAPPER="$PWD/rustc-sancov.sh" SANCOV_FLAGS="$sancov"
+        ../toolchain/linux64-cargo.sh build --release --manifest-path Cargo.toml --target-dir ../target --bins)
+    host="$(../toolchain/linux64-cargo.sh --env | sed -n 's/^LINUX_TARGET=\([^ ]*\).*/\1/p')"
+    fuzz_run() { local t="$1"; shift; "../target/$host/release/$t" "$@"; }
 fi
 
 if (($# == 0)); then
@@ -84,14 +90,10 @@ t_build="$(now)"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 
-fail() {
-    tail -n 60 "$2" >&2
-    mkdir -p "artifacts/$1"
-    cp "$scratch/artifacts/$1/"* "artifacts/$1/" 2>/dev/null || true
-    echo "fuzz/smoke.sh: $1 FAILED; the input is in fuzz/artifacts/$1/" >&2
-    exit 1
-}
-for t in "${targets[@]}"; do
+# smoke_one <target>: replays the target's corpus, then fuzzes it; its output
+# goes to $scratch/<target>.out, its verdict is its exit status.
+smoke_one() {
+    local t="$1"
     mkdir -p "$scratch/$t" "$scratch/artifacts/$t"
     if [[ -d "corpus/$t" ]]; then
         cp -r "corpus/$t/." "$scratch/$t/"
@@ -99,7 +101,7 @@ for t in "${targets[@]}"; do
     # Structured targets: long inputs at once (a full parameter set is a few
     # hundred bytes); state_bytes keeps libFuzzer's default (its inputs are
     # whole states of up to 8 kB).
-    len_opts=()
+    local len_opts=()
     if [[ "$t" != state_bytes ]]; then
         len_opts=(-len_control=0 -max_len=2048)
     fi
@@ -109,7 +111,8 @@ for t in "${targets[@]}"; do
     if ! fuzz_run "$t" "$scratch/$t" \
         -runs=0 -timeout=60 -rss_limit_mb=4096 "${len_opts[@]}" \
         -artifact_prefix="$scratch/artifacts/$t/" >"$scratch/$t.replay.log" 2>&1; then
-        fail "$t" "$scratch/$t.replay.log"
+        tail -n 60 "$scratch/$t.replay.log"
+        return 1
     fi
     # 2. Mutations, in fork mode so that a slow-but-bounded input (a stiff
     #    corner of the parameter space can cost minutes per step, see
@@ -118,13 +121,37 @@ for t in "${targets[@]}"; do
     fuzz_run "$t" "$scratch/$t" \
         -fork=1 -ignore_timeouts=1 -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 \
         "${len_opts[@]}" -artifact_prefix="$scratch/artifacts/$t/" >"$scratch/$t.log" 2>&1 || true
+    local totals
     totals="$(grep -oE 'oom/timeout/crash: [0-9]+/[0-9]+/[0-9]+' "$scratch/$t.log" | tail -n 1)"
     if [[ -z "$totals" ]] || grep -qE 'panicked at|Sanitizer|deadly signal|out-of-memory|crash-[0-9a-f]{40}' "$scratch/$t.log" \
         || ! [[ "$totals" =~ ^oom/timeout/crash:\ 0/[0-9]+/0$ ]]; then
-        fail "$t" "$scratch/$t.log"
+        tail -n 60 "$scratch/$t.log"
+        return 1
     fi
     grep -E '^#[0-9]+: cov' "$scratch/$t.log" | tail -n 1
     echo "$t: $totals (timeouts are slow inputs, reported, not failures)"
+}
+
+# The targets run side by side: a fork-mode libFuzzer keeps one core busy,
+# so one after another they would leave the second core idle.
+pids=()
+for t in "${targets[@]}"; do
+    smoke_one "$t" >"$scratch/$t.out" 2>&1 &
+    pids+=($!)
+done
+failed=()
+for i in "${!targets[@]}"; do
+    t="${targets[$i]}"
+    if wait "${pids[$i]}"; then
+        cat "$scratch/$t.out"
+    else
+        cat "$scratch/$t.out" >&2
+        mkdir -p "artifacts/$t"
+        cp "$scratch/artifacts/$t/"* "artifacts/$t/" 2>/dev/null || true
+        echo "fuzz/smoke.sh: $t FAILED; the input is in fuzz/artifacts/$t/" >&2
+        failed+=("$t")
+    fi
 done
 t_run="$(now)"
 echo "fuzz smoke: install $((t_install - t0)) s, build $((t_build - t_install)) s, run $((t_run - t_build)) s"
+((${#failed[@]} == 0))

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# RUSTC_WRAPPER of fuzz/smoke.sh's stable build: compiles the project's own
+# crates (the model, the generic FMU core, the FMI 2.0 face and the fuzz
+# targets) with libFuzzer's coverage instrumentation, `--cfg fuzzing` and
+# debug assertions, and every dependency (faer, nalgebra, ...) as a plain
+# release build. The coverage the search follows is the project's code; the
+# dependencies' counters only added noise, and instrumenting them doubled
+# the build (faer is most of it).
+#
+#   RUSTC_WRAPPER=fuzz/rustc-sancov.sh SANCOV_FLAGS="..." cargo build ...
+#
+# Cargo calls it as `rustc-sancov.sh <rustc> <arguments...>`.
+set -euo pipefail
+rustc="$1"
+shift
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+crate=""
+source=""
+prev=""
+for arg in "$@"; do
+    [[ "$prev" == "--crate-name" ]] && crate="$arg"
+    [[ -z "$source" && "$arg" == *.rs ]] && source="$arg"
+    prev="$arg"
+done
+# The project's crates are those whose source lies in this repository (the
+# registry's are under $CARGO_HOME); build scripts run on the build machine,
+# without libFuzzer, so they stay plain.
+if [[ -n "$source" && "$crate" != build_script_* ]]; then
+    case "$(realpath -m "$source")" in
+        "$root"/*)
+            # shellcheck disable=SC2086 # SANCOV_FLAGS is a list of flags
+            exec "$rustc" "$@" ${SANCOV_FLAGS:?rustc-sancov.sh: SANCOV_FLAGS is not set} ;;
+    esac
+fi
+exec "$rustc" "$@"

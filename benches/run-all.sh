@@ -31,6 +31,9 @@ section "seed-002 Kevlar against scipy BDF (target: >= 100x the converged BDF)"
 section "hanging line against MoorDyn (target: >= 10x at equal accuracy)"
 "$py" benches/moordyn_baseline.py "${mode[@]}"
 
+section "snap load against MoorDyn (targets: peaks agree, >= 10x at equal accuracy)"
+"$py" benches/snap_moordyn.py "${mode[@]}"
+
 section "scaling 100 to 10 000 segments (targets: slope <= 1.15, 5 s, 60 s, 100 MB)"
 "$py" benches/scaling.py "${mode[@]}"
 

@@ -15,7 +15,11 @@ The cases:
   released unstretched, 10 s in 0.1 s steps at relTol 1e-6: a slack front
   runs down it. solver.maxSteps is raised for both builds (the old one
   needs it; the new one does not, tests/python/test_slack.py);
-- pre-stretched: the same line started at its static stretch;
+- pre-stretched: the same line started at its static stretch (it hangs
+  still);
+- pre-stretched + step load: the release's taut twin, the same bounce
+  without slack (the line at its static stretch, the tip pulled down by the
+  weight the release puts on it);
 - snap: the snap case of tests/python/test_slack.py (100 m, 100 segments,
   a 1 s thrust pulse, 3 s in 1 s steps, relTol 1e-4);
 - default, kappa: the default scenario for one orbit with the bilinear law
@@ -46,10 +50,18 @@ SNAP = {"gravity.model": 2, "gravity.g": G0, "endA.fixed": True, "init.deployUp"
         "tether.linearDensity": 1e-3, "endB.mass": 50.0, "tether.segments": 100,
         "tether.damping": SNAP_C, "solver.relTol": 1e-4}
 
+# The taut twin of the release: the line starts at its static stretch and the
+# tip is pulled down from t = 0 by the weight the release puts on it (the tip
+# and half the line, 75 kg): the same bounce (tip 1.22 m below its
+# equilibrium, against 1.23 m for the release), started by a tension front
+# from B, and no segment ever slack.
+STEP_LOAD = -(50.0 + 0.05 * 1000.0 / 2) * G0  # N, endB.thrust.radial (up is positive)
+
 # name: (start values, stop, communication step, inputs by time)
 CASES = {
     "release, 1000 seg, 10 s": (RELEASE, 10.0, 0.1, None),
     "pre-stretched, 1000 seg, 10 s": ({**RELEASE, "init.equilibriumStretch": True}, 10.0, 0.1, None),
+    "pre-stretched + step load, 1000 seg, 10 s": ({**RELEASE, "init.equilibriumStretch": True}, 10.0, 0.1, "step"),
     "snap, 100 seg, 3 s (1 s steps)": (SNAP, 3.0, 1.0, "pulse"),
     "default, bilinear, one orbit": ({}, 5431.0, 10.0, None),
     "default, kappa 0.1 N, one orbit": ({"tether.kappa": 0.1}, 5431.0, 10.0, None),
@@ -64,6 +76,13 @@ sys.path.insert(0, {tests!r})
 import helpers
 cases = json.loads(sys.argv[1])
 out = {{}}
+# Warm-up (not timed): the first run of a process pays for loading the FMU's
+# code and data pages, which would go to whichever case came first.
+w = helpers.Slave()
+w.initialize({{"tether.segments": 1000}})
+for i in range(3):
+    w.fmu.doStep(currentCommunicationPoint=10.0 * i, communicationStepSize=10.0)
+w.free()
 for name, (sv, stop, h, inputs) in cases.items():
     t0 = time.perf_counter()
     s = helpers.Slave()
@@ -74,6 +93,8 @@ for name, (sv, stop, h, inputs) in cases.items():
     for i in range(n):
         if inputs == "pulse":
             s.set({{"endB.thrust.radial": 1.5 * 50.0 * 9.80665 if i * h < 1.0 - 1e-9 else 0.0}})
+        elif inputs == "step":
+            s.set({{"endB.thrust.radial": {step_load!r}}})
         s.fmu.doStep(currentCommunicationPoint=i * h, communicationStepSize=h)
         vals = s.get(names + ["tension.max"])
         peak = max([peak] + vals)
@@ -89,7 +110,7 @@ print(json.dumps(out))
 
 def run_build(fmu: Path, cases: dict) -> dict:
     env = dict(os.environ, TETHER_FMU=str(fmu))
-    code = CHILD.format(tests=str(REPO / "tests" / "python"))
+    code = CHILD.format(tests=str(REPO / "tests" / "python"), step_load=STEP_LOAD)
     proc = subprocess.run([sys.executable, "-c", code, json.dumps(cases)], env=env,
                           capture_output=True, text=True, check=True)
     return json.loads(proc.stdout.strip().splitlines()[-1])

@@ -28,8 +28,13 @@ done
 if [[ -n "$source" && "$crate" != build_script_* ]]; then
     case "$(realpath -m "$source")" in
         "$root"/*)
+            link=()
+            # The fuzz targets link with the host's C compiler (libFuzzer is
+            # C++ built by the host's g++, against libstdc++), not with the
+            # zig linker the dependencies were built for.
+            [[ " $* " == *" --crate-type bin "* ]] && link=("-Clinker=${FUZZ_LINKER:-cc}")
             # shellcheck disable=SC2086 # SANCOV_FLAGS is a list of flags
-            exec "$rustc" "$@" ${SANCOV_FLAGS:?rustc-sancov.sh: SANCOV_FLAGS is not set} ;;
+            exec "$rustc" "$@" ${SANCOV_FLAGS:?rustc-sancov.sh: SANCOV_FLAGS is not set} "${link[@]}" ;;
     esac
 fi
 exec "$rustc" "$@"

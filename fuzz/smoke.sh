@@ -62,18 +62,20 @@ else
     #   with the main workspace's profile and linux64 toolchain
     #   (toolchain/linux64-cargo.sh) in its target dir, so that after
     #   `cargo test` (tests/run-all.sh) only the project's crates and
-    #   libFuzzer are compiled: about 60 s instead of 160 s;
+    #   libFuzzer are compiled: about 40 s instead of 160 s;
     # - four codegen units instead of cargo-fuzz's one.
-    # The targets are therefore linked by zig against the glibc 2.17 baseline,
-    # libFuzzer with zig's libc++, like the shipped binaries.
+    # The dependencies are therefore compiled as for the shipped binaries;
+    # libFuzzer is compiled by the host's g++ and the targets linked by the
+    # host's cc (rustc-sancov.sh adds -Clinker for them), so that zig does not
+    # have to build its libc++ first (60 s on a fresh machine).
     t_install="$(now)"
     sancov="-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4"
     sancov+=" -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table"
     sancov+=" -Cllvm-args=-sanitizer-coverage-trace-compares --cfg fuzzing"
     sancov+=" -Cllvm-args=-simplifycfg-branch-fold-threshold=0 -Cllvm-args=-sanitizer-coverage-stack-depth"
-    fuzz_build=(env RUSTC_WRAPPER="$PWD/rustc-sancov.sh" SANCOV_FLAGS="$sancov"
-        ../toolchain/linux64-cargo.sh build --release --manifest-path Cargo.toml --target-dir ../target --bins)
     host="$(../toolchain/linux64-cargo.sh --env | sed -n 's/^LINUX_TARGET=\([^ ]*\).*/\1/p')"
+    fuzz_build=(env RUSTC_WRAPPER="$PWD/rustc-sancov.sh" SANCOV_FLAGS="$sancov" "CXX_${host//-/_}=g++"
+        ../toolchain/linux64-cargo.sh build --release --manifest-path Cargo.toml --target-dir ../target --bins)
     fuzz_run() { local t="$1"; shift; "../target/$host/release/$t" "$@"; }
 fi
 

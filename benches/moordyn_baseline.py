@@ -260,34 +260,67 @@ def silenced(stderr=False):
         os.close(null)
 
 
-def md_input(path, n_seg, dt, scheme):
+def moordyn_input(path, *, title, length, n_seg, ea, rho_l, damping, diam, z_top, z_tip, tip_mass,
+                  tip_volume, dt, scheme, rho_w, depth):
+    """A MoorDyn input file: one line from a fixed point (z_top, m) to a free
+    point (z_tip, m; mass kg, volume m3), no drag or added mass."""
     path.write_text(f"""--------------------- MoorDyn Input File ------------------------------------
-Tether.fmu bench: {LENGTH:g} m line from a fixed point, {M_TIP:g} kg free point at its lower end, no water
+Tether.fmu bench: {title}
 ---------------------- LINE TYPES --------------------------------------------
 TypeName  Diam     Mass/m     EA       BA/-zeta    EI   Cd   Ca   CdAx  CaAx
 (name)    (m)      (kg/m)     (N)      (N-s/-)     (N-m^2) (-) (-) (-)  (-)
-tether    {DIAM!r}  {RHO_L!r}  {EA!r}  {DAMPING!r}  0    0.0  0.0  0.0   0.0
+tether    {diam!r}  {rho_l!r}  {ea!r}  {damping!r}  0    0.0  0.0  0.0   0.0
 ---------------------- POINTS ------------------------------------------------
 ID  Attachment  X    Y    Z          Mass      Volume  CdA  Ca
 (#) (word/ID)   (m)  (m)  (m)        (kg)      (m^3)   (m^2) (-)
-1   Fixed       0.0  0.0  {Z_TOP!r}  0.0       0.0     0.0  0.0
-2   Free        0.0  0.0  {Z_TOP - LENGTH!r}  {M_TIP!r}  0.0     0.0  0.0
+1   Fixed       0.0  0.0  {z_top!r}  0.0       0.0     0.0  0.0
+2   Free        0.0  0.0  {z_tip!r}  {tip_mass!r}  {tip_volume!r}     0.0  0.0
 ---------------------- LINES -------------------------------------------------
 ID  LineType  AttachA  AttachB  UnstrLen   NumSegs  LineOutputs
 (#) (name)    (ID)     (ID)     (m)        (-)      (-)
-1   tether    1        2        {LENGTH!r}  {n_seg}  -
+1   tether    1        2        {length!r}  {n_seg}  -
 ---------------------- OPTIONS -----------------------------------------------
 {dt!r}  dtM
 {scheme}  tScheme
 {G!r}  g
-0.0  rho
-{DEPTH!r}  WtrDpth
+{rho_w!r}  rho
+{depth!r}  WtrDpth
 0  writeLog
 1  disableOutput
 1  disableOutTime
 ---------------------- OUTPUTS -----------------------------------------------
 ---------------------- need this line -----------------------------------------
 """)
+
+
+def md_input(path, n_seg, dt, scheme):
+    moordyn_input(path, title=f"{LENGTH:g} m line from a fixed point, {M_TIP:g} kg free point at its lower end, no water",
+                  length=LENGTH, n_seg=n_seg, ea=EA, rho_l=RHO_L, damping=DAMPING, diam=DIAM, z_top=Z_TOP,
+                  z_tip=Z_TOP - LENGTH, tip_mass=M_TIP, tip_volume=0.0, dt=dt, scheme=scheme, rho_w=0.0,
+                  depth=DEPTH)
+
+
+def segment_tension(md, line, i, l0, ea, damping):
+    """MoorDyn's tension law of segment i (nodes i-1, i), N:
+    EA max(e, 0) + c de/dt, for an unstretched length l0 (m)."""
+    ra = np.array(md.GetLineNodePos(line, i - 1))
+    rb = np.array(md.GetLineNodePos(line, i))
+    va = np.array(md.GetLineNodeVel(line, i - 1))
+    vb = np.array(md.GetLineNodeVel(line, i))
+    d = rb - ra
+    ln = float(np.linalg.norm(d))
+    ldot = float(d @ (vb - va)) / ln
+    return ea * max(ln / l0 - 1.0, 0.0) + damping * ldot / l0
+
+
+def alternating_rate(ea, damping, l0, m):
+    """The fastest rate (1/s) of a damped chain of node mass m (kg) and
+    segments l0 (m): its alternating mode, lam^2 + 2a lam + w^2 = 0 with
+    a = 2 c / (l0 m), w = 2 sqrt(EA / (l0 m)). An explicit scheme is stable
+    up to about its stability radius / lam."""
+    a = 2.0 * damping / (l0 * m)
+    w = 2.0 * math.sqrt(ea / (l0 * m))
+    return a + math.sqrt(a * a - w * w) if a > w else w
 
 
 class MoorDynCase:
@@ -298,15 +331,7 @@ class MoorDynCase:
         self.static_tip = (M_TIP + RHO_L * self.l0 / 2) * G
 
     def _segment_tension(self, md, line, i):
-        """MoorDyn's tension law of segment i (nodes i-1, i)."""
-        ra = np.array(md.GetLineNodePos(line, i - 1))
-        rb = np.array(md.GetLineNodePos(line, i))
-        va = np.array(md.GetLineNodeVel(line, i - 1))
-        vb = np.array(md.GetLineNodeVel(line, i))
-        d = rb - ra
-        ln = float(np.linalg.norm(d))
-        ldot = float(d @ (vb - va)) / ln
-        return EA * max(ln / self.l0 - 1.0, 0.0) + DAMPING * ldot / self.l0
+        return segment_tension(md, line, i, self.l0, EA, DAMPING)
 
     def run(self, scheme, dt, t_end, h, quiet_errors=False, limit=None):
         """Steps of exactly dt (dt must divide h), tip tension every h.
@@ -357,10 +382,7 @@ class MoorDynCase:
 
     def max_dt(self, scheme, n_steps, cap):
         """Largest stable dt (bisection to 0.3%); (dt_stable, dt_unstable, trials)."""
-        m = RHO_L * self.l0
-        a = 2.0 * DAMPING / (self.l0 * m)  # the alternating mode: lam^2 + 2a lam + w^2 = 0
-        w = 2.0 * math.sqrt(EA / (self.l0 * m))
-        lam = a + math.sqrt(a * a - w * w) if a > w else w
+        lam = alternating_rate(EA, DAMPING, self.l0, RHO_L * self.l0)
         dt = min(cap, RADIUS[scheme] / lam)
         trials = []
 

@@ -73,7 +73,7 @@ sys.path.insert(0, str(REPO / "tests" / "python"))
 sys.path.insert(0, str(REPO / "benches"))
 
 import helpers  # noqa: E402
-from moordyn_baseline import silenced  # noqa: E402
+from moordyn_baseline import alternating_rate, moordyn_input, segment_tension, silenced  # noqa: E402
 
 LENGTH, EA, RHO_L, M_TIP = 100.0, 6e5, 1e-3, 50.0  # m, N, kg/m, kg
 G = 9.80665  # m/s2
@@ -84,6 +84,7 @@ PULSE = 1.0  # s
 RHO_W = 1000.0  # kg/m3, MoorDyn's water: only for the thrust (buoyancy)
 DIAM = 1e-7  # m
 Z_TOP = -1.0  # m
+DEPTH = 1e4  # m, far below the line
 SAMPLE = 1e-4  # s, MoorDyn's tension sampling
 CHUNK = 1e-2  # s, MoorDyn's Step calls when timed
 CHECK = 0.15  # s, the stability trials' length: the taut start and the line going slack
@@ -135,7 +136,7 @@ def fmu_run(n_seg: int, rel_tol: float, stop: float, h: float) -> dict:
             "newton_failures": failures, "fall": apex - (z_a - LENGTH)}
 
 
-def massless_line(moordyn_law: bool) -> dict:
+def massless_line(moordyn_law: bool, stop: float) -> dict:
     """The tip on a massless line (stiffness k = EA/L, dashpot c/L), by
     scipy's solve_ivp to 1e-10: the apex above the unstretched length (m),
     the peak tension (N) and its time (s). Tension k s + (c/L) ds/dt of the
@@ -159,7 +160,7 @@ def massless_line(moordyn_law: bool) -> dict:
     # Two pieces, so that no step straddles the end of the pulse.
     y0 = [-M_TIP * G / k, 0.0]
     t, z, v = [], [], []
-    for a, b in ((0.0, PULSE), (PULSE, 3.0)):
+    for a, b in ((0.0, PULSE), (PULSE, stop)):
         sol = solve_ivp(rhs, (a, b), y0, max_step=1e-3, rtol=1e-10, atol=1e-12, dense_output=True)
         ts = np.linspace(a, b, int(round((b - a) * 1e5)) + 1)
         zs, vs = sol.sol(ts)
@@ -181,35 +182,13 @@ def energy_balance(fall: float) -> float:
 
 
 def md_input(path: Path, n_seg: int, dt: float, tip_volume: float) -> None:
+    """The snap case as MoorDyn input: the tip at its static stretch, under
+    water only for its buoyancy (the line's diameter makes its own nil)."""
     l0 = LENGTH / n_seg
-    z_tip = Z_TOP - LENGTH * (1 + (M_TIP + RHO_L * l0 / 2) * G / EA)
-    path.write_text(f"""--------------------- MoorDyn Input File ------------------------------------
-Tether.fmu bench: the snap case, {LENGTH:g} m line, {M_TIP:g} kg tip, thrust as buoyancy
----------------------- LINE TYPES --------------------------------------------
-TypeName  Diam     Mass/m     EA       BA/-zeta    EI   Cd   Ca   CdAx  CaAx
-(name)    (m)      (kg/m)     (N)      (N-s/-)     (N-m^2) (-) (-) (-)  (-)
-tether    {DIAM!r}  {RHO_L!r}  {EA!r}  {DAMPING!r}  0    0.0  0.0  0.0   0.0
----------------------- POINTS ------------------------------------------------
-ID  Attachment  X    Y    Z          Mass      Volume  CdA  Ca
-(#) (word/ID)   (m)  (m)  (m)        (kg)      (m^3)   (m^2) (-)
-1   Fixed       0.0  0.0  {Z_TOP!r}  0.0       0.0     0.0  0.0
-2   Free        0.0  0.0  {z_tip!r}  {M_TIP!r}  {tip_volume!r}  0.0  0.0
----------------------- LINES -------------------------------------------------
-ID  LineType  AttachA  AttachB  UnstrLen   NumSegs  LineOutputs
-(#) (name)    (ID)     (ID)     (m)        (-)      (-)
-1   tether    1        2        {LENGTH!r}  {n_seg}  -
----------------------- OPTIONS -----------------------------------------------
-{dt!r}  dtM
-RK2  tScheme
-{G!r}  g
-{RHO_W!r}  rho
-1e4  WtrDpth
-0  writeLog
-1  disableOutput
-1  disableOutTime
----------------------- OUTPUTS -----------------------------------------------
----------------------- need this line -----------------------------------------
-""")
+    moordyn_input(path, title=f"the snap case, {LENGTH:g} m line, {M_TIP:g} kg tip, thrust as buoyancy",
+                  length=LENGTH, n_seg=n_seg, ea=EA, rho_l=RHO_L, damping=DAMPING, diam=DIAM, z_top=Z_TOP,
+                  z_tip=Z_TOP - LENGTH * (1 + (M_TIP + RHO_L * l0 / 2) * G / EA), tip_mass=M_TIP,
+                  tip_volume=tip_volume, dt=dt, scheme="RK2", rho_w=RHO_W, depth=DEPTH)
 
 
 class MoorDynSnap:
@@ -228,13 +207,7 @@ class MoorDynSnap:
         return md.Create(str(thrust)), md.Create(str(coast))
 
     def _tension(self, md, line, i: int) -> float:
-        """MoorDyn's tension law of segment i (nodes i-1, i), N."""
-        ra, rb = np.array(md.GetLineNodePos(line, i - 1)), np.array(md.GetLineNodePos(line, i))
-        va, vb = np.array(md.GetLineNodeVel(line, i - 1)), np.array(md.GetLineNodeVel(line, i))
-        d = rb - ra
-        ln = float(np.linalg.norm(d))
-        rate = float(d @ (vb - va)) / ln
-        return EA * max(ln / self.l0 - 1.0, 0.0) + DAMPING * rate / self.l0
+        return segment_tension(md, line, i, self.l0, EA, DAMPING)
 
     def run(self, dt: float, stop: float, sample: bool, steps_check: int | None = None) -> dict:
         """The pulse and the snap at the step dt. sample: track the peak
@@ -293,13 +266,9 @@ class MoorDynSnap:
                 "fall": apex - z_taut, "impact_speed": impact}
 
     def max_dt(self) -> tuple[float, list]:
-        """Largest stable RK2 step (bisection to 0.5%) over the first CHECK s:
-        the alternating mode of the damped chain, lam = a + sqrt(a^2 - w^2),
-        a = 2 c / (l0 m), w = 2 sqrt(EA / (l0 m)), limits it to 2 / lam."""
-        m = RHO_L * self.l0
-        a = 2.0 * DAMPING / (self.l0 * m)
-        w = 2.0 * math.sqrt(EA / (self.l0 * m))
-        lam = a + math.sqrt(a * a - w * w) if a > w else w
+        """Largest stable RK2 step (bisection to 0.5%) over the first CHECK s,
+        from 2 / lam of the damped chain's alternating mode."""
+        lam = alternating_rate(EA, DAMPING, self.l0, RHO_L * self.l0)
         trials = []
 
         def stable(x):
@@ -379,30 +348,11 @@ def main() -> None:
     fmu_dev = ref["peak"] / formula - 1
     md_converged = abs(md_peak["peak"] / md_half["peak"] - 1)
     # The same snap on a massless line, with each code's tension law.
-    model_fmu, model_md = massless_line(False), massless_line(True)
+    model_fmu, model_md = massless_line(False, args.stop), massless_line(True, args.stop)
     fmu_vs_model = ref["peak"] / model_fmu["peak"] - 1
     md_vs_model = md_peak["peak"] / model_md["peak"] - 1
 
-    print("\n| code | setting | peak [N] | vs FMU reference | vs own energy balance | wall [s] | steps (rejected, Newton failures) |")
-    print("|---|---|---|---|---|---|---|")
-    for tol, r in fmu.items():
-        print(f"| FMU | relTol {tol:g}, 1 s steps | {r['peak']:.2f} | {r['peak'] / ref['peak'] - 1:+.2e} | "
-              f"{r['peak'] / formula - 1:+.3%} | {r['wall']:.3f} | {r['steps']} ({r['rejected']}, {r['newton_failures']}) |")
-    n_md = int(round(args.stop / dt))
-    print(f"| MoorDyn 2.7 | RK2, dt {dt:.4g} s (stable <= {dt_max:.4g}) | {md_peak['peak']:.2f} | "
-          f"{md_peak['peak'] / ref['peak'] - 1:+.2e} | {md_dev:+.3%} | {md_timed['wall']:.3f} | {n_md} |")
     ratio = md_timed["wall"] / fmu_best["wall"] if fmu_best and md_timed["ok"] else math.nan
-    print(f"\nFMU: fall {ref['fall']:.4f} m (free), energy balance {formula:.2f} N, peak at {ref['time']:.4f} s.")
-    print(f"MoorDyn: apex {md_peak['fall']:.4f} m above the unstretched length, speed there on the way down "
-          f"{md_peak['impact_speed']:.4f} m/s = a free fall of {md_h:.4f} m; energy balance {md_formula:.2f} N; "
-          f"peak at {md_peak['time']:.4f} s; at dt/2 the peak moves by {md_converged:.1e}.")
-    print(f"Both against their own energy balance: FMU {fmu_dev:+.3%}, MoorDyn {md_dev:+.3%} "
-          f"(damping alone: {-zeta_snap() * math.pi / 2:+.3%}); difference {md_dev - fmu_dev:+.3%}.")
-    print(f"A massless line with the FMU's law: apex {model_fmu['apex']:.4f} m, peak {model_fmu['peak']:.2f} N at "
-          f"{model_fmu['time']:.4f} s (FMU {fmu_vs_model:+.3%}); with MoorDyn's: apex {model_md['apex']:.4f} m, "
-          f"peak {model_md['peak']:.2f} N at {model_md['time']:.4f} s (MoorDyn {md_vs_model:+.3%}).")
-    print(f"At equal accuracy (peak within {TARGET:.0%}): the FMU is {ratio:.1f}x faster than MoorDyn (target >= 10x).")
-
     results = {"segments": n, "stop": args.stop, "reference": ref, "energy_balance": formula,
                "fmu": {str(k): v for k, v in fmu.items()},
                "moordyn": {"dt": dt, "dt_max": dt_max, "bisection": trials, "peak": md_peak,
@@ -410,6 +360,7 @@ def main() -> None:
                            "energy_balance": md_formula},
                "massless_line": {"fmu_law": model_fmu, "moordyn_law": model_md},
                "speedup": ratio}
+    print_report(results)
     helpers.RESULTS.mkdir(parents=True, exist_ok=True)
     name = "snap_moordyn_smoke.json" if args.smoke else "snap_moordyn.json"
     (helpers.RESULTS / name).write_text(json.dumps(results, indent=2, default=float))
@@ -418,6 +369,35 @@ def main() -> None:
              and abs(md_vs_model) <= AGREEMENT and md_converged <= TARGET)
     if not (md_peak["ok"] and md_timed["ok"] and agree and fmu_best is not None):
         raise SystemExit(f"snap_moordyn: the codes disagree or failed: MoorDyn {md_peak}, FMU {fmu}")
+
+
+def print_report(r: dict) -> None:
+    """The table and the comparisons of main()'s results."""
+    ref, formula, md = r["reference"], r["energy_balance"], r["moordyn"]
+    md_peak, model_fmu, model_md = md["peak"], r["massless_line"]["fmu_law"], r["massless_line"]["moordyn_law"]
+    fmu_dev = ref["peak"] / formula - 1
+    md_dev = md_peak["peak"] / md["energy_balance"] - 1
+    print("\n| code | setting | peak [N] | vs FMU reference | vs own energy balance | wall [s] | steps (rejected, Newton failures) |")
+    print("|---|---|---|---|---|---|---|")
+    for tol, f in r["fmu"].items():
+        print(f"| FMU | relTol {float(tol):g}, 1 s steps | {f['peak']:.2f} | {f['peak'] / ref['peak'] - 1:+.2e} | "
+              f"{f['peak'] / formula - 1:+.3%} | {f['wall']:.3f} | {f['steps']} ({f['rejected']}, {f['newton_failures']}) |")
+    print(f"| MoorDyn 2.7 | RK2, dt {md['dt']:.4g} s (stable <= {md['dt_max']:.4g}) | {md_peak['peak']:.2f} | "
+          f"{md_peak['peak'] / ref['peak'] - 1:+.2e} | {md_dev:+.3%} | {md['timed']['wall']:.3f} | "
+          f"{int(round(r['stop'] / md['dt']))} |")
+    print(f"\nFMU: fall {ref['fall']:.4f} m (free), energy balance {formula:.2f} N, peak at {ref['time']:.4f} s.")
+    print(f"MoorDyn: apex {md_peak['fall']:.4f} m above the unstretched length, speed there on the way down "
+          f"{md_peak['impact_speed']:.4f} m/s = a free fall of {md['fall_equivalent']:.4f} m; energy balance "
+          f"{md['energy_balance']:.2f} N; peak at {md_peak['time']:.4f} s; at dt/2 the peak moves by "
+          f"{abs(md_peak['peak'] / md['half_step']['peak'] - 1):.1e}.")
+    print(f"Both against their own energy balance: FMU {fmu_dev:+.3%}, MoorDyn {md_dev:+.3%} "
+          f"(damping alone: {-zeta_snap() * math.pi / 2:+.3%}); difference {md_dev - fmu_dev:+.3%}.")
+    print(f"A massless line with the FMU's law: apex {model_fmu['apex']:.4f} m, peak {model_fmu['peak']:.2f} N at "
+          f"{model_fmu['time']:.4f} s (FMU {ref['peak'] / model_fmu['peak'] - 1:+.3%}); with MoorDyn's: apex "
+          f"{model_md['apex']:.4f} m, peak {model_md['peak']:.2f} N at {model_md['time']:.4f} s "
+          f"(MoorDyn {md_peak['peak'] / model_md['peak'] - 1:+.3%}).")
+    print(f"At equal accuracy (peak within {TARGET:.0%}): the FMU is {r['speedup']:.1f}x faster than MoorDyn "
+          f"(target >= 10x).")
 
 
 def zeta_snap() -> float:

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # RUSTC_WRAPPER of fuzz/smoke.sh's stable build: compiles the project's own
 # crates (the model, the generic FMU core, the FMI 2.0 face and the fuzz
-# targets) with libFuzzer's coverage instrumentation, `--cfg fuzzing` and
-# debug assertions, and every dependency (faer, nalgebra, ...) as a plain
-# release build. The coverage the search follows is the project's code; the
+# targets) with libFuzzer's coverage instrumentation and `--cfg fuzzing`
+# (their debug assertions and line tables come from fuzz/Cargo.toml's
+# per-package profile), and every dependency (faer, nalgebra, ...) as a
+# plain release build. The coverage the search follows is the project's code; the
 # dependencies' counters only added noise, and instrumenting them doubled
 # the build (faer is most of it).
 #

@@ -22,6 +22,9 @@ The cases:
   weight the release puts on it);
 - snap: the snap case of tests/python/test_slack.py (100 m, 100 segments,
   a 1 s thrust pulse, 3 s in 1 s steps, relTol 1e-4);
+- snap through the rebound: the same for 12 s in 0.5 s steps, three more
+  snaps and the slack line's flights between them (solver.maxSteps raised
+  for both builds: the old one needs it);
 - default, kappa: the default scenario for one orbit with the bilinear law
   and with tether.kappa = 0.1 N (issue 14's target: at most 2x);
 - deployment: 100 m paid out at 2 m/s from an unstretched tether, 1000 s.
@@ -63,6 +66,7 @@ CASES = {
     "pre-stretched, 1000 seg, 10 s": ({**RELEASE, "init.equilibriumStretch": True}, 10.0, 0.1, None),
     "pre-stretched + step load, 1000 seg, 10 s": ({**RELEASE, "init.equilibriumStretch": True}, 10.0, 0.1, "step"),
     "snap, 100 seg, 3 s (1 s steps)": (SNAP, 3.0, 1.0, "pulse"),
+    "snap through the rebound, 100 seg, 12 s (0.5 s steps)": ({**SNAP, "solver.maxSteps": 10**7}, 12.0, 0.5, "pulse"),
     "default, bilinear, one orbit": ({}, 5431.0, 10.0, None),
     "default, kappa 0.1 N, one orbit": ({"tether.kappa": 0.1}, 5431.0, 10.0, None),
     "slack-start deployment, 2 m/s, 1000 s": ({"tether.length": 100.0, "tether.segments": 10,
@@ -125,7 +129,7 @@ def main() -> None:
     args = ap.parse_args()
     cases = CASES
     if args.smoke:
-        cases = {k: v for k, v in CASES.items() if not k.startswith(("release", "pre-stretched"))}
+        cases = {k: v for k, v in CASES.items() if not k.startswith(("release", "pre-stretched", "snap through"))}
         args.rounds = 1
     best: dict = {"before": {}, "after": {}}
     order = ["before", "after", "after", "before"] * ((args.rounds + 1) // 2)

@@ -1,7 +1,10 @@
 //! Run a scenario directly on the model (no FMI), printing outputs and
 //! solver counters: `cargo run --release --example native_run -- [name=value ...] [--stop T] [--dt H] [--rate R] [--tension T] [--every K] [--full]
-//! [--thrust-a X,Y,Z] [--thrust-b X,Y,Z] [--torque-a X,Y,Z] [--torque-b X,Y,Z] [--current I]`
+//! [--inputs-until T] [--thrust-a X,Y,Z] [--thrust-b X,Y,Z] [--torque-a X,Y,Z] [--torque-b X,Y,Z] [--current I]`
 //! (constant inputs: thrust in N, torque in N m, tether current in A).
+//!
+//! `--inputs-until T` zeroes the constant inputs from time T (s) on, for a
+//! pulse (applied from the first communication point at or after T).
 //!
 //! `--full` prints, at every communication point, the time and every output
 //! at full round-trip precision (`{:?}`), the advance's report and a hash
@@ -29,6 +32,7 @@ fn main() {
     let mut every = 50usize;
     let mut tension = 0.0;
     let mut full = false;
+    let mut inputs_until = f64::INFINITY;
     let mut inputs: Vec<(String, String)> = Vec::new();
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut i = 0;
@@ -56,6 +60,11 @@ fn main() {
             }
             "--thrust-a" | "--thrust-b" | "--torque-a" | "--torque-b" | "--current" => {
                 inputs.push((args[i].clone(), args[i + 1].clone()));
+                i += 2;
+                continue;
+            }
+            "--inputs-until" => {
+                inputs_until = args[i + 1].parse().expect("inputs-until");
                 i += 2;
                 continue;
             }
@@ -140,6 +149,13 @@ fn main() {
         print_full(&mut sim);
     }
     while sim.t < stop - 1e-9 {
+        if sim.t >= inputs_until - 1e-9 {
+            sim.set_thrust(End::A, Vec3::zeros());
+            sim.set_thrust(End::B, Vec3::zeros());
+            sim.set_torque(End::A, Vec3::zeros());
+            sim.set_torque(End::B, Vec3::zeros());
+            sim.set_current(0.0);
+        }
         let t_next = (sim.t + dt).min(stop);
         match sim.advance(t_next) {
             Ok(report) if full => println!("{report:?}"),

@@ -5,7 +5,7 @@
 
 use super::error_norm::{self, ErrorScales};
 use super::system::{Evaluation, TetherSystem};
-use crate::solver::{BorderedMatrix, SecondOrderSystem, Span, Vec3};
+use crate::solver::{BorderedMatrix, Jump, SecondOrderSystem, Span, Vec3};
 use std::cell::Cell;
 
 /// The system to integrate, borrowed for one advance, and its error scales.
@@ -78,6 +78,18 @@ impl SecondOrderSystem for Problem<'_> {
     #[inline]
     fn first_switch(&self, span: &Span, b: &[bool]) -> Option<f64> {
         self.system.first_switch(span, b)
+    }
+
+    #[inline]
+    fn predicted_jump(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        a: &[Vec3],
+        horizon: f64,
+    ) -> Option<Jump> {
+        self.system.predicted_jump(t, q, p, a, horizon)
     }
 
     #[inline]

@@ -44,7 +44,7 @@ pub use super::frame::{FrameState, Reference, Trajectory};
 use super::gravity::Gravity;
 use super::rigid_body::{self, Kinematics, Loads, RigidBody};
 use super::tether::{Material, SegmentForce, TautBranch};
-use crate::solver::{BorderedMatrix, Mat3, Span, Vec3};
+use crate::solver::{BorderedMatrix, Jump, Mat3, Span, Vec3};
 
 /// Everything that defines the system besides `(t, q, p)`: the physics, the
 /// run's discrete state (segment lengths, reference orbit, break, reel and
@@ -481,6 +481,46 @@ impl TetherSystem {
                 }
             })
             .reduce(f64::min)
+    }
+
+    /// The first slack segment predicted to go taut with a jump of its
+    /// tension within `horizon` (s) from `(t, q, p)`, from the Taylor
+    /// expansion of its strain with the accelerations `a`
+    /// ([`Material::predicted_jump`]), and the jump of its nodes'
+    /// accelerations there (the tension `c e_dot` then, over each node's
+    /// mass).
+    pub fn predicted_jump(
+        &self,
+        t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        a: &[Vec3],
+        horizon: f64,
+    ) -> Option<Jump> {
+        let lengths = self.lengths(t, q, p);
+        let (after, s, direction, tension) = (0..self.segments())
+            .filter(|&s| self.broken_segment != Some(s))
+            .filter_map(|s| {
+                let (l, l_dot) = lengths(s);
+                let (i, j) = (s + 1, s + 2);
+                let d = q[j] - q[i];
+                // A taut segment cannot jump: the cheap test first.
+                if !self.material.may_jump(d.norm() / l - 1.0) {
+                    return None;
+                }
+                let strain = strain_series(d, p[j] - p[i], a[j] - a[i], l, l_dot)?;
+                let roundoff = self.roundoff_tension(s, l, q, p);
+                let (after, tension) = self.material.predicted_jump(strain, roundoff, horizon)?;
+                Some((after, s, d.normalize(), tension))
+            })
+            .min_by(|x, y| x.0.total_cmp(&y.0))?;
+        let m = self.masses(t, q, p);
+        let (i, j) = (s + 1, s + 2);
+        let pull = direction * tension;
+        Some(Jump {
+            after,
+            change: [(i, pull / m.at(i)), (j, -pull / m.at(j))],
+        })
     }
 
     /// The tension (N) that is round-off in segment `s` of unstretched
@@ -1259,4 +1299,25 @@ impl TetherSystem {
             p[i] -= cp;
         }
     }
+}
+
+/// The strain of a segment with end-to-end vector `d` (m) and its first two
+/// rates `d_dot`, `d_ddot` (m/s, m/s^2), unstretched length `l` (m) changing
+/// at the constant rate `l_dot` (m/s), with its first two rates: `[e,
+/// e_dot, e_ddot]` (1, 1/s, 1/s^2); `None` for a segment collapsed to a
+/// point.
+fn strain_series(d: Vec3, d_dot: Vec3, d_ddot: Vec3, l: f64, l_dot: f64) -> Option<[f64; 3]> {
+    let r = d.norm();
+    if r <= 1e-12 * l {
+        return None;
+    }
+    let u = d / r;
+    let r_dot = u.dot(&d_dot);
+    let r_ddot = u.dot(&d_ddot) + (d_dot.norm_squared() - r_dot * r_dot) / r;
+    let rate = l_dot / l;
+    Some([
+        r / l - 1.0,
+        (r_dot - r * rate) / l,
+        (r_ddot - 2.0 * r_dot * rate + 2.0 * r * rate * rate) / l,
+    ])
 }

@@ -178,6 +178,41 @@ impl Material {
         }
     }
 
+    /// Whether a segment at strain `e` (1) can go taut with a jump of its
+    /// tension ([`Self::predicted_jump`]): compressed, on the bilinear law.
+    #[inline]
+    pub fn may_jump(&self, e: f64) -> bool {
+        e < 0.0 && !self.low_tension()
+    }
+
+    /// When (s from now) a slack segment whose strain has the Taylor
+    /// coefficients `[e, e_dot, e_ddot]` (1, 1/s, 1/s^2) is predicted to go
+    /// taut with a jump of its tension, if that is within `horizon` (s):
+    /// where its static tension, expanded to second order, reaches zero
+    /// while the damped one pulls; that time and the jump, `c e_dot` then
+    /// (N). Those are the switches
+    /// that cost a refused step when a step crosses them unlocated (the
+    /// acceleration jumps); the others are kinks, whose cost grows as the
+    /// cube of the overshoot, and the damped tension's zeros cannot be
+    /// predicted from two rates (it relaxes towards zero exponentially,
+    /// which a Taylor polynomial sees as a crossing). A change of no more
+    /// than `roundoff` (N) over the horizon predicts nothing; nor does the
+    /// low-tension law, whose static tension never reaches zero.
+    pub fn predicted_jump(
+        &self,
+        [e, e_dot, e_ddot]: [f64; 3],
+        roundoff: f64,
+        horizon: f64,
+    ) -> Option<(f64, f64)> {
+        if !self.may_jump(e) {
+            return None;
+        }
+        let k = self.ea;
+        let tau = first_sign_change([k * e, k * e_dot, 0.5 * k * e_ddot], roundoff, horizon)?;
+        let jump = self.damping * (e_dot + e_ddot * tau);
+        (jump > 0.0).then_some((tau, jump))
+    }
+
     /// Elastic strain energy of a segment of unstretched length `l` (J),
     /// zero at zero strain: `EA e^2 l / 2` for the bilinear law (e > 0),
     /// `l [T^2/(2 EA) - 2 kappa^2/T]` from `T(0)` to `T(e)` for the
@@ -251,6 +286,26 @@ impl Material {
         let c = uu * (self.damping / l);
         (k, c)
     }
+}
+
+/// The first time `x` in `(0, horizon]` (s) at which `a0 + a1 x + a2 x^2`
+/// (N) changes sign; `None` when it does not, or when over the horizon it
+/// changes by no more than `roundoff` (N).
+fn first_sign_change([a0, a1, a2]: [f64; 3], roundoff: f64, horizon: f64) -> Option<f64> {
+    if a0 == 0.0 || a1.abs() * horizon + a2.abs() * horizon * horizon <= roundoff {
+        return None;
+    }
+    let disc = a1 * a1 - 4.0 * a2 * a0;
+    if disc < 0.0 {
+        return None;
+    }
+    // The two roots without cancellation (Numerical Recipes 5.6).
+    let q = -0.5 * (a1 + a1.signum() * disc.sqrt());
+    let roots = [q / a2, a0 / q];
+    roots
+        .into_iter()
+        .filter(|x| x.is_finite() && *x > 0.0 && *x <= horizon)
+        .reduce(f64::min)
 }
 
 /// The tension law's taut branch at a segment's strain and strain rate
@@ -475,5 +530,72 @@ mod tests {
         let d_dot = Vec3::new(0.0, 0.0, 2.0 * (1.0 + e));
         let s = m.segment(&d, &d_dot, l, 2.0);
         assert!((s.tension - m.ea * e).abs() < 1e-9);
+    }
+
+    /// A compressed segment whose strain follows a known quadratic goes
+    /// taut at the quadratic's root, with the damping tension of its strain
+    /// rate there; one that stretches too slowly for the horizon, that
+    /// turns back before taut, that is already taut, or that follows the
+    /// low-tension law is predicted nothing.
+    #[test]
+    fn a_jump_is_predicted_at_the_root_of_the_strain() {
+        let m = Material {
+            ea: 1e5,
+            damping: 1e3,
+            kappa: 0.0,
+        };
+        // e(t) = -1e-6 + 1e-3 t + 0.5 t^2 / 2: taut at the positive root.
+        let (e, e_dot, e_ddot): (f64, f64, f64) = (-1e-6, 1e-3, 0.5);
+        let root = (-e_dot + (e_dot * e_dot - 2.0 * e_ddot * e).sqrt()) / e_ddot;
+        let (after, jump) = m.predicted_jump([e, e_dot, e_ddot], 0.0, 1.0).unwrap();
+        assert!(
+            (after - root).abs() <= 1e-15 * root.max(1.0),
+            "{after} vs {root}"
+        );
+        assert!((jump - m.damping * (e_dot + e_ddot * root)).abs() <= 1e-12 * jump);
+        assert_eq!(m.predicted_jump([e, e_dot, e_ddot], 0.0, 0.5 * root), None);
+        assert_eq!(
+            m.predicted_jump([e, 1e-3, -1e3], 0.0, 1.0),
+            None,
+            "turns back"
+        );
+        assert_eq!(m.predicted_jump([1e-6, 1e-3, 0.0], 0.0, 1.0), None, "taut");
+        assert_eq!(
+            m.predicted_jump([e, e_dot, e_ddot], 1e5, 1.0),
+            None,
+            "round-off"
+        );
+        let low = Material { kappa: 0.1, ..m };
+        assert_eq!(low.predicted_jump([e, e_dot, e_ddot], 0.0, 1.0), None);
+    }
+
+    /// The first sign change of a quadratic: the smaller positive root,
+    /// free of cancellation when the roots are far apart, and none where
+    /// the polynomial does not change sign over the horizon.
+    #[test]
+    fn first_sign_change_of_a_quadratic() {
+        // (x - 1e-8)(x - 1e8) = x^2 - (1e8 + 1e-8) x + 1.
+        let x = first_sign_change([1.0, -(1e8 + 1e-8), 1.0], 0.0, 1.0).unwrap();
+        assert!((x - 1e-8).abs() <= 1e-22, "{x:e}");
+        assert_eq!(
+            first_sign_change([1.0, 0.0, 1.0], 0.0, 10.0),
+            None,
+            "no real root"
+        );
+        assert_eq!(
+            first_sign_change([-1.0, 2.0, 0.0], 0.0, 0.4),
+            None,
+            "beyond the horizon"
+        );
+        assert_eq!(
+            first_sign_change([-1.0, 2.0, 0.0], 0.0, 0.6),
+            Some(0.5),
+            "linear"
+        );
+        assert_eq!(
+            first_sign_change([0.0, 2.0, 0.0], 0.0, 1.0),
+            None,
+            "on zero already"
+        );
     }
 }

@@ -266,7 +266,18 @@ impl Driver {
             self.backup_p.clone_from(state.p);
         }
         let (rtol, method) = (settings.rtol, settings.method);
-        let attempt = self.attempt(hooks.system(), method, Step { t, h, rtol }, state);
+        let mut attempt = self.attempt(hooks.system(), method, Step { t, h, rtol }, state);
+        let (mut h, mut step) = (h, step);
+        if let Attempt::Shortened { h: short } = attempt {
+            // Nothing was computed but the Newton matrix: retry at once.
+            // The controller then goes on from the short step: resuming
+            // the size planned before the jump costs more (the snap case
+            // of tests/python/test_slack.py over 5 s: 444 000 right-hand
+            // sides and 27 500 Jacobians against 418 000 and 17 300), for
+            // the steps after a jump resolve its transient.
+            (h, step.h, step.end, step.wanted) = (short, short, t + short, short);
+            attempt = self.attempt(hooks.system(), method, Step { t, h, rtol }, state);
+        }
         let order = self.order(method);
         match attempt {
             Attempt::Accepted { error } => {
@@ -304,7 +315,9 @@ impl Driver {
                 self.stats.rejected += 1;
                 self.control.newton_failed(h);
             }
-            Attempt::Switched { h: retry } => {
+            // (A retried attempt is not shortened again: it ends just past
+            // the jump. Were it, it would count as a refused one.)
+            Attempt::Switched { h: retry } | Attempt::Shortened { h: retry } => {
                 self.stats.rejected += 1;
                 self.control.next = Some(retry);
             }

@@ -17,6 +17,8 @@ pub mod block_tridiagonal;
 pub mod bordered;
 pub mod dopri5;
 pub mod driver;
+#[cfg(test)]
+mod jump_tests;
 pub mod sdirk4;
 pub mod step_control;
 
@@ -82,6 +84,22 @@ pub trait SecondOrderSystem {
         None
     }
 
+    /// The first switch predicted within `horizon` (s) from `(t, q, p)`,
+    /// given the accelerations `a` there, where the accelerations jump
+    /// ([`Jump`]); `None`, the default, for a smooth system or where none
+    /// is predicted. A hint: a step that ends just past a jump is not
+    /// refused for it.
+    fn predicted_jump(
+        &self,
+        _t: f64,
+        _q: &[Vec3],
+        _p: &[Vec3],
+        _a: &[Vec3],
+        _horizon: f64,
+    ) -> Option<Jump> {
+        None
+    }
+
     /// The Jacobian of [`Self::acceleration_held`], as [`Self::jacobian`].
     fn jacobian_held(
         &self,
@@ -119,6 +137,16 @@ pub struct Span<'a> {
     pub t1: f64,
     pub q1: &'a [Vec3],
     pub p1: &'a [Vec3],
+}
+
+/// A predicted jump of the accelerations ([`SecondOrderSystem::predicted_jump`]):
+/// an element between two blocks switches branch `after` (s) from the
+/// step's start, and the accelerations of its two blocks change by the
+/// given amounts (m/s^2) there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Jump {
+    pub after: f64,
+    pub change: [(usize, Vec3); 2],
 }
 
 /// Counters of one integration, cumulative.
@@ -178,6 +206,11 @@ pub enum Attempt {
     /// the state is unchanged. Retry with step `h` (s), which ends just
     /// past the estimated switching time.
     Switched { h: f64 },
+    /// Nothing was computed but the Newton matrix: the system predicts a
+    /// jump inside the step that would cost more than the tolerance
+    /// (checked as a refused switch is). Retry at once with step `h` (s),
+    /// which ends just past it.
+    Shortened { h: f64 },
 }
 
 /// One step to try: from time `t` (s) over `h` (s) at relative tolerance

@@ -45,7 +45,7 @@
 //! bit for bit.
 
 use super::{
-    add_scaled, fit, Attempt, BorderedLu, BorderedMatrix, OneStepMethod, SecondOrderSystem,
+    add_scaled, fit, Attempt, BorderedLu, BorderedMatrix, Jump, OneStepMethod, SecondOrderSystem,
     SolverStats, Span, Step, Vec3,
 };
 
@@ -65,6 +65,13 @@ const A: [[f64; 4]; 5] = [
 const B: [f64; 5] = [25.0 / 24.0, -49.0 / 48.0, 125.0 / 16.0, -85.0 / 12.0, 0.25];
 /// Embedded order-3 weights.
 const B_HAT: [f64; 5] = [59.0 / 48.0, -17.0 / 96.0, 225.0 / 32.0, -85.0 / 12.0, 0.0];
+
+/// How far past a predicted jump a shortened step ends at most, as a
+/// fraction of the time to the jump ([`Attempt::Shortened`]): margin for
+/// the prediction's own error (a Taylor polynomial, good to a few per cent
+/// over the step in the tether's snap case; there 1.05 took 40 000
+/// attempts for 5 s, 1.01 37 200 and 1.002 37 800).
+const PAST_JUMP: f64 = 0.01;
 
 /// Newton stops when the predicted remaining error is below this fraction
 /// of the tolerance.
@@ -97,6 +104,8 @@ pub struct Sdirk4 {
     eq: Vec<Vec3>,
     ep: Vec<Vec3>,
     tmp: Vec<Vec3>,
+    /// `da/dp e_q`, scratch of the filtered error norm.
+    jp_e: Vec<Vec3>,
     /// Error-norm weights at the start of the step.
     weights: Vec<f64>,
     /// The acceleration of a stage on the elements' own branches, where
@@ -159,6 +168,7 @@ impl Sdirk4 {
             &mut self.eq,
             &mut self.ep,
             &mut self.tmp,
+            &mut self.jp_e,
             &mut self.a_own,
         ] {
             fit(w, n);
@@ -333,13 +343,13 @@ impl Sdirk4 {
     }
 
     /// The error `(eq, ep)` of a step of `h` (s) over `n` blocks, filtered
-    /// by `(I - h g J)^-1`, relative to `rtol`. Uses `tmp`, `dx`, `dv`.
+    /// by `(I - h g J)^-1`, relative to `rtol`. Uses `jp_e`, `dx`, `dv`.
     fn filtered_norm<S: SecondOrderSystem>(&mut self, sys: &S, h: f64, n: usize, rtol: f64) -> f64 {
         let hg = h * GAMMA;
         // z_q = N^-1 (e_q + h g (e_p - Jp e_q)), z_p = (z_q - e_q) / (h g).
-        self.da_dp.mul_vec(&self.eq, &mut self.tmp);
+        self.da_dp.mul_vec(&self.eq, &mut self.jp_e);
         for k in 0..n {
-            self.dx[k] = self.eq[k] + (self.ep[k] - self.tmp[k]) * hg;
+            self.dx[k] = self.eq[k] + (self.ep[k] - self.jp_e[k]) * hg;
         }
         self.lu.solve(&mut self.dx);
         for k in 0..n {
@@ -392,6 +402,59 @@ impl Sdirk4 {
         // The error grows as (t_i - t_s)^2 past a jump of the acceleration.
         let retry = C[i] * h * fraction + since * 0.7 / error.sqrt();
         (error, retry.clamp(1e-4 * h, 0.9 * h))
+    }
+
+    /// The step that ends just past a jump that the system predicts inside
+    /// `step` from `(q, p)` (with the start's acceleration in `tmp`), where
+    /// holding the branches past it to the step's end would cost more than
+    /// the tolerance: the test of a refused switch ([`Self::switch_cost`]),
+    /// with the Newton matrix of this step. `None` otherwise, and for a
+    /// step that already ends just past its jump. The step ends past the
+    /// jump by [`PAST_JUMP`] of its time, or by less where that overshoot
+    /// would cost more than half the tolerance (the cost grows at least as
+    /// fast as the overshoot).
+    fn shortened<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        step: Step,
+        q: &[Vec3],
+        p: &[Vec3],
+        n: usize,
+    ) -> Option<f64> {
+        let Step { t, h, rtol } = step;
+        let jump = sys.predicted_jump(t, q, p, &self.tmp, h / (1.0 + PAST_JUMP))?;
+        let after = jump.after;
+        if after <= 1e-6 * h || after * (1.0 + PAST_JUMP) >= h * (1.0 - 1e-6) {
+            return None;
+        }
+        if self.held_past(sys, &jump, h - after, h, n, rtol) <= 1.0 {
+            return None;
+        }
+        let past = PAST_JUMP * after;
+        let cost = self.held_past(sys, &jump, past, h, n, rtol);
+        Some(after + if cost > 0.5 { past * 0.5 / cost } else { past })
+    }
+
+    /// The cost, relative to the tolerance, of holding the branches for
+    /// `since` (s) past `jump` in a step of `h` (s) over `n` blocks: the
+    /// local error `da since^2 / 2` in position and `da since` in
+    /// velocity, filtered and measured like the embedded estimate.
+    fn held_past<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        jump: &Jump,
+        since: f64,
+        h: f64,
+        n: usize,
+        rtol: f64,
+    ) -> f64 {
+        self.eq.iter_mut().for_each(|e| *e = Vec3::zeros());
+        self.ep.iter_mut().for_each(|e| *e = Vec3::zeros());
+        for &(k, da) in jump.change.iter().filter(|&&(k, _)| k < n) {
+            self.eq[k] += da * (0.5 * since * since);
+            self.ep[k] += da * since;
+        }
+        self.filtered_norm(sys, h, n, rtol)
     }
 
     /// Solve the five stages of `step` from `(q, p)` (over `n` blocks),
@@ -590,6 +653,11 @@ impl OneStepMethod for Sdirk4 {
             stats.rhs_evaluations += 1;
         }
         self.carry.start_acceleration = false;
+        if let Some(h) = self.shortened(sys, step, q, p, n) {
+            // The start acceleration is still that of (t, q, p).
+            self.carry.start_acceleration = true;
+            return Attempt::Shortened { h };
+        }
         let Some((switching, retry)) = self.stages(sys, step, q, p, n, stats) else {
             stats.newton_failures += 1;
             return Attempt::NewtonFailed;
@@ -786,7 +854,7 @@ mod convergence {
                 &mut stats,
             ) {
                 Attempt::Accepted { error } | Attempt::Rejected { error } => est.push(error),
-                Attempt::NewtonFailed | Attempt::Switched { .. } => {
+                Attempt::NewtonFailed | Attempt::Switched { .. } | Attempt::Shortened { .. } => {
                     panic!("{:?}", m.carry.jacobian)
                 }
             }

@@ -33,8 +33,9 @@ def snap_start_values(rel_tol=1e-6):
 
 # relTol 1e-4: the snap's peak is converged there (1e-4, 1e-5 and 1e-6 give
 # 4682.33, 4682.38 and 4682.40 N), and the slack line's own motion, which is
-# most of the work, is cheap enough for a test. The runs stop at 3 s, after
-# the first snap: the rebound flings the light line about like a whip.
+# most of the work, is cheap enough for a test. Most runs stop at 3 s, after
+# the first snap; the rebound flings the light line about like a whip, which
+# one test runs through (6 s) to the second snap.
 SNAP_TOL = 1e-4
 SNAP_STOP = 3.0
 
@@ -89,6 +90,42 @@ def test_snap_peak_against_the_energy_balance_of_a_massless_spring(record):
     # longest (the fine run's largest sampled tension is within 1 ms of it).
     k_fine = int(np.argmax(fine[:, 1]))
     assert abs((k_fine + 1) * 1e-3 - when) < 2e-3, (k_fine, when)
+    assert failures <= 0.1 * (steps + rejected)
+
+
+def test_second_snap_after_the_rebound_flight_within_the_automatic_step_budget(record):
+    """The snap case through the rebound: the first snap throws the tip up
+    again, the light line flies slack (its nodes jerk taut one after another,
+    thousands of switches per second), and the tip falls into a second snap.
+    In 0.5 s communication steps that runs within the automatic step budget
+    (solver.maxSteps 0: 19 607 attempts for 102 nodes), which it did not
+    before switches were predicted (it stopped at 4.5 s). The second peak
+    obeys the same energy balance as the first, with h from the rebound's
+    apex: the tip is in free flight at the communication points of its
+    flight (tension.B = 0 at both, and z + v^2 / 2 g the same at both), so
+    the apex is z + v^2 / (2 g) there."""
+    names = ["tension.peak", "tension.peakTime", "endB.position.z", "endB.velocity.z", "tension.B"]
+    rows, counters, z_a = snap_run(0.5, 6.0, names)
+    times = 0.5 * np.arange(1, len(rows) + 1)
+    flight = [i for i, t in enumerate(times) if 3.4 < t < 4.6 and rows[i, 4] == 0.0]
+    apexes = [rows[i, 2] + rows[i, 3] ** 2 / (2 * G0) for i in flight]
+    assert len(flight) >= 2 and max(apexes) - min(apexes) < 1e-6, (flight, apexes)
+    h_fall = apexes[0] - (z_a - SNAP_L)
+    formula = SNAP_M * G0 * (1 + math.sqrt(1 + 2 * K_SNAP * h_fall / (SNAP_M * G0)))
+    later = times > 4.6
+    k = int(np.argmax(np.where(later, rows[:, 0], 0.0)))
+    peak, when = rows[k, 0], rows[k, 1]
+    dev = peak / formula - 1
+    expected = -ZETA_SNAP * math.pi / 2
+    steps, rejected, failures = counters
+    record("second snap: fall h from the rebound's apex [m]", f"{h_fall:.6f}")
+    record("second snap peak at 0.5 s steps [N] (energy balance %.2f)" % formula,
+           f"{peak:.2f} at t = {when:.4f} s: {dev:+.3%} (damping alone: {expected:+.3%})")
+    record("6 s snap run's internal steps (accepted, rejected, Newton failures)",
+           f"{steps}, {rejected}, {failures}")
+    # The tolerances of the first snap (its test above).
+    assert abs(dev) < 0.01, (peak, formula)
+    assert abs(dev - expected) < 2.5e-3, (dev, expected)
     assert failures <= 0.1 * (steps + rejected)
 
 

@@ -88,7 +88,9 @@ pub trait SecondOrderSystem {
     /// given the accelerations `a` there, where the accelerations jump
     /// ([`Jump`]); `None`, the default, for a smooth system or where none
     /// is predicted. A hint: a step that ends just past a jump is not
-    /// refused for it.
+    /// refused for it. Asked only while some element is held on its
+    /// `false` branch ([`Self::branches`]; a tether's slack one), the only
+    /// ones whose jumps it predicts.
     fn predicted_jump(
         &self,
         _t: f64,

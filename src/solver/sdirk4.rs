@@ -422,6 +422,12 @@ impl Sdirk4 {
         n: usize,
     ) -> Option<f64> {
         let Step { t, h, rtol } = step;
+        // Only an element held on its slack branch can jump taut (the
+        // others' switches are the attempt's own to find); a smooth system,
+        // and a taut tether, pay nothing here.
+        if self.carry.branches.iter().all(|&taut| taut) {
+            return None;
+        }
         let jump = sys.predicted_jump(t, q, p, &self.tmp, h / (1.0 + PAST_JUMP))?;
         let after = jump.after;
         if after <= 1e-6 * h || after * (1.0 + PAST_JUMP) >= h * (1.0 - 1e-6) {

@@ -255,29 +255,19 @@ impl Driver {
     fn take<H: StepHooks>(
         &mut self,
         hooks: &mut H,
-        step: Planned,
+        mut step: Planned,
         state: &mut State<'_>,
         settings: &Settings,
     ) {
-        let (t, h) = (*state.t, step.h);
+        let t = *state.t;
         let watched = hooks.watch_attempt(t, state.q, state.p);
         if watched {
             self.backup_q.clone_from(state.q);
             self.backup_p.clone_from(state.p);
         }
         let (rtol, method) = (settings.rtol, settings.method);
-        let mut attempt = self.attempt(hooks.system(), method, Step { t, h, rtol }, state);
-        let (mut h, mut step) = (h, step);
-        if let Attempt::Shortened { h: short } = attempt {
-            // Nothing was computed but the Newton matrix: retry at once.
-            // The controller then goes on from the short step: resuming
-            // the size planned before the jump costs more (the snap case
-            // of tests/python/test_slack.py over 5 s: 444 000 right-hand
-            // sides and 27 500 Jacobians against 418 000 and 17 300), for
-            // the steps after a jump resolve its transient.
-            (h, step.h, step.end, step.wanted) = (short, short, t + short, short);
-            attempt = self.attempt(hooks.system(), method, Step { t, h, rtol }, state);
-        }
+        let attempt = self.attempt_to_jump(hooks.system(), method, &mut step, t, rtol, state);
+        let h = step.h;
         let order = self.order(method);
         match attempt {
             Attempt::Accepted { error } => {
@@ -322,6 +312,35 @@ impl Driver {
                 self.control.next = Some(retry);
             }
         }
+    }
+
+    /// One attempt of `step` from `t` (s) by `method`; where it is
+    /// shortened to end just past a predicted jump ([`Attempt::Shortened`]),
+    /// `step` becomes the short one and is attempted at once (nothing was
+    /// computed but the Newton matrix). The controller then goes on from
+    /// the short step: resuming the size planned before the jump costs more
+    /// (the snap case of tests/python/test_slack.py over 5 s: 444 000
+    /// right-hand sides and 27 500 Jacobians against 418 000 and 17 300),
+    /// for the steps after a jump resolve its transient.
+    fn attempt_to_jump<S: SecondOrderSystem>(
+        &mut self,
+        sys: &S,
+        method: Method,
+        step: &mut Planned,
+        t: f64,
+        rtol: f64,
+        state: &mut State<'_>,
+    ) -> Attempt {
+        let attempt = self.attempt(sys, method, Step { t, h: step.h, rtol }, state);
+        let Attempt::Shortened { h } = attempt else {
+            return attempt;
+        };
+        *step = Planned {
+            h,
+            wanted: h,
+            end: t + h,
+        };
+        self.attempt(sys, method, Step { t, h, rtol }, state)
     }
 
     /// One attempt of `step` by `method`.

@@ -189,15 +189,17 @@ impl Material {
     /// coefficients `[e, e_dot, e_ddot]` (1, 1/s, 1/s^2) is predicted to go
     /// taut with a jump of its tension, if that is within `horizon` (s):
     /// where its static tension, expanded to second order, reaches zero
-    /// while the damped one pulls; that time and the jump, `c e_dot` then
-    /// (N). Those are the switches
-    /// that cost a refused step when a step crosses them unlocated (the
-    /// acceleration jumps); the others are kinks, whose cost grows as the
-    /// cube of the overshoot, and the damped tension's zeros cannot be
-    /// predicted from two rates (it relaxes towards zero exponentially,
-    /// which a Taylor polynomial sees as a crossing). A change of no more
-    /// than `roundoff` (N) over the horizon predicts nothing; nor does the
-    /// low-tension law, whose static tension never reaches zero.
+    /// while the damped one pulls. Returns that time and the jump, `c
+    /// e_dot` then (N).
+    ///
+    /// Those are the switches that cost a refused step when a step crosses
+    /// them unlocated (the acceleration jumps). The others are kinks, whose
+    /// cost grows as the cube of the overshoot; and the damped tension's
+    /// zeros cannot be predicted from two rates (it relaxes towards zero
+    /// exponentially, which a Taylor polynomial sees as a crossing). A
+    /// change of no more than `roundoff` (N) over the horizon predicts
+    /// nothing; nor does the low-tension law, whose static tension never
+    /// reaches zero.
     pub fn predicted_jump(
         &self,
         [e, e_dot, e_ddot]: [f64; 3],

@@ -32,8 +32,12 @@
 //! embedded estimate. An attempt whose switching error exceeds the
 //! tolerance is refused and retried with a step that ends just past `t_s`
 //! ([`Attempt::Switched`]); the next step starts on the new branches with
-//! a new Jacobian. Where nothing switches, this is the plain method to the
-//! bit.
+//! a new Jacobian. Before its stages, an attempt also asks the system for
+//! a jump it predicts inside the step ([`SecondOrderSystem::predicted_jump`]);
+//! where holding the branches past it would cost more than the tolerance,
+//! by the same measure, the attempt is shortened to end just past it
+//! ([`Attempt::Shortened`]) instead of being refused and located. Where
+//! nothing switches, this is the plain method to the bit.
 //!
 //! Reuse. Until `reset_history` (which the caller issues whenever it changes
 //! the system under the integrator), the Jacobian is kept while Newton

@@ -7,126 +7,33 @@
 
 use std::io;
 
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
-use quick_xml::Writer;
-use sha2::{Digest, Sha256};
+use fmu_core::xml::{
+    bool_str, close, hashed_document, model_attributes, write_log_categories_and_experiment,
+    write_units, Doc, Elem,
+};
+use quick_xml::events::{BytesDecl, BytesText, Event};
 
 use crate::variables::{Causality, Initial, ModelInfo, VariableType};
 
-const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
-
-/// Format a double so that it parses back to the same bits and is a valid
-/// `xs:double`: the shortest round-trip representation (`1e-6`,
-/// `100000.0`), `INF`, `-INF` or `NaN`.
-pub fn format_f64(x: f64) -> String {
-    if x.is_nan() {
-        "NaN".to_owned()
-    } else if x == f64::INFINITY {
-        "INF".to_owned()
-    } else if x == f64::NEG_INFINITY {
-        "-INF".to_owned()
-    } else {
-        format!("{x:?}")
-    }
-}
+pub use fmu_core::xml::format_f64;
 
 /// The GUID of the model: a hash of its `modelDescription.xml`.
 pub fn guid(info: &ModelInfo) -> String {
-    let draft = render(info, GUID_PLACEHOLDER);
-    let hash = Sha256::digest(draft.as_bytes());
-    let h: String = hash[..16].iter().map(|b| format!("{b:02x}")).collect();
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &h[0..8],
-        &h[8..12],
-        &h[12..16],
-        &h[16..20],
-        &h[20..32]
-    )
+    hashed_document(|w, guid| write_document(w, info, guid)).0
 }
 
 /// The complete `modelDescription.xml` (UTF-8, deterministic).
 pub fn model_description(info: &ModelInfo) -> String {
-    render(info, &guid(info))
+    hashed_document(|w, guid| write_document(w, info, guid)).1
 }
 
-fn render(info: &ModelInfo, guid: &str) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    // Writing into a Vec cannot fail.
-    write_document(&mut w, info, guid).expect("writing XML to memory cannot fail");
-    let mut bytes = w.into_inner();
-    bytes.push(b'\n');
-    // Everything written came from &str, so the bytes are UTF-8.
-    String::from_utf8(bytes).expect("XML written from &str is UTF-8")
-}
-
-struct Elem {
-    start: BytesStart<'static>,
-}
-
-impl Elem {
-    fn new(name: &'static str) -> Self {
-        Elem {
-            start: BytesStart::new(name),
-        }
-    }
-    fn attr(mut self, key: &str, value: &str) -> Self {
-        self.start.push_attribute((key, value));
-        self
-    }
-    fn opt(self, key: &str, value: Option<&str>) -> Self {
-        match value {
-            Some(v) => self.attr(key, v),
-            None => self,
-        }
-    }
-    fn opt_f64(self, key: &str, value: Option<f64>) -> Self {
-        match value {
-            Some(v) => self.attr(key, &format_f64(v)),
-            None => self,
-        }
-    }
-    fn opt_i32(self, key: &str, value: Option<i32>) -> Self {
-        match value {
-            Some(v) => self.attr(key, &v.to_string()),
-            None => self,
-        }
-    }
-    fn empty(self, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-        w.write_event(Event::Empty(self.start))
-    }
-    fn open(self, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-        w.write_event(Event::Start(self.start))
-    }
-}
-
-fn close(w: &mut Writer<Vec<u8>>, name: &str) -> io::Result<()> {
-    w.write_event(Event::End(BytesEnd::new(name)))
-}
-
-fn non_empty(s: &str) -> Option<&str> {
-    (!s.is_empty()).then_some(s)
-}
-
-fn bool_str(b: bool) -> &'static str {
-    if b {
-        "true"
-    } else {
-        "false"
-    }
-}
-
-fn write_document(w: &mut Writer<Vec<u8>>, info: &ModelInfo, guid: &str) -> io::Result<()> {
+fn write_document(w: &mut Doc, info: &ModelInfo, guid: &str) -> io::Result<()> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    Elem::new("fmiModelDescription")
+    let root = Elem::new("fmiModelDescription")
         .attr("fmiVersion", "2.0")
         .attr("modelName", &info.model_name)
-        .attr("guid", guid)
-        .opt("description", non_empty(&info.description))
-        .opt("author", non_empty(&info.author))
-        .opt("version", non_empty(&info.version))
-        .opt("generationTool", non_empty(&info.generation_tool))
-        .attr("variableNamingConvention", "structured")
+        .attr("guid", guid);
+    model_attributes(root, info)
         .attr("numberOfEventIndicators", "0")
         .open(w)?;
 
@@ -151,48 +58,8 @@ fn write_document(w: &mut Writer<Vec<u8>>, info: &ModelInfo, guid: &str) -> io::
     close(w, "fmiModelDescription")
 }
 
-/// `<UnitDefinitions>`.
-fn write_units(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
-    if !info.unit_definitions.is_empty() {
-        Elem::new("UnitDefinitions").open(w)?;
-        for u in &info.unit_definitions {
-            Elem::new("Unit").attr("name", &u.name).open(w)?;
-            let b = &u.base_unit;
-            let mut e = Elem::new("BaseUnit");
-            for (k, v) in [
-                ("kg", b.kg),
-                ("m", b.m),
-                ("s", b.s),
-                ("A", b.a),
-                ("K", b.k),
-                ("mol", b.mol),
-                ("cd", b.cd),
-                ("rad", b.rad),
-            ] {
-                if v != 0 {
-                    e = e.attr(k, &v.to_string());
-                }
-            }
-            e.opt_f64("factor", (b.factor != 1.0).then_some(b.factor))
-                .opt_f64("offset", (b.offset != 0.0).then_some(b.offset))
-                .empty(w)?;
-            for d in &u.display_units {
-                Elem::new("DisplayUnit")
-                    .attr("name", &d.name)
-                    .opt_f64("factor", (d.factor != 1.0).then_some(d.factor))
-                    .opt_f64("offset", (d.offset != 0.0).then_some(d.offset))
-                    .empty(w)?;
-            }
-            close(w, "Unit")?;
-        }
-        close(w, "UnitDefinitions")?;
-    }
-
-    Ok(())
-}
-
 /// `<TypeDefinitions>`.
-fn write_types(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
+fn write_types(w: &mut Doc, info: &ModelInfo) -> io::Result<()> {
     if !info.type_definitions.is_empty() {
         Elem::new("TypeDefinitions").open(w)?;
         for t in &info.type_definitions {
@@ -212,35 +79,6 @@ fn write_types(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
             close(w, "SimpleType")?;
         }
         close(w, "TypeDefinitions")?;
-    }
-
-    Ok(())
-}
-
-/// `<LogCategories>` and `<DefaultExperiment>`.
-fn write_log_categories_and_experiment(
-    w: &mut Writer<Vec<u8>>,
-    info: &ModelInfo,
-) -> io::Result<()> {
-    Elem::new("LogCategories").open(w)?;
-    for c in info.all_log_categories() {
-        Elem::new("Category")
-            .attr("name", &c.name)
-            .opt(
-                "description",
-                (!c.description.is_empty()).then_some(&c.description),
-            )
-            .empty(w)?;
-    }
-    close(w, "LogCategories")?;
-
-    if let Some(de) = &info.default_experiment {
-        Elem::new("DefaultExperiment")
-            .attr("startTime", &format_f64(de.start_time))
-            .attr("stopTime", &format_f64(de.stop_time))
-            .opt_f64("tolerance", de.tolerance)
-            .attr("stepSize", &format_f64(de.step_size))
-            .empty(w)?;
     }
 
     Ok(())
@@ -281,7 +119,7 @@ fn type_element(kind: &VariableType) -> Elem {
 }
 
 /// `<ModelVariables>`, each with its 1-based index in a comment.
-fn write_variables(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
+fn write_variables(w: &mut Doc, info: &ModelInfo) -> io::Result<()> {
     Elem::new("ModelVariables").open(w)?;
     for (i, v) in info.variables.iter().enumerate() {
         w.write_event(Event::Comment(BytesText::new(&format!(
@@ -306,7 +144,7 @@ fn write_variables(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> 
 
 /// `<ModelStructure>`: the outputs (no dependencies declared) and the
 /// initial unknowns.
-fn write_structure(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
+fn write_structure(w: &mut Doc, info: &ModelInfo) -> io::Result<()> {
     Elem::new("ModelStructure").open(w)?;
     let outputs: Vec<usize> = info
         .variables
@@ -343,18 +181,9 @@ fn write_structure(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> 
 /// outputs with initial approx or calculated, and the calculated parameters,
 /// in ascending order.
 pub fn initial_unknown_indices(info: &ModelInfo) -> Vec<usize> {
-    info.variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| match v.causality {
-            Causality::Output => matches!(
-                v.effective_initial(),
-                Some(Initial::Approx | Initial::Calculated)
-            ),
-            Causality::CalculatedParameter => true,
-            _ => false,
-        })
-        .map(|(i, _)| i + 1)
+    fmu_core::xml::initial_unknown_positions(info)
+        .into_iter()
+        .map(|i| i + 1)
         .collect()
 }
 
@@ -362,47 +191,16 @@ pub fn initial_unknown_indices(info: &ModelInfo) -> Vec<usize> {
 mod tests {
     use super::*;
 
+    /// The GUID is the content hash (its shape: `fmu_core::xml`) of this
+    /// document: it changes with the interface and is written into it.
     #[test]
-    fn doubles_round_trip() {
-        for x in [
-            1e-6,
-            100000.0,
-            3.986004418e14,
-            0.1,
-            -0.0,
-            1.0 / 3.0,
-            f64::MIN_POSITIVE,
-            f64::MAX,
-            5e-324,
-        ] {
-            let s = format_f64(x);
-            let back: f64 = s.parse().unwrap();
-            assert_eq!(back.to_bits(), x.to_bits(), "{s}");
-        }
-        assert_eq!(format_f64(1e-6), "1e-6");
-        assert_eq!(format_f64(100000.0), "100000.0");
-        assert_eq!(format_f64(f64::INFINITY), "INF");
-        assert_eq!(format_f64(f64::NEG_INFINITY), "-INF");
-        assert_eq!(format_f64(f64::NAN), "NaN");
-    }
-
-    #[test]
-    fn guid_shape_and_sensitivity() {
+    fn guid_is_a_hash_of_the_document() {
         let mut info = ModelInfo {
             model_name: "M".into(),
             model_identifier: "M".into(),
             ..Default::default()
         };
         let g = guid(&info);
-        assert_eq!(g.len(), 38);
-        let parts: Vec<&str> = g
-            .trim_matches(|c| c == '{' || c == '}')
-            .split('-')
-            .collect();
-        assert_eq!(
-            parts.iter().map(|p| p.len()).collect::<Vec<_>>(),
-            vec![8, 4, 4, 4, 12]
-        );
         assert_eq!(g, guid(&info));
         info.description = "changed".into();
         assert_ne!(g, guid(&info));

@@ -15,7 +15,9 @@
 //! - [`snapshot`]: the one binary encoding of FMU states and its frame;
 //! - [`guard`]: the panic guard of every entry point;
 //! - [`package`] (feature `package`): deterministic FMU archives, for the
-//!   packer binaries only.
+//!   packer binaries only;
+//! - [`xml`] (feature `xml`): what the faces' `modelDescription.xml`
+//!   writers share.
 
 #![warn(missing_docs)]
 
@@ -29,6 +31,8 @@ pub mod snapshot;
 pub mod table;
 pub mod units;
 pub mod variables;
+#[cfg(feature = "xml")]
+pub mod xml;
 
 pub use component::{Component, Model};
 pub use cosim::{CoSimulation, Experiment, InstanceContext, StepOutcome};

@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! packer package <Tether|ReelController> --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>
-//! packer write-model-descriptions   # refresh the checked-in modelDescription.xml files
+//! packer write-model-descriptions   # refresh the checked-in model descriptions (FMI 2.0 and 3.0)
 //! packer write-docs                 # refresh docs/variables.md and docs/validation.md
 //! ```
 //!
@@ -33,6 +33,9 @@ struct Fmu {
     info: fn() -> ModelInfo,
     /// The checked-in `modelDescription.xml`, from the repository root.
     model_description: &'static str,
+    /// The checked-in FMI 3.0 model description, from the repository root
+    /// (issue 15: no FMI 3.0 binary is packaged yet).
+    model_description_fmi3: &'static str,
     /// The FMU's files besides the model description and the binary.
     extra_files: fn() -> Vec<(String, Vec<u8>)>,
 }
@@ -42,6 +45,7 @@ const FMUS: [Fmu; 2] = [
         id: "Tether",
         info: <tether_fmu::Fmu as fmu_core::CoSimulation>::model_info,
         model_description: "modelDescription/modelDescription.xml",
+        model_description_fmi3: "modelDescription/modelDescription-fmi3.xml",
         extra_files: || {
             vec![
                 (
@@ -64,6 +68,7 @@ const FMUS: [Fmu; 2] = [
         id: "ReelController",
         info: <::reel_controller::Fmu as fmu_core::CoSimulation>::model_info,
         model_description: "crates/reel-controller/modelDescription/modelDescription.xml",
+        model_description_fmi3: "crates/reel-controller/modelDescription/modelDescription-fmi3.xml",
         extra_files: || {
             vec![(
                 "documentation/index.html".into(),
@@ -193,6 +198,7 @@ fn run(args: &[String]) -> Result<(), String> {
         Some("write-model-descriptions") if args.len() == 1 => {
             for f in &FMUS {
                 write(&root().join(f.model_description), &fmi2::xml::model_description(&(f.info)()))?;
+                write(&root().join(f.model_description_fmi3), &fmi3::xml::model_description(&(f.info)()))?;
             }
             Ok(())
         }
@@ -225,15 +231,26 @@ mod tests {
         std::fs::read_to_string(root().join(path)).unwrap_or_default()
     }
 
-    /// The checked-in model descriptions are the ones the tables generate.
+    /// The checked-in model descriptions, FMI 2.0 and 3.0, are the ones
+    /// the tables generate.
     #[test]
     fn checked_in_model_descriptions_are_current() {
         for f in &FMUS {
-            assert!(
-                checked_in(f.model_description) == fmi2::xml::model_description(&(f.info)()),
-                "{} is stale: run `cargo run -p packer -- write-model-descriptions`",
-                f.model_description
-            );
+            for (path, xml) in [
+                (
+                    f.model_description,
+                    fmi2::xml::model_description(&(f.info)()),
+                ),
+                (
+                    f.model_description_fmi3,
+                    fmi3::xml::model_description(&(f.info)()),
+                ),
+            ] {
+                assert!(
+                    checked_in(path) == xml,
+                    "{path} is stale: run `cargo run -p packer -- write-model-descriptions`"
+                );
+            }
         }
     }
 

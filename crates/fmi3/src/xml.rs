@@ -24,9 +24,7 @@ use quick_xml::events::{BytesDecl, Event};
 use crate::ModelInfo;
 use fmu_core::variables::{Causality, Initial, ScalarVariable, VariableType};
 
-/// Value reference of the independent variable `time` (s). The variable
-/// tables start at 1, so 0 is free in every model.
-pub const TIME_VR: u32 = 0;
+pub use fmu_core::variables::TIME_VR;
 
 /// The instantiation token: a hash of this model description, so that any
 /// change to the interface changes it.

@@ -841,6 +841,12 @@ pub fn check_ledger<S, O>(table: &Table<S, O>, ledger: &str) -> Result<(), Vec<S
     }
     for row in table.rows() {
         let line = ledger_line(row);
+        if row.vr == crate::variables::TIME_VR {
+            problems.push(format!(
+                "{} uses value reference {}, which is reserved for FMI 3.0's independent variable `time`: give it another",
+                row.name, row.vr
+            ));
+        }
         match published.get(&row.vr) {
             None => problems.push(format!("{} (vr {}) is not in the ledger yet: append the line {line:?}", row.name, row.vr)),
             Some((name, _, _, _)) if *name != row.name => problems.push(format!(
@@ -1072,5 +1078,24 @@ mod tests {
             .contains("published as Real parameter"));
         let retired = format!("{ledger}7\told\tReal\toutput\tretired\n");
         assert_eq!(check_ledger(&t, &retired), Ok(()));
+    }
+
+    /// Value reference 0 is FMI 3.0's `time` in every FMU: a row that takes
+    /// it is refused, even when the ledger has published it.
+    #[test]
+    fn the_ledger_keeps_value_reference_0_for_time() {
+        let t: Table<Settings, f64> = Table::new(vec![Row::parameter(
+            crate::variables::TIME_VR,
+            "clock",
+            Type::Integer,
+            |s: &Settings, _| Value::Integer(s.count),
+            |s, _, v| s.count = v.integer(),
+        )]);
+        let ledger: String = t.rows().iter().map(|r| ledger_line(r) + "\n").collect();
+        let e = check_ledger(&t, &ledger).unwrap_err().join("\n");
+        assert!(
+            e.contains("clock uses value reference 0, which is reserved"),
+            "{e}"
+        );
     }
 }

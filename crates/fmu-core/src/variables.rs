@@ -250,6 +250,12 @@ impl From<&str> for StartValue {
     }
 }
 
+/// The value reference of FMI 3.0's independent variable `time` (s), which
+/// the FMI 3.0 face declares in every model description. No table row may
+/// use it ([`crate::table::check_ledger`] says so): FMI 2.0 has no such
+/// variable, and value references mean the same in both faces.
+pub const TIME_VR: u32 = 0;
+
 /// One `<ScalarVariable>`.
 ///
 /// Build with the constructors and builder methods, e.g.

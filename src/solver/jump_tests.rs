@@ -10,7 +10,8 @@
 //! about `-g/K`, in closed form; after, a free flight to the apex.
 
 use super::*;
-use crate::solver::{Driver, Mat3, Method, Settings, State, StepHooks, Verdict};
+use crate::solver::test_support::NoEvents;
+use crate::solver::{Driver, Mat3, Method, Settings, State};
 
 const G: f64 = 9.81;
 /// Contact stiffness per unit mass (1/s^2): w = 100 rad/s.
@@ -133,31 +134,6 @@ impl SecondOrderSystem for Ball {
     }
 }
 
-/// No events between steps.
-struct Plain(Ball);
-
-impl StepHooks for Plain {
-    type System = Ball;
-    fn system(&self) -> &Ball {
-        &self.0
-    }
-    fn begin_step(&mut self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> bool {
-        false
-    }
-    fn step_limit(&self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> f64 {
-        f64::INFINITY
-    }
-    fn watch_attempt(&mut self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> bool {
-        false
-    }
-    fn check_accepted(&mut self, _t: f64, _h: f64, _q: &[Vec3], _p: &[Vec3]) -> Verdict {
-        Verdict::Keep
-    }
-    fn after_accepted(&mut self, _t: f64, _h: f64, _q: &mut Vec<Vec3>, _p: &mut Vec<Vec3>) -> bool {
-        false
-    }
-}
-
 /// The closed form: the apex time (s) and height (m) after one bounce.
 /// The contact phase is `y = x + g/K` with `y'' + C y' + K y = 0` from
 /// `y = g/K`, `y' = -v1`; it ends at the first zero of the contact force
@@ -202,7 +178,7 @@ fn bounce(predict: bool, rtol: f64) -> (f64, f64, SolverStats) {
         max_first_step: 0.01,
     };
     let mut driver = Driver::default();
-    let mut hooks = Plain(Ball { predict });
+    let mut hooks = NoEvents(Ball { predict });
     let (mut t, mut q, mut p) = (0.0, vec![Vec3::new(H, 0.0, 0.0)], vec![Vec3::zeros()]);
     let state = State {
         t: &mut t,

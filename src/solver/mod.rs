@@ -267,6 +267,40 @@ pub(crate) fn fit(v: &mut Vec<Vec3>, n: usize) {
 /// Test support shared by the solver's unit tests.
 #[cfg(test)]
 pub(crate) mod test_support {
+    use super::{SecondOrderSystem, StepHooks, Vec3, Verdict};
+
+    /// The hooks of a system with no events between steps: no step limit,
+    /// nothing watched, every step kept.
+    pub struct NoEvents<S>(pub S);
+
+    impl<S: SecondOrderSystem> StepHooks for NoEvents<S> {
+        type System = S;
+        fn system(&self) -> &S {
+            &self.0
+        }
+        fn begin_step(&mut self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> bool {
+            false
+        }
+        fn step_limit(&self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> f64 {
+            f64::INFINITY
+        }
+        fn watch_attempt(&mut self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> bool {
+            false
+        }
+        fn check_accepted(&mut self, _t: f64, _h: f64, _q: &[Vec3], _p: &[Vec3]) -> Verdict {
+            Verdict::Keep
+        }
+        fn after_accepted(
+            &mut self,
+            _t: f64,
+            _h: f64,
+            _q: &mut Vec<Vec3>,
+            _p: &mut Vec<Vec3>,
+        ) -> bool {
+            false
+        }
+    }
+
     /// A reproducible pseudo-random number in [-1, 1) (a 64-bit LCG).
     pub fn lcg(state: &mut u64) -> f64 {
         *state = state

@@ -888,7 +888,8 @@ mod switching {
     //! `(2 pi - 2 atan(v1 w / g)) / w` with `w = sqrt(K)`, and back at rest
     //! at H after another `t1`.
     use super::*;
-    use crate::solver::{Driver, Mat3, Method, Settings, State, StepHooks, Verdict};
+    use crate::solver::test_support::NoEvents;
+    use crate::solver::{Driver, Mat3, Method, Settings, State};
     use std::f64::consts::PI;
 
     const G: f64 = 9.81;
@@ -971,37 +972,6 @@ mod switching {
         }
     }
 
-    /// No events between steps.
-    struct Plain(Bounce);
-
-    impl StepHooks for Plain {
-        type System = Bounce;
-        fn system(&self) -> &Bounce {
-            &self.0
-        }
-        fn begin_step(&mut self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> bool {
-            false
-        }
-        fn step_limit(&self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> f64 {
-            f64::INFINITY
-        }
-        fn watch_attempt(&mut self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> bool {
-            false
-        }
-        fn check_accepted(&mut self, _t: f64, _h: f64, _q: &[Vec3], _p: &[Vec3]) -> Verdict {
-            Verdict::Keep
-        }
-        fn after_accepted(
-            &mut self,
-            _t: f64,
-            _h: f64,
-            _q: &mut Vec<Vec3>,
-            _p: &mut Vec<Vec3>,
-        ) -> bool {
-            false
-        }
-    }
-
     /// Integrated to the exact time of the next apex, the ball is back at
     /// rest at H: energy is conserved through both switches, which are
     /// located without Newton failures or a storm of refused steps. Each
@@ -1023,7 +993,7 @@ mod switching {
             max_first_step: 0.01,
         };
         let mut driver = Driver::default();
-        let mut hooks = Plain(Bounce);
+        let mut hooks = NoEvents(Bounce);
         let (mut t, mut q, mut p) = (0.0, vec![Vec3::new(H, 0.0, 0.0)], vec![Vec3::zeros()]);
         let state = State {
             t: &mut t,

@@ -24,6 +24,26 @@ THRUST = 1.5 * SNAP_M * G0
 PULSE = 1.0  # s
 
 
+def massless_spring_peak(h_fall):
+    """The peak tension (N) of the tip mass on a massless line after a free
+    fall of h_fall (m) past the unstretched length: T = m g (1 + sqrt(1 +
+    2 k h / (m g))), energy balance (PHYSICS.md section 10)."""
+    return SNAP_M * G0 * (1 + math.sqrt(1 + 2 * K_SNAP * h_fall / (SNAP_M * G0)))
+
+
+def assert_snap_peak(peak, formula):
+    """Issue 14's tolerance is 1%. The massless-spring balance is off by the
+    damping's zeta pi / 2 = 0.45% (PHYSICS.md section 10) and by about the
+    line's mass ratio, 0.2%, either way: within 0.25% of the damping loss
+    says the peak is located to better than the physics it is checked on.
+    Returns the deviation and the damping loss."""
+    dev = peak / formula - 1
+    expected = -ZETA_SNAP * math.pi / 2
+    assert abs(dev) < 0.01, (peak, formula)
+    assert abs(dev - expected) < 2.5e-3, (dev, expected)
+    return dev, expected
+
+
 def snap_start_values(rel_tol=1e-6):
     return {"gravity.model": 2, "gravity.g": G0, "endA.fixed": True, "init.deployUp": False,
             "init.equilibriumStretch": True, "tether.length": SNAP_L, "tether.EA": SNAP_EA,
@@ -66,12 +86,11 @@ def test_snap_peak_against_the_energy_balance_of_a_massless_spring(record):
     steps can see it."""
     fine, _, z_a = snap_run(1e-3, SNAP_STOP, ["endB.position.z", "tension.max"])
     h_fall = float(fine[:, 0].max()) - (z_a - SNAP_L)
-    formula = SNAP_M * G0 * (1 + math.sqrt(1 + 2 * K_SNAP * h_fall / (SNAP_M * G0)))
+    formula = massless_spring_peak(h_fall)
     coarse, counters, _ = snap_run(1.0, SNAP_STOP, ["tension.peak", "tension.peakTime", "tension.max"])
     k = int(np.argmax(coarse[:, 0]))
     peak, when = coarse[k, 0], coarse[k, 1]
-    dev = peak / formula - 1
-    expected = -ZETA_SNAP * math.pi / 2
+    dev, expected = assert_snap_peak(peak, formula)
     steps, rejected, failures = counters
     record("free fall past the unstretched length h [m]", f"{h_fall:.6f}")
     record("snap peak, tension.peak at 1 s steps [N] (energy balance %.2f)" % formula,
@@ -80,12 +99,6 @@ def test_snap_peak_against_the_energy_balance_of_a_massless_spring(record):
            f"{steps}, {rejected}, {failures}")
     # The communication points themselves miss the snap.
     assert coarse[:, 2].max() < 0.9 * peak
-    # Issue 14's tolerance is 1%. The massless-spring balance is off by the
-    # damping's zeta pi / 2 = 0.45% (PHYSICS.md section 10) and by about the
-    # line's mass ratio, 0.2%, either way: within 0.25% of the damping loss
-    # says the peak is located to better than the physics it is checked on.
-    assert abs(dev) < 0.01, (peak, formula)
-    assert abs(dev - expected) < 2.5e-3, (dev, expected)
     # The peak's time lies in the snap: the tip stopped, the line at its
     # longest (the fine run's largest sampled tension is within 1 ms of it).
     k_fine = int(np.argmax(fine[:, 1]))
@@ -111,21 +124,17 @@ def test_second_snap_after_the_rebound_flight_within_the_automatic_step_budget(r
     apexes = [rows[i, 2] + rows[i, 3] ** 2 / (2 * G0) for i in flight]
     assert len(flight) >= 2 and max(apexes) - min(apexes) < 1e-6, (flight, apexes)
     h_fall = apexes[0] - (z_a - SNAP_L)
-    formula = SNAP_M * G0 * (1 + math.sqrt(1 + 2 * K_SNAP * h_fall / (SNAP_M * G0)))
+    formula = massless_spring_peak(h_fall)
     later = times > 4.6
     k = int(np.argmax(np.where(later, rows[:, 0], 0.0)))
     peak, when = rows[k, 0], rows[k, 1]
-    dev = peak / formula - 1
-    expected = -ZETA_SNAP * math.pi / 2
+    dev, expected = assert_snap_peak(peak, formula)
     steps, rejected, failures = counters
     record("second snap: fall h from the rebound's apex [m]", f"{h_fall:.6f}")
     record("second snap peak at 0.5 s steps [N] (energy balance %.2f)" % formula,
            f"{peak:.2f} at t = {when:.4f} s: {dev:+.3%} (damping alone: {expected:+.3%})")
     record("6 s snap run's internal steps (accepted, rejected, Newton failures)",
            f"{steps}, {rejected}, {failures}")
-    # The tolerances of the first snap (its test above).
-    assert abs(dev) < 0.01, (peak, formula)
-    assert abs(dev - expected) < 2.5e-3, (dev, expected)
     assert failures <= 0.1 * (steps + rejected)
 
 

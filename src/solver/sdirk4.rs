@@ -664,8 +664,12 @@ impl OneStepMethod for Sdirk4 {
         }
         self.carry.start_acceleration = false;
         if let Some(h) = self.shortened(sys, step, q, p, n) {
-            // The start acceleration is still that of (t, q, p).
+            // The retry starts from the same (t, q, p): the start
+            // acceleration, and the Jacobian just used (on the same held
+            // branches), are still its own; only the Newton matrix is
+            // refactored for the shorter step.
             self.carry.start_acceleration = true;
+            self.carry.jacobian = true;
             return Attempt::Shortened { h };
         }
         let Some((switching, retry)) = self.stages(sys, step, q, p, n, stats) else {

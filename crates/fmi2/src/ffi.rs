@@ -6,12 +6,14 @@
 //! (mapped to fmi2Fatal and state Fatal) and never reads outside the arrays
 //! the host passed.
 
-use std::ffi::{c_char, c_int, CStr, CString};
+use std::ffi::{c_char, c_int};
+
+use fmi_abi::host;
 
 use fmu_core::guard::guarded;
 
 use crate::instance::{mask, parse_resource_location, settable, FmiState, Instance};
-use crate::logger::{host_logger, Logger};
+use crate::logger::host_logger;
 pub use crate::types::*;
 use crate::variables::{standard_log_categories, BaseType};
 use crate::xml::guid;
@@ -47,72 +49,6 @@ unsafe fn with_instance<M: CoSimulation>(
             let _ = guarded(|| inst.logger.fatal(&msg));
             Status::Fatal
         }
-    }
-}
-
-/// A slice from a host array; `None` (logged) if the pointer is NULL while
-/// `n > 0` or the length is impossible.
-///
-/// # Safety
-/// When non-NULL, `p` must point to `n` valid elements.
-unsafe fn host_slice<'a, T>(
-    log: &Logger,
-    func: &str,
-    what: &str,
-    p: *const T,
-    n: usize,
-) -> Option<&'a [T]> {
-    if n == 0 {
-        return Some(&[]);
-    }
-    if p.is_null() {
-        log.error(&format!("{func}: argument {what} is NULL (n = {n})"));
-        return None;
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        log.error(&format!("{func}: impossible array length {n}"));
-        return None;
-    }
-    // SAFETY: non-NULL, length checked; validity is the host's contract.
-    Some(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// Mutable counterpart of [`host_slice`].
-///
-/// # Safety
-/// When non-NULL, `p` must point to `n` writable elements.
-unsafe fn host_slice_mut<'a, T>(
-    log: &Logger,
-    func: &str,
-    what: &str,
-    p: *mut T,
-    n: usize,
-) -> Option<&'a mut [T]> {
-    if n == 0 {
-        return Some(&mut []);
-    }
-    if p.is_null() {
-        log.error(&format!("{func}: argument {what} is NULL (n = {n})"));
-        return None;
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        log.error(&format!("{func}: impossible array length {n}"));
-        return None;
-    }
-    // SAFETY: non-NULL, length checked; validity is the host's contract.
-    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// A host string, lossily decoded; `None` for NULL.
-///
-/// # Safety
-/// When non-NULL, `p` must be a NUL-terminated string.
-unsafe fn host_str(p: *const c_char) -> Option<String> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: NUL-terminated by the caller's contract.
-        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     }
 }
 
@@ -174,43 +110,8 @@ pub fn fresh_guid<M: CoSimulation>() -> String {
     guid(&M::model_info())
 }
 
-/// Length of a GUID as [`guid`] writes it: `{8-4-4-4-12}`.
-const GUID_LEN: usize = 38;
-
-/// A once-per-process memo of [`fresh_guid`] for `export_fmi2!`'s static:
-/// the GUID is a constant of the build. It holds the bytes inline, not on
-/// the heap, so that a host that unloads the library (dlclose) loses no
-/// allocation to a static that is never dropped (valgrind's memcheck of
-/// 1000 life cycles reports one).
-pub struct GuidMemo(std::sync::OnceLock<Option<[u8; GUID_LEN]>>);
-
-impl GuidMemo {
-    /// An empty memo, for a `static`.
-    pub const fn new() -> Self {
-        Self(std::sync::OnceLock::new())
-    }
-
-    /// The GUID of `M`: from the memo, or computed and kept.
-    pub fn get<M: CoSimulation>(&self) -> String {
-        let kept = self
-            .0
-            .get_or_init(|| fresh_guid::<M>().as_bytes().try_into().ok());
-        match kept.and_then(|b| std::str::from_utf8(&b).ok().map(str::to_owned)) {
-            Some(g) => g,
-            // Not of the usual shape (never, by construction): no memo.
-            None => fresh_guid::<M>(),
-        }
-    }
-}
-
-impl Default for GuidMemo {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
 /// [`instantiate`], with the expected GUID from `expected_guid`, which
-/// `export_fmi2!` takes from a [`GuidMemo`]: the GUID is a constant of the
+/// `export_fmi2!` takes from a [`fmi_abi::token::TokenMemo`]: the GUID is a constant of the
 /// build, and computing it was three quarters of an instantiation's cost.
 ///
 /// # Safety
@@ -251,7 +152,7 @@ pub unsafe fn instantiate_with_guid<M: CoSimulation>(
         Err(panic) => {
             let _ = guarded(|| {
                 // SAFETY: forwarded caller contract.
-                let name = unsafe { host_str(instance_name) }.unwrap_or_else(|| "?".into());
+                let name = unsafe { host::string(instance_name) }.unwrap_or_else(|| "?".into());
                 let log = host_logger(
                     cbs.logger,
                     cbs.component_environment,
@@ -301,7 +202,7 @@ unsafe fn instantiate_inner<M: CoSimulation>(
     let info = M::model_info();
     let categories = info.all_log_categories();
     // SAFETY: NULL or NUL-terminated by the caller's contract.
-    let name = unsafe { host_str(instance_name) };
+    let name = unsafe { host::string(instance_name) };
     let logger = host_logger(
         cbs.logger,
         cbs.component_environment,
@@ -315,13 +216,13 @@ unsafe fn instantiate_inner<M: CoSimulation>(
     };
     let expected = expected_guid();
     // SAFETY: NULL or NUL-terminated by the caller's contract.
-    let received = unsafe { host_str(fmu_guid) };
+    let received = unsafe { host::string(fmu_guid) };
     if let Err(e) = check_type_and_guid(fmu_type, received.as_deref(), &expected) {
         logger.error(&format!("fmi2Instantiate: {e}"));
         return std::ptr::null_mut();
     }
     // SAFETY: NULL or NUL-terminated by the caller's contract.
-    let resource_dir = match unsafe { host_str(fmu_resource_location) } {
+    let resource_dir = match unsafe { host::string(fmu_resource_location) } {
         None => None,
         Some(uri) => match parse_resource_location(&uri) {
             Ok(dir) => dir,
@@ -370,7 +271,7 @@ pub unsafe fn free_instance<M: CoSimulation>(c: fmi2Component) {
     };
     let _ = guarded(|| {
         inst.logger.event("fmi2FreeInstance");
-        inst.free_all_states();
+        inst.fmu_states.free_all();
         inst.invalidate();
         // SAFETY: `c` was created by Box::into_raw in `instantiate`.
         drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
@@ -391,13 +292,13 @@ pub unsafe fn set_debug_logging<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SET_DEBUG_LOGGING, |inst| {
-            let Some(ptrs) = host_slice(&inst.logger, F, "categories", categories, n_categories)
+            let Some(ptrs) = host::slice(&inst.logger, F, "categories", categories, n_categories)
             else {
                 return Status::Error;
             };
             let mut names = Vec::with_capacity(ptrs.len());
             for (i, &p) in ptrs.iter().enumerate() {
-                match host_str(p) {
+                match host::string(p) {
                     Some(s) => names.push(s),
                     None => {
                         inst.logger.error(&format!("{F}: categories[{i}] is NULL"));
@@ -593,10 +494,10 @@ unsafe fn get_values<M: CoSimulation, T>(
             if nvr == 0 {
                 return Status::Ok;
             }
-            let Some(vrs) = host_slice(&inst.logger, func, "vr[]", vr, nvr) else {
+            let Some(vrs) = host::slice(&inst.logger, func, "vr[]", vr, nvr) else {
                 return Status::Error;
             };
-            let Some(out) = host_slice_mut(&inst.logger, func, "value[]", value, nvr) else {
+            let Some(out) = host::slice_mut(&inst.logger, func, "value[]", value, nvr) else {
                 return Status::Error;
             };
             for (&r, slot) in vrs.iter().zip(out.iter_mut()) {
@@ -634,10 +535,10 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
             if nvr == 0 {
                 return Status::Ok;
             }
-            let Some(vrs) = host_slice(&inst.logger, func, "vr[]", vr, nvr) else {
+            let Some(vrs) = host::slice(&inst.logger, func, "vr[]", vr, nvr) else {
                 return Status::Error;
             };
-            let Some(vals) = host_slice(&inst.logger, func, "value[]", value, nvr) else {
+            let Some(vals) = host::slice(&inst.logger, func, "value[]", value, nvr) else {
                 return Status::Error;
             };
             for &r in vrs {
@@ -780,10 +681,7 @@ pub unsafe fn get_string<M: CoSimulation>(
             value,
             |i, r, out| {
                 let s = i.model.get_string(r)?;
-                let cs = CString::new(s.replace('\0', "\\0")).unwrap_or_default();
-                *out = cs.as_ptr();
-                // Moving the CString does not move its heap buffer.
-                i.strings.push(cs);
+                *out = i.strings.keep(&s);
                 Ok(())
             },
         )
@@ -883,7 +781,7 @@ pub unsafe fn set_string<M: CoSimulation>(
             value,
             |i, r, p| {
                 // SAFETY: NULL or NUL-terminated by the caller's contract.
-                match host_str(p) {
+                match host::string(p) {
                     Some(s) => i.model.set_string(r, &s),
                     None => Err(format!("value for value reference {r} is NULL")),
                 }
@@ -908,7 +806,7 @@ pub unsafe fn get_fmu_state<M: CoSimulation>(c: fmi2Component, state: *mut fmi2F
                 return Status::Error;
             }
             let existing = *state;
-            if !existing.is_null() && !inst.owns_state(existing) {
+            if !existing.is_null() && !inst.fmu_states.owns(existing) {
                 inst.logger.error(&format!(
                     "{F}: *FMUstate is neither NULL nor a live FMU state of this instance"
                 ));
@@ -916,9 +814,11 @@ pub unsafe fn get_fmu_state<M: CoSimulation>(c: fmi2Component, state: *mut fmi2F
             }
             let blob = inst.snapshot();
             if existing.is_null() {
-                *state = inst.new_state(blob);
+                *state = inst.fmu_states.allocate(blob);
             } else {
-                *inst.state_blob(existing) = blob;
+                if let Some(b) = inst.fmu_states.blob(existing) {
+                    *b = blob;
+                }
             }
             Status::Ok
         })
@@ -936,13 +836,13 @@ pub unsafe fn set_fmu_state<M: CoSimulation>(c: fmi2Component, state: fmi2FMUsta
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            if !inst.owns_state(state) {
+            if !inst.fmu_states.owns(state) {
                 inst.logger.error(&format!(
                     "{F}: FMUstate is NULL or not a live FMU state of this instance"
                 ));
                 return Status::Error;
             }
-            let blob = inst.state_blob(state).clone();
+            let blob = inst.fmu_states.blob(state).cloned().unwrap_or_default();
             match inst.restore_candidate(&blob) {
                 Ok((layer, model)) => {
                     inst.model = model;
@@ -981,13 +881,13 @@ pub unsafe fn free_fmu_state<M: CoSimulation>(
                 return Status::Ok;
             }
             let p = *state;
-            if !inst.owns_state(p) {
+            if !inst.fmu_states.owns(p) {
                 inst.logger.error(&format!(
                     "{F}: *FMUstate is not a live FMU state of this instance"
                 ));
                 return Status::Error;
             }
-            inst.free_state(p);
+            inst.fmu_states.free(p);
             *state = std::ptr::null_mut();
             Status::Ok
         })
@@ -1011,13 +911,13 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(
                 inst.logger.error(&format!("{F}: argument size is NULL"));
                 return Status::Error;
             }
-            if !inst.owns_state(state) {
+            if !inst.fmu_states.owns(state) {
                 inst.logger.error(&format!(
                     "{F}: FMUstate is NULL or not a live FMU state of this instance"
                 ));
                 return Status::Error;
             }
-            *size = inst.state_blob(state).len();
+            *size = inst.fmu_states.blob(state).map_or(0, |b| b.len());
             Status::Ok
         })
     }
@@ -1038,23 +938,24 @@ pub unsafe fn serialize_fmu_state<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            if !inst.owns_state(state) {
+            if !inst.fmu_states.owns(state) {
                 inst.logger.error(&format!(
                     "{F}: FMUstate is NULL or not a live FMU state of this instance"
                 ));
                 return Status::Error;
             }
-            let need = inst.state_blob(state).len();
+            let blob = inst.fmu_states.blob(state).cloned().unwrap_or_default();
+            let need = blob.len();
             if size < need {
                 inst.logger.error(&format!(
                     "{F}: buffer of {size} bytes is too small, the state needs {need} bytes"
                 ));
                 return Status::Error;
             }
-            let Some(out) = host_slice_mut(&inst.logger, F, "serializedState", buf, need) else {
+            let Some(out) = host::slice_mut(&inst.logger, F, "serializedState", buf, need) else {
                 return Status::Error;
             };
-            for (o, &b) in out.iter_mut().zip(inst.state_blob(state).iter()) {
+            for (o, &b) in out.iter_mut().zip(blob.iter()) {
                 *o = b as fmi2Byte;
             }
             Status::Ok
@@ -1085,7 +986,7 @@ pub unsafe fn de_serialize_fmu_state<M: CoSimulation>(
                 return Status::Error;
             }
             let existing = *state;
-            if !existing.is_null() && !inst.owns_state(existing) {
+            if !existing.is_null() && !inst.fmu_states.owns(existing) {
                 inst.logger.error(&format!(
                     "{F}: *FMUstate is neither NULL nor a live FMU state of this instance"
                 ));
@@ -1096,7 +997,7 @@ pub unsafe fn de_serialize_fmu_state<M: CoSimulation>(
                 return Status::Error;
             }
             let Some(bytes) =
-                host_slice(&inst.logger, F, "serializedState", buf as *const u8, size)
+                host::slice(&inst.logger, F, "serializedState", buf as *const u8, size)
             else {
                 return Status::Error;
             };
@@ -1106,9 +1007,11 @@ pub unsafe fn de_serialize_fmu_state<M: CoSimulation>(
             }
             let blob = bytes.to_vec();
             if existing.is_null() {
-                *state = inst.new_state(blob);
+                *state = inst.fmu_states.allocate(blob);
             } else {
-                *inst.state_blob(existing) = blob;
+                if let Some(b) = inst.fmu_states.blob(existing) {
+                    *b = blob;
+                }
             }
             Status::Ok
         })

@@ -1,10 +1,13 @@
 //! One FMU instance: the model, its logger, the FMI 2.0 co-simulation state
 //! machine, value-reference lookup and the FMU-state framing.
 
-use std::ffi::CString;
 use std::path::PathBuf;
 
-use fmu_core::snapshot::{self, Reader, Writer};
+use fmi_abi::fmu_states::{self, FaceState, FmuStates};
+use fmi_abi::host::StringStore;
+use fmi_abi::tag::{tagged, Tag};
+use fmi_abi::value_refs::VariableIndex;
+use fmu_core::snapshot::{Reader, Writer};
 
 use crate::logger::Logger;
 use crate::types::fmi2Component;
@@ -13,8 +16,6 @@ use crate::{CoSimulation, Experiment, InstanceContext};
 
 /// Tag at offset 0 of every live [`Instance`]; cleared when it is freed.
 pub(crate) const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"FMI2INST");
-/// Tag at offset 0 of every live [`FmuStateBox`]; cleared when it is freed.
-pub(crate) const STATE_BOX_MAGIC: u64 = u64::from_le_bytes(*b"FMI2SBOX");
 /// First bytes of a serialized FMU state of this face; the layout version
 /// that follows is [`snapshot::LAYOUT_VERSION`].
 pub const STATE_MAGIC: [u8; 8] = *b"FMI2STAT";
@@ -267,20 +268,14 @@ pub(crate) fn encode_state(
     guid: &str,
     save: impl FnOnce(&mut Writer),
 ) -> Vec<u8> {
-    let mut payload = Vec::new();
-    let mut w = Writer::new(&mut payload);
-    w.f64(layer.time);
-    w.bool(layer.terminated);
-    w.f64(layer.last_successful_time);
-    w.u8(layer.state as u8);
-    w.bool(layer.experiment.is_some());
-    if let Some(e) = layer.experiment {
-        w.opt_f64(e.tolerance);
-        w.f64(e.start_time);
-        w.opt_f64(e.stop_time);
-    }
-    save(&mut w);
-    snapshot::seal(&STATE_MAGIC, guid, &payload)
+    let face = FaceState {
+        time: layer.time,
+        terminated: layer.terminated,
+        last_successful_time: layer.last_successful_time,
+        state: layer.state as u8,
+        experiment: layer.experiment,
+    };
+    fmu_states::encode(&STATE_MAGIC, &face, guid, save)
 }
 
 /// Check a serialized FMU state and read the face's fields; returns them
@@ -289,56 +284,19 @@ pub(crate) fn decode_state<'a>(
     bytes: &'a [u8],
     expected_guid: &str,
 ) -> Result<(LayerState, Reader<'a>), String> {
-    let payload = snapshot::open(bytes, &STATE_MAGIC, expected_guid)?;
-    let mut r = Reader::new(payload);
-    let time = r.f64()?;
-    let terminated = r.bool()?;
-    let last_successful_time = r.f64()?;
-    let state = r.u8()?;
-    let experiment = if r.bool()? {
-        let tolerance = r.opt_f64()?;
-        let start_time = r.f64()?;
-        let stop_time = r.opt_f64()?;
-        Some(Experiment {
-            tolerance,
-            start_time,
-            stop_time,
-        })
-    } else {
-        None
-    };
     // Neither Fatal nor StepCanceled (no asynchronous steps) is ever saved.
-    let state = FmiState::from_u8(state)
-        .filter(|s| !matches!(s, FmiState::Fatal | FmiState::StepCanceled))
-        .ok_or_else(|| format!("FMU state has an invalid FMI state {state}"))?;
-    if !(time.is_finite() && last_successful_time.is_finite()) {
-        return Err(format!(
-            "FMU state has a non-finite time ({time:?} s, last successful time {last_successful_time:?} s)"
-        ));
-    }
-    if let Some(e) = experiment {
-        // What fmi2SetupExperiment accepts.
-        let tol_ok = e.tolerance.is_none_or(|t| t.is_finite() && t > 0.0);
-        let stop_ok = e.stop_time.is_none_or(|t| t >= e.start_time);
-        if !(e.start_time.is_finite() && tol_ok && stop_ok) {
-            return Err(format!("FMU state has an invalid experiment {e:?}"));
-        }
-    }
+    let saved = |s: u8| {
+        FmiState::from_u8(s).is_some_and(|s| !matches!(s, FmiState::Fatal | FmiState::StepCanceled))
+    };
+    let (face, r) = fmu_states::decode(bytes, &STATE_MAGIC, expected_guid, saved)?;
     let layer = LayerState {
-        time,
-        terminated,
-        last_successful_time,
-        state,
-        experiment,
+        time: face.time,
+        terminated: face.terminated,
+        last_successful_time: face.last_successful_time,
+        state: FmiState::from_u8(face.state).unwrap_or(FmiState::Error),
+        experiment: face.experiment,
     };
     Ok((layer, r))
-}
-
-/// A saved FMU state handed to the host as `fmi2FMUstate`.
-#[repr(C)]
-pub(crate) struct FmuStateBox {
-    pub magic: u64,
-    pub blob: Vec<u8>,
 }
 
 /// One FMU instance behind an `fmi2Component`.
@@ -347,29 +305,22 @@ pub(crate) struct FmuStateBox {
 /// pointer without knowing `M`.
 #[repr(C)]
 pub struct Instance<M: CoSimulation> {
-    magic: u64,
+    tag: Tag,
     pub(crate) state: FmiState,
     pub(crate) model: M,
     pub(crate) logger: Logger,
     pub(crate) ctx: InstanceContext,
     pub(crate) guid: String,
     pub(crate) variables: Vec<ScalarVariable>,
-    /// (value reference, index into `variables`), sorted by value reference.
-    by_vr: Vec<(u32, usize)>,
+    index: VariableIndex<BaseType>,
     pub(crate) time: f64,
     pub(crate) experiment: Option<Experiment>,
     pub(crate) terminated: bool,
     pub(crate) last_successful_time: f64,
     /// Storage behind the pointers returned by `fmi2GetString`.
-    pub(crate) strings: Vec<CString>,
-    /// Addresses of the live FMU states allocated by this instance.
-    pub(crate) fmu_states: Vec<usize>,
-}
-
-/// Why a value reference cannot be used by a call.
-pub(crate) enum LookupError {
-    Unknown,
-    WrongType(usize),
+    pub(crate) strings: StringStore,
+    /// The live FMU states allocated by this instance.
+    pub(crate) fmu_states: FmuStates,
 }
 
 impl<M: CoSimulation> Instance<M> {
@@ -382,33 +333,22 @@ impl<M: CoSimulation> Instance<M> {
         guid: String,
         variables: Vec<ScalarVariable>,
     ) -> Result<Self, String> {
-        let mut by_vr: Vec<(u32, usize)> = variables
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (v.value_reference, i))
-            .collect();
-        by_vr.sort_unstable();
-        if let Some(w) = by_vr.windows(2).find(|w| w[0].0 == w[1].0) {
-            return Err(format!(
-                "the variable table has value reference {} twice ({:?} and {:?})",
-                w[0].0, variables[w[0].1].name, variables[w[1].1].name
-            ));
-        }
+        let index = VariableIndex::new(&variables, ScalarVariable::base_type)?;
         Ok(Instance {
-            magic: INSTANCE_MAGIC,
+            tag: Tag::new(INSTANCE_MAGIC),
             state: FmiState::Instantiated,
             model,
             logger,
             ctx,
             guid,
             variables,
-            by_vr,
+            index,
             time: 0.0,
             experiment: None,
             terminated: false,
             last_successful_time: 0.0,
-            strings: Vec::new(),
-            fmu_states: Vec::new(),
+            strings: StringStore::default(),
+            fmu_states: FmuStates::default(),
         })
     }
 
@@ -420,22 +360,14 @@ impl<M: CoSimulation> Instance<M> {
     /// if it carries the tag it must be an instance of this `M` created by
     /// this crate and not be used concurrently.
     pub(crate) unsafe fn from_ptr<'a>(c: fmi2Component) -> Option<&'a mut Self> {
-        if c.is_null() || !c.cast::<Self>().is_aligned() {
-            return None;
-        }
-        // SAFETY: non-NULL and aligned; readable by the caller's contract.
-        let magic = unsafe { std::ptr::read_volatile(c as *const u64) };
-        if magic != INSTANCE_MAGIC {
-            return None;
-        }
-        // SAFETY: the tag says this is a live instance created by us.
-        Some(unsafe { &mut *(c as *mut Self) })
+        // SAFETY: forwarded caller contract; `Instance` is `#[repr(C)]`
+        // with its tag first, and only instances carry INSTANCE_MAGIC.
+        unsafe { tagged::<Self>(c, INSTANCE_MAGIC) }
     }
 
     /// Clear the tag before the memory is released.
     pub(crate) fn invalidate(&mut self) {
-        // SAFETY: writing our own field.
-        unsafe { std::ptr::write_volatile(&mut self.magic, 0) };
+        self.tag.clear();
     }
 
     /// Check that `func` may be called now; logs and returns false if not.
@@ -449,37 +381,13 @@ impl<M: CoSimulation> Instance<M> {
         }
     }
 
-    /// Find the variable of `vr` accessed as `base`.
-    pub(crate) fn lookup(&self, vr: u32, base: BaseType) -> Result<usize, LookupError> {
-        match self.by_vr.binary_search_by_key(&vr, |&(v, _)| v) {
-            Err(_) => Err(LookupError::Unknown),
-            Ok(pos) => {
-                let idx = self.by_vr[pos].1;
-                if self.variables[idx].base_type() == base {
-                    Ok(idx)
-                } else {
-                    Err(LookupError::WrongType(idx))
-                }
-            }
-        }
-    }
-
-    /// Look up and log a failure as `func: ...`.
+    /// Find the variable of `vr` accessed as `base`; a failure is logged
+    /// as `func: ...`.
     pub(crate) fn lookup_logged(&self, func: &str, vr: u32, base: BaseType) -> Option<usize> {
-        match self.lookup(vr, base) {
+        match self.index.find_or_message(&self.variables, func, vr, base) {
             Ok(i) => Some(i),
-            Err(LookupError::Unknown) => {
-                self.logger
-                    .error(&format!("{func}: unknown value reference {vr}"));
-                None
-            }
-            Err(LookupError::WrongType(i)) => {
-                let v = &self.variables[i];
-                self.logger.error(&format!(
-                    "{func}: value reference {vr} is variable \"{}\" of type {}, not {base}",
-                    v.name,
-                    v.base_type()
-                ));
+            Err(e) => {
+                self.logger.error(&e);
                 None
             }
         }
@@ -526,49 +434,6 @@ impl<M: CoSimulation> Instance<M> {
             }
         }
         Ok((layer, model))
-    }
-
-    /// Whether `p` is a live FMU state allocated by this instance.
-    pub(crate) fn owns_state(&self, p: *mut std::ffi::c_void) -> bool {
-        !p.is_null() && self.fmu_states.contains(&(p as usize)) && {
-            // SAFETY: registered states are live boxes allocated by us.
-            let b = unsafe { &*(p as *const FmuStateBox) };
-            b.magic == STATE_BOX_MAGIC
-        }
-    }
-
-    /// Allocate and register a new FMU state.
-    pub(crate) fn new_state(&mut self, blob: Vec<u8>) -> *mut std::ffi::c_void {
-        let p = Box::into_raw(Box::new(FmuStateBox {
-            magic: STATE_BOX_MAGIC,
-            blob,
-        })) as *mut std::ffi::c_void;
-        self.fmu_states.push(p as usize);
-        p
-    }
-
-    /// The blob of a state for which [`Self::owns_state`] is true.
-    pub(crate) fn state_blob(&mut self, p: *mut std::ffi::c_void) -> &mut Vec<u8> {
-        // SAFETY: callers check `owns_state(p)` first.
-        unsafe { &mut (*(p as *mut FmuStateBox)).blob }
-    }
-
-    /// Free a state for which [`Self::owns_state`] is true.
-    pub(crate) fn free_state(&mut self, p: *mut std::ffi::c_void) {
-        self.fmu_states.retain(|&a| a != p as usize);
-        // SAFETY: registered, live, allocated with Box by `new_state`.
-        let mut b = unsafe { Box::from_raw(p as *mut FmuStateBox) };
-        b.magic = 0;
-        drop(b);
-    }
-
-    /// Free every state still registered (at `fmi2FreeInstance`).
-    pub(crate) fn free_all_states(&mut self) {
-        for a in std::mem::take(&mut self.fmu_states) {
-            // SAFETY: registered, live, allocated with Box by `new_state`.
-            let mut b = unsafe { Box::from_raw(a as *mut FmuStateBox) };
-            b.magic = 0;
-        }
     }
 }
 

@@ -24,6 +24,7 @@ pub mod logger;
 pub mod types;
 pub mod xml;
 
+pub use fmi_abi as abi;
 pub use fmu_core::{cosim, snapshot, variables};
 pub use fmu_core::{CoSimulation, Experiment, InstanceContext, StepOutcome};
 pub use instance::FmiState;
@@ -96,8 +97,9 @@ macro_rules! export_fmi2 {
                 /// of the build (a write-once memo, not state any instance
                 /// can change).
                 fn expected_guid() -> String {
-                    static GUID: $crate::ffi::GuidMemo = $crate::ffi::GuidMemo::new();
-                    GUID.get::<M>()
+                    static GUID: $crate::abi::token::TokenMemo =
+                        $crate::abi::token::TokenMemo::new();
+                    GUID.get($crate::ffi::fresh_guid::<M>)
                 }
                 unsafe {
                     $crate::ffi::instantiate_with_guid::<M>(

@@ -7,6 +7,8 @@
 
 use std::ffi::{c_int, CString};
 
+use fmi_abi::host::c_string;
+
 pub use fmu_core::logger::{Logger, Severity, Sink};
 
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Status};
@@ -24,11 +26,6 @@ pub fn escape_message(msg: &str) -> String {
         }
     }
     out
-}
-
-fn c_string(s: &str) -> CString {
-    // After replacing NULs the conversion cannot fail.
-    CString::new(s.replace('\0', "\\0")).unwrap_or_default()
 }
 
 /// The FMI 2.0 status that accompanies a message of `severity`.

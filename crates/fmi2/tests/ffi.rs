@@ -973,10 +973,10 @@ fn instances_run_in_parallel_threads() {
 /// the first call and after.
 #[test]
 fn the_guid_memo_gives_the_model_description_guid() {
-    let memo = ffi::GuidMemo::new();
+    let memo = fmi2::abi::token::TokenMemo::new();
     let fresh = fmi2::xml::guid(&Mock::model_info());
     assert_eq!(fresh.len(), 38);
-    assert_eq!(memo.get::<Mock>(), fresh);
-    assert_eq!(memo.get::<Mock>(), fresh);
+    assert_eq!(memo.get(ffi::fresh_guid::<Mock>), fresh);
+    assert_eq!(memo.get(ffi::fresh_guid::<Mock>), fresh);
     assert_eq!(ffi::fresh_guid::<Mock>(), fresh);
 }

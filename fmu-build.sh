@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
 # Build the FMUs of the workspace: Tether.fmu (the model in the root crate)
-# and ReelController.fmu (crates/reel-controller), each with two binaries:
+# and ReelController.fmu (crates/reel-controller) for FMI 2.0, and the same two
+# models for FMI 3.0 as Tether-fmi3.fmu and ReelController-fmi3.fmu. Each has
+# two binaries:
 #
-#   binaries/linux64/<id>.so   cargo-zigbuild, --target x86_64-unknown-linux-gnu.2.17:
-#                              loads on every glibc since 2.17 (RHEL 7/8, Ubuntu 20.04, ...)
-#   binaries/win64/<id>.dll    Debian's rustc-web 1.96 with -Zbuild-std, linked by
-#                              mingw-w64 (x86_64-pc-windows-gnu)
+#   FMI 2.0                    FMI 3.0
+#   binaries/linux64/<id>.so   binaries/x86_64-linux/<id>.so
+#       cargo-zigbuild, --target x86_64-unknown-linux-gnu.2.17: loads on every
+#       glibc since 2.17 (RHEL 7/8, Ubuntu 20.04, ...)
+#   binaries/win64/<id>.dll    binaries/x86_64-windows/<id>.dll
+#       Debian's rustc-web 1.96 with -Zbuild-std, linked by mingw-w64
+#       (x86_64-pc-windows-gnu)
 #
 # It installs what it needs when missing: the zig tools (pinned, from PyPI) into
 # the project's .venv, and the Debian packages of the Windows build (apt-get, as
@@ -13,14 +18,15 @@
 # documentation and documentation/build-info.txt (which compiler built which
 # binary, from which sources), and checks each binary: linux64 needs no GLIBC_
 # symbol newer than 2.17 and only libraries of the allow-list; win64 imports only
-# Windows system DLLs; both export every FMI 2.0 function. docs/platforms.md has
-# the details.
+# Windows system DLLs; both export every function of their FMI version.
+# docs/platforms.md has the details.
 #
 # Usage: ./fmu-build.sh                 linux64 and win64 (works from any directory)
 #        ./fmu-build.sh --linux64-only  (or FMU_PLATFORMS=linux64) the quick build,
 #                                       for examples/run-default.sh
-# Output: target/fmu/Tether.fmu and target/fmu/ReelController.fmu (paths
-# printed on the last two lines)
+# Output: target/fmu/Tether.fmu, target/fmu/ReelController.fmu,
+# target/fmu/Tether-fmi3.fmu and target/fmu/ReelController-fmi3.fmu (paths
+# printed on the last four lines)
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")"
@@ -93,7 +99,8 @@ sources="$(source_sha)"
 # same target so that it shares the compiled model with the binaries (two cargo
 # runs, as before: the cdylibs' dependency features do not depend on the packer's).
 t0=$SECONDS
-"$LINUX64_CARGO" zigbuild --release --lib -p fmi2-tether -p fmi2-reel-controller
+LIBS=(-p fmi2-tether -p fmi2-reel-controller -p fmi3-tether -p fmi3-reel-controller)
+"$LINUX64_CARGO" zigbuild --release --lib "${LIBS[@]}"
 "$LINUX64_CARGO" zigbuild --release -q -p packer
 # The linear model's command-line tool (src/bin/tether-linear.rs).
 "$LINUX64_CARGO" zigbuild --release -q -p tether-fmu --bin tether-linear
@@ -109,7 +116,7 @@ if $win64; then
     RUSTC_BOOTSTRAP=1 RUSTC="$WIN_RUSTC" \
         CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER="$WIN_LINKER" \
         CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="-C link-arg=-Wl,--no-insert-timestamp" \
-        "$WIN_CARGO" build --locked --release --lib -p fmi2-tether -p fmi2-reel-controller \
+        "$WIN_CARGO" build --locked --release --lib "${LIBS[@]}" \
         -Zbuild-std=std,panic_unwind --target "$WIN_TARGET" --target-dir "$WIN_TARGET_DIR"
     say "win64 compiled in $((SECONDS - t0)) s"
     # The packaged DLLs have no COFF symbol table (a quarter smaller; its
@@ -117,7 +124,7 @@ if $win64; then
     # between checkouts). SOURCE_DATE_EPOCH=0: strip would stamp the PE
     # header with the current time.
     mkdir -p "$WIN_OUT/stripped"
-    for lib in tether_fmi2 reel_controller_fmi2; do
+    for lib in tether_fmi2 reel_controller_fmi2 tether_fmi3 reel_controller_fmi3; do
         SOURCE_DATE_EPOCH=0 "$WIN_STRIP" --strip-all -o "$WIN_OUT/stripped/$lib.dll" "$WIN_OUT/$lib.dll"
     done
 fi
@@ -135,10 +142,34 @@ FMI2_FUNCTIONS="fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Inst
     fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus
     fmi2GetStringStatus"
 
-# missing_exports <binary> <exported names, one a line>: fails naming what is missing.
+# Every function of fmi3Functions.h (fmi3::exports::EXPORTED_SYMBOLS).
+FMI3_FUNCTIONS="fmi3GetVersion fmi3SetDebugLogging fmi3InstantiateModelExchange
+    fmi3InstantiateCoSimulation fmi3InstantiateScheduledExecution fmi3FreeInstance
+    fmi3EnterInitializationMode fmi3ExitInitializationMode fmi3EnterEventMode
+    fmi3Terminate fmi3Reset fmi3GetFloat32 fmi3GetFloat64 fmi3GetInt8 fmi3GetUInt8
+    fmi3GetInt16 fmi3GetUInt16 fmi3GetInt32 fmi3GetUInt32 fmi3GetInt64 fmi3GetUInt64
+    fmi3GetBoolean fmi3GetString fmi3GetBinary fmi3GetClock fmi3SetFloat32
+    fmi3SetFloat64 fmi3SetInt8 fmi3SetUInt8 fmi3SetInt16 fmi3SetUInt16 fmi3SetInt32
+    fmi3SetUInt32 fmi3SetInt64 fmi3SetUInt64 fmi3SetBoolean fmi3SetString
+    fmi3SetBinary fmi3SetClock fmi3GetNumberOfVariableDependencies
+    fmi3GetVariableDependencies fmi3GetFMUState fmi3SetFMUState fmi3FreeFMUState
+    fmi3SerializedFMUStateSize fmi3SerializeFMUState fmi3DeserializeFMUState
+    fmi3GetDirectionalDerivative fmi3GetAdjointDerivative fmi3EnterConfigurationMode
+    fmi3ExitConfigurationMode fmi3GetIntervalDecimal fmi3GetIntervalFraction
+    fmi3GetShiftDecimal fmi3GetShiftFraction fmi3SetIntervalDecimal
+    fmi3SetIntervalFraction fmi3SetShiftDecimal fmi3SetShiftFraction
+    fmi3EvaluateDiscreteStates fmi3UpdateDiscreteStates fmi3EnterContinuousTimeMode
+    fmi3CompletedIntegratorStep fmi3SetTime fmi3SetContinuousStates
+    fmi3GetContinuousStateDerivatives fmi3GetEventIndicators fmi3GetContinuousStates
+    fmi3GetNominalsOfContinuousStates fmi3GetNumberOfEventIndicators
+    fmi3GetNumberOfContinuousStates fmi3EnterStepMode fmi3GetOutputDerivatives
+    fmi3DoStep fmi3ActivateModelPartition"
+
+# missing_exports <binary> <exported names, one a line>: fails naming what is
+# missing of the functions of the binary's FMI version ($FMI_FUNCTIONS).
 missing_exports() {
     local missing=""
-    for sym in $FMI2_FUNCTIONS; do
+    for sym in $FMI_FUNCTIONS; do
         grep -qx "$sym" <<< "$2" || missing="$missing $sym"
     done
     [[ -z "$missing" ]] || die "$1 does not export:$missing"
@@ -196,28 +227,39 @@ fi
 mkdir -p "$ROOT/target/fmu"
 # The linear model's command-line tool, beside the FMUs (docs/linear-analysis.md).
 cp "$LINUX_OUT/tether-linear" "$ROOT/target/fmu/tether-linear"
-# package <lib name> <FMU name>
+# package <lib name> <modelIdentifier> <FMI version 2|3>: target/fmu/<id>.fmu
+# for FMI 2.0, target/fmu/<id>-fmi3.fmu for FMI 3.0.
 package() {
-    local so="$LINUX_OUT/lib$1.so" dll="$WIN_OUT/stripped/$1.dll" out="$ROOT/target/fmu/$2.fmu"
-    local info="$TARGET_DIR/fmu-build-info-$2.txt" dll_args=() so_check dll_check
+    local so="$LINUX_OUT/lib$1.so" dll="$WIN_OUT/stripped/$1.dll" id="$2" fmi="$3"
+    local name="$id" linux_dir=linux64 win_dir=win64
+    if [[ "$fmi" == 3 ]]; then
+        name="$id-fmi3" linux_dir=x86_64-linux win_dir=x86_64-windows
+        FMI_FUNCTIONS="$FMI3_FUNCTIONS"
+    else
+        FMI_FUNCTIONS="$FMI2_FUNCTIONS"
+    fi
+    local out="$ROOT/target/fmu/$name.fmu" info="$TARGET_DIR/fmu-build-info-$name.txt"
+    local dll_args=() so_check dll_check
     [[ -f "$so" ]] || die "$so was not built"
     so_check="$(check_so "$so")"
     {
-        echo "$2.fmu: built by fmu-build.sh"
+        echo "$name.fmu (FMI $fmi.0): built by fmu-build.sh"
         echo "sources: git $git_rev, source tree sha256 $sources (the same for every binary)"
-        echo "binaries/linux64/$2.so: $linux_compiler; $so_check"
+        echo "binaries/$linux_dir/$id.so: $linux_compiler; $so_check"
     } > "$info"
     if $win64; then
         [[ -f "$dll" ]] || die "$dll was not built"
         dll_check="$(check_dll "$dll")"
-        echo "binaries/win64/$2.dll: $win_compiler; $dll_check" >> "$info"
+        echo "binaries/$win_dir/$id.dll: $win_compiler; $dll_check" >> "$info"
         dll_args=(--dll "$dll")
     fi
     sed 's/^/fmu-build: /' "$info" >&2
-    "$LINUX_OUT/packer" package "$2" --so "$so" "${dll_args[@]}" --build-info "$info" --out "$out"
+    "$LINUX_OUT/packer" package "$id" --fmi "$fmi" --so "$so" "${dll_args[@]}" --build-info "$info" --out "$out"
     [[ -f "$out" ]] || die "the packer did not write $out"
     echo "$out"
 }
 
-package tether_fmi2 Tether
-package reel_controller_fmi2 ReelController
+package tether_fmi2 Tether 2
+package reel_controller_fmi2 ReelController 2
+package tether_fmi3 Tether 3
+package reel_controller_fmi3 ReelController 3

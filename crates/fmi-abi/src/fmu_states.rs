@@ -183,6 +183,204 @@ pub fn decode<'a>(
     Ok((face, r))
 }
 
+/// A call failed, and its reason was logged.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Logged;
+
+/// What the FMU-state calls need of an instance, whatever the face.
+pub trait Saving {
+    /// The instance's logger.
+    fn log(&self) -> &fmu_core::Logger;
+    /// The instance's live states.
+    fn states(&mut self) -> &mut FmuStates;
+    /// The instance's complete serialized state now.
+    fn snapshot(&self) -> Vec<u8>;
+    /// Check serialized bytes completely without changing the instance.
+    fn check(&self, blob: &[u8]) -> Result<(), String>;
+    /// Restore serialized bytes (checked the same way); on `Err` the
+    /// instance is unchanged.
+    fn restore(&mut self, blob: &[u8]) -> Result<(), String>;
+}
+
+/// The bytes of `p`, or `Err` (logged) if it is not a live state of `inst`.
+fn owned_blob<I: Saving>(inst: &mut I, func: &str, p: *mut c_void) -> Result<Vec<u8>, Logged> {
+    match inst.states().blob(p) {
+        Some(b) => Ok(b.clone()),
+        None => {
+            inst.log().error(&format!(
+                "{func}: FMUState is NULL or not a live FMU state of this instance"
+            ));
+            Err(Logged)
+        }
+    }
+}
+
+/// Put `blob` into `*state`: a new state when `*state` is NULL, else the
+/// host's existing state of this instance, overwritten.
+///
+/// # Safety
+/// `state` must be NULL or valid for reads and writes.
+unsafe fn store<I: Saving>(
+    inst: &mut I,
+    func: &str,
+    state: *mut *mut c_void,
+    blob: impl FnOnce(&I) -> Result<Vec<u8>, String>,
+) -> Result<(), Logged> {
+    if state.is_null() {
+        inst.log()
+            .error(&format!("{func}: argument FMUState is NULL"));
+        return Err(Logged);
+    }
+    // SAFETY: non-NULL; valid by the caller's contract.
+    let existing = unsafe { *state };
+    if !existing.is_null() && !inst.states().owns(existing) {
+        inst.log().error(&format!(
+            "{func}: *FMUState is neither NULL nor a live FMU state of this instance"
+        ));
+        return Err(Logged);
+    }
+    let blob = blob(inst).map_err(|e| {
+        inst.log().error(&format!("{func}: {e}"));
+        Logged
+    })?;
+    match inst.states().blob(existing) {
+        Some(b) => *b = blob,
+        // SAFETY: as above.
+        None => unsafe { *state = inst.states().allocate(blob) },
+    }
+    Ok(())
+}
+
+/// `Get FMU state`: a new state, or the host's `*state` overwritten when it
+/// is a state of this instance.
+///
+/// # Safety
+/// `state` must be NULL or valid for reads and writes.
+pub unsafe fn get<I: Saving>(
+    inst: &mut I,
+    func: &str,
+    state: *mut *mut c_void,
+) -> Result<(), Logged> {
+    // SAFETY: forwarded caller contract.
+    unsafe { store(inst, func, state, |i| Ok(i.snapshot())) }
+}
+
+/// `Set FMU state`: checked completely (magic, version, token, checksum,
+/// model data) before anything changes; on error the instance is
+/// unchanged.
+pub fn set<I: Saving>(inst: &mut I, func: &str, state: *mut c_void) -> Result<(), Logged> {
+    let blob = owned_blob(inst, func, state)?;
+    inst.restore(&blob).map_err(|e| {
+        inst.log().error(&format!("{func}: {e}"));
+        Logged
+    })
+}
+
+/// `Free FMU state`: NULL `state` or `*state` is a no-op; sets `*state` to
+/// NULL.
+///
+/// # Safety
+/// `state` must be NULL or valid for reads and writes.
+pub unsafe fn free<I: Saving>(
+    inst: &mut I,
+    func: &str,
+    state: *mut *mut c_void,
+) -> Result<(), Logged> {
+    // SAFETY: NULL checked; valid by the caller's contract.
+    if state.is_null() || unsafe { (*state).is_null() } {
+        return Ok(());
+    }
+    // SAFETY: as above.
+    let p = unsafe { *state };
+    if !inst.states().free(p) {
+        inst.log().error(&format!(
+            "{func}: *FMUState is not a live FMU state of this instance"
+        ));
+        return Err(Logged);
+    }
+    // SAFETY: as above.
+    unsafe { *state = std::ptr::null_mut() };
+    Ok(())
+}
+
+/// `Serialized FMU state size`.
+///
+/// # Safety
+/// `size` must be NULL or writable.
+pub unsafe fn size<I: Saving>(
+    inst: &mut I,
+    func: &str,
+    state: *mut c_void,
+    size: *mut usize,
+) -> Result<(), Logged> {
+    if size.is_null() {
+        inst.log().error(&format!("{func}: argument size is NULL"));
+        return Err(Logged);
+    }
+    let n = owned_blob(inst, func, state)?.len();
+    // SAFETY: non-NULL; writable by the caller's contract.
+    unsafe { *size = n };
+    Ok(())
+}
+
+/// `Serialize FMU state`: a buffer smaller than the serialized size is an
+/// error.
+///
+/// # Safety
+/// `buf` must be NULL or `size` writable bytes.
+pub unsafe fn serialize<I: Saving>(
+    inst: &mut I,
+    func: &str,
+    state: *mut c_void,
+    buf: *mut u8,
+    size: usize,
+) -> Result<(), Logged> {
+    let blob = owned_blob(inst, func, state)?;
+    if size < blob.len() {
+        inst.log().error(&format!(
+            "{func}: buffer of {size} bytes is too small, the state needs {} bytes",
+            blob.len()
+        ));
+        return Err(Logged);
+    }
+    // SAFETY: forwarded caller contract.
+    let out =
+        unsafe { crate::host::slice_mut(inst.log(), func, "serializedState", buf, blob.len()) }
+            .ok_or(Logged)?;
+    out.copy_from_slice(&blob);
+    Ok(())
+}
+
+/// `Deserialize FMU state`: the bytes are checked completely (framing,
+/// token, checksum, and the model's reading of them) before `*state` is
+/// created or overwritten. Reads exactly `size` bytes.
+///
+/// # Safety
+/// `buf` must be NULL or `size` readable bytes; `state` NULL or valid for
+/// reads and writes.
+pub unsafe fn deserialize<I: Saving>(
+    inst: &mut I,
+    func: &str,
+    buf: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+) -> Result<(), Logged> {
+    if size == 0 {
+        inst.log().error(&format!("{func}: size is 0"));
+        return Err(Logged);
+    }
+    // SAFETY: forwarded caller contract.
+    let bytes = unsafe { crate::host::slice(inst.log(), func, "serializedState", buf, size) }
+        .ok_or(Logged)?;
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        store(inst, func, state, |i| {
+            i.check(bytes)?;
+            Ok(bytes.to_vec())
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

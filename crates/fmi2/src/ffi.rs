@@ -8,7 +8,7 @@
 
 use std::ffi::{c_char, c_int};
 
-use fmi_abi::host;
+use fmi_abi::{fmu_states, host};
 
 use fmu_core::guard::guarded;
 
@@ -790,6 +790,14 @@ pub unsafe fn set_string<M: CoSimulation>(
     }
 }
 
+/// The status of an FMU-state call.
+fn status(r: Result<(), fmu_states::Logged>) -> Status {
+    match r {
+        Ok(()) => Status::Ok,
+        Err(fmu_states::Logged) => Status::Error,
+    }
+}
+
 /// `fmi2GetFMUstate`: a new state, or the host's `*state` overwritten when
 /// it is a state of this instance.
 ///
@@ -800,27 +808,7 @@ pub unsafe fn get_fmu_state<M: CoSimulation>(c: fmi2Component, state: *mut fmi2F
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            if state.is_null() {
-                inst.logger
-                    .error(&format!("{F}: argument FMUstate is NULL"));
-                return Status::Error;
-            }
-            let existing = *state;
-            if !existing.is_null() && !inst.fmu_states.owns(existing) {
-                inst.logger.error(&format!(
-                    "{F}: *FMUstate is neither NULL nor a live FMU state of this instance"
-                ));
-                return Status::Error;
-            }
-            let blob = inst.snapshot();
-            if existing.is_null() {
-                *state = inst.fmu_states.allocate(blob);
-            } else {
-                if let Some(b) = inst.fmu_states.blob(existing) {
-                    *b = blob;
-                }
-            }
-            Status::Ok
+            status(fmu_states::get(inst, F, state))
         })
     }
 }
@@ -836,30 +824,12 @@ pub unsafe fn set_fmu_state<M: CoSimulation>(c: fmi2Component, state: fmi2FMUsta
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            if !inst.fmu_states.owns(state) {
-                inst.logger.error(&format!(
-                    "{F}: FMUstate is NULL or not a live FMU state of this instance"
-                ));
-                return Status::Error;
+            let r = fmu_states::set(inst, F, state);
+            if r.is_ok() {
+                inst.logger
+                    .event(&format!("{F}: restored, state {}", inst.state.name()));
             }
-            let blob = inst.fmu_states.blob(state).cloned().unwrap_or_default();
-            match inst.restore_candidate(&blob) {
-                Ok((layer, model)) => {
-                    inst.model = model;
-                    inst.time = layer.time;
-                    inst.terminated = layer.terminated;
-                    inst.last_successful_time = layer.last_successful_time;
-                    inst.state = layer.state;
-                    inst.experiment = layer.experiment;
-                    inst.logger
-                        .event(&format!("{F}: restored, state {}", inst.state.name()));
-                    Status::Ok
-                }
-                Err(e) => {
-                    inst.logger.error(&format!("{F}: {e}"));
-                    Status::Error
-                }
-            }
+            status(r)
         })
     }
 }
@@ -877,19 +847,7 @@ pub unsafe fn free_fmu_state<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            if state.is_null() || (*state).is_null() {
-                return Status::Ok;
-            }
-            let p = *state;
-            if !inst.fmu_states.owns(p) {
-                inst.logger.error(&format!(
-                    "{F}: *FMUstate is not a live FMU state of this instance"
-                ));
-                return Status::Error;
-            }
-            inst.fmu_states.free(p);
-            *state = std::ptr::null_mut();
-            Status::Ok
+            status(fmu_states::free(inst, F, state))
         })
     }
 }
@@ -907,18 +865,7 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            if size.is_null() {
-                inst.logger.error(&format!("{F}: argument size is NULL"));
-                return Status::Error;
-            }
-            if !inst.fmu_states.owns(state) {
-                inst.logger.error(&format!(
-                    "{F}: FMUstate is NULL or not a live FMU state of this instance"
-                ));
-                return Status::Error;
-            }
-            *size = inst.fmu_states.blob(state).map_or(0, |b| b.len());
-            Status::Ok
+            status(fmu_states::size(inst, F, state, size))
         })
     }
 }
@@ -938,27 +885,7 @@ pub unsafe fn serialize_fmu_state<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            if !inst.fmu_states.owns(state) {
-                inst.logger.error(&format!(
-                    "{F}: FMUstate is NULL or not a live FMU state of this instance"
-                ));
-                return Status::Error;
-            }
-            let blob = inst.fmu_states.blob(state).cloned().unwrap_or_default();
-            let need = blob.len();
-            if size < need {
-                inst.logger.error(&format!(
-                    "{F}: buffer of {size} bytes is too small, the state needs {need} bytes"
-                ));
-                return Status::Error;
-            }
-            let Some(out) = host::slice_mut(&inst.logger, F, "serializedState", buf, need) else {
-                return Status::Error;
-            };
-            for (o, &b) in out.iter_mut().zip(blob.iter()) {
-                *o = b as fmi2Byte;
-            }
-            Status::Ok
+            status(fmu_states::serialize(inst, F, state, buf as *mut u8, size))
         })
     }
 }
@@ -980,40 +907,13 @@ pub unsafe fn de_serialize_fmu_state<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            if state.is_null() {
-                inst.logger
-                    .error(&format!("{F}: argument FMUstate is NULL"));
-                return Status::Error;
-            }
-            let existing = *state;
-            if !existing.is_null() && !inst.fmu_states.owns(existing) {
-                inst.logger.error(&format!(
-                    "{F}: *FMUstate is neither NULL nor a live FMU state of this instance"
-                ));
-                return Status::Error;
-            }
-            if size == 0 {
-                inst.logger.error(&format!("{F}: size is 0"));
-                return Status::Error;
-            }
-            let Some(bytes) =
-                host::slice(&inst.logger, F, "serializedState", buf as *const u8, size)
-            else {
-                return Status::Error;
-            };
-            if let Err(e) = inst.restore_candidate(bytes) {
-                inst.logger.error(&format!("{F}: {e}"));
-                return Status::Error;
-            }
-            let blob = bytes.to_vec();
-            if existing.is_null() {
-                *state = inst.fmu_states.allocate(blob);
-            } else {
-                if let Some(b) = inst.fmu_states.blob(existing) {
-                    *b = blob;
-                }
-            }
-            Status::Ok
+            status(fmu_states::deserialize(
+                inst,
+                F,
+                buf as *const u8,
+                size,
+                state,
+            ))
         })
     }
 }

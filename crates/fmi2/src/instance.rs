@@ -437,6 +437,35 @@ impl<M: CoSimulation> Instance<M> {
     }
 }
 
+impl<M: CoSimulation> fmu_states::Saving for Instance<M> {
+    fn log(&self) -> &Logger {
+        &self.logger
+    }
+
+    fn states(&mut self) -> &mut FmuStates {
+        &mut self.fmu_states
+    }
+
+    fn snapshot(&self) -> Vec<u8> {
+        Instance::snapshot(self)
+    }
+
+    fn check(&self, blob: &[u8]) -> Result<(), String> {
+        self.restore_candidate(blob).map(|_| ())
+    }
+
+    fn restore(&mut self, blob: &[u8]) -> Result<(), String> {
+        let (layer, model) = self.restore_candidate(blob)?;
+        self.model = model;
+        self.time = layer.time;
+        self.terminated = layer.terminated;
+        self.last_successful_time = layer.last_successful_time;
+        self.state = layer.state;
+        self.experiment = layer.experiment;
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

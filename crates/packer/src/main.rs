@@ -2,7 +2,7 @@
 //! of it (documentation, plots, zip) is linked into an FMU's binary.
 //!
 //! ```text
-//! packer package <Tether|ReelController> --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>
+//! packer package <Tether|ReelController> [--fmi <2|3>] --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>
 //! packer write-model-descriptions   # refresh the checked-in model descriptions (FMI 2.0 and 3.0)
 //! packer write-docs                 # refresh docs/variables.md and docs/validation.md
 //! ```
@@ -33,8 +33,7 @@ struct Fmu {
     info: fn() -> ModelInfo,
     /// The checked-in `modelDescription.xml`, from the repository root.
     model_description: &'static str,
-    /// The checked-in FMI 3.0 model description, from the repository root
-    /// (issue 15: no FMI 3.0 binary is packaged yet).
+    /// The checked-in FMI 3.0 model description, from the repository root.
     model_description_fmi3: &'static str,
     /// The FMU's files besides the model description and the binary.
     extra_files: fn() -> Vec<(String, Vec<u8>)>,
@@ -136,60 +135,128 @@ fn write(path: &Path, text: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// `package <id> --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>`.
-///
-/// `--so` is the `binaries/linux64` binary; `--dll`, when given, goes to
-/// `binaries/win64/<id>.dll`, and `--build-info` (which compilers built the
-/// binaries, written by fmu-build.sh) to `documentation/build-info.txt`.
-fn package(args: &[String]) -> Result<(), String> {
-    let usage = "usage: packer package <Tether|ReelController> --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>";
+/// The FMI version of an archive, with where it holds its binaries and
+/// which model description it carries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+impl Version {
+    fn parse(s: &str) -> Result<Version, String> {
+        match s {
+            "2" => Ok(Version::Fmi2),
+            "3" => Ok(Version::Fmi3),
+            _ => Err(format!("--fmi {s:?}: the FMI version is 2 or 3")),
+        }
+    }
+
+    /// The archive path of the Linux x86_64 binary.
+    fn linux_binary(self, id: &str) -> String {
+        match self {
+            Version::Fmi2 => fmi2::linux64_binary_path(id),
+            Version::Fmi3 => fmi3::binary_path("x86_64-linux", id),
+        }
+    }
+
+    /// The archive path of the Windows x86_64 binary.
+    fn windows_binary(self, id: &str) -> String {
+        match self {
+            Version::Fmi2 => format!("binaries/win64/{id}.dll"),
+            Version::Fmi3 => fmi3::binary_path("x86_64-windows", id),
+        }
+    }
+
+    fn model_description(self, info: &ModelInfo) -> String {
+        match self {
+            Version::Fmi2 => fmi2::xml::model_description(info),
+            Version::Fmi3 => fmi3::xml::model_description(info),
+        }
+    }
+}
+
+/// The arguments of `package`.
+struct PackageArgs<'a> {
+    id: &'a str,
+    version: Version,
+    so: &'a str,
+    dll: Option<&'a str>,
+    build_info: Option<&'a str>,
+    out: &'a str,
+}
+
+const PACKAGE_USAGE: &str = "usage: packer package <Tether|ReelController> [--fmi <2|3>] --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>";
+
+fn package_args(args: &[String]) -> Result<PackageArgs<'_>, String> {
     let Some((id, mut rest)) = args.split_first() else {
-        return Err(usage.into());
+        return Err(PACKAGE_USAGE.into());
     };
-    let (mut so, mut dll, mut build_info, mut out) = (None, None, None, None);
+    let (mut fmi, mut so, mut dll, mut build_info, mut out) = (None, None, None, None, None);
     while let [flag, value, tail @ ..] = rest {
         let slot = match flag.as_str() {
+            "--fmi" => &mut fmi,
             "--so" => &mut so,
             "--dll" => &mut dll,
             "--build-info" => &mut build_info,
             "--out" => &mut out,
-            _ => return Err(usage.into()),
+            _ => return Err(PACKAGE_USAGE.into()),
         };
         if slot.replace(value.as_str()).is_some() {
-            return Err(usage.into());
+            return Err(PACKAGE_USAGE.into());
         }
         rest = tail;
     }
     let (true, Some(so), Some(out)) = (rest.is_empty(), so, out) else {
-        return Err(usage.into());
+        return Err(PACKAGE_USAGE.into());
     };
-    let f = fmu(id)?;
+    Ok(PackageArgs {
+        id,
+        version: fmi.map_or(Ok(Version::Fmi2), Version::parse)?,
+        so,
+        dll,
+        build_info,
+        out,
+    })
+}
+
+/// `package <id> [--fmi <2|3>] --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>`.
+///
+/// An FMI 2.0 archive (the default) holds `--so` as
+/// `binaries/linux64/<id>.so` and `--dll` as `binaries/win64/<id>.dll`; an
+/// FMI 3.0 archive holds them under the platform tuples `x86_64-linux` and
+/// `x86_64-windows`. `--build-info` (which compilers built the binaries,
+/// written by fmu-build.sh) goes to `documentation/build-info.txt`.
+fn package(args: &[String]) -> Result<(), String> {
+    let a = package_args(args)?;
+    let f = fmu(a.id)?;
     let info = (f.info)();
+    let id = &info.model_identifier;
     let read = |path: &str| std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"));
-    let binary = read(so)?;
+    let binary = read(a.so)?;
     let mut extra = (f.extra_files)();
-    if let Some(dll) = dll {
-        extra.push((
-            format!("binaries/win64/{}.dll", info.model_identifier),
-            read(dll)?,
-        ));
+    if a.version == Version::Fmi3 {
+        // FMI 2.0's icon at the archive's root has no place in FMI 3.0.
+        extra.retain(|(path, _)| path != "model.png");
     }
-    if let Some(build_info) = build_info {
+    if let Some(dll) = a.dll {
+        extra.push((a.version.windows_binary(id), read(dll)?));
+    }
+    if let Some(build_info) = a.build_info {
         extra.push(("documentation/build-info.txt".into(), read(build_info)?));
     }
     let files: Vec<(&str, &[u8])> = extra
         .iter()
         .map(|(p, b)| (p.as_str(), b.as_slice()))
         .collect();
-    let xml = fmi2::xml::model_description(&info);
     fmu_core::package::write_fmu(
-        Path::new(out),
-        &xml,
-        &fmi2::linux64_binary_path(&info.model_identifier),
+        Path::new(a.out),
+        &a.version.model_description(&info),
+        &a.version.linux_binary(id),
         &binary,
         &files,
     )
-    .map_err(|e| format!("cannot write {out}: {e}"))
+    .map_err(|e| format!("cannot write {}: {e}", a.out))
 }
 
 fn run(args: &[String]) -> Result<(), String> {
@@ -208,7 +275,7 @@ fn run(args: &[String]) -> Result<(), String> {
             let current = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
             write(&path, &validation_md(&current)?)
         }
-        _ => Err("usage: packer package <Tether|ReelController> --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu> | write-model-descriptions | write-docs".into()),
+        _ => Err(format!("{PACKAGE_USAGE} | write-model-descriptions | write-docs")),
     }
 }
 
@@ -305,5 +372,40 @@ mod tests {
         ])
         .unwrap_err()
         .contains("unknown FMU"));
+    }
+
+    /// An FMI 3.0 archive holds its binaries under the platform tuples
+    /// and no FMI 2.0 folder (zip keeps entry names uncompressed).
+    #[test]
+    fn fmi3_archives_use_platform_tuples() {
+        let dir = std::env::temp_dir().join(format!("packer-fmi3-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (so, dll) = (dir.join("lib.so"), dir.join("lib.dll"));
+        std::fs::write(&so, b"\x7fELF stand-in").unwrap();
+        std::fs::write(&dll, b"MZ stand-in").unwrap();
+        let out = dir.join("T.fmu");
+        let arg = |p: &std::path::Path| p.to_str().unwrap().to_owned();
+        let args = vec![
+            "Tether".into(),
+            "--fmi".into(),
+            "3".into(),
+            "--so".into(),
+            arg(&so),
+            "--dll".into(),
+            arg(&dll),
+            "--out".into(),
+            arg(&out),
+        ];
+        package(&args).unwrap();
+        let bytes = std::fs::read(&out).unwrap();
+        let _ = std::fs::remove_dir_all(&dir);
+        let has = |name: &str| bytes.windows(name.len()).any(|w| w == name.as_bytes());
+        assert!(has("binaries/x86_64-linux/Tether.so"));
+        assert!(has("binaries/x86_64-windows/Tether.dll"));
+        assert!(!has("binaries/linux64/") && !has("model.png"));
+        let bad: Vec<String> = ["Tether", "--fmi", "4", "--so", "x", "--out", "y"]
+            .map(String::from)
+            .to_vec();
+        assert!(package(&bad).unwrap_err().contains("FMI version"));
     }
 }

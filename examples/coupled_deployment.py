@@ -5,7 +5,9 @@ exchange their signals every second: the tether's measured length and
 payout speed go to the controller, the controller's tension command goes to
 the tether's reel. Build both with ./fmu-build.sh, then
 
-    .venv/bin/python examples/coupled_deployment.py
+    .venv/bin/python examples/coupled_deployment.py [--fmi3]
+
+(`--fmi3`: the same loop through Tether-fmi3.fmu and ReelController-fmi3.fmu)
 
 prints the end state after two orbits and writes
 target/results/coupled_deployment.csv.
@@ -16,42 +18,61 @@ import shutil
 import tempfile
 import time
 
+import sys
+
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 class Unit:
-    """One co-simulation FMU, with name-based get (Real) and set (Real, Integer, Boolean).
-    A keyword argument names a variable with "__" for "." (reel__mode is reel.mode)."""
+    """One co-simulation FMU (FMI 2.0 or 3.0), with name-based get (Real) and
+    set (Real, Integer, Enumeration, Boolean). A keyword argument names a
+    variable with "__" for "." (reel__mode is reel.mode)."""
 
     def __init__(self, path, name):
         self.dir = extract(str(path))
         self.md = read_model_description(self.dir)
+        self.fmi3 = self.md.fmiVersion.startswith("3.")
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        common = dict(unzipDirectory=self.dir, modelIdentifier=self.md.coSimulation.modelIdentifier,
+                      instanceName=name)
+        if self.fmi3:
+            self.fmu = FMU3Slave(guid=self.md.guid, **common)  # fmpy: the token as "guid"
+        else:
+            self.fmu = FMU2Slave(guid=self.md.guid, **common)
         self.fmu.instantiate()
 
     def set(self, **values):
         for name, value in values.items():
             v = self.vars[name.replace("__", ".")]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [float(value)])
+            vr = [v.valueReference]
+            if v.type in ("Real", "Float64"):
+                (self.fmu.setFloat64 if self.fmi3 else self.fmu.setReal)(vr, [float(value)])
             elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
+                self.fmu.setBoolean(vr, [bool(value)])
+            elif self.fmi3 and v.type == "Enumeration":
+                self.fmu.setInt64(vr, [int(value)])
+            elif self.fmi3:
+                self.fmu.setInt32(vr, [int(value)])
             else:
-                self.fmu.setInteger([v.valueReference], [int(value)])
+                self.fmu.setInteger(vr, [int(value)])
 
     def get(self, *names):
-        return self.fmu.getReal([self.vars[n].valueReference for n in names])
+        vrs = [self.vars[n].valueReference for n in names]
+        return self.fmu.getFloat64(vrs) if self.fmi3 else self.fmu.getReal(vrs)
 
     def start(self, **values):
-        self.fmu.setupExperiment(startTime=0.0)
-        self.set(**values)
-        self.fmu.enterInitializationMode()
+        if self.fmi3:
+            self.set(**values)
+            self.fmu.enterInitializationMode(startTime=0.0)
+        else:
+            self.fmu.setupExperiment(startTime=0.0)
+            self.set(**values)
+            self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
 
     def close(self):
@@ -64,7 +85,8 @@ def deploy(stop=10862.0, dt=1.0, tether_fmu=ROOT / "target/fmu/Tether.fmu",
            controller_fmu=ROOT / "target/fmu/ReelController.fmu"):
     """Run the coupled deployment for `stop` seconds in communication steps of
     `dt`; returns one row per communication point: t, the controller's inputs
-    (length, speed), its command and program, and the tether's state."""
+    (length, speed), its command and program, and the tether's state. The
+    FMUs may be FMI 2.0 or FMI 3.0 ones (fmu_paths)."""
     tether = Unit(tether_fmu, "tether")
     controller = Unit(controller_fmu, "controller")
     # The tether: 100 m deployed, paying out at 2 m/s, reel braked by the command.
@@ -94,9 +116,17 @@ def deploy(stop=10862.0, dt=1.0, tether_fmu=ROOT / "target/fmu/Tether.fmu",
 
 COLUMNS = "t,length,speed,tension.A,reel.tensionCommand,program.length,program.speed,pitch,roll"
 
+
+def fmu_paths(fmi=2):
+    """The packaged Tether and ReelController FMUs of FMI version `fmi`."""
+    suffix = "-fmi3" if fmi == 3 else ""
+    return {"tether_fmu": ROOT / f"target/fmu/Tether{suffix}.fmu",
+            "controller_fmu": ROOT / f"target/fmu/ReelController{suffix}.fmu"}
+
+
 if __name__ == "__main__":
     t0 = time.perf_counter()
-    rows = deploy()
+    rows = deploy(**fmu_paths(3 if "--fmi3" in sys.argv[1:] else 2))
     seconds = time.perf_counter() - t0
     t, length, speed, _, _, lp, _, pitch, roll = rows[-1]
     print(f"after {t:.0f} s ({seconds:.1f} s wall): L = {length:.1f} m (program {lp:.1f} m), "

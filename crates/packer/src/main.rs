@@ -264,18 +264,27 @@ fn run(args: &[String]) -> Result<(), String> {
         Some("package") => package(&args[1..]),
         Some("write-model-descriptions") if args.len() == 1 => {
             for f in &FMUS {
-                write(&root().join(f.model_description), &fmi2::xml::model_description(&(f.info)()))?;
-                write(&root().join(f.model_description_fmi3), &fmi3::xml::model_description(&(f.info)()))?;
+                write(
+                    &root().join(f.model_description),
+                    &fmi2::xml::model_description(&(f.info)()),
+                )?;
+                write(
+                    &root().join(f.model_description_fmi3),
+                    &fmi3::xml::model_description(&(f.info)()),
+                )?;
             }
             Ok(())
         }
         Some("write-docs") if args.len() == 1 => {
             write(&root().join("docs/variables.md"), &variables_md())?;
             let path = root().join("docs/validation.md");
-            let current = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            let current = std::fs::read_to_string(&path)
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
             write(&path, &validation_md(&current)?)
         }
-        _ => Err(format!("{PACKAGE_USAGE} | write-model-descriptions | write-docs")),
+        _ => Err(format!(
+            "{PACKAGE_USAGE} | write-model-descriptions | write-docs"
+        )),
     }
 }
 

@@ -540,3 +540,42 @@ fn serialized_state_continues_bit_for_bit_in_another_instance() {
         assert_eq!(a.get_f64(vr).1.to_bits(), b.get_f64(vr).1.to_bits());
     }
 }
+
+/// With early return allowed, a retrieval step ends where the reel
+/// reaches `reel.minLength` (1000 m at 5 m/s to 900 m: 20 s); without, the
+/// step is whole.
+#[test]
+fn early_return_at_the_reel_floor_only_when_allowed() {
+    const VR_MIN_LENGTH: u32 = 29;
+    for allowed in [true, false] {
+        let sink = Box::<Sink>::default();
+        let token = token();
+        let mut r = request(&sink, &token);
+        r.early_return_allowed = u8::from(allowed);
+        // SAFETY: valid strings and callback; the sink outlives the instance.
+        let c =
+            unsafe { lifecycle::instantiate_co_simulation::<M>(r, lifecycle::fresh_token::<M>) };
+        let h = Host { c, sink };
+        assert_eq!(h.set_f64(VR_TETHER_LENGTH, 1000.0), Status::Ok);
+        assert_eq!(h.set_f64(VR_MIN_LENGTH, 900.0), Status::Ok);
+        assert_eq!(h.set_f64(VR_REEL_RATE, -5.0), Status::Ok);
+        // SAFETY: a live instance.
+        unsafe {
+            assert_eq!(
+                lifecycle::enter_initialization_mode::<M>(h.c, 0, 0.0, 0.0, 0, 0.0),
+                Status::Ok
+            );
+            assert_eq!(lifecycle::exit_initialization_mode::<M>(h.c), Status::Ok);
+        }
+        let (s, [_, terminate, early], last) = h.step(0.0, 50.0);
+        assert_eq!((s, terminate), (Status::Ok, FMI3_FALSE));
+        if allowed {
+            assert_eq!(early, FMI3_TRUE);
+            assert!((last - 20.0).abs() < 1e-9, "{last}");
+            assert_eq!(h.get_f64(VR_TIME).1, last);
+            assert_eq!(h.step(last, 50.0 - last).0, Status::Ok);
+        } else {
+            assert_eq!((early, last), (FMI3_FALSE, 50.0));
+        }
+    }
+}

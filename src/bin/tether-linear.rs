@@ -93,9 +93,11 @@ fn run(args: Args) -> Result<(), String> {
     if args.time > 0.0 {
         match fmu.do_step(0.0, args.time, &log) {
             StepOutcome::Complete => {}
-            StepOutcome::Discard { message, .. } | StepOutcome::Error(message) => {
-                return Err(message)
-            }
+            StepOutcome::Discard { message, .. }
+            | StepOutcome::Error(message)
+            | StepOutcome::EarlyReturn {
+                reason: message, ..
+            } => return Err(message),
         }
     }
     let sim = fmu

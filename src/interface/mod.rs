@@ -230,6 +230,59 @@ impl Tether {
         }
     }
 
+    /// A communication step to `t_end` (s); with `stop_at_events`, one
+    /// that ends early where the tether breaks or the retrieval first
+    /// reaches `reel.minLength` (FMI 3.0's early return).
+    fn advance(
+        &mut self,
+        settings: &Settings,
+        t_end: f64,
+        stop_at_events: bool,
+        log: &Logger,
+    ) -> StepOutcome {
+        let Some(sim) = self.sim.as_mut().filter(|_| self.initialized) else {
+            return StepOutcome::Error("the model was not initialized".into());
+        };
+        let stats_before = sim.stats();
+        match sim.advance_with(t_end, stop_at_events) {
+            Ok(report) => {
+                Self::log_step(sim, sim.t, &report, log);
+                Self::analyse_if_due(sim, &settings.params, false, log);
+                if let Err(e) = Self::export_if_due(sim, &settings.params, &mut self.exported, log)
+                {
+                    return StepOutcome::Error(e);
+                }
+                if sim.t < t_end {
+                    let reason = if report.broke {
+                        "the tether broke"
+                    } else {
+                        "the retrieval reached reel.minLength"
+                    };
+                    return StepOutcome::EarlyReturn {
+                        time: sim.t,
+                        reason: reason.into(),
+                    };
+                }
+                StepOutcome::Complete
+            }
+            Err(f) => {
+                // One logSolver line per communication step, failed ones too:
+                // that is where the counts matter most.
+                if log.debug_enabled("logSolver") {
+                    log.solver(&format!(
+                        "t = {} s (step to {t_end} s discarded): {}",
+                        f.t,
+                        solver_counts(&sim.stats().since(&stats_before))
+                    ));
+                }
+                StepOutcome::Discard {
+                    last_successful_time: f.t,
+                    message: f.message,
+                }
+            }
+        }
+    }
+
     /// The events and solver counts of a completed communication step.
     fn log_step(
         sim: &Simulation,
@@ -286,6 +339,8 @@ impl Model for Tether {
                 EnumerationType::new("GravityModel", &[("central", 1, "Point-mass planet with optional J2"), ("uniform", 2, "Constant g along -z of a ground frame")]),
                 EnumerationType::new("SolverMethod", &[("implicit", 1, "SDIRK4, L-stable, block-tridiagonal Newton"), ("explicit", 2, "Dormand-Prince 5(4)")]),
             ],
+            // FMI 3.0: a step ends early at the break and at reel.minLength.
+            might_return_early: true,
             ..ModelInfo::default()
         }
     }
@@ -373,37 +428,17 @@ impl Model for Tether {
         step: f64,
         log: &Logger,
     ) -> StepOutcome {
-        let Some(sim) = self.sim.as_mut().filter(|_| self.initialized) else {
-            return StepOutcome::Error("the model was not initialized".into());
-        };
-        let t_end = current_time + step;
-        let stats_before = sim.stats();
-        match sim.advance(t_end) {
-            Ok(report) => {
-                Self::log_step(sim, t_end, &report, log);
-                Self::analyse_if_due(sim, &settings.params, false, log);
-                if let Err(e) = Self::export_if_due(sim, &settings.params, &mut self.exported, log)
-                {
-                    return StepOutcome::Error(e);
-                }
-                StepOutcome::Complete
-            }
-            Err(f) => {
-                // One logSolver line per communication step, failed ones too:
-                // that is where the counts matter most.
-                if log.debug_enabled("logSolver") {
-                    log.solver(&format!(
-                        "t = {} s (step to {t_end} s discarded): {}",
-                        f.t,
-                        solver_counts(&sim.stats().since(&stats_before))
-                    ));
-                }
-                StepOutcome::Discard {
-                    last_successful_time: f.t,
-                    message: f.message,
-                }
-            }
-        }
+        self.advance(settings, current_time + step, false, log)
+    }
+
+    fn do_step_returning_early(
+        &mut self,
+        settings: &Settings,
+        current_time: f64,
+        step: f64,
+        log: &Logger,
+    ) -> StepOutcome {
+        self.advance(settings, current_time + step, true, log)
     }
 
     fn save(&self, w: &mut Writer) {

@@ -43,6 +43,11 @@ pub struct StepEvents<'a> {
     peak: &'a mut Peak,
     /// The start of the step in progress, for the tensions within it.
     start: StepStart,
+    /// The advance ends at the step where the tether breaks or the
+    /// retrieval first reaches `reel.minLength` (FMI 3.0's early return).
+    stop_at_events: bool,
+    /// Such an event happened in the last step.
+    stop: bool,
 }
 
 /// The watch on `tether.breakingTension` during one advance.
@@ -183,6 +188,18 @@ impl<'a> StepEvents<'a> {
             breaking: BreakWatch::default(),
             peak,
             start,
+            stop_at_events: false,
+            stop: false,
+        }
+    }
+
+    /// End the advance at the step where the tether breaks or the
+    /// retrieval first reaches `reel.minLength`, instead of going on to the
+    /// communication point.
+    pub fn stopping_at_events(self) -> Self {
+        Self {
+            stop_at_events: true,
+            ..self
         }
     }
 
@@ -276,6 +293,8 @@ impl<'a> StepEvents<'a> {
         };
         if !*self.min_length_warned {
             *self.min_length_warned = true;
+            self.report.reached_min_length = true;
+            self.stop |= self.stop_at_events;
             self.report.warnings.push(format!(
                 "retrieval stopped at reel.minLength = {} m at t = {t} s; {}",
                 self.params.reel_min_length,
@@ -375,7 +394,12 @@ impl<'a> StepHooks for StepEvents<'a> {
         let largest = self.record_peak(t, q, p);
         let changed = self.after_step(t, h, q, p);
         let broke = self.breaking.on && self.detect_break(t, q, p);
+        self.stop |= broke && self.stop_at_events;
         self.start.largest = (!changed && !broke).then_some(largest);
         changed || broke
+    }
+
+    fn stop_here(&self) -> bool {
+        self.stop
     }
 }

@@ -54,6 +54,9 @@ pub struct AdvanceReport {
     pub warnings: Vec<String>,
     /// The tether broke during this advance.
     pub broke: bool,
+    /// The retrieval reached `reel.minLength` for the first time during
+    /// this advance.
+    pub reached_min_length: bool,
 }
 
 /// A simulation that could not reach the requested time.
@@ -187,6 +190,17 @@ impl Simulation {
 
     /// Integrate to `t_end` (s).
     pub fn advance(&mut self, t_end: f64) -> Result<AdvanceReport, SolverFailure> {
+        self.advance_with(t_end, false)
+    }
+
+    /// [`Self::advance`], ending at the step where the tether breaks or
+    /// the retrieval first reaches `reel.minLength` when `stop_at_events`
+    /// (the time reached is then `self.t`, before `t_end`).
+    pub fn advance_with(
+        &mut self,
+        t_end: f64,
+        stop_at_events: bool,
+    ) -> Result<AdvanceReport, SolverFailure> {
         let mut report = AdvanceReport::default();
         let start_stats = self.driver.stats;
         let settings = self.settings();
@@ -201,6 +215,9 @@ impl Simulation {
             &mut self.peak,
             segment,
         );
+        if stop_at_events {
+            events = events.stopping_at_events();
+        }
         let state = State {
             t: &mut self.t,
             q: &mut self.q,

@@ -96,6 +96,13 @@ pub trait StepHooks {
     /// when the system or the state changed other than by integration (the
     /// integrators' history is then reset).
     fn after_accepted(&mut self, t: f64, h: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool;
+
+    /// After a step was taken: whether the advance ends here, before the
+    /// communication point (an event the caller wants to see at its time:
+    /// FMI 3.0's early return). The default never stops.
+    fn stop_here(&self) -> bool {
+        false
+    }
 }
 
 /// Why an advance stopped before the communication point. The state is
@@ -171,7 +178,9 @@ pub struct Driver {
 }
 
 impl Driver {
-    /// Integrate `state` to `t_end` (s), with `hooks` between the steps.
+    /// Integrate `state` to `t_end` (s), with `hooks` between the steps;
+    /// `Ok` also when the hooks stopped the advance earlier
+    /// ([`StepHooks::stop_here`]: the time reached is in `state`).
     pub fn advance<H: StepHooks>(
         &mut self,
         hooks: &mut H,
@@ -209,6 +218,9 @@ impl Driver {
             }
             attempts += 1;
             self.take(hooks, step, &mut state, settings);
+            if hooks.stop_here() {
+                break;
+            }
         }
         Ok(())
     }

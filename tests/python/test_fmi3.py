@@ -124,3 +124,145 @@ def test_controller_coupling_through_both_fmi3_fmus(record):
     assert np.array_equal(rows3, rows2, equal_nan=True)
     # The loop deploys: from 100 m to well past half the 20 km program.
     assert length[0] == 100.0 and length[-1] > 10e3
+
+
+class Fmi3Unit:
+    """Tether-fmi3.fmu driven by hand through fmpy's FMU3Slave, with its
+    log messages captured and name-based get and set."""
+
+    def __init__(self, early_return_allowed=False):
+        from fmpy.fmi3 import FMU3Slave
+
+        self.dir = fmpy.extract(str(fmi3_path("Tether")))
+        self.md = fmpy.read_model_description(self.dir)
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.logs = []
+        self.fmu = FMU3Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                             modelIdentifier="Tether", instanceName="tether")
+
+        def log(_env, status, category, message):
+            self.logs.append((status, category.decode(), message.decode()))
+
+        self.fmu.instantiate(loggingOn=True, earlyReturnAllowed=early_return_allowed, logMessage=log)
+
+    def set(self, values):
+        for name, value in values.items():
+            v = self.vars[name]
+            if v.type == "Float64":
+                self.fmu.setFloat64([v.valueReference], [float(value)])
+            elif v.type == "Boolean":
+                self.fmu.setBoolean([v.valueReference], [bool(value)])
+            elif v.type == "Enumeration":
+                self.fmu.setInt64([v.valueReference], [int(value)])
+            else:
+                self.fmu.setInt32([v.valueReference], [int(value)])
+
+    def get(self, *names):
+        return self.fmu.getFloat64([self.vars[n].valueReference for n in names])
+
+    def start(self, values):
+        self.set(values)
+        self.fmu.enterInitializationMode(startTime=0.0)
+        self.fmu.exitInitializationMode()
+
+    def step(self, t, h):
+        """fmi3DoStep: (earlyReturn, lastSuccessfulTime)."""
+        _, terminate, early, last = self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        assert not terminate
+        return early, last
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+# test_break.py's case: a 2 kN radial thrust pulse on B from 100 s to 102 s
+# breaks the tether at B's segment (tether.breakingTension 100 N).
+BREAK = {"planet.J2": 0.0, "tether.breakingTension": 100.0, "solver.relTol": 1e-9}
+
+
+def first_crossing(t, y, level):
+    """The first time y crosses `level` upwards, linearly interpolated."""
+    k = int(np.argmax(y >= level))
+    assert k > 0 and y[k] >= level > y[k - 1]
+    return t[k - 1] + (level - y[k - 1]) / (y[k] - y[k - 1]) * (t[k] - t[k - 1])
+
+
+def test_early_return_at_the_break(record):
+    """With early return allowed, the 10 s communication step that holds
+    the break ends at the break: fmi3DoStep reports earlyReturn and the
+    break's time, which the importer continues from.
+
+    The reference is the tension of the unbreakable tether
+    (tether.breakingTension 0, FMI 2.0 FMU) sampled every 1 ms: the break
+    must come where its largest tension first reaches 100 N. The FMU
+    places the break within 0.1% of the breaking tension (test_break.py),
+    i.e. within 0.1 N / (dT/dt) after the crossing; with the 1 ms sampling
+    of the reference, the bound is that plus 1 ms."""
+    unit = Fmi3Unit(early_return_allowed=True)
+    unit.start(BREAK)
+    t, early_at = 0.0, None
+    while t < 200.0 - 1e-9:
+        h = 10.0 - (t % 10.0) if early_at is not None and t % 10.0 else 10.0
+        unit.set({"endB.thrust.radial": 2000.0 if 100.0 <= t < 102.0 else 0.0})
+        early, last = unit.step(t, h)
+        if early:
+            assert early_at is None, "one early return: the tether breaks once"
+            early_at = last
+            assert t < last < t + h
+            assert unit.fmu.getBoolean([unit.vars["broken"].valueReference]) == [True]
+            assert unit.get("tension.B")[0] == 0.0
+        t = last
+    assert abs(t - 200.0) < 1e-9
+    assert early_at is not None
+    # After the early return the steps go on from the break's time, and B
+    # flies free (tension.B stays 0) to the end.
+    assert unit.get("tension.B")[0] == 0.0
+    line = next(m for _, _, m in unit.logs if "tether broke" in m)
+    unit.close()
+    # The unbreakable tether's largest tension, every 1 ms around the pulse.
+    sv = {**BREAK, "tether.breakingTension": 0.0}
+    pulse = np.array([(0.0, 0.0), (100.0, 0.0), (100.0, 2000.0), (102.0, 2000.0), (102.0, 0.0), (200.0, 0.0)],
+                     dtype=[("time", float), ("endB.thrust.radial", float)])
+    ref = fmpy.simulate_fmu(str(PAIRS["Tether"][0]), start_values=sv, start_time=0.0, stop_time=102.0,
+                            output_interval=1e-3, input=pulse, output=["tension.max"])
+    window = ref["time"] >= 99.0
+    tt, tension = ref["time"][window], ref["tension.max"][window]
+    t_cross = first_crossing(tt, tension, 100.0)
+    k = int(np.argmax(tt >= t_cross))
+    rate = (tension[k] - tension[k - 1]) / (tt[k] - tt[k - 1])
+    bound = 0.1 / rate + 1e-3
+    record("early return at the break", f"t = {early_at:.6f} s; unbreakable tether reaches 100 N at {t_cross:.6f} s "
+           f"(dT/dt {rate:.3g} N/s, bound {bound:.2e} s); log: {line[:100]}")
+    assert t_cross - 1e-3 <= early_at <= t_cross + bound, (early_at, t_cross, bound)
+    # The step ended at the break the log reports, to the bit.
+    assert float(line.split("at t = ")[1].split(" s")[0]) == early_at, line
+
+
+def test_early_return_at_the_reel_minimum_length(record):
+    """A retrieval at 5 m/s from 1000 m to reel.minLength = 900 m reaches it
+    at 20 s exactly (the reel is kinematic and the driver ends a step at
+    the floor): the 50 s step returns early there, with the length at the
+    floor, and the next steps go on at that length."""
+    unit = Fmi3Unit(early_return_allowed=True)
+    unit.start({"planet.J2": 0.0, "tether.length": 1000.0, "tether.segments": 5,
+                "reel.minLength": 900.0, "reel.rate": -5.0})
+    early, last = unit.step(0.0, 50.0)
+    length = unit.get("length.unstretched")[0]
+    record("early return at reel.minLength", f"t = {last!r} s (analytic 20 s), length {length!r} m")
+    assert early and last == pytest.approx(20.0, rel=1e-12, abs=1e-9)
+    assert length == pytest.approx(900.0, rel=1e-9)
+    early, t = unit.step(last, 50.0 - last)
+    assert not early and t == 50.0
+    assert unit.get("length.unstretched")[0] == pytest.approx(900.0, rel=1e-9)
+    unit.close()
+
+
+def test_without_early_return_allowed_the_step_is_whole():
+    """The same retrieval, early return not allowed: the 50 s step is
+    whole, as in FMI 2.0."""
+    unit = Fmi3Unit(early_return_allowed=False)
+    unit.start({"planet.J2": 0.0, "tether.length": 1000.0, "tether.segments": 5,
+                "reel.minLength": 900.0, "reel.rate": -5.0})
+    assert unit.step(0.0, 50.0) == (False, 50.0)
+    unit.close()

@@ -1075,6 +1075,14 @@ pub unsafe fn do_step<M: CoSimulation>(
                     inst.state = FmiState::Error;
                     Status::Error
                 }
+                // FMI 2.0 has no early return, and never asks for one.
+                StepOutcome::EarlyReturn { time, reason } => {
+                    inst.logger.error(&format!(
+                        "{F}: internal error: the model ended the step at t = {time:?} s ({reason}) without an early return asked for"
+                    ));
+                    inst.state = FmiState::Error;
+                    Status::Error
+                }
             }
         })
     }

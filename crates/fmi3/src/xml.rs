@@ -56,7 +56,10 @@ fn write_document(w: &mut Doc, info: &ModelInfo, token: &str) -> io::Result<()> 
         .attr("canHandleVariableCommunicationStepSize", "true")
         .attr("maxOutputDerivativeOrder", "0")
         .attr("providesIntermediateUpdate", "false")
-        .attr("mightReturnEarlyFromDoStep", "false")
+        .attr(
+            "mightReturnEarlyFromDoStep",
+            bool_str(info.might_return_early),
+        )
         .attr("canReturnEarlyAfterIntermediateUpdate", "false")
         .attr("hasEventMode", "false")
         .attr("providesEvaluateDiscreteStates", "false")

@@ -72,6 +72,19 @@ pub trait Model: Sized + Send + 'static {
         log: &Logger,
     ) -> StepOutcome;
 
+    /// `DoStep` with early return allowed (see
+    /// [`CoSimulation::do_step_returning_early`]); the default takes the
+    /// whole step.
+    fn do_step_returning_early(
+        &mut self,
+        settings: &Self::Settings,
+        current_time: f64,
+        step: f64,
+        log: &Logger,
+    ) -> StepOutcome {
+        self.do_step(settings, current_time, step, log)
+    }
+
     /// `Terminate`.
     fn terminate(&mut self) {}
 
@@ -187,6 +200,25 @@ impl<M: Model> Component<M> {
         Ok(())
     }
 
+    /// A step's outcome, checked: never OK (or an early return) with
+    /// outputs that are not numbers. Such a state is beyond repair (it can
+    /// only come from a forged FMU state or a model bug), so an error.
+    fn checked(&mut self, outcome: StepOutcome, t_end: f64) -> StepOutcome {
+        let t = match &outcome {
+            StepOutcome::Complete => t_end,
+            StepOutcome::EarlyReturn { time, .. } => *time,
+            _ => return outcome,
+        };
+        match self.non_finite_outputs() {
+            Ok(bad) if bad.is_empty() => outcome,
+            Ok(bad) => StepOutcome::Error(format!(
+                "the state at t = {t} s gives non-finite outputs ({})",
+                bad.join(", ")
+            )),
+            Err(e) => StepOutcome::Error(e),
+        }
+    }
+
     /// `name = value` of every Real output that is not finite.
     fn non_finite_outputs(&mut self) -> Result<Vec<String>, String> {
         let outputs = self.model.outputs(&self.settings)?;
@@ -288,22 +320,20 @@ impl<M: Model> CoSimulation for Component<M> {
     }
 
     fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> StepOutcome {
-        match self.model.do_step(&self.settings, current_time, step, log) {
-            StepOutcome::Complete => {}
-            other => return other,
-        }
-        // Never OK with outputs that are not numbers: such a state is
-        // beyond repair (it can only come from a forged FMU state or a
-        // model bug), so an error.
-        match self.non_finite_outputs() {
-            Ok(bad) if bad.is_empty() => StepOutcome::Complete,
-            Ok(bad) => StepOutcome::Error(format!(
-                "the state at t = {} s gives non-finite outputs ({})",
-                current_time + step,
-                bad.join(", ")
-            )),
-            Err(e) => StepOutcome::Error(e),
-        }
+        let outcome = self.model.do_step(&self.settings, current_time, step, log);
+        self.checked(outcome, current_time + step)
+    }
+
+    fn do_step_returning_early(
+        &mut self,
+        current_time: f64,
+        step: f64,
+        log: &Logger,
+    ) -> StepOutcome {
+        let outcome = self
+            .model
+            .do_step_returning_early(&self.settings, current_time, step, log);
+        self.checked(outcome, current_time + step)
     }
 
     fn terminate(&mut self) {

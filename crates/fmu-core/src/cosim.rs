@@ -60,6 +60,15 @@ pub enum StepOutcome {
         /// Why the step could not be completed (logged by the face).
         message: String,
     },
+    /// The step ended before `current_time + step`, at an event the
+    /// importer should see at its time (FMI 3.0's early return). Only
+    /// [`CoSimulation::do_step_returning_early`] returns it.
+    EarlyReturn {
+        /// The time the step ended (s), where the state is valid.
+        time: f64,
+        /// What happened there (logged by the face).
+        reason: String,
+    },
     /// The instance is unusable; an error.
     Error(String),
 }
@@ -126,6 +135,18 @@ pub trait CoSimulation: Sized + Send + 'static {
 
     /// `DoStep` from `current_time` (s) over `step` (s > 0).
     fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> StepOutcome;
+
+    /// `DoStep` for an importer that allows early return (FMI 3.0): as
+    /// [`Self::do_step`], but the step may end at an event inside it with
+    /// [`StepOutcome::EarlyReturn`]. The default takes the whole step.
+    fn do_step_returning_early(
+        &mut self,
+        current_time: f64,
+        step: f64,
+        log: &Logger,
+    ) -> StepOutcome {
+        self.do_step(current_time, step, log)
+    }
 
     /// `Terminate`.
     fn terminate(&mut self) {}

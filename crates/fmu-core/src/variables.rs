@@ -742,6 +742,11 @@ pub struct ModelInfo {
     pub type_definitions: Vec<EnumerationType>,
     /// `<ModelVariables>`, in this order (index = position + 1).
     pub variables: Vec<ScalarVariable>,
+    /// FMI 3.0's `mightReturnEarlyFromDoStep`: with early return allowed,
+    /// a step may end at an event before its end
+    /// ([`crate::CoSimulation::do_step_returning_early`]). FMI 2.0 has no
+    /// such attribute.
+    pub might_return_early: bool,
 }
 
 impl ModelInfo {

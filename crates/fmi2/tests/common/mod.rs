@@ -161,6 +161,7 @@ impl CoSimulation for Mock {
                     .variability(Variability::Fixed)
                     .start(false),
             ],
+            might_return_early: false,
         }
     }
 

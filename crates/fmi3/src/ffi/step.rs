@@ -79,7 +79,27 @@ fn step<M: CoSimulation>(inst: &mut Instance<M>, t: f64, h: f64) -> (Status, Ste
     if inst.logger.debug_enabled(LOG_EVENTS) {
         inst.logger.event(&format!("{F}: t = {t:?}, h = {h:?}"));
     }
-    match inst.model.do_step(t, h, &inst.logger) {
+    let outcome = if inst.options.early_return_allowed {
+        inst.model.do_step_returning_early(t, h, &inst.logger)
+    } else {
+        inst.model.do_step(t, h, &inst.logger)
+    };
+    match outcome {
+        StepOutcome::EarlyReturn { time, reason } if time > t && time < t + h => {
+            inst.logger
+                .event(&format!("{F}: early return at t = {time:?} s: {reason}"));
+            inst.time = time;
+            inst.last_successful_time = time;
+            report.early_return = true;
+            report.last_successful_time = time;
+            (Status::Ok, report)
+        }
+        StepOutcome::EarlyReturn { time, reason } => {
+            inst.logger.error(&format!(
+                "{F}: internal error: an early return at t = {time:?} s ({reason}) outside the step from {t:?} s over {h:?} s"
+            ));
+            (Status::Error, report)
+        }
         StepOutcome::Complete => {
             inst.time = t + h;
             inst.last_successful_time = inst.time;
@@ -117,8 +137,13 @@ fn step<M: CoSimulation>(inst: &mut Instance<M>, t: f64, h: f64) -> (Status, Ste
 ///   there can be read, and an FMU state restored).
 /// - Bad arguments (see `check_step`) or a model error: fmi3Error.
 ///
-/// `eventHandlingNeeded` is always false (no event mode) and `earlyReturn`
-/// false. Every out-argument must be non-NULL.
+/// - With `earlyReturnAllowed`, the model may end the step at an event
+///   inside it (the tether's break, the reel reaching its minimum length):
+///   fmi3OK with `earlyReturn` true and `lastSuccessfulTime` the event's
+///   time, which is the communication time from then on.
+///
+/// `eventHandlingNeeded` is always false (no event mode). Every
+/// out-argument must be non-NULL.
 ///
 /// # Safety
 /// `c` NULL or at least 8 readable bytes; the out-arguments NULL or

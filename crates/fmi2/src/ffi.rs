@@ -199,7 +199,7 @@ unsafe fn instantiate_inner<M: CoSimulation>(
     logging_on: bool,
     expected_guid: fn() -> String,
 ) -> fmi2Component {
-    let info = M::model_info();
+    let info = M::model_info().fmi2_view();
     let categories = info.all_log_categories();
     // SAFETY: NULL or NUL-terminated by the caller's contract.
     let name = unsafe { host::string(instance_name) };

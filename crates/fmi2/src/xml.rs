@@ -19,11 +19,13 @@ pub use fmu_core::xml::format_f64;
 
 /// The GUID of the model: a hash of its `modelDescription.xml`.
 pub fn guid(info: &ModelInfo) -> String {
+    let info = &info.fmi2_view();
     hashed_document(|w, guid| write_document(w, info, guid)).0
 }
 
 /// The complete `modelDescription.xml` (UTF-8, deterministic).
 pub fn model_description(info: &ModelInfo) -> String {
+    let info = &info.fmi2_view();
     hashed_document(|w, guid| write_document(w, info, guid)).1
 }
 

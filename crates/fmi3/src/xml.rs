@@ -29,11 +29,13 @@ pub use fmu_core::variables::TIME_VR;
 /// The instantiation token: a hash of this model description, so that any
 /// change to the interface changes it.
 pub fn instantiation_token(info: &ModelInfo) -> String {
+    let info = &info.fmi3_view();
     hashed_document(|w, token| write_document(w, info, token)).0
 }
 
 /// The complete FMI 3.0 `modelDescription.xml` (UTF-8, deterministic).
 pub fn model_description(info: &ModelInfo) -> String {
+    let info = &info.fmi3_view();
     hashed_document(|w, token| write_document(w, info, token)).1
 }
 
@@ -114,56 +116,76 @@ fn write_variables(w: &mut Doc, info: &ModelInfo) -> io::Result<()> {
 
 /// One variable, as the element of its type.
 fn write_variable(w: &mut Doc, v: &ScalarVariable) -> io::Result<()> {
-    let common = |name: &'static str| {
-        Elem::new(name)
-            .attr("name", &v.name)
-            .attr("valueReference", &v.value_reference.to_string())
-            .opt("description", v.description.as_deref())
-            .attr("causality", v.causality.as_str())
-            .attr("variability", v.variability.as_str())
-            .opt("initial", v.initial.map(Initial::as_str))
-    };
-    match &v.kind {
+    let name = elem_name(&v.kind, v.causality);
+    let elem = Elem::new(name)
+        .attr("name", &v.name)
+        .attr("valueReference", &v.value_reference.to_string())
+        .opt("description", v.description.as_deref())
+        .attr("causality", v.causality.as_str())
+        .attr("variability", v.variability.as_str())
+        .opt("initial", v.initial.map(Initial::as_str));
+    let mut string_start = None;
+    let elem = match &v.kind {
         VariableType::Real {
             unit,
             display_unit,
             min,
             max,
             start,
-        } => common("Float64")
+        } => elem
             .opt("unit", unit.as_deref())
             .opt("displayUnit", display_unit.as_deref())
             .opt_f64("min", *min)
             .opt_f64("max", *max)
-            .opt_f64("start", *start)
-            .empty(w),
-        VariableType::Integer { min, max, start } => common("Int32")
+            .opt_f64("start", *start),
+        VariableType::Integer { min, max, start } => elem
             .opt_i32("min", *min)
             .opt_i32("max", *max)
-            .opt_i32("start", *start)
-            .empty(w),
-        VariableType::Boolean { start } => {
-            common("Boolean").opt("start", start.map(bool_str)).empty(w)
-        }
+            .opt_i32("start", *start),
+        VariableType::Boolean { start } => elem.opt("start", start.map(bool_str)),
         VariableType::Enumeration {
             declared_type,
             min,
             max,
             start,
-        } => common("Enumeration")
+        } => elem
             .attr("declaredType", declared_type)
             .opt_i32("min", *min)
             .opt_i32("max", *max)
-            .opt_i32("start", *start)
-            .empty(w),
-        VariableType::String { start } => match start {
-            Some(s) => {
-                common("String").open(w)?;
-                Elem::new("Start").attr("value", s).empty(w)?;
-                close(w, "String")
-            }
-            None => common("String").empty(w),
-        },
+            .opt_i32("start", *start),
+        VariableType::String { start } => {
+            string_start = start.as_deref();
+            elem
+        }
+    };
+    if v.dimensions.is_empty() && string_start.is_none() {
+        return elem.empty(w);
+    }
+    elem.open(w)?;
+    // Children in the schema's order: the start of a String, then the
+    // dimensions.
+    if let Some(s) = string_start {
+        Elem::new("Start").attr("value", s).empty(w)?;
+    }
+    for vr in &v.dimensions {
+        Elem::new("Dimension")
+            .attr("valueReference", &vr.to_string())
+            .empty(w)?;
+    }
+    close(w, name)
+}
+
+/// The element of a variable: its type's. A structural parameter sizes
+/// arrays, which FMI 3.0 allows of UInt64 only; the table holds it as an
+/// Integer.
+fn elem_name(kind: &VariableType, causality: Causality) -> &'static str {
+    match kind {
+        VariableType::Real { .. } => "Float64",
+        VariableType::Integer { .. } if causality == Causality::StructuralParameter => "UInt64",
+        VariableType::Integer { .. } => "Int32",
+        VariableType::Boolean { .. } => "Boolean",
+        VariableType::Enumeration { .. } => "Enumeration",
+        VariableType::String { .. } => "String",
     }
 }
 
@@ -217,6 +239,8 @@ mod tests {
                         max: None,
                         start: None,
                     },
+                    dimensions: Vec::new(),
+                    versions: Default::default(),
                 },
                 ScalarVariable {
                     name: "label".into(),
@@ -228,6 +252,8 @@ mod tests {
                     kind: VariableType::String {
                         start: Some("a & b".into()),
                     },
+                    dimensions: Vec::new(),
+                    versions: Default::default(),
                 },
             ],
             ..Default::default()

@@ -24,6 +24,10 @@ pub enum Causality {
     Local,
     /// The independent variable (time). Not used by co-simulation slaves.
     Independent,
+    /// FMI 3.0: a parameter that sets the size of arrays
+    /// ([`ScalarVariable::dimensions`]), settable in Configuration Mode
+    /// only. FMI 2.0 has none: such a variable is [`Versions::Fmi3`].
+    StructuralParameter,
 }
 
 impl Causality {
@@ -36,6 +40,7 @@ impl Causality {
             Causality::Output => "output",
             Causality::Local => "local",
             Causality::Independent => "independent",
+            Causality::StructuralParameter => "structuralParameter",
         }
     }
 }
@@ -279,6 +284,36 @@ pub struct ScalarVariable {
     pub initial: Option<Initial>,
     /// Type-specific data.
     pub kind: VariableType,
+    /// FMI 3.0 arrays: the value reference of the structural parameter
+    /// that sizes each dimension; empty for a scalar.
+    pub dimensions: Vec<u32>,
+    /// Which FMI versions' model descriptions hold the variable.
+    pub versions: Versions,
+}
+
+/// Which FMI versions' model descriptions and faces hold a variable.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Versions {
+    /// FMI 2.0 and FMI 3.0 (every scalar of both).
+    #[default]
+    Both,
+    /// FMI 2.0 only: the numbered scalars (`tension.profile[3]`) that FMI
+    /// 3.0 holds as one array.
+    Fmi2,
+    /// FMI 3.0 only: arrays and the structural parameters sizing them.
+    Fmi3,
+}
+
+impl Versions {
+    /// Held by FMI 2.0.
+    pub fn fmi2(self) -> bool {
+        self != Versions::Fmi3
+    }
+
+    /// Held by FMI 3.0.
+    pub fn fmi3(self) -> bool {
+        self != Versions::Fmi2
+    }
 }
 
 impl ScalarVariable {
@@ -291,7 +326,23 @@ impl ScalarVariable {
             variability,
             initial: None,
             kind,
+            dimensions: Vec::new(),
+            versions: Versions::Both,
         }
+    }
+
+    /// An array with one dimension per structural parameter of
+    /// `sizes` (value references); an FMI 3.0 variable.
+    pub fn dimensions(mut self, sizes: &[u32]) -> Self {
+        self.dimensions = sizes.to_vec();
+        self.versions = Versions::Fmi3;
+        self
+    }
+
+    /// Held by the model descriptions of `versions` only.
+    pub fn versions(mut self, versions: Versions) -> Self {
+        self.versions = versions;
+        self
     }
 
     /// A Real variable (causality local, variability continuous until changed).
@@ -502,7 +553,7 @@ fn allowed_initials(c: Causality, v: Variability) -> Option<(Option<Initial>, &'
     const G: (Option<Initial>, &[Initial]) = (None, &[]);
     match (v, c) {
         (V::Constant, C::Output | C::Local) => Some(A),
-        (V::Fixed | V::Tunable, C::Parameter) => Some(B),
+        (V::Fixed | V::Tunable, C::Parameter | C::StructuralParameter) => Some(B),
         (V::Fixed | V::Tunable, C::CalculatedParameter) => Some(C_),
         (V::Fixed | V::Tunable, C::Local) => Some(D),
         (V::Discrete | V::Continuous, C::Input) => Some(E),
@@ -750,6 +801,24 @@ pub struct ModelInfo {
 }
 
 impl ModelInfo {
+    /// The model as FMI 2.0 sees it: without the FMI 3.0 arrays and
+    /// structural parameters.
+    pub fn fmi2_view(&self) -> ModelInfo {
+        self.view(Versions::fmi2)
+    }
+
+    /// The model as FMI 3.0 sees it: arrays for the FMI 2.0 numbered
+    /// scalars.
+    pub fn fmi3_view(&self) -> ModelInfo {
+        self.view(Versions::fmi3)
+    }
+
+    fn view(&self, holds: fn(Versions) -> bool) -> ModelInfo {
+        let mut info = self.clone();
+        info.variables.retain(|v| holds(v.versions));
+        info
+    }
+
     /// The standard categories followed by the model's own (duplicates of
     /// standard names dropped).
     pub fn all_log_categories(&self) -> Vec<LogCategory> {

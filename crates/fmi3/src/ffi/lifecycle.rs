@@ -116,7 +116,7 @@ unsafe fn instantiate_inner<M: CoSimulation>(
     expected_token: fn() -> String,
 ) -> fmi3Instance {
     const F: &str = "fmi3InstantiateCoSimulation";
-    let info = M::model_info();
+    let info = M::model_info().fmi3_view();
     let logger = host_logger(
         request.log_message,
         request.instance_environment,

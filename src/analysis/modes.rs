@@ -516,10 +516,18 @@ mod tests {
             let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
             let dense = spectrum(&sim.system, &sim.q, &lin).expect("converged");
             let jac = Jacobian::new(&sim.system, sim.t, &sim.q, &sim.p);
+            for count in COUNTS {
+                let sparse = lowest_spectrum(&sim.system, &sim.q, &lin.basis, &jac, count)
+                    .expect("converged");
+                assert_eq!(sparse.modes.len(), count, "{name}");
+                assert_modes_agree(
+                    &format!("{name}, {count} modes"),
+                    &dense.modes,
+                    &sparse.modes,
+                );
+            }
             let sparse =
                 lowest_spectrum(&sim.system, &sim.q, &lin.basis, &jac, 8).expect("converged");
-            assert_eq!(sparse.modes.len(), 8, "{name}");
-            assert_modes_agree(name, &dense.modes, &sparse.modes);
             // The fastest mode is the chain's Gershgorin estimate, which errs
             // by up to (pi / (2 N))^2 = 6.2e-3 at 20 segments for a uniform
             // chain (measured: 3.1e-3 on the lightly damped default, 6.8e-3
@@ -544,6 +552,16 @@ mod tests {
             );
         }
     }
+
+    /// The `modes.count` values checked against the dense decomposition,
+    /// 1 to 12 (`MAX_MODES` of the interface). Beyond, a mode can be
+    /// missing where two are (nearly) degenerate: at 16 on the hanging
+    /// cable (swings in x and in y of one frequency, of which a
+    /// single-vector Krylov iteration finds the second only through
+    /// round-off), at 24 on the rigid case (a string mode pair in and out
+    /// of the plane, 1e-4 apart, whose second vector faer gets wrong). The
+    /// default orbit case agrees up to 32 (measured).
+    const COUNTS: [usize; 4] = [1, 4, 8, 12];
 
     /// Each of the first dense modes against the nearest Krylov one, to 1e-7
     /// of its eigenvalue, and of the same class where its |eigenvalue| is

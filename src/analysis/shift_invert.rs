@@ -329,13 +329,110 @@ impl<T: Apply> LinOp<f64> for Operator<'_, T> {
 }
 
 /// The `count` eigenvalues of largest magnitude of `op` with their
-/// eigenvectors (Krylov-Schur, tolerance 1e-12), or why not.
+/// eigenvectors (Krylov-Schur to `tolerance`), each checked against `op`
+/// itself ([`verified`]), or why not.
+///
+/// faer 0.24's `partial_eigen` can report as converged Ritz pairs whose
+/// residual `|op v - mu v|` is of the order of `|mu|` (measured on the
+/// default 20-segment tether asked for 40 eigenvalues: 10 of the 40, at
+/// residual/|mu| 0.02 to 0.9, beside converged pairs at 1e-12): they would
+/// be reported as modes that do not exist. The check drops them, and when
+/// a subspace size leaves any out the iteration runs again with the next
+/// size ([`SUBSPACES`]); the attempt that verifies the most pairs is kept.
 fn largest<T: Apply>(op: &T, count: usize, tolerance: f64) -> Result<Eigenpairs, String> {
     let n = op.dim();
     let count = count.min(n);
+    let mut best: Option<Eigenpairs> = None;
+    for max_dim in SUBSPACES.map(|f| f(count).min(n)) {
+        let (values, vectors) = krylov_schur(op, count, max_dim, tolerance)?;
+        let kept = verified(op, values, vectors, tolerance.sqrt());
+        if kept.0.len() == count {
+            return Ok(kept);
+        }
+        if best.as_ref().is_none_or(|b| kept.0.len() > b.0.len()) {
+            best = Some(kept);
+        }
+    }
+    match best {
+        Some(b) if !b.0.is_empty() => Ok(b),
+        _ => Err(format!(
+            "the Krylov-Schur iteration on {n} states converged on no eigenvalue"
+        )),
+    }
+}
+
+/// The largest Krylov subspace dimensions tried for `count` eigenvalues,
+/// in order (the first is faer's usual choice).
+const SUBSPACES: [fn(usize) -> usize; 3] = [|c| 3 * c / 2 + 8, |c| 2 * c + 8, |c| c + 16];
+
+/// The pairs `(mu, v)` of `values` and `vectors` that are eigenpairs of
+/// `op`, `|op v - mu v| <= bound |mu| |v|` (with `op` real, the real and
+/// imaginary parts of `v` are applied separately), and the repeated
+/// eigenvalues of those.
+///
+/// An exactly repeated eigenvalue (the hanging cable's swings in x and in
+/// y) comes back twice with the right value but, the second time, a wrong
+/// vector (residual/|mu| 1e-2 to 30 measured: faer computes eigenvectors
+/// from the Schur form, which divides by the difference of the two
+/// eigenvalues). Such a pair is kept, with the vector of its verified
+/// twin: the two modes are one physical motion in two directions.
+fn verified<T: Apply>(
+    op: &T,
+    values: Vec<Complex<f64>>,
+    vectors: Vec<Vec<Complex<f64>>>,
+    bound: f64,
+) -> Eigenpairs {
+    let good: Vec<bool> = values
+        .iter()
+        .zip(&vectors)
+        .map(|(mu, v)| relative_residual(op, *mu, v) <= bound)
+        .collect();
+    let twin = |k: usize| {
+        (0..values.len())
+            .find(|&j| good[j] && (values[j] - values[k]).norm() <= 1e-9 * values[k].norm())
+    };
+    let kept: Vec<(usize, usize)> = (0..values.len())
+        .filter_map(|k| {
+            if good[k] {
+                Some((k, k))
+            } else {
+                twin(k).map(|j| (k, j))
+            }
+        })
+        .collect();
+    kept.into_iter()
+        .map(|(k, j)| (values[k], vectors[j].clone()))
+        .unzip()
+}
+
+/// `|op v - mu v| / (|mu| |v|)`.
+fn relative_residual<T: Apply>(op: &T, mu: Complex<f64>, v: &[Complex<f64>]) -> f64 {
+    let re: Vec<f64> = v.iter().map(|z| z.re).collect();
+    let im: Vec<f64> = v.iter().map(|z| z.im).collect();
+    let (a_re, a_im) = (op.apply_to(&re), op.apply_to(&im));
+    let (residual, norm) =
+        v.iter()
+            .zip(a_re.iter().zip(&a_im))
+            .fold((0.0, 0.0), |(r, s), (z, (&ar, &ai))| {
+                let d = Complex::new(ar, ai) - mu * z;
+                (r + d.norm_sqr(), s + z.norm_sqr())
+            });
+    residual.sqrt() / (mu.norm() * norm.sqrt())
+}
+
+/// One run of faer's Krylov-Schur iteration for the `count` eigenvalues of
+/// largest magnitude of `op`, with a subspace of at most `max_dim`: the
+/// pairs it reports converged.
+fn krylov_schur<T: Apply>(
+    op: &T,
+    count: usize,
+    max_dim: usize,
+    tolerance: f64,
+) -> Result<Eigenpairs, String> {
+    let n = op.dim();
     let params = PartialEigenParams {
         min_dim: (count + 4).min(n),
-        max_dim: (3 * count / 2 + 8).min(n),
+        max_dim,
         max_restarts: 200,
         ..PartialEigenParams::default()
     };
@@ -358,11 +455,6 @@ fn largest<T: Apply>(op: &T, count: usize, tolerance: f64) -> Result<Eigenpairs,
         params,
     );
     let found = info.n_converged_eigen;
-    if found == 0 {
-        return Err(format!(
-            "the Krylov-Schur iteration on {n} states converged on no eigenvalue"
-        ));
-    }
     let vals = values[..found]
         .iter()
         .map(|v| Complex::new(v.re, v.im))

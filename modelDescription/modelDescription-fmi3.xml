@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Tether" instantiationToken="{6023ab41-9db0-3854-32c8-5b5f71f8fa4a}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Tether" instantiationToken="{362e489c-6847-6151-e956-9bf91f3cf8fc}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -157,6 +157,8 @@
     </String>
     <Float64 name="analysis.exportTime" valueReference="75" description="When the linear model is written to analysis.exportFile: at the first communication point at or after this time, or at initialization when it is not after the start time" causality="parameter" variability="tunable" unit="s" start="0.0"/>
     <Boolean name="init.trim" valueReference="76" description="Start at the relative equilibrium under the initial inputs, found by a Newton solve of the model&apos;s own equations in the CM orbital frame: the shape curved by the electrodynamic force of tether.current or by drag, the rigid bodies&apos; attitudes, a tension-mode reel&apos;s length at which the tether pulls reel.tensionCommand. If it does not converge (or reel.rate pays out), a warning and the start of init.equilibriumStretch" causality="parameter" variability="fixed" start="false"/>
+    <UInt64 name="profile.points" valueReference="77" description="FMI 3.0: points of the arrays tension.profile and shape.*, equally spaced along the unstretched arc length from A to B, both ends included (11: every 10%); set in Configuration Mode. FMI 2.0 has 11, as the numbered outputs tension.profile[1] to [11]" causality="structuralParameter" variability="fixed" min="2" max="1001" start="11"/>
+    <UInt64 name="modes.count" valueReference="78" description="FMI 3.0: modes of the linear analysis in the arrays modes.period, modes.damping, modes.kind and modes.order, slowest first; set in Configuration Mode. FMI 2.0 has 8, as the numbered outputs modes.period[1] to [8]" causality="structuralParameter" variability="fixed" min="1" max="12" start="8"/>
     <Float64 name="reel.rate" valueReference="100" description="Rate of change of the unstretched deployed length at A; positive pays out" causality="input" variability="continuous" unit="m/s" start="0.0"/>
     <Float64 name="endA.thrust.radial" valueReference="101" description="External force on A, radial component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous" unit="N" start="0.0"/>
     <Float64 name="endA.thrust.alongTrack" valueReference="102" description="External force on A, along-track component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous" unit="N" start="0.0"/>
@@ -175,17 +177,6 @@
     <Float64 name="tension.A" valueReference="200" description="Tension in the segment at A&apos;s attachment, damping included" causality="output" variability="continuous" unit="N"/>
     <Float64 name="tension.B" valueReference="201" description="Tension in the segment at B&apos;s attachment, damping included" causality="output" variability="continuous" unit="N"/>
     <Float64 name="tension.max" valueReference="202" description="Largest segment tension" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[1]" valueReference="203" description="Tension at 0% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[2]" valueReference="204" description="Tension at 10% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[3]" valueReference="205" description="Tension at 20% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[4]" valueReference="206" description="Tension at 30% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[5]" valueReference="207" description="Tension at 40% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[6]" valueReference="208" description="Tension at 50% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[7]" valueReference="209" description="Tension at 60% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[8]" valueReference="210" description="Tension at 70% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[9]" valueReference="211" description="Tension at 80% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[10]" valueReference="212" description="Tension at 90% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tension.profile[11]" valueReference="213" description="Tension at 100% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N"/>
     <Float64 name="elongation" valueReference="214" description="length.stretched - length.unstretched" causality="output" variability="continuous" unit="m"/>
     <Float64 name="strain.max" valueReference="215" description="Largest segment strain" causality="output" variability="continuous" unit="1"/>
     <Float64 name="length.unstretched" valueReference="216" description="Deployed unstretched length" causality="output" variability="continuous" unit="m"/>
@@ -235,93 +226,41 @@
     <Float64 name="endB.rate.x" valueReference="260" description="Absolute angular velocity of endB, body axis x (what a gyro measures); 0 for a point mass" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="endB.rate.y" valueReference="261" description="Absolute angular velocity of endB, body axis y (what a gyro measures); 0 for a point mass" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="endB.rate.z" valueReference="262" description="Absolute angular velocity of endB, body axis z (what a gyro measures); 0 for a point mass" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="shape.radial[1]" valueReference="263" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[2]" valueReference="264" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 10% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[3]" valueReference="265" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 20% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[4]" valueReference="266" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 30% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[5]" valueReference="267" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 40% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[6]" valueReference="268" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 50% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[7]" valueReference="269" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 60% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[8]" valueReference="270" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 70% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[9]" valueReference="271" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 80% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[10]" valueReference="272" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 90% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.radial[11]" valueReference="273" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 100% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[1]" valueReference="274" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[2]" valueReference="275" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 10% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[3]" valueReference="276" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 20% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[4]" valueReference="277" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 30% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[5]" valueReference="278" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 40% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[6]" valueReference="279" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 50% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[7]" valueReference="280" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 60% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[8]" valueReference="281" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 70% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[9]" valueReference="282" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 80% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[10]" valueReference="283" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 90% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.alongTrack[11]" valueReference="284" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 100% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[1]" valueReference="285" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[2]" valueReference="286" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 10% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[3]" valueReference="287" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 20% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[4]" valueReference="288" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 30% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[5]" valueReference="289" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 40% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[6]" valueReference="290" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 50% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[7]" valueReference="291" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 60% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[8]" valueReference="292" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 70% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[9]" valueReference="293" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 80% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[10]" valueReference="294" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 90% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="shape.normal[11]" valueReference="295" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 100% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="modes.period[1]" valueReference="296" description="Undamped natural period 2 pi / abs(lambda) of mode 1 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous" unit="s"/>
-    <Float64 name="modes.period[2]" valueReference="297" description="Undamped natural period 2 pi / abs(lambda) of mode 2 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous" unit="s"/>
-    <Float64 name="modes.period[3]" valueReference="298" description="Undamped natural period 2 pi / abs(lambda) of mode 3 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous" unit="s"/>
-    <Float64 name="modes.period[4]" valueReference="299" description="Undamped natural period 2 pi / abs(lambda) of mode 4 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous" unit="s"/>
-    <Float64 name="modes.period[5]" valueReference="300" description="Undamped natural period 2 pi / abs(lambda) of mode 5 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous" unit="s"/>
-    <Float64 name="modes.period[6]" valueReference="301" description="Undamped natural period 2 pi / abs(lambda) of mode 6 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous" unit="s"/>
-    <Float64 name="modes.period[7]" valueReference="302" description="Undamped natural period 2 pi / abs(lambda) of mode 7 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous" unit="s"/>
-    <Float64 name="modes.period[8]" valueReference="303" description="Undamped natural period 2 pi / abs(lambda) of mode 8 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous" unit="s"/>
-    <Float64 name="modes.damping[1]" valueReference="304" description="Damping ratio -Re(lambda) / abs(lambda) of mode 1 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="modes.damping[2]" valueReference="305" description="Damping ratio -Re(lambda) / abs(lambda) of mode 2 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="modes.damping[3]" valueReference="306" description="Damping ratio -Re(lambda) / abs(lambda) of mode 3 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="modes.damping[4]" valueReference="307" description="Damping ratio -Re(lambda) / abs(lambda) of mode 4 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="modes.damping[5]" valueReference="308" description="Damping ratio -Re(lambda) / abs(lambda) of mode 5 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="modes.damping[6]" valueReference="309" description="Damping ratio -Re(lambda) / abs(lambda) of mode 6 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="modes.damping[7]" valueReference="310" description="Damping ratio -Re(lambda) / abs(lambda) of mode 7 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="modes.damping[8]" valueReference="311" description="Damping ratio -Re(lambda) / abs(lambda) of mode 8 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous" unit="1"/>
-    <Int32 name="modes.kind[1]" valueReference="312" description="Class of mode 1, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete"/>
-    <Int32 name="modes.kind[2]" valueReference="313" description="Class of mode 2, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete"/>
-    <Int32 name="modes.kind[3]" valueReference="314" description="Class of mode 3, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete"/>
-    <Int32 name="modes.kind[4]" valueReference="315" description="Class of mode 4, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete"/>
-    <Int32 name="modes.kind[5]" valueReference="316" description="Class of mode 5, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete"/>
-    <Int32 name="modes.kind[6]" valueReference="317" description="Class of mode 6, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete"/>
-    <Int32 name="modes.kind[7]" valueReference="318" description="Class of mode 7, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete"/>
-    <Int32 name="modes.kind[8]" valueReference="319" description="Class of mode 8, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete"/>
-    <Int32 name="modes.order[1]" valueReference="320" description="Rank of mode 1 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete"/>
-    <Int32 name="modes.order[2]" valueReference="321" description="Rank of mode 2 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete"/>
-    <Int32 name="modes.order[3]" valueReference="322" description="Rank of mode 3 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete"/>
-    <Int32 name="modes.order[4]" valueReference="323" description="Rank of mode 4 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete"/>
-    <Int32 name="modes.order[5]" valueReference="324" description="Rank of mode 5 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete"/>
-    <Int32 name="modes.order[6]" valueReference="325" description="Rank of mode 6 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete"/>
-    <Int32 name="modes.order[7]" valueReference="326" description="Rank of mode 7 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete"/>
-    <Int32 name="modes.order[8]" valueReference="327" description="Rank of mode 8 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete"/>
     <Float64 name="modes.fastestPeriod" valueReference="328" description="Period of the fastest mode of the linear analysis (the fastest axial wave of the mesh): exact up to 5 segments, beyond a block-Gershgorin bound of the chain, short by up to (pi / (2 N))^2 (3e-3 at 20 segments; the exported model has the exact value); 0: not available" causality="output" variability="continuous" unit="s"/>
     <Float64 name="modes.explicitStep" valueReference="329" description="Largest step of the explicit integrator (Dormand-Prince 5(4)) that is stable on every decaying mode of the linear analysis: seed 002 eq. 8 for this system; 0: not available" causality="output" variability="continuous" unit="s"/>
     <Float64 name="modes.time" valueReference="330" description="Time of the operating point of the last linear analysis" causality="output" variability="continuous" unit="s"/>
     <Float64 name="tension.peak" valueReference="331" description="Largest segment tension over the last communication step, its start and every internal step included: a snap between communication points shows here, not in tension.max" causality="output" variability="continuous" unit="N"/>
     <Float64 name="tension.peakTime" valueReference="332" description="Time of tension.peak" causality="output" variability="continuous" unit="s"/>
     <Int32 name="solver.newtonFailures" valueReference="333" description="Internal step attempts whose Newton iteration failed (implicit method; counted among solver.rejectedSteps) since initialization" causality="output" variability="discrete"/>
+    <Float64 name="tension.profile" valueReference="334" description="Tension at equally spaced points of the unstretched arc length from A, both ends included (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous" unit="N">
+      <Dimension valueReference="77"/>
+    </Float64>
+    <Float64 name="shape.radial" valueReference="335" description="Tether shape: radial positions, in the CM&apos;s orbital frame, of the points of tension.profile, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m">
+      <Dimension valueReference="77"/>
+    </Float64>
+    <Float64 name="shape.alongTrack" valueReference="336" description="Tether shape: alongTrack positions, in the CM&apos;s orbital frame, of the points of tension.profile, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m">
+      <Dimension valueReference="77"/>
+    </Float64>
+    <Float64 name="shape.normal" valueReference="337" description="Tether shape: normal positions, in the CM&apos;s orbital frame, of the points of tension.profile, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous" unit="m">
+      <Dimension valueReference="77"/>
+    </Float64>
+    <Float64 name="modes.period" valueReference="338" description="Undamped natural periods 2 pi / abs(lambda) of the modes of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous" unit="s">
+      <Dimension valueReference="78"/>
+    </Float64>
+    <Float64 name="modes.damping" valueReference="339" description="Damping ratios -Re(lambda) / abs(lambda) of the modes of modes.period (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous" unit="1">
+      <Dimension valueReference="78"/>
+    </Float64>
+    <Int32 name="modes.kind" valueReference="340" description="Classes of the modes of modes.period, from their shapes: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete">
+      <Dimension valueReference="78"/>
+    </Int32>
+    <Int32 name="modes.order" valueReference="341" description="Ranks of the modes of modes.period by frequency within their class; 0: not available" causality="output" variability="discrete">
+      <Dimension valueReference="78"/>
+    </Int32>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>
     <Output valueReference="201" dependencies=""/>
     <Output valueReference="202" dependencies=""/>
-    <Output valueReference="203" dependencies=""/>
-    <Output valueReference="204" dependencies=""/>
-    <Output valueReference="205" dependencies=""/>
-    <Output valueReference="206" dependencies=""/>
-    <Output valueReference="207" dependencies=""/>
-    <Output valueReference="208" dependencies=""/>
-    <Output valueReference="209" dependencies=""/>
-    <Output valueReference="210" dependencies=""/>
-    <Output valueReference="211" dependencies=""/>
-    <Output valueReference="212" dependencies=""/>
-    <Output valueReference="213" dependencies=""/>
     <Output valueReference="214" dependencies=""/>
     <Output valueReference="215" dependencies=""/>
     <Output valueReference="216" dependencies=""/>
@@ -371,91 +310,23 @@
     <Output valueReference="260" dependencies=""/>
     <Output valueReference="261" dependencies=""/>
     <Output valueReference="262" dependencies=""/>
-    <Output valueReference="263" dependencies=""/>
-    <Output valueReference="264" dependencies=""/>
-    <Output valueReference="265" dependencies=""/>
-    <Output valueReference="266" dependencies=""/>
-    <Output valueReference="267" dependencies=""/>
-    <Output valueReference="268" dependencies=""/>
-    <Output valueReference="269" dependencies=""/>
-    <Output valueReference="270" dependencies=""/>
-    <Output valueReference="271" dependencies=""/>
-    <Output valueReference="272" dependencies=""/>
-    <Output valueReference="273" dependencies=""/>
-    <Output valueReference="274" dependencies=""/>
-    <Output valueReference="275" dependencies=""/>
-    <Output valueReference="276" dependencies=""/>
-    <Output valueReference="277" dependencies=""/>
-    <Output valueReference="278" dependencies=""/>
-    <Output valueReference="279" dependencies=""/>
-    <Output valueReference="280" dependencies=""/>
-    <Output valueReference="281" dependencies=""/>
-    <Output valueReference="282" dependencies=""/>
-    <Output valueReference="283" dependencies=""/>
-    <Output valueReference="284" dependencies=""/>
-    <Output valueReference="285" dependencies=""/>
-    <Output valueReference="286" dependencies=""/>
-    <Output valueReference="287" dependencies=""/>
-    <Output valueReference="288" dependencies=""/>
-    <Output valueReference="289" dependencies=""/>
-    <Output valueReference="290" dependencies=""/>
-    <Output valueReference="291" dependencies=""/>
-    <Output valueReference="292" dependencies=""/>
-    <Output valueReference="293" dependencies=""/>
-    <Output valueReference="294" dependencies=""/>
-    <Output valueReference="295" dependencies=""/>
-    <Output valueReference="296" dependencies=""/>
-    <Output valueReference="297" dependencies=""/>
-    <Output valueReference="298" dependencies=""/>
-    <Output valueReference="299" dependencies=""/>
-    <Output valueReference="300" dependencies=""/>
-    <Output valueReference="301" dependencies=""/>
-    <Output valueReference="302" dependencies=""/>
-    <Output valueReference="303" dependencies=""/>
-    <Output valueReference="304" dependencies=""/>
-    <Output valueReference="305" dependencies=""/>
-    <Output valueReference="306" dependencies=""/>
-    <Output valueReference="307" dependencies=""/>
-    <Output valueReference="308" dependencies=""/>
-    <Output valueReference="309" dependencies=""/>
-    <Output valueReference="310" dependencies=""/>
-    <Output valueReference="311" dependencies=""/>
-    <Output valueReference="312" dependencies=""/>
-    <Output valueReference="313" dependencies=""/>
-    <Output valueReference="314" dependencies=""/>
-    <Output valueReference="315" dependencies=""/>
-    <Output valueReference="316" dependencies=""/>
-    <Output valueReference="317" dependencies=""/>
-    <Output valueReference="318" dependencies=""/>
-    <Output valueReference="319" dependencies=""/>
-    <Output valueReference="320" dependencies=""/>
-    <Output valueReference="321" dependencies=""/>
-    <Output valueReference="322" dependencies=""/>
-    <Output valueReference="323" dependencies=""/>
-    <Output valueReference="324" dependencies=""/>
-    <Output valueReference="325" dependencies=""/>
-    <Output valueReference="326" dependencies=""/>
-    <Output valueReference="327" dependencies=""/>
     <Output valueReference="328" dependencies=""/>
     <Output valueReference="329" dependencies=""/>
     <Output valueReference="330" dependencies=""/>
     <Output valueReference="331" dependencies=""/>
     <Output valueReference="332" dependencies=""/>
     <Output valueReference="333" dependencies=""/>
+    <Output valueReference="334" dependencies=""/>
+    <Output valueReference="335" dependencies=""/>
+    <Output valueReference="336" dependencies=""/>
+    <Output valueReference="337" dependencies=""/>
+    <Output valueReference="338" dependencies=""/>
+    <Output valueReference="339" dependencies=""/>
+    <Output valueReference="340" dependencies=""/>
+    <Output valueReference="341" dependencies=""/>
     <InitialUnknown valueReference="200" dependencies=""/>
     <InitialUnknown valueReference="201" dependencies=""/>
     <InitialUnknown valueReference="202" dependencies=""/>
-    <InitialUnknown valueReference="203" dependencies=""/>
-    <InitialUnknown valueReference="204" dependencies=""/>
-    <InitialUnknown valueReference="205" dependencies=""/>
-    <InitialUnknown valueReference="206" dependencies=""/>
-    <InitialUnknown valueReference="207" dependencies=""/>
-    <InitialUnknown valueReference="208" dependencies=""/>
-    <InitialUnknown valueReference="209" dependencies=""/>
-    <InitialUnknown valueReference="210" dependencies=""/>
-    <InitialUnknown valueReference="211" dependencies=""/>
-    <InitialUnknown valueReference="212" dependencies=""/>
-    <InitialUnknown valueReference="213" dependencies=""/>
     <InitialUnknown valueReference="214" dependencies=""/>
     <InitialUnknown valueReference="215" dependencies=""/>
     <InitialUnknown valueReference="216" dependencies=""/>
@@ -505,76 +376,19 @@
     <InitialUnknown valueReference="260" dependencies=""/>
     <InitialUnknown valueReference="261" dependencies=""/>
     <InitialUnknown valueReference="262" dependencies=""/>
-    <InitialUnknown valueReference="263" dependencies=""/>
-    <InitialUnknown valueReference="264" dependencies=""/>
-    <InitialUnknown valueReference="265" dependencies=""/>
-    <InitialUnknown valueReference="266" dependencies=""/>
-    <InitialUnknown valueReference="267" dependencies=""/>
-    <InitialUnknown valueReference="268" dependencies=""/>
-    <InitialUnknown valueReference="269" dependencies=""/>
-    <InitialUnknown valueReference="270" dependencies=""/>
-    <InitialUnknown valueReference="271" dependencies=""/>
-    <InitialUnknown valueReference="272" dependencies=""/>
-    <InitialUnknown valueReference="273" dependencies=""/>
-    <InitialUnknown valueReference="274" dependencies=""/>
-    <InitialUnknown valueReference="275" dependencies=""/>
-    <InitialUnknown valueReference="276" dependencies=""/>
-    <InitialUnknown valueReference="277" dependencies=""/>
-    <InitialUnknown valueReference="278" dependencies=""/>
-    <InitialUnknown valueReference="279" dependencies=""/>
-    <InitialUnknown valueReference="280" dependencies=""/>
-    <InitialUnknown valueReference="281" dependencies=""/>
-    <InitialUnknown valueReference="282" dependencies=""/>
-    <InitialUnknown valueReference="283" dependencies=""/>
-    <InitialUnknown valueReference="284" dependencies=""/>
-    <InitialUnknown valueReference="285" dependencies=""/>
-    <InitialUnknown valueReference="286" dependencies=""/>
-    <InitialUnknown valueReference="287" dependencies=""/>
-    <InitialUnknown valueReference="288" dependencies=""/>
-    <InitialUnknown valueReference="289" dependencies=""/>
-    <InitialUnknown valueReference="290" dependencies=""/>
-    <InitialUnknown valueReference="291" dependencies=""/>
-    <InitialUnknown valueReference="292" dependencies=""/>
-    <InitialUnknown valueReference="293" dependencies=""/>
-    <InitialUnknown valueReference="294" dependencies=""/>
-    <InitialUnknown valueReference="295" dependencies=""/>
-    <InitialUnknown valueReference="296" dependencies=""/>
-    <InitialUnknown valueReference="297" dependencies=""/>
-    <InitialUnknown valueReference="298" dependencies=""/>
-    <InitialUnknown valueReference="299" dependencies=""/>
-    <InitialUnknown valueReference="300" dependencies=""/>
-    <InitialUnknown valueReference="301" dependencies=""/>
-    <InitialUnknown valueReference="302" dependencies=""/>
-    <InitialUnknown valueReference="303" dependencies=""/>
-    <InitialUnknown valueReference="304" dependencies=""/>
-    <InitialUnknown valueReference="305" dependencies=""/>
-    <InitialUnknown valueReference="306" dependencies=""/>
-    <InitialUnknown valueReference="307" dependencies=""/>
-    <InitialUnknown valueReference="308" dependencies=""/>
-    <InitialUnknown valueReference="309" dependencies=""/>
-    <InitialUnknown valueReference="310" dependencies=""/>
-    <InitialUnknown valueReference="311" dependencies=""/>
-    <InitialUnknown valueReference="312" dependencies=""/>
-    <InitialUnknown valueReference="313" dependencies=""/>
-    <InitialUnknown valueReference="314" dependencies=""/>
-    <InitialUnknown valueReference="315" dependencies=""/>
-    <InitialUnknown valueReference="316" dependencies=""/>
-    <InitialUnknown valueReference="317" dependencies=""/>
-    <InitialUnknown valueReference="318" dependencies=""/>
-    <InitialUnknown valueReference="319" dependencies=""/>
-    <InitialUnknown valueReference="320" dependencies=""/>
-    <InitialUnknown valueReference="321" dependencies=""/>
-    <InitialUnknown valueReference="322" dependencies=""/>
-    <InitialUnknown valueReference="323" dependencies=""/>
-    <InitialUnknown valueReference="324" dependencies=""/>
-    <InitialUnknown valueReference="325" dependencies=""/>
-    <InitialUnknown valueReference="326" dependencies=""/>
-    <InitialUnknown valueReference="327" dependencies=""/>
     <InitialUnknown valueReference="328" dependencies=""/>
     <InitialUnknown valueReference="329" dependencies=""/>
     <InitialUnknown valueReference="330" dependencies=""/>
     <InitialUnknown valueReference="331" dependencies=""/>
     <InitialUnknown valueReference="332" dependencies=""/>
     <InitialUnknown valueReference="333" dependencies=""/>
+    <InitialUnknown valueReference="334" dependencies=""/>
+    <InitialUnknown valueReference="335" dependencies=""/>
+    <InitialUnknown valueReference="336" dependencies=""/>
+    <InitialUnknown valueReference="337" dependencies=""/>
+    <InitialUnknown valueReference="338" dependencies=""/>
+    <InitialUnknown valueReference="339" dependencies=""/>
+    <InitialUnknown valueReference="340" dependencies=""/>
+    <InitialUnknown valueReference="341" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

@@ -489,16 +489,12 @@ fn refusals_and_dependencies() {
         ),
         (
             "fmi3EnterConfigurationMode",
-            "no structural parameters",
+            "called in state",
             |c| unsafe { lifecycle::enter_configuration_mode::<M>(c) },
         ),
     ];
     for (func, why, call) in refusals {
-        let h = if func == "fmi3EnterConfigurationMode" {
-            Host::new()
-        } else {
-            Host::initialized(0.0)
-        };
+        let h = Host::initialized(0.0);
         assert_eq!(call(h.c), Status::Error, "{func}");
         let m = h.last_message();
         assert!(m.contains(func) && m.contains(why), "{func}: {m}");
@@ -578,4 +574,141 @@ fn early_return_at_the_reel_floor_only_when_allowed() {
             assert_eq!((early, last), (FMI3_FALSE, 50.0));
         }
     }
+}
+
+const VR_PROFILE_POINTS: u32 = 77; // UInt64 structural parameter
+const VR_MODES_COUNT: u32 = 78; // UInt64 structural parameter
+const VR_TENSION_B: u32 = 201;
+const VR_TENSION_PROFILE: u32 = 334; // Float64[profile.points]
+
+impl Host {
+    /// Instantiated, with `profile.points` set in Configuration Mode.
+    fn configured(points: u64) -> Host {
+        let h = Host::new();
+        // SAFETY: a live instance; one value reference, one value.
+        unsafe {
+            assert_eq!(lifecycle::enter_configuration_mode::<M>(h.c), Status::Ok);
+            assert_eq!(h.state(), Some(State::ConfigurationMode));
+            let s = values::set_uint64::<M>(h.c, &VR_PROFILE_POINTS, 1, &points, 1);
+            assert_eq!(s, Status::Ok, "{}", h.last_message());
+            assert_eq!(lifecycle::exit_configuration_mode::<M>(h.c), Status::Ok);
+        }
+        assert_eq!(h.state(), Some(State::Instantiated));
+        h
+    }
+
+    /// `fmi3GetFloat64` of `vrs` into `n_values` values.
+    fn get_f64s(&self, vrs: &[u32], n_values: usize) -> (Status, Vec<f64>) {
+        let mut x = vec![f64::NAN; n_values];
+        // SAFETY: `vrs.len()` value references, `n_values` writable values.
+        let s = unsafe {
+            values::get_float64::<M>(self.c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr(), n_values)
+        };
+        (s, x)
+    }
+
+    fn get_u64(&self, vr: u32) -> u64 {
+        let mut n = 0u64;
+        // SAFETY: one value reference, one value.
+        let s = unsafe { values::get_uint64::<M>(self.c, &vr, 1, &mut n, 1) };
+        assert_eq!(s, Status::Ok, "{}", self.last_message());
+        n
+    }
+
+    fn enter_and_exit_initialization(&self) {
+        // SAFETY: a live instance.
+        unsafe {
+            assert_eq!(
+                lifecycle::enter_initialization_mode::<M>(self.c, 0, 0.0, 0.0, 0, 0.0),
+                Status::Ok
+            );
+            assert_eq!(lifecycle::exit_initialization_mode::<M>(self.c), Status::Ok);
+        }
+    }
+}
+
+/// `profile.points`, set in Configuration Mode, sizes `tension.profile`:
+/// 21 points read with `tension.A` and `tension.B` in one call, the ends
+/// equal to them and every second point equal to the default 11-point
+/// profile's to the bit (the same arc positions: `L k / 20` and
+/// `L (k/2) / 10` round to the same double, and the dynamics do not depend
+/// on how many points are reported).
+#[test]
+fn profile_points_size_the_tension_profile() {
+    let eleven = Host::initialized(0.0);
+    let fine = Host::configured(21);
+    assert_eq!(fine.get_u64(VR_PROFILE_POINTS), 21);
+    assert_eq!(fine.get_u64(VR_MODES_COUNT), 8);
+    fine.enter_and_exit_initialization();
+    for h in [&eleven, &fine] {
+        assert_eq!(h.step(0.0, 200.0).0, Status::Ok);
+    }
+    let (s, coarse) = eleven.get_f64s(&[VR_TENSION_PROFILE], 11);
+    assert_eq!(s, Status::Ok, "{}", eleven.last_message());
+    let (s, all) = fine.get_f64s(&[VR_TENSION_A, VR_TENSION_PROFILE, VR_TENSION_B], 23);
+    assert_eq!(s, Status::Ok, "{}", fine.last_message());
+    let profile = &all[1..22];
+    assert_eq!(profile[0].to_bits(), all[0].to_bits());
+    assert_eq!(profile[20].to_bits(), all[22].to_bits());
+    for (k, c) in coarse.iter().enumerate() {
+        assert_eq!(profile[2 * k].to_bits(), c.to_bits(), "point {}", 2 * k);
+    }
+    // The tether is in tension along its length (gravity gradient), not a
+    // profile of zeros that would match trivially.
+    assert!(profile.iter().all(|&t| t > 0.0), "{profile:?}");
+}
+
+/// The arrays' misuse: a count that is not the arrays' length, a
+/// structural parameter set outside Configuration Mode, out of its range,
+/// or through another type, and Configuration Mode after initialization.
+/// Each is fmi3Error with a message naming what was wrong.
+#[test]
+fn structural_parameter_misuse_is_refused() {
+    type Case = (&'static str, fn(&Host) -> Status);
+    let cases: [Case; 5] = [
+        (
+            "nValues = 11, but the 1 value references have 21 elements",
+            |h| h.get_f64s(&[VR_TENSION_PROFILE], 11).0,
+        ),
+        ("cannot be set in state Instantiated", |h| {
+            // SAFETY: one value reference, one value.
+            unsafe { values::set_uint64::<M>(h.c, &VR_PROFILE_POINTS, 1, &5, 1) }
+        }),
+        ("not Float64", |h| h.set_f64(VR_PROFILE_POINTS, 5.0)),
+        ("profile.points", |h| {
+            // SAFETY: a live instance; one value reference, one value.
+            unsafe {
+                assert_eq!(lifecycle::enter_configuration_mode::<M>(h.c), Status::Ok);
+                values::set_uint64::<M>(h.c, &VR_PROFILE_POINTS, 1, &1002, 1)
+            }
+        }),
+        ("beyond any supported size", |h| {
+            // SAFETY: a live instance; one value reference, one value.
+            unsafe {
+                assert_eq!(lifecycle::enter_configuration_mode::<M>(h.c), Status::Ok);
+                values::set_uint64::<M>(h.c, &VR_MODES_COUNT, 1, &u64::MAX, 1)
+            }
+        }),
+    ];
+    for (why, call) in cases {
+        let h = Host::configured(21);
+        assert_eq!(call(&h), Status::Error, "{why}");
+        let m = h.last_message();
+        assert!(m.contains(why), "{why}: {m}");
+    }
+    // The range message names the value and the allowed range.
+    let h = Host::new();
+    // SAFETY: a live instance; one value reference, one value.
+    unsafe {
+        assert_eq!(lifecycle::enter_configuration_mode::<M>(h.c), Status::Ok);
+        assert_eq!(
+            values::set_uint64::<M>(h.c, &VR_PROFILE_POINTS, 1, &1, 1),
+            Status::Error
+        );
+    }
+    let m = h.last_message();
+    assert!(
+        m.contains("profile.points") && m.contains('1') && m.contains("1001"),
+        "{m}"
+    );
 }

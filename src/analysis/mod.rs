@@ -9,7 +9,7 @@ pub mod shift_invert;
 pub mod state_space;
 pub mod trim;
 
-use crate::model::outputs::{ModesOutputs, MODES};
+use crate::model::outputs::ModesOutputs;
 use crate::model::Simulation;
 use linear::{Jacobian, Reduction, StateMatrix};
 use modes::Spectrum;
@@ -83,7 +83,7 @@ pub fn export(sim: &Simulation, path: &std::path::Path) -> Result<(), String> {
 /// The modes of `sim` at its current state, as the FMU reports them, or
 /// why there are none.
 pub fn modes_outputs(sim: &Simulation) -> Result<ModesOutputs, String> {
-    let t = sim.t;
+    let (t, count) = (sim.t, sim.params.modes_count());
     let fail = |why: String| format!("t = {t} s: no linear analysis: {why}");
     if let Some(why) = unavailable(sim) {
         return Err(fail(why));
@@ -96,7 +96,7 @@ pub fn modes_outputs(sim: &Simulation) -> Result<ModesOutputs, String> {
         modes::spectrum(sys, q, &lin)
     } else if states <= MAX_STATES {
         let jac = Jacobian::new(sys, t, q, p);
-        modes::lowest_spectrum(sys, q, &basis, &jac, MODES)
+        modes::lowest_spectrum(sys, q, &basis, &jac, count)
     } else {
         Err(format!(
             "its state has {states} coordinates, beyond the {MAX_STATES} analysed"
@@ -104,16 +104,15 @@ pub fn modes_outputs(sim: &Simulation) -> Result<ModesOutputs, String> {
     }
     .map_err(fail)?;
     let mut out = ModesOutputs {
-        time: t,
         fastest_period: spectrum.fastest_period(),
         explicit_step: if spectrum.explicit_step.is_finite() {
             spectrum.explicit_step
         } else {
             0.0
         },
-        ..ModesOutputs::default()
+        ..ModesOutputs::none(t, count)
     };
-    for (k, m) in spectrum.modes.iter().take(MODES).enumerate() {
+    for (k, m) in spectrum.modes.iter().take(count).enumerate() {
         out.period[k] = m.period;
         out.damping[k] = m.damping;
         out.kind[k] = m.kind as i32;

@@ -260,7 +260,8 @@ fn input_step(input: Input) -> f64 {
 
 /// The values of [`OUTPUTS`] at `(t, q, p)`.
 fn output_values(s: &TetherSystem, radius: f64, t: f64, q: &[Vec3], p: &[Vec3]) -> Vec<f64> {
-    let o = outputs::compute(s, radius, t, q, p);
+    // (The linear model's outputs hold no profile point but its ends.)
+    let o = outputs::compute(s, radius, 2, t, q, p);
     (0..OUTPUTS.len()).map(|k| read(&o, k)).collect()
 }
 

@@ -181,10 +181,7 @@ impl Tether {
         }
         let modes = crate::analysis::modes_outputs(sim).unwrap_or_else(|why| {
             log.warning(&why);
-            ModesOutputs {
-                time: sim.t,
-                ..ModesOutputs::default()
-            }
+            ModesOutputs::none(sim.t, sim.params.modes_count())
         });
         if log.debug_enabled("logEvents") && modes.period[0] > 0.0 {
             log.event(&format!(

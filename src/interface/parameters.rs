@@ -92,6 +92,15 @@ const REALS: &[ParameterSpec<Settings>] = &[
     real(44, "reel.inertia", "kg", Range::positive(1e9), real!(reel_inertia), "Equivalent inertia of the reel referred to the tether exit, I_reel / r_reel^2 (tension mode): inertia * d(reel.speed)/dt = tension.A - reel.tensionCommand"),
 ];
 
+/// The largest `profile.points`: a point every 0.1% of the tether.
+const MAX_PROFILE_POINTS: f64 = 1001.0;
+/// The largest `modes.count`: the analysis asks its Krylov-Schur iteration
+/// for twice as many eigenvalues and eight more, and up to 12 modes its
+/// results are checked against the dense decomposition
+/// (`analysis::modes` tests; beyond, a mode of a degenerate pair can be
+/// missing).
+const MAX_MODES: f64 = 12.0;
+
 /// The planet, gravity, orbit, tether, initial state, solver, reel,
 /// environment and breaking parameters.
 #[rustfmt::skip]
@@ -129,6 +138,14 @@ pub(super) fn system() -> Vec<R> {
             .describe("Internal step attempts (accepted or rejected) allowed in one communication step before fmi2DoStep gives up with fmi2Discard; 0: automatic, 2e6 / (number of nodes) but at least 500 (90 909 for 20 segments), which bounds a hopeless step to seconds of CPU at any mesh size"),
         boolean(72, "analysis.modes", boolean!(analysis_modes), "Linear analysis at initialization (and every analysis.interval): the modes of the simulated equations linearised about the current state in the CM orbital frame, outputs modes.*; off by default (it costs about 3.5 ms at 20 segments, 70 ms at 1000)"),
         real(73, "analysis.interval", "s", Range::non_negative(1e9), real!(analysis_interval), "Simulated time between linear analyses after initialization, at the first communication point at or after each interval (the modes then follow a deployment); 0: at initialization only").tunable().row(),
+        R::structural(77, "profile.points",
+            |s, _| Value::Integer(s.params.profile_points), |s, _, v| s.params.profile_points = v.integer())
+            .range(Range::closed(2.0, MAX_PROFILE_POINTS))
+            .describe("FMI 3.0: points of the arrays tension.profile and shape.*, equally spaced along the unstretched arc length from A to B, both ends included (11: every 10%); set in Configuration Mode. FMI 2.0 has 11, as the numbered outputs tension.profile[1] to [11]"),
+        R::structural(78, "modes.count", 
+            |s, _| Value::Integer(s.params.modes_count), |s, _, v| s.params.modes_count = v.integer())
+            .range(Range::closed(1.0, MAX_MODES))
+            .describe("FMI 3.0: modes of the linear analysis in the arrays modes.period, modes.damping, modes.kind and modes.order, slowest first; set in Configuration Mode. FMI 2.0 has 8, as the numbered outputs modes.period[1] to [8]"),
         boolean(76, "init.trim", boolean!(init_trim), "Start at the relative equilibrium under the initial inputs, found by a Newton solve of the model's own equations in the CM orbital frame: the shape curved by the electrodynamic force of tether.current or by drag, the rigid bodies' attitudes, a tension-mode reel's length at which the tether pulls reel.tensionCommand. If it does not converge (or reel.rate pays out), a warning and the start of init.equilibriumStretch"),
         R::text(74, "analysis.exportFile", |s| &s.params.analysis_export_file, |s, v| s.params.analysis_export_file = v.to_owned())
             .tunable()

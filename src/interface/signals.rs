@@ -6,6 +6,8 @@ use super::R;
 use crate::analysis::modes::Kind;
 use crate::model::end::End;
 use crate::model::outputs::{Outputs, MODES, PROFILE_POINTS};
+
+use super::Settings;
 use fmu_core::table::OutputSpec;
 use fmu_core::{Range, Type, Value};
 
@@ -144,28 +146,68 @@ pub(super) fn end_outputs() -> Vec<R> {
 }
 
 /// The profiles along the tether: tension (203 to 213), B relative to A
-/// (238 to 240) and the shape (263 to 295).
+/// (238 to 240) and the shape (263 to 295), as FMI 2.0's numbered scalars;
+/// FMI 3.0's arrays of `profile.points` elements: `tension.profile` (334)
+/// and the shape (335 to 337).
 #[rustfmt::skip]
 pub(super) fn profiles() -> Vec<R> {
     let mut rows = Vec::new();
+    let tension = "Tension at equally spaced points of the unstretched arc length from A, both ends included (piecewise linear through segment-midpoint tensions)";
     for k in 0..PROFILE_POINTS {
-        rows.push(real(203 + k as u32, format!("tension.profile[{}]", k + 1), "N", |o, k| Value::Real(o.tension_profile[k]),
-            format!("Tension at {}% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)", 10 * k)).at(k));
+        rows.push(real(203 + k as u32, format!("tension.profile[{}]", k + 1), "N", |o, k| Value::Real(element(&o.tension_profile, k)),
+            format!("Tension at {}% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)", 10 * k)).at(k).fmi2_only());
     }
+    rows.push(R::output_array(334, "tension.profile", Type::Real("N"), PROFILE_POINTS_VR, profile_points,
+        |o, k| Value::Real(element(&o.tension_profile, k))).describe(tension));
     for (c, axis) in ORBITAL_AXES.iter().enumerate() {
         rows.push(real(238 + c as u32, format!("relative.{axis}"), "m", |o, c| Value::Real(o.relative[c]),
             format!("B relative to A in the system CM's orbital frame: {axis}")).at(c));
         for k in 0..PROFILE_POINTS {
             let vr = 263 + (PROFILE_POINTS * c + k) as u32;
-            rows.push(real(vr, format!("shape.{axis}[{}]", k + 1), "m", |o, i| Value::Real(o.shape[i % PROFILE_POINTS][i / PROFILE_POINTS]),
+            rows.push(real(vr, format!("shape.{axis}[{}]", k + 1), "m", |o, i| Value::Real(shape(o, i % PROFILE_POINTS, i / PROFILE_POINTS)),
                 format!("Tether shape: {axis} position, in the CM's orbital frame, of the point at {}% of the unstretched arc length from A, relative to the tether's end at A (piecewise linear between nodes)", 10 * k))
-                .at(PROFILE_POINTS * c + k));
+                .at(PROFILE_POINTS * c + k).fmi2_only());
         }
+    }
+    let get: [fn(&Outputs, usize) -> Value; 3] = [
+        |o, k| Value::Real(shape(o, k, 0)),
+        |o, k| Value::Real(shape(o, k, 1)),
+        |o, k| Value::Real(shape(o, k, 2)),
+    ];
+    for (c, axis) in ORBITAL_AXES.iter().enumerate() {
+        rows.push(R::output_array(335 + c as u32, format!("shape.{axis}"), Type::Real("m"), PROFILE_POINTS_VR, profile_points, get[c])
+            .describe(format!("Tether shape: {axis} positions, in the CM's orbital frame, of the points of tension.profile, relative to the tether's end at A (piecewise linear between nodes)")));
     }
     rows
 }
 
-/// The lowest modes of the linear analysis (296 to 330).
+/// Value reference of `profile.points`.
+const PROFILE_POINTS_VR: u32 = 77;
+/// Value reference of `modes.count`.
+const MODES_COUNT_VR: u32 = 78;
+
+fn profile_points(s: &Settings) -> usize {
+    s.params.profile_points()
+}
+
+fn modes_count(s: &Settings) -> usize {
+    s.params.modes_count()
+}
+
+/// Element `k` of an output array; 0 beyond its end (the FMI 2.0 numbered
+/// scalars read the first 11 of arrays that FMI 3.0 may make shorter).
+fn element<T: Copy + Default>(values: &[T], k: usize) -> T {
+    values.get(k).copied().unwrap_or_default()
+}
+
+/// Component `c` of shape point `k` (m); 0 beyond the points.
+fn shape(o: &Outputs, k: usize, c: usize) -> f64 {
+    o.shape.get(k).map_or(0.0, |p| p[c])
+}
+
+/// The lowest modes of the linear analysis (296 to 330) as FMI 2.0's
+/// numbered scalars, and FMI 3.0's arrays of `modes.count` elements (338
+/// to 341).
 #[rustfmt::skip]
 pub(super) fn modes() -> Vec<R> {
     let kinds: Vec<String> = Kind::ALL.iter().map(|k| format!("{} {}", *k as i32, k.label())).collect();
@@ -173,15 +215,25 @@ pub(super) fn modes() -> Vec<R> {
     let mut rows = Vec::new();
     for k in 0..MODES {
         let nth = k + 1;
-        rows.push(real(296 + k as u32, format!("modes.period[{nth}]"), "s", |o, k| Value::Real(o.modes.period[k]),
-            format!("Undamped natural period 2 pi / abs(lambda) of mode {nth} of the linear analysis, slowest first; 0: not available")).at(k));
-        rows.push(real(304 + k as u32, format!("modes.damping[{nth}]"), "1", |o, k| Value::Real(o.modes.damping[k]),
-            format!("Damping ratio -Re(lambda) / abs(lambda) of mode {nth} (1 or more: overdamped, negative: divergent)")).at(k));
-        rows.push(R::output(312 + k as u32, format!("modes.kind[{nth}]"), Type::Integer, |o, k| Value::Integer(o.modes.kind[k]))
-            .describe(format!("Class of mode {nth}, from its shape: {kinds}")).at(k));
-        rows.push(R::output(320 + k as u32, format!("modes.order[{nth}]"), Type::Integer, |o, k| Value::Integer(o.modes.order[k]))
-            .describe(format!("Rank of mode {nth} by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available")).at(k));
+        rows.push(real(296 + k as u32, format!("modes.period[{nth}]"), "s", |o, k| Value::Real(element(&o.modes.period, k)),
+            format!("Undamped natural period 2 pi / abs(lambda) of mode {nth} of the linear analysis, slowest first; 0: not available")).at(k).fmi2_only());
+        rows.push(real(304 + k as u32, format!("modes.damping[{nth}]"), "1", |o, k| Value::Real(element(&o.modes.damping, k)),
+            format!("Damping ratio -Re(lambda) / abs(lambda) of mode {nth} (1 or more: overdamped, negative: divergent)")).at(k).fmi2_only());
+        rows.push(R::output(312 + k as u32, format!("modes.kind[{nth}]"), Type::Integer, |o, k| Value::Integer(element(&o.modes.kind, k)))
+            .describe(format!("Class of mode {nth}, from its shape: {kinds}")).at(k).fmi2_only());
+        rows.push(R::output(320 + k as u32, format!("modes.order[{nth}]"), Type::Integer, |o, k| Value::Integer(element(&o.modes.order, k)))
+            .describe(format!("Rank of mode {nth} by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available")).at(k).fmi2_only());
     }
+    rows.extend([
+        R::output_array(338, "modes.period", Type::Real("s"), MODES_COUNT_VR, modes_count, |o, k| Value::Real(element(&o.modes.period, k)))
+            .describe("Undamped natural periods 2 pi / abs(lambda) of the modes of the linear analysis, slowest first; 0: not available"),
+        R::output_array(339, "modes.damping", Type::Real("1"), MODES_COUNT_VR, modes_count, |o, k| Value::Real(element(&o.modes.damping, k)))
+            .describe("Damping ratios -Re(lambda) / abs(lambda) of the modes of modes.period (1 or more: overdamped, negative: divergent)"),
+        R::output_array(340, "modes.kind", Type::Integer, MODES_COUNT_VR, modes_count, |o, k| Value::Integer(element(&o.modes.kind, k)))
+            .describe(format!("Classes of the modes of modes.period, from their shapes: {kinds}")),
+        R::output_array(341, "modes.order", Type::Integer, MODES_COUNT_VR, modes_count, |o, k| Value::Integer(element(&o.modes.order, k)))
+            .describe("Ranks of the modes of modes.period by frequency within their class; 0: not available"),
+    ]);
     rows.extend([
         real(328, "modes.fastestPeriod", "s", |o, _| Value::Real(o.modes.fastest_period),
             "Period of the fastest mode of the linear analysis (the fastest axial wave of the mesh): exact up to 5 segments, beyond a block-Gershgorin bound of the chain, short by up to (pi / (2 N))^2 (3e-3 at 20 segments; the exported model has the exact value); 0: not available"),

@@ -9,26 +9,29 @@ use super::system::{FrameState, TetherSystem};
 use crate::solver::{Mat3, Vec3};
 use nalgebra::{Rotation3, UnitQuaternion};
 
-/// Number of points of `tension.profile`.
+/// Points of `tension.profile` and the shape by default (`profile.points`),
+/// and always in FMI 2.0: its numbered scalars `tension.profile[1]` to
+/// `[11]`.
 pub const PROFILE_POINTS: usize = 11;
 
-/// Number of modes reported by the linear analysis (`modes.period[k]`).
+/// Modes the linear analysis reports by default (`modes.count`), and
+/// always in FMI 2.0 (`modes.period[1]` to `[8]`).
 pub const MODES: usize = 8;
 
 /// The lowest modes of the last linear analysis (`analysis.modes`), as
 /// the FMU reports them. A mode that is not available (no analysis yet,
 /// one that could not be done, fewer modes) has period 0 and kind 0.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ModesOutputs {
     /// Time of the analysis' operating point (s).
     pub time: f64,
     /// Undamped natural period `2 pi / |lambda|` (s), slowest first.
-    pub period: [f64; MODES],
+    pub period: Vec<f64>,
     /// Damping ratio `-Re(lambda) / |lambda|` (1).
-    pub damping: [f64; MODES],
+    pub damping: Vec<f64>,
     /// Class code (`analysis::modes::Kind`) and rank within the class.
-    pub kind: [i32; MODES],
-    pub order: [i32; MODES],
+    pub kind: Vec<i32>,
+    pub order: Vec<i32>,
     /// Period of the fastest mode (s).
     pub fastest_period: f64,
     /// Largest stable step of the explicit integrator on this spectrum (s).
@@ -36,6 +39,21 @@ pub struct ModesOutputs {
 }
 
 /// What the FMU reports about one end.
+impl ModesOutputs {
+    /// No analysis (yet) at `time` (s), for `count` modes: every mode not
+    /// available.
+    pub fn none(time: f64, count: usize) -> Self {
+        ModesOutputs {
+            time,
+            period: vec![0.0; count],
+            damping: vec![0.0; count],
+            kind: vec![0; count],
+            order: vec![0; count],
+            ..ModesOutputs::default()
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EndOutputs {
     /// Tension of the segment at this end's attachment, damping included (N).
@@ -73,8 +91,9 @@ pub struct Outputs {
     pub ends: Ends<EndOutputs>,
     /// Largest segment tension (N).
     pub tension_max: f64,
-    /// Tension at 0, 10%, ..., 100% of the unstretched arc length from A (N).
-    pub tension_profile: [f64; PROFILE_POINTS],
+    /// Tension at `profile.points` equally spaced points of the unstretched
+    /// arc length from A, both ends included (0, 10%, ..., 100% for 11) (N).
+    pub tension_profile: Vec<f64>,
     /// Stretched minus unstretched length (m).
     pub elongation: f64,
     /// Largest segment strain (1).
@@ -110,10 +129,10 @@ pub struct Outputs {
     /// Payout speed at the reel (m/s): the effective `reel.rate`, or the
     /// state of a tension-mode reel.
     pub reel_speed: f64,
-    /// The tether's shape: positions at 0, 10%, ..., 100% of the
-    /// unstretched arc length from A, relative to the tether's end at A, in
-    /// the CM orbital frame (m): radial, along-track, normal.
-    pub shape: [Vec3; PROFILE_POINTS],
+    /// The tether's shape: positions at the points of `tension_profile`,
+    /// relative to the tether's end at A, in the CM orbital frame (m):
+    /// radial, along-track, normal.
+    pub shape: Vec<Vec3>,
     /// The largest segment tension over the internal steps of the last
     /// communication step, its start included (N), and when (s).
     pub tension_peak: f64,
@@ -267,7 +286,14 @@ fn line_of_sight(out: &mut Outputs, frame: &OrbitalFrame, ab: Vec3) {
 }
 
 /// Compute the outputs at time `t` (s) from the state `(q, p)`.
-pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[Vec3]) -> Outputs {
+pub fn compute(
+    sys: &TetherSystem,
+    planet_radius: f64,
+    points: usize,
+    t: f64,
+    q: &[Vec3],
+    p: &[Vec3],
+) -> Outputs {
     let n = sys.segments();
     let mut m = vec![0.0; n + 2];
     sys.node_masses(t, q, p, &mut m);
@@ -292,12 +318,14 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
     out.elongation = out.length_stretched - arc;
     out.ends[End::A].tension = seg.tensions[0];
     out.ends[End::B].tension = seg.tensions[n - 1];
-    for (k_pt, value) in out.tension_profile.iter_mut().enumerate() {
-        let s = arc * k_pt as f64 / (PROFILE_POINTS - 1) as f64;
-        *value = interpolate(&seg.mid_arc, &seg.tensions, s);
-    }
+    out.tension_profile = (0..points)
+        .map(|k_pt| {
+            let s = arc * k_pt as f64 / (points - 1) as f64;
+            interpolate(&seg.mid_arc, &seg.tensions, s)
+        })
+        .collect();
     out.tension_profile[0] = seg.tensions[0];
-    out.tension_profile[PROFILE_POINTS - 1] = seg.tensions[n - 1];
+    out.tension_profile[points - 1] = seg.tensions[n - 1];
 
     let total: f64 = m[1..].iter().sum();
     let (mechanical, centres) = energy_and_centres(sys, &f, t, q, p, &m, &absolute);
@@ -329,31 +357,32 @@ pub fn compute(sys: &TetherSystem, planet_radius: f64, t: f64, q: &[Vec3], p: &[
         out.electrodynamic = env.electrodynamic.norm();
     }
     attitudes(sys, &f, &frame, q, p, &mut out.ends);
-    out.shape = shape(&frame, &seg.node_arc, &absolute);
+    out.shape = shape(&frame, &seg.node_arc, &absolute, points);
     line_of_sight(&mut out, &frame, absolute[n].0 - absolute[0].0);
     out
 }
 
-/// The points at 0, 10%, ..., 100% of the unstretched arc length, from the
-/// nodes' arc coordinates `node_arc` (m, from A) and absolute positions, as
-/// positions relative to the first node in `frame` (m): piecewise linear
-/// between nodes, the ends exact.
+/// `count` points equally spaced along the unstretched arc length, ends
+/// included, from the nodes' arc coordinates `node_arc` (m, from A) and
+/// absolute positions, as positions relative to the first node in `frame`
+/// (m): piecewise linear between nodes, the ends exact.
 fn shape(
     frame: &OrbitalFrame,
     node_arc: &[f64],
     absolute: &[(Vec3, Vec3)],
-) -> [Vec3; PROFILE_POINTS] {
+    count: usize,
+) -> Vec<Vec3> {
     let origin = absolute[0].0;
     let axes = [frame.radial, frame.along_track, frame.normal];
     let total = node_arc[node_arc.len() - 1];
-    let mut points = [Vec3::zeros(); PROFILE_POINTS];
+    let mut points = vec![Vec3::zeros(); count];
     let mut component = vec![0.0; absolute.len()];
     for (c, axis) in axes.iter().enumerate() {
         for (y, (r, _)) in component.iter_mut().zip(absolute) {
             *y = (r - origin).dot(axis);
         }
         for (k, point) in points.iter_mut().enumerate() {
-            let s = total * k as f64 / (PROFILE_POINTS - 1) as f64;
+            let s = total * k as f64 / (count - 1) as f64;
             point[c] = interpolate(node_arc, &component, s);
         }
     }

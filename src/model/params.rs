@@ -107,6 +107,12 @@ pub struct Params {
     pub reel_inertia: f64,
     /// The linear analysis (modes) is made at initialization.
     pub analysis_modes: bool,
+    /// Points of the tension profile and the shape, from A to B (FMI 3.0
+    /// structural parameter `profile.points`; FMI 2.0 has 11).
+    pub profile_points: i32,
+    /// Modes the linear analysis reports (FMI 3.0 structural parameter
+    /// `modes.count`; FMI 2.0 has 8).
+    pub modes_count: i32,
     /// Simulated time between analyses after initialization (s); 0: at
     /// initialization only. Tunable.
     pub analysis_interval: f64,
@@ -205,6 +211,18 @@ pub fn automatic_max_steps(blocks: usize) -> u64 {
 /// Largest supported segment count at t = 0.
 pub const MAX_SEGMENTS: i32 = 100_000;
 
+impl Params {
+    /// `profile.points`, as a length.
+    pub fn profile_points(&self) -> usize {
+        usize::try_from(self.profile_points).unwrap_or(0)
+    }
+
+    /// `modes.count`, as a length.
+    pub fn modes_count(&self) -> usize {
+        usize::try_from(self.modes_count).unwrap_or(0)
+    }
+}
+
 impl Default for Params {
     /// The FMU's defaults: a TSS-like system, a 20 km, 1e5 N tether between
     /// a 100 t orbiter and a 500 kg subsatellite in a 300 km orbit inclined
@@ -270,6 +288,8 @@ impl Default for Params {
             reel_tension_mode: false,
             reel_inertia: 10.0,
             analysis_modes: false,
+            profile_points: crate::model::outputs::PROFILE_POINTS as i32,
+            modes_count: crate::model::outputs::MODES as i32,
             analysis_interval: 0.0,
             init_trim: false,
             analysis_export_file: String::new(),

@@ -144,11 +144,15 @@ impl Simulation {
         self.outputs = outputs::compute(
             &self.system,
             self.params.planet_radius,
+            self.params.profile_points(),
             self.t,
             &self.q,
             &self.p,
         );
-        self.outputs.modes = self.modes.unwrap_or_default();
+        self.outputs.modes = self
+            .modes
+            .clone()
+            .unwrap_or_else(|| ModesOutputs::none(0.0, self.params.modes_count()));
         let stats = &self.driver.stats;
         self.outputs.solver_steps = i32::try_from(stats.steps).unwrap_or(i32::MAX);
         self.outputs.solver_rejected = i32::try_from(stats.rejected).unwrap_or(i32::MAX);
@@ -184,8 +188,8 @@ impl Simulation {
 
     /// Record a linear analysis (its outputs).
     pub fn set_modes(&mut self, modes: ModesOutputs) {
+        self.outputs.modes = modes.clone();
         self.modes = Some(modes);
-        self.outputs.modes = modes;
     }
 
     /// Integrate to `t_end` (s).

@@ -32,12 +32,32 @@ def fmi3_path(name):
     return path
 
 
-def assert_bit_identical(a, b):
-    """Every column of two fmpy results, to the bit (NaN where NaN)."""
-    assert a.dtype.names == b.dtype.names
-    assert a.shape == b.shape
+def fmi2_columns(fmi3_result):
+    """An FMI 3.0 result's columns under FMI 2.0's names: an array variable
+    `x` of n elements becomes the numbered scalars `x[1]` .. `x[n]` that the
+    FMI 2.0 FMU has in its place (docs/fmi3.md)."""
+    columns = {}
+    for name in fmi3_result.dtype.names:
+        column = fmi3_result[name]
+        if column.ndim == 1:
+            columns[name] = column
+        else:
+            for k in range(column.shape[1]):
+                columns[f"{name}[{k + 1}]"] = column[:, k]
+    return columns
+
+
+def assert_bit_identical(fmi2_result, fmi3_result):
+    """Every column of an FMI 2.0 and an FMI 3.0 fmpy result, to the bit
+    (NaN where NaN), the FMI 3.0 arrays element by element."""
+    b = fmi2_columns(fmi3_result)
+    a = fmi2_result
+    assert sorted(a.dtype.names) == sorted(b)
+    assert all(len(b[n]) == a.shape[0] for n in b)
     differ = [n for n in a.dtype.names if not np.array_equal(a[n], b[n], equal_nan=True)]
     assert differ == [], differ
+    typed = [n for n in a.dtype.names if a[n].dtype.kind != b[n].dtype.kind]
+    assert typed == [], typed
 
 
 @pytest.mark.parametrize("name", PAIRS)
@@ -65,7 +85,7 @@ def test_default_experiment_is_bit_identical_to_fmi2(name, record):
     t0 = time.perf_counter()
     r2 = fmpy.simulate_fmu(str(fmi2))
     wall2 = time.perf_counter() - t0
-    record(f"{name} default experiment FMI 3.0 vs 2.0", f"{r3.shape[0]} rows x {len(r3.dtype.names)} columns identical; {wall3:.2f} s vs {wall2:.2f} s")
+    record(f"{name} default experiment FMI 3.0 vs 2.0", f"{r3.shape[0]} rows x {len(r3.dtype.names)} variables ({len(fmi2_columns(r3))} FMI 2.0 columns) identical; {wall3:.2f} s vs {wall2:.2f} s")
     assert_bit_identical(r2, r3)
 
 
@@ -98,7 +118,7 @@ def test_case_is_bit_identical_to_fmi2(case, start_values, stop, record):
     fmi2, fmi3 = PAIRS["Tether"]
     runs = [fmpy.simulate_fmu(str(f), start_values=start_values, stop_time=stop, output_interval=10.0)
             for f in (fmi2, fmi3_path("Tether"))]
-    record(f"{case}: FMI 3.0 vs 2.0", f"{runs[1].shape[0]} rows x {len(runs[1].dtype.names)} columns identical")
+    record(f"{case}: FMI 3.0 vs 2.0", f"{runs[1].shape[0]} rows x {len(runs[1].dtype.names)} variables ({len(fmi2_columns(runs[1]))} FMI 2.0 columns) identical")
     assert_bit_identical(*runs)
     # The case is the one it names: the tether stretched, or paid out.
     if "deployment" in case:
@@ -266,3 +286,86 @@ def test_without_early_return_allowed_the_step_is_whole():
                 "reel.minLength": 900.0, "reel.rate": -5.0})
     assert unit.step(0.0, 50.0) == (False, 50.0)
     unit.close()
+
+
+def configured_unit(structural, start_values):
+    """Tether-fmi3.fmu with structural parameters set in Configuration
+    Mode (fmi3SetUInt64), then initialized."""
+    unit = Fmi3Unit()
+    unit.fmu.enterConfigurationMode()
+    unit.fmu.setUInt64([unit.vars[n].valueReference for n in structural], list(structural.values()))
+    unit.fmu.exitConfigurationMode()
+    assert unit.fmu.getUInt64([unit.vars[n].valueReference for n in structural]) == list(structural.values())
+    unit.start(start_values)
+    return unit
+
+
+def arrays(unit, counts):
+    """Each array variable of `counts` (name: length), read in one
+    fmi3GetFloat64 / fmi3GetInt32 call per type."""
+    out = {}
+    for getter, kind in ((unit.fmu.getFloat64, "Float64"), (unit.fmu.getInt32, "Int32")):
+        names = [n for n in counts if unit.vars[n].type == kind]
+        values = getter([unit.vars[n].valueReference for n in names], nValues=sum(counts[n] for n in names))
+        for n in names:
+            out[n], values = np.array(values[:counts[n]]), values[counts[n]:]
+    return out
+
+
+@pytest.mark.parametrize("segments", [5, 20])
+def test_structural_parameters_size_the_arrays(segments, record):
+    """profile.points = 21 and modes.count = 4, set in Configuration Mode,
+    against the default 11 and 8, over 300 s of the default orbit with the
+    linear analysis on: the 21-point profile and shape hold the 11-point
+    ones at every second point to the bit (the same arc positions:
+    L k/20 and L (k/2)/10 round to the same double) and their ends are
+    tension.A and tension.B; the 4 modes are the 8's first four. With 5
+    segments the analysis is the dense eigen-decomposition, and the four
+    are bit-identical; with 20 it is the Krylov-Schur iteration, asked for
+    16 eigenvalues instead of 24, which converges each to a relative
+    residual of 1e-10 (shift_invert.rs): the periods of these well-separated
+    modes (the closest pair 3e-3 apart) agree to 1e-8."""
+    start = {"tether.segments": segments, "analysis.modes": True}
+    names = {"tension.profile": "profile.points", "shape.radial": "profile.points",
+             "shape.alongTrack": "profile.points", "shape.normal": "profile.points",
+             "modes.period": "modes.count", "modes.damping": "modes.count", "modes.kind": "modes.count",
+             "modes.order": "modes.count"}
+    runs = []
+    for structural in ({"profile.points": 11, "modes.count": 8}, {"profile.points": 21, "modes.count": 4}):
+        unit = configured_unit(structural, start)
+        for t in range(0, 300, 100):
+            unit.step(float(t), 100.0)
+        runs.append((arrays(unit, {n: structural[s] for n, s in names.items()}), unit.get("tension.A", "tension.B")))
+        unit.close()
+    (coarse, _), (fine, ends) = runs
+    for n in ("tension.profile", "shape.radial", "shape.alongTrack", "shape.normal"):
+        assert len(fine[n]) == 21
+        assert np.array_equal(fine[n][::2], coarse[n]), n
+    assert list(fine["tension.profile"][[0, -1]]) == list(ends)
+    assert np.all(fine["tension.profile"] > 0.0)
+    for n in ("modes.kind", "modes.order"):
+        assert list(fine[n]) == list(coarse[n][:4]), n
+    if segments == 5:
+        for n in ("modes.period", "modes.damping"):
+            assert np.array_equal(fine[n], coarse[n][:4]), n
+    else:
+        np.testing.assert_allclose(fine["modes.period"], coarse["modes.period"][:4], rtol=1e-8, atol=0.0)
+    record(f"structural parameters, {segments} segments",
+           f"profile.points 21 vs 11, modes.count 4 vs 8; periods {np.round(fine['modes.period'], 3).tolist()} s")
+
+
+def test_reel_controller_has_no_configuration_mode():
+    """ReelController has no structural parameter: EnterConfigurationMode
+    is refused with a message that says so."""
+    from fmpy.fmi3 import FMU3Slave
+
+    path = fmi3_path("ReelController")
+    unzipped = fmpy.extract(str(path))
+    md = fmpy.read_model_description(unzipped)
+    logs = []
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="ReelController", instanceName="reel")
+    fmu.instantiate(loggingOn=True, logMessage=lambda _e, _s, _c, m: logs.append(m.decode()))
+    with pytest.raises(fmpy.fmi1.FMICallException):
+        fmu.enterConfigurationMode()
+    assert any("no structural parameters" in m for m in logs), logs
+    fmu.freeInstance()

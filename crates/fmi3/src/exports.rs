@@ -347,17 +347,7 @@ macro_rules! export_fmi3 {
                 values: *mut fmi3UInt64,
                 n_values: usize,
             ) -> Status {
-                unsafe {
-                    $crate::ffi::values::get_other::<M, fmi3UInt64>(
-                        instance,
-                        "fmi3GetUInt64",
-                        "UInt64",
-                        vr,
-                        nvr,
-                        values,
-                        n_values,
-                    )
-                }
+                unsafe { $crate::ffi::values::get_uint64::<M>(instance, vr, nvr, values, n_values) }
             }
             /// `fmi3GetBoolean`.
             #[unsafe(no_mangle)]
@@ -585,17 +575,7 @@ macro_rules! export_fmi3 {
                 values: *const fmi3UInt64,
                 n_values: usize,
             ) -> Status {
-                unsafe {
-                    $crate::ffi::values::set_other::<M, fmi3UInt64>(
-                        instance,
-                        "fmi3SetUInt64",
-                        "UInt64",
-                        vr,
-                        nvr,
-                        values,
-                        n_values,
-                    )
-                }
+                unsafe { $crate::ffi::values::set_uint64::<M>(instance, vr, nvr, values, n_values) }
             }
             /// `fmi3SetBoolean`.
             #[unsafe(no_mangle)]

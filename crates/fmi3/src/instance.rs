@@ -30,6 +30,8 @@ pub enum Access {
     /// `fmi3GetInt64` / `fmi3SetInt64` (Enumerations: FMI 3.0 reads and
     /// writes them as 64-bit integers).
     Int64,
+    /// `fmi3GetUInt64` / `fmi3SetUInt64` (structural parameters).
+    UInt64,
     /// `fmi3GetBoolean` / `fmi3SetBoolean`.
     Boolean,
     /// `fmi3GetString` / `fmi3SetString`.
@@ -42,6 +44,9 @@ pub enum Access {
 impl Access {
     /// The access call of `v`.
     pub fn of(v: &ScalarVariable) -> Access {
+        if v.causality == Causality::StructuralParameter {
+            return Access::UInt64;
+        }
         match v.kind {
             VariableType::Real { .. } => Access::Float64,
             VariableType::Integer { .. } => Access::Int32,
@@ -58,6 +63,7 @@ impl fmt::Display for Access {
             Access::Float64 => "Float64",
             Access::Int32 => "Int32",
             Access::Int64 => "Int64 (Enumeration)",
+            Access::UInt64 => "UInt64 (structural parameter)",
             Access::Boolean => "Boolean",
             Access::String => "String",
             Access::Other(name) => name,

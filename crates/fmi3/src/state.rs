@@ -145,6 +145,9 @@ pub fn settable(v: &ScalarVariable, state: State) -> bool {
     {
         return false;
     }
+    if structural(v) || state == State::ConfigurationMode {
+        return structural(v) && state == State::ConfigurationMode;
+    }
     let input = v.causality == Causality::Input;
     let initial = v.effective_initial();
     match state {
@@ -155,6 +158,13 @@ pub fn settable(v: &ScalarVariable, state: State) -> bool {
         }
         _ => false,
     }
+}
+
+/// Whether `v` is a structural parameter, settable in Configuration Mode
+/// only (FMI 3.0 section 2.3.3; none of this FMU's is tunable, so there is
+/// no Reconfiguration Mode).
+fn structural(v: &ScalarVariable) -> bool {
+    v.causality == Causality::StructuralParameter
 }
 
 #[cfg(test)]

@@ -162,11 +162,40 @@ impl<M: Model> Component<M> {
     }
 
     fn get(&mut self, vr: u32, base: Base) -> Result<Value, String> {
+        let mut value = None;
+        self.elements(vr, base, |v| value = Some(v), true)?;
+        value.ok_or_else(|| format!("value reference {vr} has no value"))
+    }
+
+    /// Every value of `vr` read as `base`, in order, handed to `push`: one
+    /// for a scalar, the elements of an array. `scalar` refuses an array
+    /// (the scalar calls of FMI 2.0 and FMI 3.0).
+    fn elements(
+        &mut self,
+        vr: u32,
+        base: Base,
+        mut push: impl FnMut(Value),
+        scalar: bool,
+    ) -> Result<(), String> {
         let row = self.table.readable(vr, base)?;
         let get = match row.access {
-            Access::Setting { get, .. } => return Ok(get(&self.settings, row.index)),
+            Access::Setting { get, .. } => {
+                push(get(&self.settings, row.index));
+                return Ok(());
+            }
             Access::Output(get) => get,
             Access::Text { .. } => return Err(format!("{} is a String variable", row.name)),
+        };
+        let positions = match (row.array, scalar) {
+            (None, _) => row.index..row.index + 1,
+            (Some(shape), false) => 0..(shape.len)(&self.settings),
+            (Some(shape), true) => {
+                return Err(format!(
+                    "{} is an array of {} elements",
+                    row.name,
+                    (shape.len)(&self.settings)
+                ))
+            }
         };
         if !self.model.initialized() {
             // Outputs in initialization mode come from the initial state the
@@ -180,14 +209,19 @@ impl<M: Model> Component<M> {
                 ));
             }
         }
-        let value = get(self.model.outputs(&self.settings)?, row.index);
-        match value {
-            Value::Real(x) if !x.is_finite() => Err(format!(
-                "{} = {x} is not finite: the parameters and inputs are beyond what the model can represent",
-                row.name
-            )),
-            v => Ok(v),
+        let outputs = self.model.outputs(&self.settings)?;
+        for i in positions {
+            match get(outputs, i) {
+                Value::Real(x) if !x.is_finite() => {
+                    return Err(format!(
+                        "{} = {x} is not finite: the parameters and inputs are beyond what the model can represent",
+                        row.name
+                    ))
+                }
+                v => push(v),
+            }
         }
+        Ok(())
     }
 
     fn set(&mut self, vr: u32, base: Base, value: Value) -> Result<(), String> {
@@ -292,6 +326,21 @@ impl<M: Model> CoSimulation for Component<M> {
 
     fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
         self.get(vr, Base::Boolean).map(Value::boolean)
+    }
+
+    fn element_count(&self, vr: u32) -> usize {
+        match self.table.row(vr).and_then(|r| r.array) {
+            Some(shape) => (shape.len)(&self.settings),
+            None => 1,
+        }
+    }
+
+    fn get_real_elements(&mut self, vr: u32, out: &mut Vec<f64>) -> Result<(), String> {
+        self.elements(vr, Base::Real, |v| out.push(v.real()), false)
+    }
+
+    fn get_integer_elements(&mut self, vr: u32, out: &mut Vec<i32>) -> Result<(), String> {
+        self.elements(vr, Base::Integer, |v| out.push(v.integer()), false)
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {

@@ -115,6 +115,26 @@ pub trait CoSimulation: Sized + Send + 'static {
     fn get_integer(&mut self, vr: u32) -> Result<i32, String>;
     /// Boolean getter.
     fn get_boolean(&mut self, vr: u32) -> Result<bool, String>;
+    /// The number of values variable `vr` has now: 1 for a scalar; for an
+    /// FMI 3.0 array, its length (the value of its structural parameter).
+    fn element_count(&self, vr: u32) -> usize {
+        let _ = vr;
+        1
+    }
+
+    /// Every value of Real variable `vr`, appended to `out`: its value, or
+    /// an array's elements in order. The scalar getters refuse an array.
+    fn get_real_elements(&mut self, vr: u32, out: &mut Vec<f64>) -> Result<(), String> {
+        out.push(self.get_real(vr)?);
+        Ok(())
+    }
+
+    /// Every value of Integer variable `vr`, as [`Self::get_real_elements`].
+    fn get_integer_elements(&mut self, vr: u32, out: &mut Vec<i32>) -> Result<(), String> {
+        out.push(self.get_integer(vr)?);
+        Ok(())
+    }
+
     /// String getter; the default knows no String variable.
     fn get_string(&mut self, vr: u32) -> Result<String, String> {
         Err(format!("no String variable with value reference {vr}"))

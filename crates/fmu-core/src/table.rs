@@ -19,7 +19,7 @@ use std::fmt;
 
 use crate::snapshot::{Reader, Writer};
 use crate::units;
-use crate::variables::{Causality, ScalarVariable, Variability};
+use crate::variables::{Causality, ScalarVariable, Variability, Versions};
 
 /// A value of a variable, by FMI base type (Enumerations are Integers).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -246,7 +246,30 @@ pub struct Row<S, O> {
     pub access: Access<S, O>,
     /// Passed to the accessors.
     pub index: usize,
+    /// An FMI 3.0 array: its length, set by a structural parameter. The
+    /// output accessor then gets the element's position (from 0), not
+    /// [`Self::index`].
+    pub array: Option<ArrayShape<S>>,
+    /// Which FMI versions hold the variable.
+    pub versions: Versions,
 }
+
+/// The length of a one-dimensional array variable.
+pub struct ArrayShape<S> {
+    /// Value reference of the structural parameter that sets the length.
+    pub size_vr: u32,
+    /// The length in `settings`.
+    pub len: fn(&S) -> usize,
+}
+
+// By hand: a derive would ask `S: Copy`.
+impl<S> Clone for ArrayShape<S> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<S> Copy for ArrayShape<S> {}
 
 impl<S, O> Row<S, O> {
     fn with(
@@ -270,7 +293,57 @@ impl<S, O> Row<S, O> {
             range: None,
             access,
             index: 0,
+            array: None,
+            versions: Versions::Both,
         }
+    }
+
+    /// An FMI 3.0 structural parameter: an Integer that sets the length of
+    /// arrays, settable in Configuration Mode only (FMI 3.0 declares it
+    /// UInt64). Its start value is its value in the default settings.
+    pub fn structural(
+        vr: u32,
+        name: impl Into<String>,
+        get: fn(&S, usize) -> Value,
+        set: fn(&mut S, usize, Value),
+    ) -> Self {
+        let access = Access::Setting { get, set };
+        let mut row = Self::with(
+            vr,
+            name,
+            Causality::StructuralParameter,
+            Variability::Fixed,
+            Type::Integer,
+            None,
+            access,
+        );
+        row.versions = Versions::Fmi3;
+        row
+    }
+
+    /// An FMI 3.0 output array of `ty` whose length `len` is the value of
+    /// the structural parameter `size_vr`; `get` reads element `i` (from
+    /// 0). FMI 2.0 holds its elements as numbered scalars instead
+    /// ([`Self::fmi2_only`]).
+    pub fn output_array(
+        vr: u32,
+        name: impl Into<String>,
+        ty: Type,
+        size_vr: u32,
+        len: fn(&S) -> usize,
+        get: fn(&O, usize) -> Value,
+    ) -> Self {
+        let mut row = Self::output(vr, name, ty, get);
+        row.array = Some(ArrayShape { size_vr, len });
+        row.versions = Versions::Fmi3;
+        row
+    }
+
+    /// Held by FMI 2.0 only: an element of an FMI 3.0 array, as a
+    /// numbered scalar.
+    pub fn fmi2_only(mut self) -> Self {
+        self.versions = Versions::Fmi2;
+        self
     }
 
     /// A String parameter (fixed unless made [`Self::tunable`]); its start
@@ -479,7 +552,9 @@ impl<S, O> Row<S, O> {
                 // Integer parameters declare their range (as importers
                 // show it); Reals are checked by the model instead.
                 match (self.range, self.causality) {
-                    (Some(r), Causality::Parameter) => v.min(r.min as i32).max(r.max as i32),
+                    (Some(r), Causality::Parameter | Causality::StructuralParameter) => {
+                        v.min(r.min as i32).max(r.max as i32)
+                    }
                     _ => v,
                 }
             }
@@ -496,9 +571,14 @@ impl<S, O> Row<S, O> {
                 None => v,
             },
         };
-        v.causality(self.causality)
+        let v = v
+            .causality(self.causality)
             .variability(self.variability)
-            .description(&self.description)
+            .description(&self.description);
+        match &self.array {
+            Some(shape) => v.dimensions(&[shape.size_vr]),
+            None => v.versions(self.versions),
+        }
     }
 }
 
@@ -857,10 +937,11 @@ pub fn check_ledger<S, O>(table: &Table<S, O>, ledger: &str) -> Result<(), Vec<S
                 if *retired {
                     problems.push(format!("{} (vr {}) is marked retired in the ledger", row.name, row.vr));
                 }
-                if *ty != row.ty.name() || *causality != row.causality.as_str() {
+                let now = ledger_type(row);
+                if *ty != now || *causality != row.causality.as_str() {
                     problems.push(format!(
-                        "{} (vr {}) was published as {ty} {causality} and is now {} {}",
-                        row.name, row.vr, row.ty.name(), row.causality
+                        "{} (vr {}) was published as {ty} {causality} and is now {now} {}",
+                        row.name, row.vr, row.causality
                     ));
                 }
             }
@@ -885,9 +966,20 @@ pub fn ledger_line<S, O>(row: &Row<S, O>) -> String {
         "{}\t{}\t{}\t{}",
         row.vr,
         row.name,
-        row.ty.name(),
+        ledger_type(row),
         row.causality
     )
+}
+
+/// A row's type in the ledger: its FMI type's name; an array's with `[]`;
+/// a structural parameter is FMI 3.0's UInt64 (held as an Integer).
+fn ledger_type<S, O>(row: &Row<S, O>) -> String {
+    let ty = match row.causality {
+        Causality::StructuralParameter => "UInt64",
+        _ => row.ty.name(),
+    };
+    let brackets = if row.array.is_some() { "[]" } else { "" };
+    format!("{ty}{brackets}")
 }
 
 #[cfg(test)]

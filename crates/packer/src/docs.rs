@@ -3,7 +3,7 @@
 //! `documentation/index.html`, and the helpers both formats need.
 
 use fmu_core::table::{Row, Table, Type, Value};
-use fmu_core::variables::{Causality, EnumerationType, Variability};
+use fmu_core::variables::{Causality, EnumerationType, Variability, Versions};
 
 /// The columns of every variable table.
 pub const COLUMNS: [&str; 8] = [
@@ -43,6 +43,13 @@ fn default_of<S, O>(row: &Row<S, O>, types: &[EnumerationType]) -> String {
     }
 }
 
+/// The name of the structural parameter `vr` sizing an array.
+fn size_name<S, O>(table: &Table<S, O>, vr: u32) -> String {
+    table
+        .row(vr)
+        .map_or_else(|| vr.to_string(), |r| r.name.clone())
+}
+
 /// The documented rows of a table, in table order.
 pub fn rows<S, O>(table: &Table<S, O>, types: &[EnumerationType]) -> Vec<DocRow> {
     table
@@ -51,12 +58,24 @@ pub fn rows<S, O>(table: &Table<S, O>, types: &[EnumerationType]) -> Vec<DocRow>
         .map(|r| {
             let causality = match (r.causality, r.variability) {
                 (Causality::Parameter, Variability::Tunable) => "parameter (tunable)".to_string(),
+                (Causality::StructuralParameter, _) => "structural parameter".to_string(),
                 (c, _) => c.as_str().to_string(),
+            };
+            // Which versions hold the row, when not both.
+            let causality = match r.versions {
+                Versions::Both => causality,
+                Versions::Fmi2 => format!("{causality} (FMI 2.0)"),
+                Versions::Fmi3 => format!("{causality} (FMI 3.0)"),
+            };
+            let ty = match (&r.array, r.causality) {
+                (Some(shape), _) => format!("{}[{}]", r.ty.name(), size_name(table, shape.size_vr)),
+                (None, Causality::StructuralParameter) => "UInt64".to_string(),
+                (None, _) => r.ty.name().to_string(),
             };
             [
                 r.name.clone(),
                 causality,
-                r.ty.name().to_string(),
+                ty,
                 r.unit().to_string(),
                 default_of(r, types),
                 r.allowed(),

@@ -91,7 +91,11 @@ const VARIABLES_INTRO: &str = "# Variables
 Every variable of the two FMUs, one table per FMU. The columns give the
 name, the causality (`parameter`, `parameter (tunable)`, `input` or
 `output`), the FMI type, the SI unit, the default (start value), the
-supported range, the meaning and the value reference (`vr`). A value
+supported range, the meaning and the value reference (`vr`). A variable
+marked `(FMI 2.0)` is in `Tether.fmu` only: FMI 3.0's `Tether-fmi3.fmu`
+holds each family of numbered outputs (`tension.profile[1]` to `[11]`) as
+one array marked `(FMI 3.0)`, whose length is the structural parameter in
+its type (`Real[profile.points]`, docs/fmi3.md). A value
 outside the supported range is refused with fmi2Error and a message that
 names the value and the range; `(` and `)` exclude a bound, `[` and `]`
 include it. Names and value references are a published interface: a value

@@ -8,7 +8,7 @@ use super::Simulation;
 use crate::model::events::Peak;
 use crate::model::frame::{Reference, Trajectory};
 use crate::model::orbit::KeplerOrbit;
-use crate::model::outputs::{ModesOutputs, MODES};
+use crate::model::outputs::ModesOutputs;
 use crate::model::params::Params;
 use crate::model::system::TetherSystem;
 use crate::model::End;
@@ -262,21 +262,18 @@ fn write_modes(w: &mut Writer, modes: Option<&ModesOutputs>) {
 }
 
 /// Read what [`write_modes`] wrote.
-fn read_modes(r: &mut Reader) -> Result<Option<ModesOutputs>, String> {
+fn read_modes(r: &mut Reader, count: usize) -> Result<Option<ModesOutputs>, String> {
     if !r.bool()? {
         return Ok(None);
     }
-    let mut m = ModesOutputs {
-        time: r.f64()?,
-        ..ModesOutputs::default()
-    };
+    let mut m = ModesOutputs::none(r.f64()?, count);
     let (period, damping) = (r.f64s()?, r.f64s()?);
-    if period.len() != MODES || damping.len() != MODES {
+    if period.len() != count || damping.len() != count {
         return Err("saved state holds a malformed modal analysis".to_string());
     }
     m.period.copy_from_slice(&period);
     m.damping.copy_from_slice(&damping);
-    for k in 0..MODES {
+    for k in 0..count {
         let (kind, order) = (r.u64()?, r.u64()?);
         m.kind[k] = i32::try_from(kind)
             .map_err(|_| "saved state holds a malformed mode kind".to_string())?;
@@ -316,7 +313,7 @@ impl Simulation {
         read_system(&mut sim.system, params, r)?;
         let (q, p) = (read_vec3s(r)?, read_vec3s(r)?);
         let carried = r.f64s()?;
-        let modes = read_modes(r)?;
+        let modes = read_modes(r, params.modes_count())?;
         let blocks = sim.system.segments() + 2 + sim.system.extras().count;
         let finite = q
             .iter()

@@ -4,7 +4,7 @@
 
 use fmi_abi::host;
 use fmu_core::guard::guarded;
-use fmu_core::variables::{standard_log_categories, LOG_EVENTS};
+use fmu_core::variables::{standard_log_categories, Causality, LOG_EVENTS};
 use fmu_core::{CoSimulation, Experiment, InstanceContext};
 
 use super::{not_supported, with_instance};
@@ -354,8 +354,9 @@ pub unsafe fn exit_initialization_mode<M: CoSimulation>(c: fmi3Instance) -> Stat
     }
 }
 
-/// `fmi3EnterConfigurationMode`: refused, since this FMU has no structural
-/// parameters.
+/// `fmi3EnterConfigurationMode` from Instantiated: state Configuration
+/// Mode, where the structural parameters (the array sizes) can be set.
+/// Refused for a model without structural parameters.
 ///
 /// # Safety
 /// `c` as in [`free_instance`].
@@ -364,13 +365,22 @@ pub unsafe fn enter_configuration_mode<M: CoSimulation>(c: fmi3Instance) -> Stat
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::ENTER_CONFIGURATION_MODE, |inst| {
-            not_supported(inst, F, "the FMU has no structural parameters")
+            let structural = inst
+                .variables
+                .iter()
+                .any(|v| v.causality == Causality::StructuralParameter);
+            if !structural {
+                return not_supported(inst, F, "the FMU has no structural parameters");
+            }
+            inst.state = State::ConfigurationMode;
+            inst.logger.event(&format!("{F}: state Configuration Mode"));
+            Status::Ok
         })
     }
 }
 
-/// `fmi3ExitConfigurationMode`: back to Instantiated (an instance of this
-/// FMU never enters Configuration Mode, so this is a state error).
+/// `fmi3ExitConfigurationMode`: back to Instantiated, with the arrays
+/// sized by the structural parameters set.
 ///
 /// # Safety
 /// `c` as in [`free_instance`].

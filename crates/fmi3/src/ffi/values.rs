@@ -16,14 +16,22 @@ use crate::instance::{Access, Instance};
 use crate::state::{mask, settable};
 use crate::types::*;
 
-/// `nValues` against the element count of the value references (one per
-/// scalar).
-fn check_count(func: &str, nvr: usize, n_values: usize) -> Result<(), String> {
-    if n_values == nvr {
+/// `nValues` against the element count of the value references: one per
+/// scalar, an array's length (its structural parameter's value) per array.
+/// Unknown value references count one here; their lookup fails after.
+fn check_count<M: CoSimulation>(
+    inst: &Instance<M>,
+    func: &str,
+    vrs: &[fmi3ValueReference],
+    n_values: usize,
+) -> Result<(), String> {
+    let elements: usize = vrs.iter().map(|&r| inst.model.element_count(r)).sum();
+    if n_values == elements {
         Ok(())
     } else {
         Err(format!(
-            "{func}: nValues = {n_values}, but the {nvr} value references have {nvr} elements (every variable of this FMU is a scalar)"
+            "{func}: nValues = {n_values}, but the {} value references have {elements} elements",
+            vrs.len()
         ))
     }
 }
@@ -43,33 +51,56 @@ unsafe fn get_values<M: CoSimulation, T>(
     nvr: usize,
     value: *mut T,
     n_values: usize,
-    mut get: impl FnMut(&mut Instance<M>, usize, u32, &mut T) -> Result<(), String>,
+    mut get: impl FnMut(&mut Instance<M>, usize, u32, &mut [T]) -> Result<(), String>,
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, func, mask::GET, |inst| {
-            if let Err(e) = check_count(func, nvr, n_values) {
-                inst.logger.error(&e);
-                return Status::Error;
-            }
             let Some(vrs) = host::slice(&inst.logger, func, "valueReferences", vr, nvr) else {
                 return Status::Error;
             };
+            if let Err(e) = check_count(inst, func, vrs, n_values) {
+                inst.logger.error(&e);
+                return Status::Error;
+            }
             let Some(out) = host::slice_mut(&inst.logger, func, "values", value, n_values) else {
                 return Status::Error;
             };
-            for (&r, slot) in vrs.iter().zip(out.iter_mut()) {
+            let mut next = 0;
+            for &r in vrs {
                 let Some(i) = inst.lookup_logged(func, r, access) else {
                     return Status::Error;
                 };
-                if let Err(e) = get(inst, i, r, slot) {
+                let n = inst.model.element_count(r);
+                if let Err(e) = get(inst, i, r, &mut out[next..next + n]) {
                     inst.logger.error(&format!("{func}: {e}"));
                     return Status::Error;
                 }
+                next += n;
             }
             Status::Ok
         })
     }
+}
+
+/// Fill `out` with the elements of `vr` that `read` appends: exactly as
+/// many as `out` holds.
+fn fill<T: Copy>(
+    out: &mut [T],
+    vr: u32,
+    read: impl FnOnce(&mut Vec<T>) -> Result<(), String>,
+) -> Result<(), String> {
+    let mut values = Vec::with_capacity(out.len());
+    read(&mut values)?;
+    if values.len() != out.len() {
+        return Err(format!(
+            "value reference {vr} gave {} values where {} were expected",
+            values.len(),
+            out.len()
+        ));
+    }
+    out.copy_from_slice(&values);
+    Ok(())
 }
 
 /// Shared body of the setters: every value reference is checked (known,
@@ -93,13 +124,13 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, func, mask::SET, |inst| {
-            if let Err(e) = check_count(func, nvr, n_values) {
-                inst.logger.error(&e);
-                return Status::Error;
-            }
             let Some(vrs) = host::slice(&inst.logger, func, "valueReferences", vr, nvr) else {
                 return Status::Error;
             };
+            if let Err(e) = check_count(inst, func, vrs, n_values) {
+                inst.logger.error(&e);
+                return Status::Error;
+            }
             let Some(vals) = host::slice(&inst.logger, func, "values", value, n_values) else {
                 return Status::Error;
             };
@@ -152,12 +183,11 @@ pub unsafe fn get_float64<M: CoSimulation>(
             value,
             n_values,
             |inst, i, r, out| {
-                *out = if inst.variables[i].causality == Causality::Independent {
-                    inst.time
-                } else {
-                    inst.model.get_real(r)?
-                };
-                Ok(())
+                if inst.variables[i].causality == Causality::Independent {
+                    out[0] = inst.time;
+                    return Ok(());
+                }
+                fill(out, r, |v| inst.model.get_real_elements(r, v))
             },
         )
     }
@@ -184,10 +214,7 @@ pub unsafe fn get_int32<M: CoSimulation>(
             nvr,
             value,
             n_values,
-            |inst, _, r, out| {
-                *out = inst.model.get_integer(r)?;
-                Ok(())
-            },
+            |inst, _, r, out| fill(out, r, |v| inst.model.get_integer_elements(r, v)),
         )
     }
 }
@@ -214,7 +241,7 @@ pub unsafe fn get_int64<M: CoSimulation>(
             value,
             n_values,
             |inst, _, r, out| {
-                *out = i64::from(inst.model.get_integer(r)?);
+                out[0] = i64::from(inst.model.get_integer(r)?);
                 Ok(())
             },
         )
@@ -243,7 +270,7 @@ pub unsafe fn get_boolean<M: CoSimulation>(
             value,
             n_values,
             |inst, _, r, out| {
-                *out = if inst.model.get_boolean(r)? {
+                out[0] = if inst.model.get_boolean(r)? {
                     FMI3_TRUE
                 } else {
                     FMI3_FALSE
@@ -285,7 +312,7 @@ pub unsafe fn get_string<M: CoSimulation>(
             n_values,
             |inst, _, r, out| {
                 let s = inst.model.get_string(r)?;
-                *out = inst.strings.keep(&s);
+                out[0] = inst.strings.keep(&s);
                 Ok(())
             },
         )
@@ -431,6 +458,70 @@ pub unsafe fn set_string<M: CoSimulation>(
                     Some(s) => inst.model.set_string(r, &s),
                     None => Err(format!("value for value reference {r} is NULL")),
                 }
+            },
+        )
+    }
+}
+
+/// `fmi3GetUInt64`: the structural parameters (held by the model as
+/// Integers).
+///
+/// # Safety
+/// As [`get_float64`].
+pub unsafe fn get_uint64<M: CoSimulation>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    value: *mut fmi3UInt64,
+    n_values: usize,
+) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        get_values::<M, _>(
+            c,
+            "fmi3GetUInt64",
+            Access::UInt64,
+            vr,
+            nvr,
+            value,
+            n_values,
+            |inst, _, r, out| {
+                let v = inst.model.get_integer(r)?;
+                out[0] = u64::try_from(v).map_err(|_| format!("value reference {r} holds {v}"))?;
+                Ok(())
+            },
+        )
+    }
+}
+
+/// `fmi3SetUInt64`: the structural parameters, in Configuration Mode; a
+/// value beyond the model's Integer range is refused before the model sees
+/// it (the model then checks its own range).
+///
+/// # Safety
+/// As [`set_float64`].
+pub unsafe fn set_uint64<M: CoSimulation>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    value: *const fmi3UInt64,
+    n_values: usize,
+) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        set_values::<M, _>(
+            c,
+            "fmi3SetUInt64",
+            Access::UInt64,
+            vr,
+            nvr,
+            value,
+            n_values,
+            |inst, r, x| match i32::try_from(x) {
+                Ok(v) => inst.model.set_integer(r, v),
+                Err(_) => Err(format!(
+                    "value {x} for value reference {r} is beyond any supported size"
+                )),
             },
         )
     }

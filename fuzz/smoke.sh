@@ -23,7 +23,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 seconds="${FUZZ_SMOKE_SECONDS:-20}"
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-    targets=(fmi_calls state_bytes parameters)
+    targets=(fmi_calls fmi3_calls state_bytes parameters)
 fi
 
 now() { date +%s; }

@@ -640,7 +640,10 @@ impl Host<'_> {
                 // field (the first field of the payload).
                 let mut st: fmi2FMUstate = std::ptr::null_mut();
                 if unsafe { fmi2GetFMUstate(i.c, &mut st) } == Status::Ok {
-                    if let Some(t) = unsafe { serialize(i.c, st) }.as_deref().and_then(state_time) {
+                    if let Some(t) = unsafe { serialize(i.c, st) }
+                        .as_deref()
+                        .and_then(state_time)
+                    {
                         i.time = t;
                     }
                     unsafe { fmi2FreeFMUstate(i.c, &mut st) };

@@ -17,6 +17,8 @@ use fmu_core::CoSimulation;
 // Linked for its exported fmi2* symbols, declared below.
 use tether_fmi2 as _;
 
+pub mod fmi3;
+
 pub use fmi2::types::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2FMUstate,
     fmi2Integer, fmi2Real, fmi2String, fmi2ValueReference, Status, FMI2_CO_SIMULATION, FMI2_FALSE,
@@ -55,7 +57,9 @@ pub static PARAMETERS: LazyLock<Vec<ParamSpec>> = LazyLock::new(|| {
         // Numeric and Boolean parameters: the String one (a file to write,
         // analysis.exportFile) has its cases in the misuse suite instead,
         // so that fuzzing writes no files.
-        .filter(|r| r.causality == Causality::Parameter && matches!(r.access, Access::Setting { .. }))
+        .filter(|r| {
+            r.causality == Causality::Parameter && matches!(r.access, Access::Setting { .. })
+        })
         .filter_map(|r| {
             let kind = match r.base() {
                 Base::Real => Kind::Real,

@@ -1907,14 +1907,18 @@ def _sealed_variant(blob, lay, label):
 # --------------------------------------------------------------------------
 
 
-def main(argv):
+def main(argv, host_class=None, cases_class=None):
+    """The worker: runs the cases of CASE_FILE from START on with a host
+    of `host_class` (default Host) and the cases of `cases_class` (default
+    Cases); misuse_host3.py passes its FMI 3.0 ones."""
+    host_class, cases_class = host_class or Host, cases_class or Cases
     so, md, variables_md, case_file, start = argv[1], Path(argv[2]), Path(argv[3]), argv[4], int(argv[5])
     names = Path(case_file).read_text().split("\n")
     names = [n for n in names if n]
     faulthandler.enable()  # a crash prints the Python stack (the case) to stderr
     HEAP.append(_Heap())
-    host = Host(so, md, variables_md)
-    cases = Cases(host.model).cases
+    host = host_class(so, md, variables_md)
+    cases = cases_class(host.model).cases
     out = sys.stdout
     for name in names[start:]:
         out.write(json.dumps({"begin": name}) + "\n")

@@ -51,9 +51,10 @@ def _category(name):
     return name.split("/", 1)[0]
 
 
-def run_cases(names, so, md, variables_md, env, timeout=TIMEOUT):
-    """Run `names` in worker processes; returns {name: {"outcome": "ok" |
-    "failed" | "crash" | "hang", "detail": str}}."""
+def run_cases(names, so, md, variables_md, env, timeout=TIMEOUT, worker=WORKER):
+    """Run `names` in worker processes (`worker`: misuse_host.py, or
+    misuse_host3.py for the FMI 3.0 binaries); returns {name: {"outcome":
+    "ok" | "failed" | "crash" | "hang", "detail": str}}."""
     results: dict[str, dict] = {}
     with tempfile.TemporaryDirectory(prefix="misuse-") as tmp:
         case_file = Path(tmp, "cases.txt")
@@ -63,7 +64,7 @@ def run_cases(names, so, md, variables_md, env, timeout=TIMEOUT):
             err_path = Path(tmp, f"stderr-{start}.txt")
             with open(err_path, "wb") as err:
                 proc = subprocess.Popen(
-                    [sys.executable, str(WORKER), str(so), str(md), str(variables_md), str(case_file), str(start)],
+                    [sys.executable, str(worker), str(so), str(md), str(variables_md), str(case_file), str(start)],
                     stdout=subprocess.PIPE, stderr=err, env=env,
                 )
                 current, pending, done = None, b"", False

@@ -519,9 +519,16 @@ pub unsafe fn set_uint64<M: CoSimulation>(
             n_values,
             |inst, r, x| match i32::try_from(x) {
                 Ok(v) => inst.model.set_integer(r, v),
-                Err(_) => Err(format!(
-                    "value {x} for value reference {r} is beyond any supported size"
-                )),
+                Err(_) => {
+                    let name = inst
+                        .variables
+                        .iter()
+                        .find(|v| v.value_reference == r)
+                        .map_or("?", |v| v.name.as_str());
+                    Err(format!(
+                        "{name} = {x} (value reference {r}) is beyond any supported size"
+                    ))
+                }
             },
         )
     }

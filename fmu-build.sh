@@ -192,6 +192,11 @@ check_so() {
     [[ -n "$glibc" ]] || die "$so has no GLIBC_ symbol versions: not a glibc build?"
     [[ "$(printf '%s\n%s\n' "$glibc" "$GLIBC_BASELINE" | sort -V | tail -1)" == "$GLIBC_BASELINE" ]] \
         || die "$so needs GLIBC_$glibc, newer than the baseline $GLIBC_BASELINE"
+    # Every undefined symbol is weak or versioned (a glibc one): an
+    # unversioned one (__sanitizer_cov_*, from a build of fuzz/smoke.sh,
+    # which shares target/) would fail at dlopen.
+    bad="$(nm -D --undefined-only "$so" | awk '$1 == "U" && $2 !~ /@/ {print $2}' | head -5 | tr '\n' ' ')"
+    [[ -z "$bad" ]] || die "$so has undefined symbols no system library defines: $bad(an instrumented build?)"
     missing_exports "$so" "$(nm -D --defined-only "$so" | awk '{print $NF}')"
     echo "newest GLIBC_$glibc; NEEDED $(echo $needed)"
 }

@@ -87,6 +87,16 @@ else
         "${fuzz_build[@]}" --bin "$t"
     done
 fi
+if ! $nightly; then
+    # The FMU crates are cdylibs too, and a cdylib's file name has no hash:
+    # this build wrote its instrumented libtether_fmi2.so and
+    # libtether_fmi3.so over the main workspace's in ../target. Removing
+    # them makes the next ./fmu-build.sh link its own again (which would
+    # otherwise package these, and fail its undefined-symbol check).
+    for lib in tether_fmi2 tether_fmi3; do
+        rm -f "../target/$host/release/lib$lib.so" "../target/$host/release/deps/lib$lib.so"
+    done
+fi
 t_build="$(now)"
 
 scratch="$(mktemp -d)"

@@ -2,7 +2,7 @@
 # Build the FMUs of the workspace: Tether.fmu (the model in the root crate)
 # and ReelController.fmu (crates/reel-controller) for FMI 2.0, and the same two
 # models for FMI 3.0 as Tether-fmi3.fmu and ReelController-fmi3.fmu. Each has
-# two binaries:
+# its binaries:
 #
 #   FMI 2.0                    FMI 3.0
 #   binaries/linux64/<id>.so   binaries/x86_64-linux/<id>.so
@@ -11,17 +11,21 @@
 #   binaries/win64/<id>.dll    binaries/x86_64-windows/<id>.dll
 #       Debian's rustc-web 1.96 with -Zbuild-std, linked by mingw-w64
 #       (x86_64-pc-windows-gnu)
+#   (none: FMI 2.0 has no      binaries/aarch64-linux/<id>.so
+#    name for it)                  Debian's rustc-web 1.96 with -Zbuild-std,
+#                                  linked by zig through cargo-zigbuild,
+#                                  --target aarch64-unknown-linux-gnu.2.17
 #
 # It installs what it needs when missing: the zig tools (pinned, from PyPI) into
 # the project's .venv, and the Debian packages of the Windows build (apt-get, as
 # root or through sudo). Then it packages each FMU with its modelDescription.xml,
 # documentation and documentation/build-info.txt (which compiler built which
-# binary, from which sources), and checks each binary: linux64 needs no GLIBC_
-# symbol newer than 2.17 and only libraries of the allow-list; win64 imports only
+# binary, from which sources), and checks each binary: linux64 and aarch64 need
+# no GLIBC_ symbol newer than 2.17 and only libraries of the allow-list; win64 imports only
 # Windows system DLLs; both export every function of their FMI version.
 # docs/platforms.md has the details.
 #
-# Usage: ./fmu-build.sh                 linux64 and win64 (works from any directory)
+# Usage: ./fmu-build.sh                 linux64, win64 and aarch64 (works from any directory)
 #        ./fmu-build.sh --linux64-only  (or FMU_PLATFORMS=linux64) the quick build,
 #                                       for examples/run-default.sh
 # Output: target/fmu/Tether.fmu, target/fmu/ReelController.fmu,
@@ -33,7 +37,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 ROOT="$PWD"
 TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target}"
 
-PLATFORMS="${FMU_PLATFORMS:-linux64 win64}"
+PLATFORMS="${FMU_PLATFORMS:-linux64 win64 aarch64}"
 case "${1:-}" in
     --linux64-only) PLATFORMS=linux64 ;;
     "") ;;
@@ -41,6 +45,8 @@ case "${1:-}" in
 esac
 win64=false
 [[ " $PLATFORMS " == *" win64 "* ]] && win64=true
+aarch64=false
+[[ " $PLATFORMS " == *" aarch64 "* ]] && aarch64=true
 
 # ---- pinned toolchains ------------------------------------------------------
 # linux64: toolchain/linux64-cargo.sh (the machine's rustup toolchain, linked
@@ -57,6 +63,11 @@ WIN_LINKER=x86_64-w64-mingw32-gcc
 WIN_OBJDUMP=x86_64-w64-mingw32-objdump
 WIN_STRIP=x86_64-w64-mingw32-strip
 WIN_APT=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64)
+# aarch64-linux (the FMI 3.0 FMUs only: FMI 2.0 has no platform name for it):
+# the same Debian rustc and std sources, linked by zig through cargo-zigbuild
+# (the linux64 build's pins) against glibc 2.17, the first with aarch64.
+A64_TARGET=aarch64-unknown-linux-gnu
+A64_APT=(rustc-web cargo-web rust-web-src)
 
 say() { echo "fmu-build: $*" >&2; }
 die() { say "$*"; exit 1; }
@@ -66,23 +77,27 @@ for tool in cargo rustc readelf nm objdump python3 git sha256sum; do
 done
 
 # ---- install what is missing --------------------------------------------------
-if $win64; then
+if $win64 || $aarch64; then
     missing=()
     [[ -x "$WIN_RUSTC" && "$("$WIN_RUSTC" --version)" == "rustc $RUSTC_WIN."* ]] || missing+=(rustc-web)
     [[ -x "$WIN_CARGO" ]] || missing+=(cargo-web)
     [[ -f /usr/lib/rustlib/src/rust/library/Cargo.lock ]] || missing+=(rust-web-src)
-    for tool in "$WIN_LINKER" "$WIN_OBJDUMP" "$WIN_STRIP"; do
-        command -v "$tool" >/dev/null 2>&1 || missing+=(gcc-mingw-w64-x86-64)
-    done
+    if $win64; then
+        for tool in "$WIN_LINKER" "$WIN_OBJDUMP" "$WIN_STRIP"; do
+            command -v "$tool" >/dev/null 2>&1 || missing+=(gcc-mingw-w64-x86-64)
+        done
+    fi
     if ((${#missing[@]})); then
         sudo=""
         [[ "$(id -u)" == 0 ]] || sudo=sudo
-        say "installing Debian packages for the win64 build: ${WIN_APT[*]}"
+        apt=("${A64_APT[@]}")
+        $win64 && apt=("${WIN_APT[@]}")
+        say "installing Debian packages for the win64/aarch64 builds: ${apt[*]}"
         $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-        $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${WIN_APT[@]}" >/dev/null
+        $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${apt[@]}" >/dev/null
     fi
     [[ "$("$WIN_RUSTC" --version)" == "rustc $RUSTC_WIN."* ]] \
-        || die "the win64 build is pinned to Debian's rustc $RUSTC_WIN (rustc-web), found '$("$WIN_RUSTC" --version)'"
+        || die "the win64 and aarch64 builds are pinned to Debian's rustc $RUSTC_WIN (rustc-web), found '$("$WIN_RUSTC" --version)'"
 fi
 
 # ---- the sources ---------------------------------------------------------------
@@ -127,6 +142,18 @@ if $win64; then
     for lib in tether_fmi2 reel_controller_fmi2 tether_fmi3 reel_controller_fmi3; do
         SOURCE_DATE_EPOCH=0 "$WIN_STRIP" --strip-all -o "$WIN_OUT/stripped/$lib.dll" "$WIN_OUT/$lib.dll"
     done
+fi
+
+A64_TARGET_DIR="$TARGET_DIR/aarch64"
+A64_OUT="$A64_TARGET_DIR/$A64_TARGET/release"
+if $aarch64; then
+    t0=$SECONDS
+    # Its own target dir (a std built from source). cargo-zigbuild runs
+    # $CARGO, and zig from the venv that linux64-cargo.sh provisioned.
+    PATH="$ROOT/.venv/bin:$PATH" RUSTC_BOOTSTRAP=1 RUSTC="$WIN_RUSTC" CARGO="$WIN_CARGO" \
+        cargo-zigbuild zigbuild --locked --release --lib -p fmi3-tether -p fmi3-reel-controller \
+        -Zbuild-std=std,panic_unwind --target "$A64_TARGET.$GLIBC_BASELINE" --target-dir "$A64_TARGET_DIR"
+    say "aarch64 compiled in $((SECONDS - t0)) s"
 fi
 
 [[ "$(source_sha)" == "$sources" ]] || die "the sources changed during the build: build again"
@@ -225,6 +252,9 @@ git_rev="$(git rev-parse HEAD 2>/dev/null || echo unknown)"
 git diff --quiet HEAD -- Cargo.toml Cargo.lock src crates modelDescription assets 2>/dev/null \
     || git_rev="$git_rev with local changes"
 linux_compiler="$("$LINUX64_CARGO" --describe)"
+if $aarch64; then
+    a64_compiler="$("$WIN_RUSTC" --version) (Debian rustc-web $(dpkg-query -W -f '${Version}' rustc-web 2>/dev/null || echo '?')), -Zbuild-std=std,panic_unwind --target $A64_TARGET.$GLIBC_BASELINE, linked by $("$LINUX64_CARGO" --describe | sed 's/.*(rustup), //; s/, --target.*//')"
+fi
 if $win64; then
     win_compiler="$("$WIN_RUSTC" --version) (Debian rustc-web $(dpkg-query -W -f '${Version}' rustc-web 2>/dev/null || echo '?')), -Zbuild-std=std,panic_unwind --target $WIN_TARGET, linker $("$WIN_LINKER" --version | sed -n 1p)"
 fi
@@ -244,7 +274,7 @@ package() {
         FMI_FUNCTIONS="$FMI2_FUNCTIONS"
     fi
     local out="$ROOT/target/fmu/$name.fmu" info="$TARGET_DIR/fmu-build-info-$name.txt"
-    local dll_args=() so_check dll_check
+    local dll_args=() so_check dll_check a64="$A64_OUT/lib$1.so"
     [[ -f "$so" ]] || die "$so was not built"
     so_check="$(check_so "$so")"
     {
@@ -257,6 +287,11 @@ package() {
         dll_check="$(check_dll "$dll")"
         echo "binaries/$win_dir/$id.dll: $win_compiler; $dll_check" >> "$info"
         dll_args=(--dll "$dll")
+    fi
+    if $aarch64 && [[ "$fmi" == 3 ]]; then
+        [[ -f "$a64" ]] || die "$a64 was not built"
+        echo "binaries/aarch64-linux/$id.so: $a64_compiler; $(check_so "$a64")" >> "$info"
+        dll_args+=(--aarch64-so "$a64")
     fi
     sed 's/^/fmu-build: /' "$info" >&2
     "$LINUX_OUT/packer" package "$id" --fmi "$fmi" --so "$so" "${dll_args[@]}" --build-info "$info" --out "$out"

@@ -46,7 +46,7 @@ if [[ -n "${TETHER_APT_STATUS:-}" ]]; then
     fi
 fi
 
-step "build and package the FMUs: linux64 (glibc 2.17 baseline) and win64"
+step "build and package the FMUs: linux64 (glibc 2.17 baseline), win64 and (FMI 3.0) aarch64"
 ./fmu-build.sh
 
 step "reproducible packaging: a rebuild from the same sources gives byte-identical FMUs and binaries, per platform"

@@ -3,7 +3,9 @@ x86_64-linux twins (issue 15).
 
 tests/c/fmi3_run.c is one small FMI 3.0 host, compiled for each platform:
 with cc for x86_64-linux (dlopen), with x86_64-w64-mingw32-gcc for
-x86_64-windows (run under Debian's wine64). Each case runs the same call
+x86_64-windows (run under Debian's wine64), with zig cc (the venv's
+ziglang, the linker of the aarch64 binaries) for aarch64-linux (run under
+qemu-aarch64 with Debian's arm64 glibc, libc6-arm64-cross). Each case runs the same call
 sequence on binaries/x86_64-linux/<id>.so natively and on the other
 platform's binary, and compares the printed bit patterns of every Float64
 output, the arrays element by element:
@@ -29,6 +31,7 @@ from __future__ import annotations
 import os
 import re
 import subprocess
+import sys
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -37,7 +40,8 @@ import pytest
 from test_win64 import C_DIR, FMU_DIR, REL_TOL, WINEPREFIX, _data_lines, _largest_difference, _require, _run
 
 IDS = ["Tether", "ReelController"]
-PLATFORMS = ["x86_64-windows"]
+PLATFORMS = ["x86_64-windows", "aarch64-linux"]
+QEMU_SYSROOT = "/usr/aarch64-linux-gnu"
 
 
 def _md(fmu_id):
@@ -92,6 +96,12 @@ def hosts(tmp_path_factory):
     subprocess.run([mingw, *flags, "-o", str(win / "fmi3_run.exe"), src], check=True)
     subprocess.run([mingw, "-O2", "-Wall", "-Werror", "-shared", "-o", str(win / "bcryptprimitives.dll"),
                     str(C_DIR / "bcryptprimitives_stub.c"), "-ladvapi32"], check=True)
+    qemu = _require("qemu-aarch64", "qemu-user")
+    assert os.path.isfile(f"{QEMU_SYSROOT}/lib/ld-linux-aarch64.so.1"), \
+        "no arm64 glibc: .ci/run installs the Debian package libc6-arm64-cross"
+    a64 = dirs["aarch64-linux"]
+    subprocess.run([sys.executable, "-m", "ziglang", "cc", "-target", "aarch64-linux-gnu.2.17", *flags,
+                    "-D_POSIX_C_SOURCE=200809L", "-o", str(a64 / "fmi3_run"), src, "-ldl"], check=True)
     env = dict(os.environ)
     env.pop("DISPLAY", None)
     env.update(WINEPREFIX=str(WINEPREFIX), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
@@ -99,6 +109,7 @@ def hosts(tmp_path_factory):
     return {
         "x86_64-linux": ([str(dirs["x86_64-linux"] / "fmi3_run")], dirs["x86_64-linux"], None, "so"),
         "x86_64-windows": ([wine, "fmi3_run.exe"], win, env, "dll"),
+        "aarch64-linux": ([qemu, "-L", QEMU_SYSROOT, str(a64 / "fmi3_run")], a64, None, "so"),
     }
 
 
@@ -108,7 +119,7 @@ def _pair(hosts, platform, fmu_id, mode, *args):
     runs = []
     for p in ("x86_64-linux", platform):
         cmd, where, env, ext = hosts[p]
-        lib = str(where / f"{fmu_id}.{ext}") if p == "x86_64-linux" else f"{fmu_id}.{ext}"
+        lib = f"{fmu_id}.{ext}" if p == "x86_64-windows" else str(where / f"{fmu_id}.{ext}")
         proc, seconds = _run([*cmd, mode, lib, *args], env=env, cwd=where)
         assert proc.returncode == 0, f"{p} {mode}: exit {proc.returncode}\n{proc.stdout[-3000:]}{proc.stderr[-3000:]}"
         runs.append((proc, seconds))

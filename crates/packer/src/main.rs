@@ -186,22 +186,26 @@ struct PackageArgs<'a> {
     version: Version,
     so: &'a str,
     dll: Option<&'a str>,
+    /// FMI 3.0 only: the aarch64-linux binary.
+    aarch64_so: Option<&'a str>,
     build_info: Option<&'a str>,
     out: &'a str,
 }
 
-const PACKAGE_USAGE: &str = "usage: packer package <Tether|ReelController> [--fmi <2|3>] --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>";
+const PACKAGE_USAGE: &str = "usage: packer package <Tether|ReelController> [--fmi <2|3>] --so <lib.so> [--dll <lib.dll>] [--aarch64-so <lib.so> (FMI 3.0)] [--build-info <file>] --out <X.fmu>";
 
 fn package_args(args: &[String]) -> Result<PackageArgs<'_>, String> {
     let Some((id, mut rest)) = args.split_first() else {
         return Err(PACKAGE_USAGE.into());
     };
-    let (mut fmi, mut so, mut dll, mut build_info, mut out) = (None, None, None, None, None);
+    let (mut fmi, mut so, mut dll, mut aarch64_so, mut build_info, mut out) =
+        (None, None, None, None, None, None);
     while let [flag, value, tail @ ..] = rest {
         let slot = match flag.as_str() {
             "--fmi" => &mut fmi,
             "--so" => &mut so,
             "--dll" => &mut dll,
+            "--aarch64-so" => &mut aarch64_so,
             "--build-info" => &mut build_info,
             "--out" => &mut out,
             _ => return Err(PACKAGE_USAGE.into()),
@@ -214,22 +218,27 @@ fn package_args(args: &[String]) -> Result<PackageArgs<'_>, String> {
     let (true, Some(so), Some(out)) = (rest.is_empty(), so, out) else {
         return Err(PACKAGE_USAGE.into());
     };
+    let version = fmi.map_or(Ok(Version::Fmi2), Version::parse)?;
+    if aarch64_so.is_some() && version != Version::Fmi3 {
+        return Err("--aarch64-so: FMI 2.0 has no platform name for aarch64 Linux".into());
+    }
     Ok(PackageArgs {
         id,
-        version: fmi.map_or(Ok(Version::Fmi2), Version::parse)?,
+        version,
         so,
         dll,
+        aarch64_so,
         build_info,
         out,
     })
 }
 
-/// `package <id> [--fmi <2|3>] --so <lib.so> [--dll <lib.dll>] [--build-info <file>] --out <X.fmu>`.
+/// `package <id> [--fmi <2|3>] --so <lib.so> [--dll <lib.dll>] [--aarch64-so <lib.so>] [--build-info <file>] --out <X.fmu>`.
 ///
 /// An FMI 2.0 archive (the default) holds `--so` as
 /// `binaries/linux64/<id>.so` and `--dll` as `binaries/win64/<id>.dll`; an
 /// FMI 3.0 archive holds them under the platform tuples `x86_64-linux` and
-/// `x86_64-windows`. `--build-info` (which compilers built the binaries,
+/// `x86_64-windows`, and `--aarch64-so` under `aarch64-linux`. `--build-info` (which compilers built the binaries,
 /// written by fmu-build.sh) goes to `documentation/build-info.txt`.
 fn package(args: &[String]) -> Result<(), String> {
     let a = package_args(args)?;
@@ -245,6 +254,9 @@ fn package(args: &[String]) -> Result<(), String> {
     }
     if let Some(dll) = a.dll {
         extra.push((a.version.windows_binary(id), read(dll)?));
+    }
+    if let Some(so) = a.aarch64_so {
+        extra.push((fmi3::binary_path("aarch64-linux", id), read(so)?));
     }
     if let Some(build_info) = a.build_info {
         extra.push(("documentation/build-info.txt".into(), read(build_info)?));
@@ -406,6 +418,8 @@ mod tests {
             arg(&so),
             "--dll".into(),
             arg(&dll),
+            "--aarch64-so".into(),
+            arg(&so),
             "--out".into(),
             arg(&out),
         ];
@@ -415,10 +429,15 @@ mod tests {
         let has = |name: &str| bytes.windows(name.len()).any(|w| w == name.as_bytes());
         assert!(has("binaries/x86_64-linux/Tether.so"));
         assert!(has("binaries/x86_64-windows/Tether.dll"));
+        assert!(has("binaries/aarch64-linux/Tether.so"));
         assert!(!has("binaries/linux64/") && !has("model.png"));
         let bad: Vec<String> = ["Tether", "--fmi", "4", "--so", "x", "--out", "y"]
             .map(String::from)
             .to_vec();
         assert!(package(&bad).unwrap_err().contains("FMI version"));
+        let fmi2_aarch64: Vec<String> = ["Tether", "--so", "x", "--aarch64-so", "x", "--out", "y"]
+            .map(String::from)
+            .to_vec();
+        assert!(package(&fmi2_aarch64).unwrap_err().contains("aarch64"));
     }
 }

@@ -124,6 +124,24 @@ LINUX_OUT="$TARGET_DIR/$LINUX_TARGET/release"
 
 WIN_TARGET_DIR="$TARGET_DIR/win64"
 WIN_OUT="$WIN_TARGET_DIR/$WIN_TARGET/release"
+A64_TARGET_DIR="$TARGET_DIR/aarch64"
+A64_OUT="$A64_TARGET_DIR/$A64_TARGET/release"
+A64_LOG="$TARGET_DIR/fmu-build-aarch64.log"
+# aarch64 compiles in the background beside win64 (both compile std and
+# every dependency with Debian's rustc: together 450 s from cold on two
+# cores, one after the other 520 s); its output goes to $A64_LOG.
+a64_pid=""
+if $aarch64; then
+    mkdir -p "$TARGET_DIR"
+    # Its own target dir (a std built from source). cargo-zigbuild runs
+    # $CARGO, and zig from the venv that linux64-cargo.sh provisioned.
+    ( t0=$SECONDS
+      PATH="$ROOT/.venv/bin:$PATH" RUSTC_BOOTSTRAP=1 RUSTC="$WIN_RUSTC" CARGO="$WIN_CARGO" \
+          cargo-zigbuild zigbuild --locked --release --lib -p fmi3-tether -p fmi3-reel-controller \
+          -Zbuild-std=std,panic_unwind --target "$A64_TARGET.$GLIBC_BASELINE" --target-dir "$A64_TARGET_DIR"
+      echo "aarch64 compiled in $((SECONDS - t0)) s" ) >"$A64_LOG" 2>&1 &
+    a64_pid=$!
+fi
 if $win64; then
     t0=$SECONDS
     # Its own target dir: a second compiler, and a std built from source.
@@ -132,7 +150,8 @@ if $win64; then
         CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER="$WIN_LINKER" \
         CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="-C link-arg=-Wl,--no-insert-timestamp" \
         "$WIN_CARGO" build --locked --release --lib "${LIBS[@]}" \
-        -Zbuild-std=std,panic_unwind --target "$WIN_TARGET" --target-dir "$WIN_TARGET_DIR"
+        -Zbuild-std=std,panic_unwind --target "$WIN_TARGET" --target-dir "$WIN_TARGET_DIR" \
+        || { [[ -z "$a64_pid" ]] || kill "$a64_pid" 2>/dev/null; die "the win64 build failed"; }
     say "win64 compiled in $((SECONDS - t0)) s"
     # The packaged DLLs have no COFF symbol table (a quarter smaller; its
     # mangled names hash the checkout's path, so an unstripped DLL differs
@@ -143,17 +162,12 @@ if $win64; then
         SOURCE_DATE_EPOCH=0 "$WIN_STRIP" --strip-all -o "$WIN_OUT/stripped/$lib.dll" "$WIN_OUT/$lib.dll"
     done
 fi
-
-A64_TARGET_DIR="$TARGET_DIR/aarch64"
-A64_OUT="$A64_TARGET_DIR/$A64_TARGET/release"
-if $aarch64; then
-    t0=$SECONDS
-    # Its own target dir (a std built from source). cargo-zigbuild runs
-    # $CARGO, and zig from the venv that linux64-cargo.sh provisioned.
-    PATH="$ROOT/.venv/bin:$PATH" RUSTC_BOOTSTRAP=1 RUSTC="$WIN_RUSTC" CARGO="$WIN_CARGO" \
-        cargo-zigbuild zigbuild --locked --release --lib -p fmi3-tether -p fmi3-reel-controller \
-        -Zbuild-std=std,panic_unwind --target "$A64_TARGET.$GLIBC_BASELINE" --target-dir "$A64_TARGET_DIR"
-    say "aarch64 compiled in $((SECONDS - t0)) s"
+if [[ -n "$a64_pid" ]]; then
+    if ! wait "$a64_pid"; then
+        tail -n 40 "$A64_LOG" >&2
+        die "the aarch64 build failed (log: $A64_LOG)"
+    fi
+    say "$(tail -n 1 "$A64_LOG")"
 fi
 
 [[ "$(source_sha)" == "$sources" ]] || die "the sources changed during the build: build again"

@@ -180,11 +180,11 @@ impl Host<'_> {
         let mark = self.sink.len();
         let s = f(self);
         if s != Status3::Ok && self.has_logger && !self.muted {
+            // A message of at least the returned status.
             let msgs = self.sink.since(mark);
             assert!(
-                msgs.iter()
-                    .any(|m| m.status >= Status3::Error as i32 || s != Status3::Error),
-                "{func} returned {s:?} without an error message: {msgs:?}"
+                msgs.iter().any(|m| m.status >= s as i32),
+                "{func} returned {s:?} without a message of that status: {msgs:?}"
             );
         }
         if s == Status3::Error {

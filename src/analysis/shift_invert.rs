@@ -343,7 +343,13 @@ fn largest<T: Apply>(op: &T, count: usize, tolerance: f64) -> Result<Eigenpairs,
     let n = op.dim();
     let count = count.min(n);
     let mut best: Option<Eigenpairs> = None;
-    for max_dim in SUBSPACES.map(|f| f(count).min(n)) {
+    let mut tried = Vec::with_capacity(SUBSPACES.len());
+    for max_dim in SUBSPACES.map(|f| subspace(f(count), count, n)) {
+        // The same size gives the same (deterministic) iteration again.
+        if tried.contains(&max_dim) {
+            continue;
+        }
+        tried.push(max_dim);
         let (values, vectors) = krylov_schur(op, count, max_dim, tolerance)?;
         let kept = verified(op, values, vectors, tolerance.sqrt());
         if kept.0.len() == count {
@@ -361,9 +367,17 @@ fn largest<T: Apply>(op: &T, count: usize, tolerance: f64) -> Result<Eigenpairs,
     }
 }
 
-/// The largest Krylov subspace dimensions tried for `count` eigenvalues,
+/// The largest Krylov subspace dimensions asked for `count` eigenvalues,
 /// in order (the first is faer's usual choice).
 const SUBSPACES: [fn(usize) -> usize; 3] = [|c| 3 * c / 2 + 8, |c| 2 * c + 8, |c| c + 16];
+
+/// The subspace dimension faer 0.24's `partial_eigen` uses when asked for
+/// `asked` with `count` eigenvalues of an `n`-state operator: at least
+/// `max(64, 2 count)`, at most `n`. Below 29 eigenvalues (8 modes ask for
+/// 24) the three [`SUBSPACES`] are all 64: one attempt.
+fn subspace(asked: usize, count: usize, n: usize) -> usize {
+    asked.max(64).max(2 * count).min(n)
+}
 
 /// The pairs `(mu, v)` of `values` and `vectors` that are eigenpairs of
 /// `op`, `|op v - mu v| <= bound |mu| |v|` (with `op` real, the real and

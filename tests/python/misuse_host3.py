@@ -564,8 +564,9 @@ class Cases:
                 "fmi3DeserializeFMUState": (raw(blob), len(blob), None),
                 "fmi3GetNumberOfVariableDependencies": (self.vr(self.m.roles["real_out"]), None)}[fn]
         st = inst(fn, *args)
-        if fn == "fmi3FreeFMUState":  # a NULL FMU state pointer frees nothing (FMI 3.0 2.2.6.1)
-            inst.expect(st, (OK, ERROR), fn=fn)
+        if fn == "fmi3FreeFMUState":  # NULL frees nothing: a no-op (free_fmu_state, crates/fmi3)
+            inst.expect(st, OK, fn=fn)
+            check(inst.step(1.0) == OK, f"step after freeing a NULL state: {inst.text()}")
             return
         inst.expect(st, ERROR, fn, fn=fn)
         inst.terminated_then_recovers(f"{fn} with NULL {label}")
@@ -823,25 +824,24 @@ class Cases:
             ("name-null", dict(name=None), "instanceName"),
             ("event-mode-used", dict(event_mode=1), "event"),
             ("intermediate-variables", dict(required=vrs(1), n_required=1), "intermediate"),
-            ("resources-missing", dict(resources=b"/nonexistent-misuse-dir/"), ""),
         ):
             self.add(f"instantiate/{label}", lambda h, kw=kw, word=word: self._bad_instantiate(h, kw, word))
         self.add("instantiate/no-logger", lambda h: self._works(h, h.new(logger=False)))
+        # The models read no resources: a NULL or missing resource folder
+        # instantiates, and the instance works.
         self.add("instantiate/resources-null", lambda h: self._works(h, h.new(resources=ctypes.c_char_p())))
+        self.add("instantiate/resources-missing",
+                 lambda h: self._works(h, h.new(resources=b"/nonexistent-misuse-dir/")))
         self.add("instantiate/many", self._many)
         self.add("instantiate/other-fmu-token", self._other_token)
 
     def _bad_instantiate(self, h, kw, word):
         c, env = h.instantiate(**kw)
         if c:
-            # a resource path is optional for this FMU: it instantiates and works
-            check(word == "", f"{kw}: instantiated, expected NULL; messages {h.logs.get(env)}")
-            inst = Instance(h, c, env)
-            h._live.append(inst)
-            self._works(h, inst)
-            return
+            h._live.append(Instance(h, c, env))
+        check(not c, f"{kw}: instantiated, expected NULL; messages {h.logs.get(env)}")
         msgs = [msg for s, _, msg in h.logs.get(env, []) if s == ERROR]
-        check(msgs and all(w.lower() in " ".join(msgs).lower() for w in [word]),
+        check(any(word.lower() in msg.lower() for msg in msgs),
               f"NULL without an error message naming {word!r}: {h.logs.get(env)}")
 
     def _works(self, h, inst):

@@ -28,6 +28,7 @@ installs them.
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import subprocess
@@ -50,21 +51,21 @@ def _md(fmu_id):
 
 
 def _outputs(root):
-    """(name, 'VR' or 'VRxN') of every Float64 output, arrays at the length
-    of their structural parameter's start value."""
+    """(name, what fmi3_run reads) for every value of every Float64 output:
+    a scalar is read as 'VR'; an array of n elements (at its structural
+    parameter's start value) as 'VRxn' with its first element, and its
+    other elements carry None."""
     starts = {v.get("valueReference"): v.get("start") for v in root.find("ModelVariables")}
     out = []
     for v in root.find("ModelVariables"):
-        if v.tag == "Float64" and v.get("causality") == "output":
-            n = 1
-            for d in v.findall("Dimension"):
-                n *= int(starts[d.get("valueReference")])
-            vr = v.get("valueReference")
-            if n == 1 and not v.findall("Dimension"):
-                out.append((v.get("name"), vr))
-            else:
-                out.extend((f"{v.get('name')}[{k + 1}]", None) for k in range(n))
-                out[-n] = (out[-n][0], f"{vr}x{n}")
+        if v.tag != "Float64" or v.get("causality") != "output":
+            continue
+        name, vr, dims = v.get("name"), v.get("valueReference"), v.findall("Dimension")
+        if not dims:
+            out.append((name, vr))
+            continue
+        n = math.prod(int(starts[d.get("valueReference")]) for d in dims)
+        out.extend((f"{name}[{k + 1}]", f"{vr}x{n}" if k == 0 else None) for k in range(n))
     return out
 
 

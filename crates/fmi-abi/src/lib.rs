@@ -11,6 +11,7 @@
 //!   of their serialized bytes;
 //! - [`value_refs`]: value reference to variable, with the messages of a
 //!   failed lookup;
+//! - [`step`]: the checks of a communication step's arguments;
 //! - [`token`]: the once-per-process memo of the GUID or instantiation
 //!   token.
 
@@ -18,6 +19,7 @@
 
 pub mod fmu_states;
 pub mod host;
+pub mod step;
 pub mod tag;
 pub mod token;
 pub mod value_refs;

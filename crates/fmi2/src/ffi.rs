@@ -8,6 +8,7 @@
 
 use std::ffi::{c_char, c_int};
 
+use fmi_abi::step::{check_step, StepLimits};
 use fmi_abi::{fmu_states, host};
 
 use fmu_core::guard::guarded;
@@ -1012,41 +1013,15 @@ pub unsafe fn do_step<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::DO_STEP, |inst| {
-            if !(h.is_finite() && h > 0.0) {
-                inst.logger.error(&format!(
-                    "{F}: communicationStepSize = {h} must be finite and > 0"
-                ));
+            let limits = StepLimits {
+                now: inst.time,
+                max_step: M::MAX_COMMUNICATION_STEP,
+                stop_time: inst.experiment.and_then(|e| e.stop_time),
+                stop_set_by: "fmi2SetupExperiment",
+            };
+            if let Err(e) = check_step(limits, t, h) {
+                inst.logger.error(&format!("{F}: {e}"));
                 return Status::Error;
-            }
-            if h > M::MAX_COMMUNICATION_STEP {
-                inst.logger.error(&format!(
-                    "{F}: communicationStepSize = {h:e} s is longer than {:e} s, the longest communication step this FMU accepts; split it into shorter steps",
-                    M::MAX_COMMUNICATION_STEP
-                ));
-                return Status::Error;
-            }
-            let tol = 1e-9 * inst.time.abs().max(1.0);
-            if !t.is_finite() || (t - inst.time).abs() > tol {
-                inst.logger.error(&format!(
-                    "{F}: currentCommunicationPoint = {t:?} (received) differs from the current time {:?} (expected)",
-                    inst.time
-                ));
-                return Status::Error;
-            }
-            if t + h == t {
-                inst.logger.error(&format!(
-                    "{F}: communicationStepSize = {h:e} s is below the resolution of the time {t:e} s (t + h == t): the step would not advance the time"
-                ));
-                return Status::Error;
-            }
-            if let Some(stop) = inst.experiment.and_then(|e| e.stop_time) {
-                if t + h > stop + 1e-8 * stop.abs().max(1.0) {
-                    inst.logger.error(&format!(
-                        "{F}: the step from {t:?} s over {h:?} s ends at {:?} s, past stopTime = {stop:?} s set in fmi2SetupExperiment",
-                        t + h
-                    ));
-                    return Status::Error;
-                }
             }
             if inst.logger.debug_enabled(crate::variables::LOG_EVENTS) {
                 inst.logger.event(&format!("{F}: t = {t:?}, h = {h:?}"));

@@ -1,6 +1,7 @@
 //! `fmi3DoStep`, the variable dependencies, and the derivative functions
 //! this FMU does not provide.
 
+use fmi_abi::step::{check_step, StepLimits};
 use fmu_core::variables::{Causality, LOG_EVENTS};
 use fmu_core::{CoSimulation, StepOutcome};
 
@@ -22,47 +23,6 @@ pub struct StepReport {
     pub last_successful_time: f64,
 }
 
-/// The checks of `fmi3DoStep`'s arguments, as the FMI 2.0 face makes them:
-/// a step that is not finite and positive, longer than
-/// [`CoSimulation::MAX_COMMUNICATION_STEP`] or too short to change the time
-/// (`t + h == t`), a `currentCommunicationPoint` that is not the current
-/// time within `1e-9 * max(1, |t|)`, or a step past the stop time (beyond
-/// `1e-8 * max(1, |stopTime|)`) is refused.
-fn check_step<M: CoSimulation>(inst: &Instance<M>, t: f64, h: f64) -> Result<(), String> {
-    if !(h.is_finite() && h > 0.0) {
-        return Err(format!(
-            "communicationStepSize = {h} must be finite and > 0"
-        ));
-    }
-    if h > M::MAX_COMMUNICATION_STEP {
-        return Err(format!(
-            "communicationStepSize = {h:e} s is longer than {:e} s, the longest communication step this FMU accepts; split it into shorter steps",
-            M::MAX_COMMUNICATION_STEP
-        ));
-    }
-    let tol = 1e-9 * inst.time.abs().max(1.0);
-    if !t.is_finite() || (t - inst.time).abs() > tol {
-        return Err(format!(
-            "currentCommunicationPoint = {t:?} (received) differs from the current time {:?} (expected)",
-            inst.time
-        ));
-    }
-    if t + h == t {
-        return Err(format!(
-            "communicationStepSize = {h:e} s is below the resolution of the time {t:e} s (t + h == t): the step would not advance the time"
-        ));
-    }
-    if let Some(stop) = inst.experiment.and_then(|e| e.stop_time) {
-        if t + h > stop + 1e-8 * stop.abs().max(1.0) {
-            return Err(format!(
-                "the step from {t:?} s over {h:?} s ends at {:?} s, past stopTime = {stop:?} s set in fmi3EnterInitializationMode",
-                t + h
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// One checked step of the model.
 fn step<M: CoSimulation>(inst: &mut Instance<M>, t: f64, h: f64) -> (Status, StepReport) {
     const F: &str = "fmi3DoStep";
@@ -72,7 +32,13 @@ fn step<M: CoSimulation>(inst: &mut Instance<M>, t: f64, h: f64) -> (Status, Ste
         early_return: false,
         last_successful_time: inst.time,
     };
-    if let Err(e) = check_step(inst, t, h) {
+    let limits = StepLimits {
+        now: inst.time,
+        max_step: M::MAX_COMMUNICATION_STEP,
+        stop_time: inst.experiment.and_then(|e| e.stop_time),
+        stop_set_by: "fmi3EnterInitializationMode",
+    };
+    if let Err(e) = check_step(limits, t, h) {
         inst.logger.error(&format!("{F}: {e}"));
         return (Status::Error, report);
     }
@@ -135,7 +101,8 @@ fn step<M: CoSimulation>(inst: &mut Instance<M>, t: f64, h: f64) -> (Status, Ste
 ///   the time it reached, `terminateSimulation` true and
 ///   `lastSuccessfulTime` that time (the state stays Step Mode: the values
 ///   there can be read, and an FMU state restored).
-/// - Bad arguments (see `check_step`) or a model error: fmi3Error.
+/// - Bad arguments (`fmi_abi::step::check_step`) or a model error:
+///   fmi3Error.
 ///
 /// - With `earlyReturnAllowed`, the model may end the step at an event
 ///   inside it (the tether's break, the reel reaching its minimum length):

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{1c1f3b9a-f6b5-bd77-e379-e1781f0f15b1}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{c795b10e-4a51-1a33-01f4-ab685b06dcb6}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -387,606 +387,612 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 77 -->
+    <ScalarVariable name="reel.maxSpeed" valueReference="79" description="Largest payout or retrieval speed of the tension-mode reel: its drive holds reel.speed within +-maxSpeed whatever the tether does (a cut or slack tether is reeled in at this speed at most). Rate mode follows reel.rate as commanded" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="25.0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="reel.maxAcceleration" valueReference="80" description="Largest payout acceleration of the tension-mode reel, either way: d(reel.speed)/dt = (tension.A - reel.tensionCommand) / reel.inertia, limited to +-maxAcceleration" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
     <ScalarVariable name="reel.rate" valueReference="100" description="Rate of change of the unstretched deployed length at A; positive pays out" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 80 -->
     <ScalarVariable name="endA.thrust.radial" valueReference="101" description="External force on A, radial component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 81 -->
     <ScalarVariable name="endA.thrust.alongTrack" valueReference="102" description="External force on A, along-track component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 82 -->
     <ScalarVariable name="endA.thrust.normal" valueReference="103" description="External force on A, orbit-normal component in the CM&apos;s orbital frame (ignored when endA.fixed)" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 83 -->
     <ScalarVariable name="endB.thrust.radial" valueReference="104" description="External force on B, radial component in the CM&apos;s orbital frame" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 84 -->
     <ScalarVariable name="endB.thrust.alongTrack" valueReference="105" description="External force on B, along-track component in the CM&apos;s orbital frame" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 85 -->
     <ScalarVariable name="endB.thrust.normal" valueReference="106" description="External force on B, orbit-normal component in the CM&apos;s orbital frame" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 86 -->
     <ScalarVariable name="tether.current" valueReference="107" description="Current in the tether, positive from A towards B; force I dl x B per segment in the dipole field" causality="input" variability="continuous">
       <Real unit="A" start="0.0"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 87 -->
     <ScalarVariable name="reel.tensionCommand" valueReference="108" description="Braking tension of the reel in tension mode (reel.mode = tension), &gt;= 0: the payout accelerates while tension.A exceeds it and slows (or reels in) while it is larger" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 88 -->
     <ScalarVariable name="endA.torque.x" valueReference="109" description="Torque on rigid A about its centre of mass, body axis x (ignored unless endA.rigid)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 89 -->
     <ScalarVariable name="endA.torque.y" valueReference="110" description="Torque on rigid A about its centre of mass, body axis y (ignored unless endA.rigid)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 90 -->
     <ScalarVariable name="endA.torque.z" valueReference="111" description="Torque on rigid A about its centre of mass, body axis z (ignored unless endA.rigid)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 91 -->
     <ScalarVariable name="endB.torque.x" valueReference="112" description="Torque on rigid B about its centre of mass, body axis x (ignored unless endB.rigid)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 92 -->
     <ScalarVariable name="endB.torque.y" valueReference="113" description="Torque on rigid B about its centre of mass, body axis y (ignored unless endB.rigid)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 93 -->
     <ScalarVariable name="endB.torque.z" valueReference="114" description="Torque on rigid B about its centre of mass, body axis z (ignored unless endB.rigid)" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 94 -->
     <ScalarVariable name="tension.A" valueReference="200" description="Tension in the segment at A&apos;s attachment, damping included" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 95 -->
     <ScalarVariable name="tension.B" valueReference="201" description="Tension in the segment at B&apos;s attachment, damping included" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 96 -->
     <ScalarVariable name="tension.max" valueReference="202" description="Largest segment tension" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 97 -->
     <ScalarVariable name="tension.profile[1]" valueReference="203" description="Tension at 0% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 98 -->
     <ScalarVariable name="tension.profile[2]" valueReference="204" description="Tension at 10% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 99 -->
     <ScalarVariable name="tension.profile[3]" valueReference="205" description="Tension at 20% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 100 -->
     <ScalarVariable name="tension.profile[4]" valueReference="206" description="Tension at 30% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 101 -->
     <ScalarVariable name="tension.profile[5]" valueReference="207" description="Tension at 40% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 102 -->
     <ScalarVariable name="tension.profile[6]" valueReference="208" description="Tension at 50% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 103 -->
     <ScalarVariable name="tension.profile[7]" valueReference="209" description="Tension at 60% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 104 -->
     <ScalarVariable name="tension.profile[8]" valueReference="210" description="Tension at 70% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 105 -->
     <ScalarVariable name="tension.profile[9]" valueReference="211" description="Tension at 80% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 106 -->
     <ScalarVariable name="tension.profile[10]" valueReference="212" description="Tension at 90% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 107 -->
     <ScalarVariable name="tension.profile[11]" valueReference="213" description="Tension at 100% of the unstretched arc length from A (piecewise linear through segment-midpoint tensions)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 108 -->
     <ScalarVariable name="elongation" valueReference="214" description="length.stretched - length.unstretched" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 109 -->
     <ScalarVariable name="strain.max" valueReference="215" description="Largest segment strain" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 110 -->
     <ScalarVariable name="length.unstretched" valueReference="216" description="Deployed unstretched length" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 111 -->
     <ScalarVariable name="length.stretched" valueReference="217" description="Sum of segment lengths (arc length of the polyline)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 112 -->
     <ScalarVariable name="distance" valueReference="218" description="Straight-line distance between the attachment points" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 113 -->
     <ScalarVariable name="libration.pitch" valueReference="219" description="In-plane libration: atan2(u.t, u.r) of the upward tether line in the CM orbital frame" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 114 -->
     <ScalarVariable name="libration.roll" valueReference="220" description="Out-of-plane libration: asin(u.h)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 115 -->
     <ScalarVariable name="cm.altitude" valueReference="221" description="Altitude of the system centre of mass (above planet.radius; z under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 116 -->
     <ScalarVariable name="energy.total" valueReference="222" description="Kinetic + gravitational + elastic energy of bodies and deployed tether" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 117 -->
     <ScalarVariable name="mass.total" valueReference="223" description="End bodies (including tether on the reel) + deployed tether" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 118 -->
     <ScalarVariable name="segments" valueReference="224" description="Current number of segments" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 119 -->
     <ScalarVariable name="slack" valueReference="225" description="Some segment carries zero tension" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 120 -->
     <ScalarVariable name="endA.position.x" valueReference="226" description="Position of endA, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 121 -->
     <ScalarVariable name="endA.position.y" valueReference="227" description="Position of endA, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 122 -->
     <ScalarVariable name="endA.position.z" valueReference="228" description="Position of endA, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 123 -->
     <ScalarVariable name="endA.velocity.x" valueReference="229" description="Velocity of endA, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 124 -->
     <ScalarVariable name="endA.velocity.y" valueReference="230" description="Velocity of endA, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 125 -->
     <ScalarVariable name="endA.velocity.z" valueReference="231" description="Velocity of endA, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 126 -->
     <ScalarVariable name="endB.position.x" valueReference="232" description="Position of endB, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 127 -->
     <ScalarVariable name="endB.position.y" valueReference="233" description="Position of endB, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 128 -->
     <ScalarVariable name="endB.position.z" valueReference="234" description="Position of endB, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 129 -->
     <ScalarVariable name="endB.velocity.x" valueReference="235" description="Velocity of endB, x (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 130 -->
     <ScalarVariable name="endB.velocity.y" valueReference="236" description="Velocity of endB, y (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 131 -->
     <ScalarVariable name="endB.velocity.z" valueReference="237" description="Velocity of endB, z (ECI; ground frame under uniform gravity)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 132 -->
     <ScalarVariable name="relative.radial" valueReference="238" description="B relative to A in the system CM&apos;s orbital frame: radial" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 133 -->
     <ScalarVariable name="relative.alongTrack" valueReference="239" description="B relative to A in the system CM&apos;s orbital frame: alongTrack" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 134 -->
     <ScalarVariable name="relative.normal" valueReference="240" description="B relative to A in the system CM&apos;s orbital frame: normal" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 135 -->
     <ScalarVariable name="drag.tether" valueReference="241" description="Magnitude of the total aerodynamic drag on the tether segments" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 136 -->
     <ScalarVariable name="drag.endA" valueReference="242" description="Magnitude of the aerodynamic drag on A" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 137 -->
     <ScalarVariable name="drag.endB" valueReference="243" description="Magnitude of the aerodynamic drag on B" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 138 -->
     <ScalarVariable name="electrodynamic.force" valueReference="244" description="Magnitude of the total electrodynamic force I dl x B on the tether" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 139 -->
     <ScalarVariable name="broken" valueReference="245" description="The tether has severed at a segment whose tension reached tether.breakingTension" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 140 -->
     <ScalarVariable name="solver.steps" valueReference="246" description="Accepted internal integrator steps since initialization" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 141 -->
     <ScalarVariable name="solver.rejectedSteps" valueReference="247" description="Rejected internal integrator steps (error test or Newton failure) since initialization" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 140 -->
+    <!-- index 142 -->
     <ScalarVariable name="reel.speed" valueReference="248" description="Payout speed at the reel, positive paying out: the applied reel.rate (zero once retrieval stops at reel.minLength), or the state of a tension-mode reel" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 141 -->
+    <!-- index 143 -->
     <ScalarVariable name="endA.attitude.w" valueReference="249" description="Attitude quaternion of endA, component w: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 142 -->
+    <!-- index 144 -->
     <ScalarVariable name="endA.attitude.x" valueReference="250" description="Attitude quaternion of endA, component x: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 143 -->
+    <!-- index 145 -->
     <ScalarVariable name="endA.attitude.y" valueReference="251" description="Attitude quaternion of endA, component y: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 144 -->
+    <!-- index 146 -->
     <ScalarVariable name="endA.attitude.z" valueReference="252" description="Attitude quaternion of endA, component z: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 147 -->
     <ScalarVariable name="endA.rate.x" valueReference="253" description="Absolute angular velocity of endA, body axis x (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 146 -->
+    <!-- index 148 -->
     <ScalarVariable name="endA.rate.y" valueReference="254" description="Absolute angular velocity of endA, body axis y (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 147 -->
+    <!-- index 149 -->
     <ScalarVariable name="endA.rate.z" valueReference="255" description="Absolute angular velocity of endA, body axis z (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 148 -->
+    <!-- index 150 -->
     <ScalarVariable name="endB.attitude.w" valueReference="256" description="Attitude quaternion of endB, component w: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 149 -->
+    <!-- index 151 -->
     <ScalarVariable name="endB.attitude.x" valueReference="257" description="Attitude quaternion of endB, component x: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 150 -->
+    <!-- index 152 -->
     <ScalarVariable name="endB.attitude.y" valueReference="258" description="Attitude quaternion of endB, component y: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 151 -->
+    <!-- index 153 -->
     <ScalarVariable name="endB.attitude.z" valueReference="259" description="Attitude quaternion of endB, component z: body axes to the CM&apos;s orbital frame (radial, along-track, normal), w &gt;= 0; 1, 0, 0, 0 for a point mass" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 152 -->
+    <!-- index 154 -->
     <ScalarVariable name="endB.rate.x" valueReference="260" description="Absolute angular velocity of endB, body axis x (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 153 -->
+    <!-- index 155 -->
     <ScalarVariable name="endB.rate.y" valueReference="261" description="Absolute angular velocity of endB, body axis y (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 154 -->
+    <!-- index 156 -->
     <ScalarVariable name="endB.rate.z" valueReference="262" description="Absolute angular velocity of endB, body axis z (what a gyro measures); 0 for a point mass" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 155 -->
+    <!-- index 157 -->
     <ScalarVariable name="shape.radial[1]" valueReference="263" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 156 -->
+    <!-- index 158 -->
     <ScalarVariable name="shape.radial[2]" valueReference="264" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 10% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 157 -->
+    <!-- index 159 -->
     <ScalarVariable name="shape.radial[3]" valueReference="265" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 20% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 158 -->
+    <!-- index 160 -->
     <ScalarVariable name="shape.radial[4]" valueReference="266" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 30% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 159 -->
+    <!-- index 161 -->
     <ScalarVariable name="shape.radial[5]" valueReference="267" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 40% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 160 -->
+    <!-- index 162 -->
     <ScalarVariable name="shape.radial[6]" valueReference="268" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 50% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 161 -->
+    <!-- index 163 -->
     <ScalarVariable name="shape.radial[7]" valueReference="269" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 60% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 162 -->
+    <!-- index 164 -->
     <ScalarVariable name="shape.radial[8]" valueReference="270" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 70% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 163 -->
+    <!-- index 165 -->
     <ScalarVariable name="shape.radial[9]" valueReference="271" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 80% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 164 -->
+    <!-- index 166 -->
     <ScalarVariable name="shape.radial[10]" valueReference="272" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 90% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 165 -->
+    <!-- index 167 -->
     <ScalarVariable name="shape.radial[11]" valueReference="273" description="Tether shape: radial position, in the CM&apos;s orbital frame, of the point at 100% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 166 -->
+    <!-- index 168 -->
     <ScalarVariable name="shape.alongTrack[1]" valueReference="274" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 167 -->
+    <!-- index 169 -->
     <ScalarVariable name="shape.alongTrack[2]" valueReference="275" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 10% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 168 -->
+    <!-- index 170 -->
     <ScalarVariable name="shape.alongTrack[3]" valueReference="276" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 20% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 169 -->
+    <!-- index 171 -->
     <ScalarVariable name="shape.alongTrack[4]" valueReference="277" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 30% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 170 -->
+    <!-- index 172 -->
     <ScalarVariable name="shape.alongTrack[5]" valueReference="278" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 40% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 171 -->
+    <!-- index 173 -->
     <ScalarVariable name="shape.alongTrack[6]" valueReference="279" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 50% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 172 -->
+    <!-- index 174 -->
     <ScalarVariable name="shape.alongTrack[7]" valueReference="280" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 60% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 173 -->
+    <!-- index 175 -->
     <ScalarVariable name="shape.alongTrack[8]" valueReference="281" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 70% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 174 -->
+    <!-- index 176 -->
     <ScalarVariable name="shape.alongTrack[9]" valueReference="282" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 80% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 175 -->
+    <!-- index 177 -->
     <ScalarVariable name="shape.alongTrack[10]" valueReference="283" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 90% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 176 -->
+    <!-- index 178 -->
     <ScalarVariable name="shape.alongTrack[11]" valueReference="284" description="Tether shape: alongTrack position, in the CM&apos;s orbital frame, of the point at 100% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 177 -->
+    <!-- index 179 -->
     <ScalarVariable name="shape.normal[1]" valueReference="285" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 0% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 178 -->
+    <!-- index 180 -->
     <ScalarVariable name="shape.normal[2]" valueReference="286" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 10% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 179 -->
+    <!-- index 181 -->
     <ScalarVariable name="shape.normal[3]" valueReference="287" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 20% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 180 -->
+    <!-- index 182 -->
     <ScalarVariable name="shape.normal[4]" valueReference="288" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 30% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 181 -->
+    <!-- index 183 -->
     <ScalarVariable name="shape.normal[5]" valueReference="289" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 40% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 182 -->
+    <!-- index 184 -->
     <ScalarVariable name="shape.normal[6]" valueReference="290" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 50% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 183 -->
+    <!-- index 185 -->
     <ScalarVariable name="shape.normal[7]" valueReference="291" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 60% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 184 -->
+    <!-- index 186 -->
     <ScalarVariable name="shape.normal[8]" valueReference="292" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 70% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 185 -->
+    <!-- index 187 -->
     <ScalarVariable name="shape.normal[9]" valueReference="293" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 80% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 186 -->
+    <!-- index 188 -->
     <ScalarVariable name="shape.normal[10]" valueReference="294" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 90% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 187 -->
+    <!-- index 189 -->
     <ScalarVariable name="shape.normal[11]" valueReference="295" description="Tether shape: normal position, in the CM&apos;s orbital frame, of the point at 100% of the unstretched arc length from A, relative to the tether&apos;s end at A (piecewise linear between nodes)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 188 -->
+    <!-- index 190 -->
     <ScalarVariable name="modes.period[1]" valueReference="296" description="Undamped natural period 2 pi / abs(lambda) of mode 1 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 189 -->
+    <!-- index 191 -->
     <ScalarVariable name="modes.period[2]" valueReference="297" description="Undamped natural period 2 pi / abs(lambda) of mode 2 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 190 -->
+    <!-- index 192 -->
     <ScalarVariable name="modes.period[3]" valueReference="298" description="Undamped natural period 2 pi / abs(lambda) of mode 3 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 191 -->
+    <!-- index 193 -->
     <ScalarVariable name="modes.period[4]" valueReference="299" description="Undamped natural period 2 pi / abs(lambda) of mode 4 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 192 -->
+    <!-- index 194 -->
     <ScalarVariable name="modes.period[5]" valueReference="300" description="Undamped natural period 2 pi / abs(lambda) of mode 5 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 193 -->
+    <!-- index 195 -->
     <ScalarVariable name="modes.period[6]" valueReference="301" description="Undamped natural period 2 pi / abs(lambda) of mode 6 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 194 -->
+    <!-- index 196 -->
     <ScalarVariable name="modes.period[7]" valueReference="302" description="Undamped natural period 2 pi / abs(lambda) of mode 7 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 195 -->
+    <!-- index 197 -->
     <ScalarVariable name="modes.period[8]" valueReference="303" description="Undamped natural period 2 pi / abs(lambda) of mode 8 of the linear analysis, slowest first; 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 196 -->
+    <!-- index 198 -->
     <ScalarVariable name="modes.damping[1]" valueReference="304" description="Damping ratio -Re(lambda) / abs(lambda) of mode 1 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 197 -->
+    <!-- index 199 -->
     <ScalarVariable name="modes.damping[2]" valueReference="305" description="Damping ratio -Re(lambda) / abs(lambda) of mode 2 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 198 -->
+    <!-- index 200 -->
     <ScalarVariable name="modes.damping[3]" valueReference="306" description="Damping ratio -Re(lambda) / abs(lambda) of mode 3 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 199 -->
+    <!-- index 201 -->
     <ScalarVariable name="modes.damping[4]" valueReference="307" description="Damping ratio -Re(lambda) / abs(lambda) of mode 4 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 200 -->
+    <!-- index 202 -->
     <ScalarVariable name="modes.damping[5]" valueReference="308" description="Damping ratio -Re(lambda) / abs(lambda) of mode 5 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 201 -->
+    <!-- index 203 -->
     <ScalarVariable name="modes.damping[6]" valueReference="309" description="Damping ratio -Re(lambda) / abs(lambda) of mode 6 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 202 -->
+    <!-- index 204 -->
     <ScalarVariable name="modes.damping[7]" valueReference="310" description="Damping ratio -Re(lambda) / abs(lambda) of mode 7 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 203 -->
+    <!-- index 205 -->
     <ScalarVariable name="modes.damping[8]" valueReference="311" description="Damping ratio -Re(lambda) / abs(lambda) of mode 8 (1 or more: overdamped, negative: divergent)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 204 -->
+    <!-- index 206 -->
     <ScalarVariable name="modes.kind[1]" valueReference="312" description="Class of mode 1, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 205 -->
+    <!-- index 207 -->
     <ScalarVariable name="modes.kind[2]" valueReference="313" description="Class of mode 2, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 206 -->
+    <!-- index 208 -->
     <ScalarVariable name="modes.kind[3]" valueReference="314" description="Class of mode 3, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 207 -->
+    <!-- index 209 -->
     <ScalarVariable name="modes.kind[4]" valueReference="315" description="Class of mode 4, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 208 -->
+    <!-- index 210 -->
     <ScalarVariable name="modes.kind[5]" valueReference="316" description="Class of mode 5, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 209 -->
+    <!-- index 211 -->
     <ScalarVariable name="modes.kind[6]" valueReference="317" description="Class of mode 6, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 210 -->
+    <!-- index 212 -->
     <ScalarVariable name="modes.kind[7]" valueReference="318" description="Class of mode 7, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 211 -->
+    <!-- index 213 -->
     <ScalarVariable name="modes.kind[8]" valueReference="319" description="Class of mode 8, from its shape: 0 not available, 1 pitch libration, 2 roll libration, 3 longitudinal (the first: bounce), 4 lateral in-plane, 5 lateral out-of-plane, 6 attitude of A, 7 attitude of B, 8 reel" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 212 -->
+    <!-- index 214 -->
     <ScalarVariable name="modes.order[1]" valueReference="320" description="Rank of mode 1 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 213 -->
+    <!-- index 215 -->
     <ScalarVariable name="modes.order[2]" valueReference="321" description="Rank of mode 2 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 214 -->
+    <!-- index 216 -->
     <ScalarVariable name="modes.order[3]" valueReference="322" description="Rank of mode 3 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 215 -->
+    <!-- index 217 -->
     <ScalarVariable name="modes.order[4]" valueReference="323" description="Rank of mode 4 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 216 -->
+    <!-- index 218 -->
     <ScalarVariable name="modes.order[5]" valueReference="324" description="Rank of mode 5 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 217 -->
+    <!-- index 219 -->
     <ScalarVariable name="modes.order[6]" valueReference="325" description="Rank of mode 6 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 218 -->
+    <!-- index 220 -->
     <ScalarVariable name="modes.order[7]" valueReference="326" description="Rank of mode 7 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 219 -->
+    <!-- index 221 -->
     <ScalarVariable name="modes.order[8]" valueReference="327" description="Rank of mode 8 by frequency within its class (lateral in-plane 2 is the second in-plane string mode; longitudinal 1 is the bounce); 0: not available" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 220 -->
+    <!-- index 222 -->
     <ScalarVariable name="modes.fastestPeriod" valueReference="328" description="Period of the fastest mode of the linear analysis (the fastest axial wave of the mesh): exact up to 5 segments, beyond a block-Gershgorin bound of the chain, short by up to (pi / (2 N))^2 (3e-3 at 20 segments; the exported model has the exact value); 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 221 -->
+    <!-- index 223 -->
     <ScalarVariable name="modes.explicitStep" valueReference="329" description="Largest step of the explicit integrator (Dormand-Prince 5(4)) that is stable on every decaying mode of the linear analysis: seed 002 eq. 8 for this system; 0: not available" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 222 -->
+    <!-- index 224 -->
     <ScalarVariable name="modes.time" valueReference="330" description="Time of the operating point of the last linear analysis" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 223 -->
+    <!-- index 225 -->
     <ScalarVariable name="tension.peak" valueReference="331" description="Largest segment tension over the last communication step, its start and every internal step included: a snap between communication points shows here, not in tension.max" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 224 -->
+    <!-- index 226 -->
     <ScalarVariable name="tension.peakTime" valueReference="332" description="Time of tension.peak" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 225 -->
+    <!-- index 227 -->
     <ScalarVariable name="solver.newtonFailures" valueReference="333" description="Internal step attempts whose Newton iteration failed (implicit method; counted among solver.rejectedSteps) since initialization" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
@@ -1119,10 +1125,10 @@
       <Unknown index="223" dependencies=""/>
       <Unknown index="224" dependencies=""/>
       <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
@@ -1255,6 +1261,8 @@
       <Unknown index="223"/>
       <Unknown index="224"/>
       <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -90,6 +90,8 @@ const REALS: &[ParameterSpec<Settings>] = &[
     real(41, "magnetic.tiltLongitude", "rad", Range::symmetric(10.0), real!(magnetic_tilt_longitude), "Inertial longitude of the dipole's northern end at t = 0; it turns with the planet"),
     real(42, "tether.breakingTension", "N", Range::non_negative(1e12), real!(tether_breaking_tension), "Tension at which a segment severs (as TSS-1R's did); 0: unbreakable. Both pieces fly on with their bodies"),
     real(44, "reel.inertia", "kg", Range::positive(1e9), real!(reel_inertia), "Equivalent inertia of the reel referred to the tether exit, I_reel / r_reel^2 (tension mode): inertia * d(reel.speed)/dt = tension.A - reel.tensionCommand"),
+    real(79, "reel.maxSpeed", "m/s", Range::positive(1e6), real!(reel_max_speed), "Largest payout or retrieval speed of the tension-mode reel: its drive holds reel.speed within +-maxSpeed whatever the tether does (a cut or slack tether is reeled in at this speed at most). Rate mode follows reel.rate as commanded"),
+    real(80, "reel.maxAcceleration", "m/s2", Range::positive(1e6), real!(reel_max_acceleration), "Largest payout acceleration of the tension-mode reel, either way: d(reel.speed)/dt = (tension.A - reel.tensionCommand) / reel.inertia, limited to +-maxAcceleration"),
 ];
 
 /// The largest `profile.points`: a point every 0.1% of the tether.

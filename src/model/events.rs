@@ -48,7 +48,14 @@ pub struct StepEvents<'a> {
     stop_at_events: bool,
     /// Such an event happened in the last step.
     stop: bool,
+    /// Retries of this advance that refined a tension-mode reel's landing
+    /// on `reel.minLength`.
+    floor_tries: u32,
 }
+
+/// Retries per advance that refine a tension-mode reel's landing on
+/// `reel.minLength` ([`StepEvents::floor_retry`]).
+const FLOOR_TRIES: u32 = 40;
 
 /// The watch on `tether.breakingTension` during one advance.
 #[derive(Clone, Copy, Debug, Default)]
@@ -190,6 +197,7 @@ impl<'a> StepEvents<'a> {
             start,
             stop_at_events: false,
             stop: false,
+            floor_tries: 0,
         }
     }
 
@@ -268,7 +276,7 @@ impl<'a> StepEvents<'a> {
     /// counts go to the report. Returns true when the mesh changed.
     fn remesh(&mut self, paid: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
         let sys = &mut *self.problem.system;
-        if paid == 0.0 || sys.broken_segment.is_some() {
+        if paid == 0.0 {
             return false;
         }
         let before = sys.segments();
@@ -325,6 +333,22 @@ impl<'a> StepEvents<'a> {
         true
     }
 
+    /// The retry for an attempt of `h` (s) to `q` in which a tension-mode
+    /// reel retrieved below `reel.minLength` (by more than the landing
+    /// tolerance): the regula-falsi step on the retrievable length, at most
+    /// [`FLOOR_TRIES`] times per advance (then the step is kept, and the
+    /// reel locks a little below its floor). `None`: keep it.
+    fn floor_retry(&mut self, h: f64, q: &[Vec3]) -> Option<f64> {
+        let short = reel::below_floor(self.problem.system, self.params, q)?;
+        if self.floor_tries >= FLOOR_TRIES {
+            return None;
+        }
+        self.floor_tries += 1;
+        let above = reel::reel_length(self.problem.system) - self.params.reel_min_length;
+        let frac = (above.max(0.0) / (above.max(0.0) + short)).clamp(0.05, 0.9);
+        Some(h * frac)
+    }
+
     /// The retry for an attempt from `t` over `h` (s) to `(q, p)` that
     /// crossed the breaking tension by more than 0.1%: the regula-falsi
     /// step on the largest tension, at most 40 times. `None`: keep it.
@@ -349,7 +373,7 @@ impl<'a> StepHooks for StepEvents<'a> {
         &self.problem
     }
 
-    fn begin_step(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
+    fn begin_step(&mut self, t: f64, q: &[Vec3], p: &mut [Vec3]) -> bool {
         self.start.t = t;
         if let Some((_, s)) = self.start.largest {
             self.start.ends = self.problem.system.segment_ends(s, q, p);
@@ -357,7 +381,8 @@ impl<'a> StepHooks for StepEvents<'a> {
         self.rate = reel::effective_rate(self.problem.system, self.params, self.reel_command);
         self.problem.system.reel_rate = self.rate;
         self.problem.system.t_ref = t;
-        reel::unlock(self.problem.system, t, q, p)
+        let unlocked = reel::unlock(self.problem.system, t, q, p);
+        unlocked | reel::hold_at_floor(self.problem.system, self.params, t, q, p)
     }
 
     fn step_limit(&self, t: f64, q: &[Vec3], p: &[Vec3]) -> f64 {
@@ -381,6 +406,9 @@ impl<'a> StepHooks for StepEvents<'a> {
         if self.problem.system.tension_reel.is_some() && reel::overran(self.problem.system, t, q, p)
         {
             return Verdict::Retry { h: 0.25 * h };
+        }
+        if let Some(h) = self.floor_retry(h, q) {
+            return Verdict::Retry { h };
         }
         if self.breaking.on {
             if let Some(h) = self.break_retry(t, h, q, p) {

@@ -17,6 +17,7 @@ use super::frame::{FrameState, Reference, Trajectory};
 use super::gravity::Gravity;
 use super::orbit::{Elements, KeplerOrbit};
 use super::params::{GravityModel, Params};
+use super::reel::DriveLimits;
 use super::rigid_body::{rotation_from_matrix, RigidBody};
 use super::system::{EndBody, TensionReel, TetherSystem};
 use super::tether::Material;
@@ -212,6 +213,10 @@ fn tether_system(
             command: 0.0,
             inertia: params.reel_inertia,
             locked: false,
+            limits: DriveLimits {
+                max_speed: params.reel_max_speed,
+                max_acceleration: params.reel_max_acceleration,
+            },
         }),
     }
 }

@@ -35,6 +35,8 @@ pub mod params;
 pub mod problem;
 pub mod rebase;
 pub mod reel;
+#[cfg(test)]
+mod reel_tests;
 pub mod rigid_body;
 pub mod simulation;
 pub mod system;

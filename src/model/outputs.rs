@@ -185,10 +185,18 @@ fn segments(sys: &TetherSystem, t: f64, q: &[Vec3], p: &[Vec3]) -> Segments {
         arc += l;
         s.node_arc.push(arc);
         s.stretched += seg.length;
-        s.strain_max = s.strain_max.max(seg.strain);
         s.tension_max = s.tension_max.max(seg.tension);
         s.slack |= seg.tension <= 0.0;
-        s.elastic += sys.material.strain_energy(seg.strain, l);
+        // A severed segment spans the gap between the two pieces: it has
+        // neither strain nor elastic energy.
+        if sys.broken_segment() != Some(k) {
+            s.strain_max = s.strain_max.max(seg.strain);
+            s.elastic += sys.material.strain_energy(seg.strain, l);
+        }
+    }
+    if s.strain_max == f64::NEG_INFINITY {
+        // One segment, severed: nothing is strained.
+        s.strain_max = 0.0;
     }
     s
 }

@@ -105,6 +105,11 @@ pub struct Params {
     pub reel_tension_mode: bool,
     /// Equivalent inertia of the reel referred to the tether exit (kg).
     pub reel_inertia: f64,
+    /// Largest payout or retrieval speed of a tension-mode reel (m/s).
+    pub reel_max_speed: f64,
+    /// Largest payout acceleration of a tension-mode reel, either way
+    /// (m/s^2).
+    pub reel_max_acceleration: f64,
     /// The linear analysis (modes) is made at initialization.
     pub analysis_modes: bool,
     /// Points of the tension profile and the shape, from A to B (FMI 3.0
@@ -287,6 +292,8 @@ impl Default for Params {
             reel_segment_length: 0.0,
             reel_tension_mode: false,
             reel_inertia: 10.0,
+            reel_max_speed: 25.0,
+            reel_max_acceleration: 5.0,
             analysis_modes: false,
             profile_points: crate::model::outputs::PROFILE_POINTS as i32,
             modes_count: crate::model::outputs::MODES as i32,

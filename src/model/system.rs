@@ -42,6 +42,7 @@
 use super::environment::Environment;
 pub use super::frame::{FrameState, Reference, Trajectory};
 use super::gravity::Gravity;
+use super::reel::DriveLimits;
 use super::rigid_body::{self, Kinematics, Loads, RigidBody};
 use super::tether::{Material, SegmentForce, TautBranch};
 use crate::solver::{BorderedMatrix, Jump, Mat3, Span, Vec3};
@@ -163,6 +164,8 @@ pub struct TensionReel {
     /// Held at `reel.minLength`: the payout neither moves nor accelerates
     /// until the tether pulls harder than the command.
     pub locked: bool,
+    /// The drive's speed and acceleration limits.
+    pub limits: DriveLimits,
 }
 
 /// Where the extra state blocks sit, after the chain `0..=N+1`.
@@ -890,7 +893,8 @@ impl TetherSystem {
             a[r] = if reel.locked {
                 Vec3::zeros()
             } else {
-                Vec3::new((t0 - reel.command) / reel.inertia, 0.0, 0.0)
+                let commanded = (t0 - reel.command) / reel.inertia;
+                Vec3::new(reel.limits.govern(commanded, p[r].x).acceleration, 0.0, 0.0)
             };
         }
         if self.a_prescribed {
@@ -1142,7 +1146,8 @@ impl TetherSystem {
 
     /// The tension-mode reel's part of the Jacobian, as forces (N/m, N s/m):
     /// its column in the rows of nodes 1 and 2, and its own row, that of
-    /// `m_r s'' = T_0 - T_cmd`. Returns the reel's row and inertia, by which
+    /// `m_r s'' = T_0 - T_cmd` (or of the drive's bound on `s''` where that
+    /// holds: [`DriveLimits::govern`]). Returns the reel's row and inertia, by which
     /// that row is to be divided like the nodes' by their masses.
     fn reel_jacobian(
         &self,
@@ -1180,12 +1185,20 @@ impl TetherSystem {
         *da_dq.block_mut(2, r) -= u * e1.transpose() * dt_ds;
         *da_dp.block_mut(1, r) += (u * dt_du + thrust_1) * e1.transpose();
         *da_dp.block_mut(2, r) += (-u * dt_du + flux_2) * e1.transpose();
+        let corner = e1 * e1.transpose();
+        let governed = reel
+            .limits
+            .govern((seg.tension - reel.command) / reel.inertia, rate);
+        if !governed.follows_command {
+            // Row: the drive's bound, a function of the speed alone.
+            *da_dp.block_mut(r, r) += corner * (reel.inertia * governed.d_speed);
+            return Some((r, reel.inertia));
+        }
         // Row: the tension T_0 at the reel; dT/dx_2 = u^T K (the axial part
         // of the segment's Jacobian).
         let (k, c) = self.material.segment_jacobian(&seg, l0);
         let dk = e1 * (u.transpose() * k);
         let dc = e1 * (u.transpose() * c);
-        let corner = e1 * e1.transpose();
         *da_dq.block_mut(r, 1) -= dk;
         *da_dq.block_mut(r, 2) += dk;
         *da_dq.block_mut(r, r) += corner * dt_ds;

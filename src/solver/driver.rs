@@ -73,10 +73,11 @@ pub trait StepHooks {
     fn system(&self) -> &Self::System;
 
     /// Called at the start of every step from `(t, q, p)`, before its size
-    /// is chosen: bring the system up to date for a step from `t`. Returns
-    /// true when the system changed under the integrators (their history
+    /// is chosen: bring the system up to date for a step from `t` (which
+    /// may set velocities in `p`, as a brake that holds). Returns true when
+    /// the system or the state changed under the integrators (their history
     /// is then reset).
-    fn begin_step(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool;
+    fn begin_step(&mut self, t: f64, q: &[Vec3], p: &mut [Vec3]) -> bool;
 
     /// The longest step (s) the system allows from `(t, q, p)`: the driver
     /// steps no further in one go.

@@ -278,7 +278,7 @@ pub(crate) mod test_support {
         fn system(&self) -> &S {
             &self.0
         }
-        fn begin_step(&mut self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> bool {
+        fn begin_step(&mut self, _t: f64, _q: &[Vec3], _p: &mut [Vec3]) -> bool {
             false
         }
         fn step_limit(&self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> f64 {

@@ -1,7 +1,7 @@
 """The seed-002 lumped-mass tether in absolute Earth-centred inertial (ECI)
 coordinates: the naive formulation of the seed (MATLAB ode15s), in numpy.
 
-Written from PHYSICS.md sections 2, 3 and 6 and the FMU's documented
+Written from docs/physics.md sections 2, 3 and 6 and the FMU's documented
 parameters, not from the FMU's source.
 
 - N segments of unstretched length l = L/N, N+1 nodes. Node 0 is body A,
@@ -33,7 +33,7 @@ from scipy.integrate import BDF, DOP853
 
 SEGMENT = 10e3  # m, seed 002
 
-# Seed-002 table (PHYSICS.md section 6), mapped: rho_L = node mass / l,
+# Seed-002 table (docs/physics.md section 6), mapped: rho_L = node mass / l,
 # EA = Ke l, c = Ka l.
 MATERIALS = {
     "kevlar": {"rho": 1000.0 / SEGMENT, "EA": 10e3 * SEGMENT, "c": 20.0 * SEGMENT},

@@ -9,7 +9,7 @@ The full run takes about 20-25 minutes on 2 cores, most of it MoorDyn at 1000
 segments (an explicit code at a ~3 us step). It writes
 target/results/moordyn_baseline.json (--smoke: moordyn_baseline_smoke.json).
 
-The case (PHYSICS.md case 11 with a tip mass, released instead of static)
+The case (docs/physics.md section 5, case 11 with a tip mass, released instead of static)
 -------------------------------------------------------------------------
 1000 m of line, EA 6e5 N, 0.05 kg/m, hanging from a fixed point with a 50 kg
 point mass at its lower end, g = 9.80665, no water. It starts straight,

@@ -1,5 +1,5 @@
 """Seed-002 baseline: Tether.fmu against scipy solve_ivp(method="BDF") on the
-same lumped-mass equations (PHYSICS.md sections 2, 3 and 6).
+same lumped-mass equations (docs/physics.md sections 2, 3 and 6).
 
     .venv/bin/python benches/seed002_baseline.py                 # Kevlar, 5000 s, best of 3
     .venv/bin/python benches/seed002_baseline.py --smoke         # 150 s, one repeat (CI; no timing claims)
@@ -258,7 +258,7 @@ def main():
         if not args.no_explicit:
             # Context, not the issue's baseline: scipy's explicit DOP853 at the
             # same tolerances and atol. Its step is bounded by the fastest
-            # axial mode (PHYSICS.md section 3).
+            # axial mode (docs/physics.md section 3).
             for tol in (1e-6, 1e-8):
                 specs.append((f"DOP853 rtol {tol:g} (context)", lambda tol=tol: run_scipy(p, t_grid, "DOP853", tol, atol)))
 

@@ -1,6 +1,6 @@
 //! `cargo bench`: the cost of the model's inner loop, without FMI or Python.
 //!
-//! - `orbit/<N>`: one orbit of the default scenario (INTERFACE.md defaults,
+//! - `orbit/<N>`: one orbit of the default scenario (docs/interface.md defaults,
 //!   10 s communication steps) with `N` segments, the whole `Simulation`
 //!   (implicit SDIRK4).
 //! - `rhs/<N>`: one evaluation of the accelerations.

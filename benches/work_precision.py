@@ -1,10 +1,10 @@
 """Work-precision diagrams: error in tension and elongation against wall time,
 for both integrators over a range of tolerances, on three cases:
 
-- the default scenario (INTERFACE.md defaults, 20 segments), one orbit;
+- the default scenario (docs/interface.md defaults, 20 segments), one orbit;
 - the same tether with 100 segments (stiffer: its fastest axial mode is
   5x faster), started at 0.1 rad of pitch so that it librates, 1000 s;
-- the seed-002 Kevlar case (PHYSICS.md section 6), 5000 s.
+- the seed-002 Kevlar case (docs/physics.md section 6), 5000 s.
 
 Each run drives the packaged FMU in-process through fmpy (instantiate to the
 last doStep; imports and unpacking excluded), best of --repeat runs. The

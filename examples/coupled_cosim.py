@@ -12,7 +12,7 @@ their connections and the parameter values that make the scenario:
 
 with Tether in tension mode, deploying from 100 m at 2 m/s (5 segments), and
 the controller's default program: 100 m at 2 m/s to 20 km (Rupp-type law,
-PHYSICS.md section 8). libcosim loads the SSP as it is and steps both FMUs
+docs/physics.md section 8). libcosim loads the SSP as it is and steps both FMUs
 with a fixed 0.25 s step (STEP below; its times are integer nanoseconds).
 
     .venv/bin/python examples/coupled_cosim.py            # writes target/results/deployment.ssp, runs two orbits

@@ -1,6 +1,6 @@
 """Simulate Tether.fmu's default experiment with fmpy and plot it.
 
-The default experiment is the TSS-like system of INTERFACE.md: a 20 km tether
+The default experiment is the TSS-like system of docs/interface.md: a 20 km tether
 (EA = 1e5 N, 5 g/m) between A = 1e5 kg and B = 500 kg, B above A, on a 300 km
 circular orbit inclined 28.5 deg, simulated for one orbital period with a 10 s
 communication step.
@@ -25,7 +25,7 @@ REPO = Path(__file__).resolve().parents[1]
 FMU = Path(sys.argv[1]) if len(sys.argv) > 1 else REPO / "target" / "fmu" / "Tether.fmu"
 OUT = REPO / "target" / "results"
 
-# Every output of INTERFACE.md
+# Every output of docs/interface.md
 OUTPUTS = (
     ["tension.A", "tension.B", "tension.max"]
     + [f"tension.profile[{k}]" for k in range(1, 12)]

@@ -4,7 +4,7 @@ from the linear model that Tether.fmu exports.
 The reel brakes the tether with reel.tensionCommand (reel.mode = 2). At the
 equilibrium tension the tether is at rest, but the loop is open-loop
 unstable: paid-out tether lets the gravity gradient pull B away (a real
-eigenvalue near +1.5e-3 1/s). The Rupp law of PHYSICS.md section 8 closes
+eigenvalue near +1.5e-3 1/s). The Rupp law of docs/physics.md section 8 closes
 it with dT_cmd = K_L dL + K_V dL' (ReelController.fmu's gains K_L = K_V =
 1). The script
 

@@ -1,6 +1,6 @@
 """The mode periods of a tether over its deployment, from 1 km to 20 km.
 
-The reel pays out exponentially, L'/L = 0.1 Omega (PHYSICS.md case 12: the
+The reel pays out exponentially, L'/L = 0.1 Omega (docs/physics.md section 5, case 12: the
 tether trails at -3.8 deg), and the FMU's linear analysis (analysis.modes,
 analysis.interval) gives the lowest eight modes every 500 s of simulated
 time. The plot shows each mode's period against the deployed length,

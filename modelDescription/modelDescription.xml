@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{1c1f3b9a-f6b5-bd77-e379-e1781f0f15b1}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tether" guid="{2966b793-01ba-d586-7dd9-3fee7a541c8c}" description="Extensible, massive space tether between two end bodies in orbit: lumped-mass cable, central/J2/uniform gravity, reel deployment and retrieval, implicit SDIRK4 or explicit Dormand-Prince integration" author="tether-fmu developers" version="0.1.0" generationTool="tether-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tether" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -191,7 +191,7 @@
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="solver.relTol" valueReference="28" description="Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence" causality="parameter" variability="tunable">
+    <ScalarVariable name="solver.relTol" valueReference="28" description="Relative tolerance of the integrator; a tolerance given by the importer when it sets up the experiment takes precedence" causality="parameter" variability="tunable">
       <Real unit="1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 29 -->
@@ -363,7 +363,7 @@
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="solver.maxSteps" valueReference="71" description="Internal step attempts (accepted or rejected) allowed in one communication step before fmi2DoStep gives up with fmi2Discard; 0: automatic, 2e6 / (number of nodes) but at least 500 (90 909 for 20 segments), which bounds a hopeless step to seconds of CPU at any mesh size" causality="parameter" variability="tunable">
+    <ScalarVariable name="solver.maxSteps" valueReference="71" description="Internal step attempts (accepted or rejected) allowed in one communication step before it gives up with a discard status; 0: automatic, 2e6 / (number of nodes) but at least 500 (90 909 for 20 segments), which bounds a hopeless step to seconds of CPU at any mesh size" causality="parameter" variability="tunable">
       <Integer min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <!-- index 72 -->
@@ -375,7 +375,7 @@
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="analysis.exportFile" valueReference="74" description="MAT-file (MATLAB Level 5: MATLAB load, scipy.io.loadmat) to write the linear model to at analysis.exportTime: A, B, C, D, the names and units of states, inputs and outputs, the operating point and the eigenvalues (docs/linear-analysis.md); empty: none. A path that cannot be written fails the call with fmi2Error" causality="parameter" variability="tunable">
+    <ScalarVariable name="analysis.exportFile" valueReference="74" description="MAT-file (MATLAB Level 5: MATLAB load, scipy.io.loadmat) to write the linear model to at analysis.exportTime: A, B, C, D, the names and units of states, inputs and outputs, the operating point and the eigenvalues (docs/linear-analysis.md); empty: none. A path that cannot be written fails the call with an error status" causality="parameter" variability="tunable">
       <String start=""/>
     </ScalarVariable>
     <!-- index 75 -->

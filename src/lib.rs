@@ -4,13 +4,16 @@
 //! - [`model`]: the physics (knows nothing of FMI);
 //! - [`solver`]: the integrators (know nothing of tethers);
 //! - [`interface`]: the variable table and the [`fmu_core::Model`] that
-//!   runs a simulation behind it.
+//!   runs a simulation behind it;
+//! - [`analysis`]: the linear analysis (modes, the state-space model).
 //!
 //! The crate depends on the generic core (`fmu-core`) alone. The FMU's
-//! binary is built by a face crate (`crates/fmus/fmi2-tether`: the FMI 2.0
-//! C ABI of `crates/fmi2`, which owns all `unsafe` code); the packer
-//! (`crates/packer`) writes its model description, documentation and
-//! archive.
+//! binaries are built by the face crates (`crates/fmus/fmi2-tether`,
+//! `crates/fmus/fmi3-tether`: the FMI 2.0 and 3.0 C ABIs of `crates/fmi2`
+//! and `crates/fmi3`, which with `crates/fmi-abi` own all `unsafe` code);
+//! the packer (`crates/packer`) writes their model descriptions,
+//! documentation and archives. The physics is stated in docs/physics.md,
+//! the interface contract in docs/interface.md.
 
 // Numerical kernels index several parallel arrays (nodes, masses, stages)
 // by the same index; iterator zips would hide the structure of the equations.

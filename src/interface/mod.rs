@@ -3,8 +3,9 @@
 //! the saved settings; rows in [`parameters`] and [`signals`]) and the
 //! [`Model`] behind it, which runs a [`Simulation`].
 //!
-//! Nothing here is FMI-version specific: the FMI 2.0 C ABI is the `fmi2`
-//! crate's, applied to [`crate::Fmu`] by `crates/fmus/fmi2-tether`.
+//! Nothing here is FMI-version specific: the FMI 2.0 and 3.0 C ABIs are
+//! the `fmi2` and `fmi3` crates', applied to [`crate::Fmu`] by
+//! `crates/fmus/fmi2-tether` and `crates/fmus/fmi3-tether`.
 
 mod parameters;
 mod signals;
@@ -149,11 +150,11 @@ impl Tether {
             return Ok(());
         };
         if !(tol > 0.0 && tol.is_finite()) {
-            return Err(format!("fmi2SetupExperiment tolerance = {tol:e} is not a positive number; allowed range [1e-12, 1e-2]"));
+            return Err(format!("the experiment's tolerance = {tol:e} is not a positive number; allowed range [1e-12, 1e-2]"));
         }
         if !(1e-12..=1e-2).contains(&tol) {
             log.warning(&format!(
-                "fmi2SetupExperiment tolerance = {tol:e} is outside [1e-12, 1e-2]; clamped"
+                "the experiment's tolerance = {tol:e} is outside [1e-12, 1e-2]; clamped"
             ));
             self.experiment.tolerance = Some(tol.clamp(1e-12, 1e-2));
         }

@@ -122,7 +122,7 @@ pub(super) fn system() -> Vec<R> {
             |s, _| Value::Integer(s.params.solver_method as i32),
             |s, _, v| s.params.solver_method = if v.integer() == 2 { SolverMethod::Explicit } else { SolverMethod::Implicit },
         ), "Integrator: implicit (1, SDIRK4) or explicit (2, Dormand-Prince 5(4))"),
-        real(28, "solver.relTol", "1", Range::closed(1e-12, 1e-2), real!(solver_rel_tol), "Relative tolerance of the integrator; a tolerance given to fmi2SetupExperiment takes precedence").tunable().row(),
+        real(28, "solver.relTol", "1", Range::closed(1e-12, 1e-2), real!(solver_rel_tol), "Relative tolerance of the integrator; a tolerance given by the importer when it sets up the experiment takes precedence").tunable().row(),
         mode(32, "atmosphere.model", Type::Integer, 2.0, (
             |s, _| Value::Integer(if s.params.atmosphere_exponential { 2 } else { 1 }),
             |s, _, v| s.params.atmosphere_exponential = v.integer() == 2,
@@ -135,7 +135,7 @@ pub(super) fn system() -> Vec<R> {
             |s, _| Value::Integer(s.params.solver_max_steps), |s, _, v| s.params.solver_max_steps = v.integer())
             .range(Range::closed(0.0, 1e9))
             .tunable()
-            .describe("Internal step attempts (accepted or rejected) allowed in one communication step before fmi2DoStep gives up with fmi2Discard; 0: automatic, 2e6 / (number of nodes) but at least 500 (90 909 for 20 segments), which bounds a hopeless step to seconds of CPU at any mesh size"),
+            .describe("Internal step attempts (accepted or rejected) allowed in one communication step before it gives up with a discard status; 0: automatic, 2e6 / (number of nodes) but at least 500 (90 909 for 20 segments), which bounds a hopeless step to seconds of CPU at any mesh size"),
         boolean(72, "analysis.modes", boolean!(analysis_modes), "Linear analysis at initialization (and every analysis.interval): the modes of the simulated equations linearised about the current state in the CM orbital frame, outputs modes.*; off by default (it costs about 3.5 ms at 20 segments, 70 ms at 1000)"),
         real(73, "analysis.interval", "s", Range::non_negative(1e9), real!(analysis_interval), "Simulated time between linear analyses after initialization, at the first communication point at or after each interval (the modes then follow a deployment); 0: at initialization only").tunable().row(),
         R::structural(77, "profile.points",
@@ -149,7 +149,7 @@ pub(super) fn system() -> Vec<R> {
         boolean(76, "init.trim", boolean!(init_trim), "Start at the relative equilibrium under the initial inputs, found by a Newton solve of the model's own equations in the CM orbital frame: the shape curved by the electrodynamic force of tether.current or by drag, the rigid bodies' attitudes, a tension-mode reel's length at which the tether pulls reel.tensionCommand. If it does not converge (or reel.rate pays out), a warning and the start of init.equilibriumStretch"),
         R::text(74, "analysis.exportFile", |s| &s.params.analysis_export_file, |s, v| s.params.analysis_export_file = v.to_owned())
             .tunable()
-            .describe("MAT-file (MATLAB Level 5: MATLAB load, scipy.io.loadmat) to write the linear model to at analysis.exportTime: A, B, C, D, the names and units of states, inputs and outputs, the operating point and the eigenvalues (docs/linear-analysis.md); empty: none. A path that cannot be written fails the call with fmi2Error"),
+            .describe("MAT-file (MATLAB Level 5: MATLAB load, scipy.io.loadmat) to write the linear model to at analysis.exportTime: A, B, C, D, the names and units of states, inputs and outputs, the operating point and the eigenvalues (docs/linear-analysis.md); empty: none. A path that cannot be written fails the call with an error status"),
         real(75, "analysis.exportTime", "s", Range::non_negative(1e12), real!(analysis_export_time), "When the linear model is written to analysis.exportFile: at the first communication point at or after this time, or at initialization when it is not after the start time").tunable().row(),
 
     ]);

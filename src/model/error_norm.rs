@@ -22,7 +22,7 @@ pub struct ErrorScales {
     pub omega_ref: f64,
     /// Characteristic angular rate of the tether's own vibration, for the
     /// velocity error scales of segment length changes (rad/s): the elastic
-    /// bounce rate `sqrt(EA / (L m_red))` (PHYSICS.md case 7).
+    /// bounce rate `sqrt(EA / (L m_red))` (docs/physics.md section 5, case 7).
     pub omega_wave: f64,
     /// Length scale for position error scales (m).
     pub length_scale: f64,
@@ -171,8 +171,9 @@ pub fn weighted_norm(sys: &TetherSystem, w: &[f64], eq: &[Vec3], ep: &[Vec3]) ->
 }
 
 /// Strain of the characteristic tension (1): the gravity-gradient tension
-/// `3 m_red Omega^2 L` of the end bodies in central gravity (PHYSICS.md case
-/// 2), the weight of B and the tether under uniform gravity; at least 1e-9.
+/// `3 m_red Omega^2 L` of the end bodies in central gravity (docs/physics.md
+/// section 5, case 2), the weight of B and the tether under uniform gravity;
+/// at least 1e-9.
 pub fn characteristic_strain(params: &Params, orbit_rate: f64) -> f64 {
     let (ma, mb) = (params.ends[End::A].mass, params.ends[End::B].mass);
     let m = if params.end_a_fixed {

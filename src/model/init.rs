@@ -1,6 +1,7 @@
-//! The initial state (INTERFACE.md, "Frames"): the centre of mass (A when
-//! fixed) on the orbit of the `orbit.*` elements, the tether straight at
-//! `init.pitch` / `init.roll` from the local vertical, the whole system
+//! The initial state (docs/interface.md, "Frames and the initial state"):
+//! the centre of mass (A when fixed) on the orbit of the `orbit.*`
+//! elements, the tether straight at `init.pitch` / `init.roll` from the
+//! local vertical, the whole system
 //! turning rigidly with the orbital frame plus the initial libration rates,
 //! and each segment at the stretch of the relative equilibrium on the local
 //! vertical (quiet start) or unstretched.
@@ -60,7 +61,7 @@ impl OrbitalFrame {
     }
 
     /// Unit vector at pitch `theta` and roll `phi` from the radial direction
-    /// (PHYSICS.md section 4), and its derivatives with respect to both.
+    /// (docs/physics.md section 4), and its derivatives with respect to both.
     pub fn direction(&self, theta: f64, phi: f64) -> (Vec3, Vec3, Vec3) {
         let (st, ct) = libm::sincos(theta);
         let (sp, cp) = libm::sincos(phi);

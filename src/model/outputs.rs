@@ -1,5 +1,5 @@
 //! Derived quantities: tensions, lengths, libration angles, energy
-//! (PHYSICS.md section 4, INTERFACE.md outputs).
+//! (docs/physics.md section 4, docs/interface.md outputs).
 
 use super::end::{End, Ends};
 use super::gravity::Gravity;
@@ -38,7 +38,6 @@ pub struct ModesOutputs {
     pub explicit_step: f64,
 }
 
-/// What the FMU reports about one end.
 impl ModesOutputs {
     /// No analysis (yet) at `time` (s), for `count` modes: every mode not
     /// available.
@@ -54,6 +53,7 @@ impl ModesOutputs {
     }
 }
 
+/// What the FMU reports about one end.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EndOutputs {
     /// Tension of the segment at this end's attachment, damping included (N).

@@ -1,4 +1,4 @@
-//! Rigid end bodies (PHYSICS.md section 2, seed 002 eq. 6-7).
+//! Rigid end bodies (docs/physics.md section 2.5, seed 002 eq. 6-7).
 //!
 //! A rigid end body has mass `m_b`, an inertia tensor `I` about its centre
 //! of mass (body axes) and the tether attached at `d` (body axes, from the

@@ -8,8 +8,9 @@
 //!
 //! - `solver.method = implicit` (SDIRK4) is the default: the tether's axial
 //!   modes are stiff, and the explicit method's step is bounded by the
-//!   fastest of them (PHYSICS.md eq. 8), however little it moves; the
-//!   explicit method suits soft tethers with few segments.
+//!   fastest of them (seed 002 eq. 8, docs/physics.md section 3), however
+//!   little it moves; the explicit method suits soft tethers with few
+//!   segments.
 //! - SDIRK4 re-evaluates a Jacobian it keeps after 10 attempts. Measured on
 //!   case 13 with rigid bodies at both ends (relTol 1e-9): Jacobians kept for
 //!   hundreds of steps let the energy drift by 0.059 J, every 10 steps by
@@ -242,9 +243,10 @@ impl Simulation {
     }
 
     /// The driver's settings for the next advance. The implicit method is
-    /// the default: the tether's axial modes are stiff (PHYSICS.md eq. 8
-    /// bounds the explicit method's step by the fastest of them), which the
-    /// explicit method suits only for soft tethers with few segments.
+    /// the default: the tether's axial modes are stiff (seed 002 eq. 8,
+    /// docs/physics.md section 3, bounds the explicit method's step by the
+    /// fastest of them), which the explicit method suits only for soft
+    /// tethers with few segments.
     fn settings(&self) -> Settings {
         Settings {
             method: match self.params.solver_method {

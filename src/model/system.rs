@@ -20,7 +20,7 @@
 //! frame. Keeping node positions relative to the reference point, and the
 //! reference point relative to an analytic Kepler orbit (Encke's method),
 //! keeps the centimetre stretches of kilometre segments at full precision,
-//! although absolute positions are ~7e6 m (PHYSICS.md section 3, "Frames").
+//! although absolute positions are ~7e6 m (docs/physics.md section 3, "Digits").
 //! The rotating frame makes the gravity-gradient equilibrium a fixed point:
 //! in an inertial frame the centripetal acceleration of a tether turning
 //! with its orbit lies along the stiff axial direction, and the low stage
@@ -151,7 +151,7 @@ impl EndBody {
 }
 
 /// A reel driven by a braking (or, reeling in, pulling) tension: its payout
-/// `s` obeys `m_r s'' = T_0 - T_cmd` (PHYSICS.md section 8), with `T_0` the
+/// `s` obeys `m_r s'' = T_0 - T_cmd` (docs/physics.md section 8), with `T_0` the
 /// tension of the tether leaving it (segment 0) and `m_r` the reel's
 /// equivalent inertia referred to the tether exit.
 #[derive(Clone, Copy, Debug, PartialEq)]

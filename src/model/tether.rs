@@ -1,7 +1,7 @@
 //! Tether segments: the tension law and the force of one segment on its end
 //! nodes, with its Jacobian.
 //!
-//! Static law (PHYSICS.md section 2):
+//! Static law (docs/physics.md sections 2.2 and 2.3):
 //! - bilinear (`kappa = 0`): `T = EA e` for strain `e = |d| / l - 1 > 0`,
 //!   zero when slack;
 //! - low-tension nonlinear (`kappa > 0`, seed 001 eq. 1): the strain at

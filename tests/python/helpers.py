@@ -2,7 +2,7 @@
 
 Everything here drives the *packaged* FMU (target/fmu/Tether.fmu) through fmpy.
 Expected physics values are computed by the small formula functions at the end
-(PHYSICS.md section 5), never by running the FMU.
+(docs/physics.md section 5), never by running the FMU.
 """
 
 from __future__ import annotations
@@ -26,10 +26,9 @@ REPO = Path(__file__).resolve().parents[2]
 # (benches/compare_builds.py uses it); unset, the packaged FMU of this checkout.
 FMU_PATH = Path(os.environ.get("TETHER_FMU") or REPO / "target" / "fmu" / "Tether.fmu")
 CHECKED_IN_MD = REPO / "modelDescription" / "modelDescription.xml"
-SHARED = REPO.parent / "shared"
 RESULTS = REPO / "target" / "results"
 
-# INTERFACE.md defaults (the contract), used by the formula side of the tests.
+# docs/interface.md defaults (the contract), used by the formula side of the tests.
 MU = 3.986004418e14  # planet.mu [m3/s2]
 RADIUS = 6378137.0  # planet.radius [m]
 ALTITUDE = 300e3  # orbit.altitude [m]
@@ -367,7 +366,7 @@ def rel_err(measured, expected):
 
 
 # --------------------------------------------------------------------------
-# PHYSICS.md section 5 formulas
+# docs/physics.md section 5 formulas
 # --------------------------------------------------------------------------
 
 

@@ -1,4 +1,4 @@
-"""An independent reference for the FMU's lumped-mass tether (PHYSICS.md 2-4).
+"""An independent reference for the FMU's lumped-mass tether (docs/physics.md sections 2-4).
 
 Plain numpy + scipy, written from the model's definition only (not from the
 FMU's source), deliberately naive: the state is the absolute Earth-centred
@@ -36,7 +36,7 @@ from scipy.integrate import solve_ivp
 
 @dataclass(frozen=True)
 class Params:
-    # INTERFACE.md defaults
+    # docs/interface.md defaults
     mu: float = 3.986004418e14
     radius: float = 6378137.0
     J2: float = 1.08262668e-3
@@ -121,7 +121,7 @@ def kepler_state(p: Params):
 
 
 def orbital_frame(R, V):
-    """(r^, t^, h^) of position R, velocity V (PHYSICS.md section 4)."""
+    """(r^, t^, h^) of position R, velocity V (docs/physics.md section 4)."""
     r_hat = R / np.linalg.norm(R)
     h = np.cross(R, V)
     h_hat = h / np.linalg.norm(h)
@@ -212,7 +212,7 @@ def make_rhs(p: Params):
 
 
 # --------------------------------------------------------------------------
-# Outputs (INTERFACE.md names)
+# Outputs (docs/interface.md names)
 # --------------------------------------------------------------------------
 
 OUTPUTS = [

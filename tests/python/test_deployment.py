@@ -9,7 +9,7 @@ import helpers
 
 
 def _deployment_pitch_reference(L0, rate, t):
-    """PHYSICS.md case 12 equation with L = L0 + rate t, from theta = theta' = 0."""
+    """docs/physics.md section 5, case 12 equation with L = L0 + rate t, from theta = theta' = 0."""
     from scipy.integrate import solve_ivp
 
     omega = helpers.orbit_rate(helpers.RADIUS + helpers.ALTITUDE)
@@ -49,14 +49,14 @@ def test_deployment_1km_to_10km(record):
     assert np.all(err < 1e-6), (L[-1], expected[-1])
     assert L[-1] == pytest.approx(10e3, rel=1e-6)
 
-    # Mass conserved: paid-out tether leaves A (INTERFACE.md endA.mass). Node
+    # Mass conserved: paid-out tether leaves A (docs/interface.md endA.mass). Node
     # insertion only redistributes mass: 1e-9 relative allows round-off.
     m = res["mass.total"]
     rel_m = np.abs(m - m[0]) / m[0]
     record("max rel mass drift", f"{rel_m.max():.2e}")
     assert np.all(rel_m < 1e-9)
 
-    # Pitch lags during deployment (Coriolis). Reference: PHYSICS.md case 12's
+    # Pitch lags during deployment (Coriolis). Reference: docs/physics.md section 5, case 12's
     # in-plane equation of a dumbbell with a changing length,
     #     theta'' + 2 (L'/L) (theta' + Omega) + 1.5 Omega^2 sin(2 theta) = 0,
     # integrated here with L = L0 + rate t, released at theta = theta' = 0.
@@ -120,7 +120,7 @@ def test_retrieval_stops_at_min_length(record):
     m = np.concatenate([[first[1]], rows[:, 1]])
     assert np.all(np.abs(m - m[0]) <= 1e-9 * m[0])
     record("segments start -> end", f"{first[2]} -> {int(rows[-1, 2])}")
-    # "retrieval stops here (a warning is logged once)": INTERFACE.md
+    # "retrieval stops here (a warning is logged once)": docs/interface.md
     assert len(warnings) == 1, f"expected one reel.minLength warning, got {len(warnings)}:\n{log[-3000:]}"
 
 

@@ -1,4 +1,4 @@
-"""PHYSICS.md case 12: deployment with L'/L = k constant gives the
+"""docs/physics.md section 5, case 12: deployment with L'/L = k constant gives the
 equilibrium pitch sin(2 theta) = -4 k / (3 Omega)."""
 
 import numpy as np

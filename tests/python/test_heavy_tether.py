@@ -1,4 +1,4 @@
-"""A heavy tether hanging on the local vertical (PHYSICS.md cases 3 and 4):
+"""A heavy tether hanging on the local vertical (docs/physics.md section 5, cases 3 and 4):
 the tension profile against the exact quasi-static radial equilibrium of a
 continuous string, and the Kevlar design exercise of seed 000, slide 32."""
 
@@ -67,7 +67,7 @@ def test_case3_profile_matches_exact_radial_equilibrium(record, hanging):
     expected = exact_profile(r_b, omega)
     got = np.array([row[n] for n in PROFILE])
     # Interior points: the ends of tension.profile are the end segments'
-    # midpoint tensions (INTERFACE.md), half a segment (1 km) from the ends.
+    # midpoint tensions (docs/interface.md), half a segment (1 km) from the ends.
     err = float(np.max(np.abs(got[1:-1] - expected[1:-1]) / expected[1:-1]))
     record("heavy tether profile max rel err (interior points)", f"{err:.2e}")
     record("tension at A / at B [N]", f"{got[0]:.3f} / {got[-1]:.3f} (exact at the ends {expected[0]:.3f} / {expected[-1]:.3f})")

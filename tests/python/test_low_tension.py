@@ -7,8 +7,8 @@ import pytest
 import helpers
 from helpers import G0
 
-# A line hanging in uniform gravity from a fixed A, B below (PHYSICS.md case
-# 11 with a tip mass), so each segment's tension is known exactly: the weight
+# A line hanging in uniform gravity from a fixed A, B below (docs/physics.md
+# section 5, case 11 with a tip mass), so each segment's tension is known exactly: the weight
 # of everything below its midpoint.
 L, EA, RHO, N = 1000.0, 6e5, 0.05, 50
 HANGING = {

@@ -1,5 +1,5 @@
 """The linear analysis (analysis.modes) through the packaged FMU: its modes
-outputs against PHYSICS.md sections 5 and 9 and against the nonlinear FMU's
+outputs against docs/physics.md sections 5 and 9 and against the nonlinear FMU's
 own free response.
 
 Every expected value comes from a formula (seed 001 Table 1 cases, the bar
@@ -54,7 +54,7 @@ def mode(modes, kind, order=1):
 
 def bar_frequencies(ea, rho, length, m_a, m_b, count):
     """The first `count` axial frequencies (rad/s) of a free bar (EA, rho,
-    L) with end masses m_A and m_B (PHYSICS.md section 9):
+    L) with end masses m_A and m_B (docs/physics.md section 9):
     tan(kL) = (p + q) / (p q - 1), p = m_A k / rho, q = m_B k / rho, omega = k sqrt(EA/rho).
     Written as f(k) = (p q - 1) sin(kL) - (p + q) cos(kL) = 0, which has no poles."""
     c = math.sqrt(ea / rho)
@@ -149,7 +149,7 @@ def test_bounce_of_a_hanging_tip_mass_and_its_damping(record):
 
 def test_bounce_in_orbit_against_the_bar_with_end_masses(record):
     """Case 7 in orbit with the tether's mass: the bar with end masses m_A
-    and m_B, tan(kL) = (p + q)/(p q - 1) (PHYSICS.md section 9), within 1%
+    and m_B, tan(kL) = (p + q)/(p q - 1) (docs/physics.md section 9), within 1%
     (issue). A soft tether (EA 1e3 N, 4% strain) brings the bounce among the
     lowest eight modes, and there the orbit matters (Omega^2 is 1.4% of
     omega^2): in Hill's equations the separation's radial motion feels the
@@ -290,7 +290,7 @@ def test_trim_gives_the_curved_equilibrium_of_seed_001(record):
     """init.trim: under the electrodynamic force of a 5 A current on a nearly
     massless tether (0.2 kg against B's 500 kg: uniform tension) the
     relative equilibrium is a parabola of midpoint sag L^2 f / (8 T) off the
-    chord (PHYSICS.md case 14, with f the force per metre, from
+    chord (docs/physics.md section 5, case 14, with f the force per metre, from
     electrodynamic.force / L, and T the tension), within 2%: the sag is 1%
     of L (the parabola's own error is of order (sag / L)^2) and the dipole
     field varies by 3 L / r = 1% along the line. In an equatorial orbit
@@ -328,7 +328,7 @@ def test_trim_of_a_tension_reel_finds_its_length(record):
     """A tension-mode reel braking at 45 N holds the tether where the
     gravity gradient pulls 45 N: init.trim finds that deployed length.
     With A at the CM (100 t) the heavy tether's tension at A is
-    3 Omega^2 (m_B L + rho L^2 / 2) (PHYSICS.md case 3), which gives L
+    3 Omega^2 (m_B L + rho L^2 / 2) (docs/physics.md section 5, case 3), which gives L
     within 1% (the CM is 100 m above A; the line stretches by 4e-4), and
     the tether then stays: its length moves by less than 1 mm over 500 s."""
     sv = {"planet.J2": 0.0, "reel.mode": 2, "reel.tensionCommand": 45.0, "init.trim": True}

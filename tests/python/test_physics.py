@@ -1,7 +1,7 @@
-"""Physics checks against PHYSICS.md section 5, through the packaged FMU.
+"""Physics checks against docs/physics.md section 5, through the packaged FMU.
 
-Every expected value is computed here from the PHYSICS.md formulas and the
-INTERFACE.md defaults; every tolerance is stated and justified where it is used.
+Every expected value is computed here from the docs/physics.md formulas and the
+docs/interface.md defaults; every tolerance is stated and justified where it is used.
 J2 is switched off (planet.J2 = 0) unless a case needs it.
 """
 
@@ -60,7 +60,7 @@ def test_case1_tss_equilibrium_tension(record):
         # quiet start averages out over ~10 bounce periods (62 s) in 600 s.
         assert err < 5e-3, (end, measured, expected)
 
-    # The seed's number: T = 37.66 N (PHYSICS.md case 1; seed 000: "about 38 N").
+    # The seed's number: T = 37.66 N (docs/physics.md section 5, case 1; seed 000: "about 38 N").
     seed_t = helpers.tss_tension(r1_seed, r1_seed + L, mA, mB)
     assert seed_t == pytest.approx(37.66, abs=0.01)
     # The measured tension is the seed's 37.66 N within 1%: 0.5% of model
@@ -81,7 +81,7 @@ def test_elongation_equals_integrated_tension(record):
     seg = res["length.unstretched"] / 10.0
     # Trapezoid rule over the 11 profile points (10 intervals of L/10). The
     # profile is piecewise linear through the 20 segment-midpoint tensions,
-    # and the true tension is nearly parabolic (PHYSICS.md case 3, curvature
+    # and the true tension is nearly parabolic (docs/physics.md section 5, case 3, curvature
     # 3 rho_L Omega^2 ~ 2e-8 N/m^2), so quadrature error is < 1e-6 relative;
     # damping tension in a quiet start is also far below 1%. Hence 1%.
     reference = np.sum((prof[:, 1:] + prof[:, :-1]) / 2.0, axis=1) * seg / EA
@@ -89,7 +89,7 @@ def test_elongation_equals_integrated_tension(record):
     record("max rel err elongation vs sum(T l)/EA", f"{err.max():.2e}")
     record("elongation [m]", f"{float(np.mean(res['elongation'])):.4f}")
     assert np.all(err < 1e-2), (res["elongation"], reference)
-    # elongation is defined as stretched - unstretched (INTERFACE.md)
+    # elongation is defined as stretched - unstretched (docs/interface.md)
     np.testing.assert_allclose(
         res["elongation"], res["length.stretched"] - res["length.unstretched"], rtol=1e-9, atol=1e-9
     )

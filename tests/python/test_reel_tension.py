@@ -1,6 +1,6 @@
 """The reel in tension mode (reel.mode = tension, input reel.tensionCommand,
 output reel.speed): the payout speed is a state obeying the reel's momentum
-balance m_r du/dt = T_A - T_cmd (PHYSICS.md section 8)."""
+balance m_r du/dt = T_A - T_cmd (docs/physics.md section 8)."""
 
 import math
 
@@ -15,7 +15,7 @@ OMEGA = math.sqrt(MU / (RADIUS + ALTITUDE) ** 3)
 
 
 def gravity_gradient_tension(length):
-    """3 m_red Omega^2 L (PHYSICS.md case 2, massless tether), N."""
+    """3 m_red Omega^2 L (docs/physics.md section 5, case 2, massless tether), N."""
     return 3.0 * M_RED * OMEGA**2 * length
 
 
@@ -64,7 +64,7 @@ def test_braking_below_the_gravity_gradient_tension_pays_out_and_above_reels_in(
 
 
 def rupp_feedforward(length, speed, final_length, a=4.6, b=3.5, c=3.0, mass=M_RED):
-    """The nominal term of the Rupp law of PHYSICS.md section 8,
+    """The nominal term of the Rupp law of docs/physics.md section 8,
     m Omega^2 [a (L_p - L_k) + b L_p' / Omega + c L_k] (N), with L_k the final
     length, so that the end state is the gravity-gradient equilibrium
     T = 3 m Omega^2 L_k (c = 3). Gains a, b, c of
@@ -93,7 +93,7 @@ def nominal_program(l0, v0, final_length, stop):
 
 
 def rupp_command(t, length, speed, program, final_length, k_l=1.0, k_v=1.0):
-    """The Rupp-type law of PHYSICS.md section 8: the nominal term along the
+    """The Rupp-type law of docs/physics.md section 8: the nominal term along the
     program plus feedback on the measured length and payout speed,
     T = T_nom(L_p, L_p') + K_L (L - L_p) + K_V (L' - L_p'), with K_L = 1 N/m and
     K_V = 1 N s/m (SButterfly). The nominal term's mass is m_red + rho L_p / 2:

@@ -1,6 +1,6 @@
 """The FMU against an independent reference integration of the same equations.
 
-reference_model.py implements the lumped-mass model (PHYSICS.md 2-4) in plain
+reference_model.py implements the lumped-mass model (docs/physics.md sections 2-4) in plain
 numpy, in absolute ECI coordinates, integrated with scipy's DOP853 at
 rtol = 1e-13 (atol 1e-7 m on positions, 1e-10 m/s on velocities). Here the FMU
 is run on the same case and every compared output's time history (every 5 s)

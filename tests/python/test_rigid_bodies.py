@@ -1,5 +1,5 @@
 """Rigid end bodies (endA.rigid, endB.rigid; seed 002 eq. 6-7): attitude
-pendulum about the attachment (PHYSICS.md case 10), gravity-gradient
+pendulum about the attachment (docs/physics.md section 5, case 10), gravity-gradient
 libration of a rigid body about the local radial, and conservation of the
 energy that couples attitude, tether and orbit."""
 

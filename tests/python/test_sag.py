@@ -1,4 +1,4 @@
-"""PHYSICS.md case 14: a uniform lateral force density f on a tether at
+"""docs/physics.md section 5, case 14: a uniform lateral force density f on a tether at
 tension T bows it into a parabola of radius R = T / f, with mid-point sag
 L^2 / (8 R) from the chord (seed 001). The load here is the electrodynamic
 force of a current along a light tether in orbit."""

@@ -1,4 +1,4 @@
-"""The seed-002 configurations (PHYSICS.md section 6): a 200 km tether in 20
+"""The seed-002 configurations (docs/physics.md section 6): a 200 km tether in 20
 segments of 10 km at 450 km, released unstretched, 5000 s. Both integrators
 at a tight tolerance must agree on the maximum segment elongation; the steps
 and wall time each needs are recorded (the seed found its explicit run

@@ -1,4 +1,4 @@
-"""Slack and snap (PHYSICS.md section 10): a line that goes slack and jerks
+"""Slack and snap (docs/physics.md section 10): a line that goes slack and jerks
 taut again, the peak tension between communication points, and the
 integrator's work through slack-taut transitions."""
 
@@ -27,13 +27,13 @@ PULSE = 1.0  # s
 def massless_spring_peak(h_fall):
     """The peak tension (N) of the tip mass on a massless line after a free
     fall of h_fall (m) past the unstretched length: T = m g (1 + sqrt(1 +
-    2 k h / (m g))), energy balance (PHYSICS.md section 10)."""
+    2 k h / (m g))), energy balance (docs/physics.md section 10)."""
     return SNAP_M * G0 * (1 + math.sqrt(1 + 2 * K_SNAP * h_fall / (SNAP_M * G0)))
 
 
 def assert_snap_peak(peak, formula):
     """Issue 14's tolerance is 1%. The massless-spring balance is off by the
-    damping's zeta pi / 2 = 0.45% (PHYSICS.md section 10) and by about the
+    damping's zeta pi / 2 = 0.45% (docs/physics.md section 10) and by about the
     line's mass ratio, 0.2%, either way: within 0.25% of the damping loss
     says the peak is located to better than the physics it is checked on.
     Returns the deviation and the damping loss."""

@@ -19,7 +19,7 @@ def test_constant_side_force_swings_the_hanging_body_to_twice_its_equilibrium_an
     res = helpers.simulate(sv, 25.0, 0.02, ["libration.pitch"])
     expected = 2 * np.arctan(ratio)
     # B hangs below A and is pushed along +x; the upward tether line then
-    # leans back, so the pitch is negative (PHYSICS.md section 4).
+    # leans back, so the pitch is negative (docs/physics.md section 4).
     got = -float(np.min(res["libration.pitch"]))
     err = helpers.rel_err(got, expected)
     record("max swing [rad] (2 atan(F/mg) = %.9f)" % expected, f"{got:.9f}, rel err {err:.1e}")

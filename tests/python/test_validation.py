@@ -1,5 +1,5 @@
 """Static checks of the packaged FMU: validators, exported symbols, dynamic
-dependencies, capability flags, the INTERFACE.md contract, the default
+dependencies, capability flags, the docs/interface.md contract, the default
 experiment, and packaging details."""
 
 import math
@@ -57,7 +57,7 @@ FMI2_COSIM = [
 assert len(FMI2_COMMON) + len(FMI2_COSIM) == 34
 
 # --------------------------------------------------------------------------
-# The INTERFACE.md contract: name -> (causality, type, unit, default/start)
+# The docs/interface.md contract: name -> (causality, type, unit, default/start)
 # unit None = no unit (Boolean, Enumeration, Integer: FMI 2.0 declares units
 # only on Reals). default None = not checked (developer's choice, or output).
 # --------------------------------------------------------------------------
@@ -200,7 +200,7 @@ def _unit_of(v):
 def test_interface_variable(md, name):
     causality, typ, unit, default = CONTRACT[name]
     vars_ = helpers.variables()
-    assert name in vars_, f"{name} (INTERFACE.md) is not in modelDescription.xml"
+    assert name in vars_, f"{name} (docs/interface.md) is not in modelDescription.xml"
     v = vars_[name]
     assert v.causality == causality, f"{name}: causality {v.causality}, contract {causality}"
     assert v.type == typ, f"{name}: type {v.type}, contract {typ}"
@@ -216,7 +216,7 @@ def test_interface_variable(md, name):
     if default is not None:
         got = helpers.start_value(v)
         if isinstance(default, float):
-            # INTERFACE.md prints inclination rounded (0.497419 = 28.5 deg);
+            # docs/interface.md prints inclination rounded (0.497419 = 28.5 deg);
             # 1e-6 relative accepts either the rounded or the exact value.
             assert got == pytest.approx(default, rel=1e-6, abs=0.0), f"{name}: start {got}"
         else:
@@ -226,12 +226,11 @@ def test_interface_variable(md, name):
 
 
 def test_interface_md_names_covered():
-    """Every full variable name written in ../shared/INTERFACE.md is in CONTRACT,
-    so the hard-coded contract above cannot silently fall behind the document."""
-    doc = helpers.SHARED / "INTERFACE.md"
-    if not doc.is_file():
-        pytest.skip(f"{doc} not present (the contract is hard-coded above)")
-    text = doc.read_text()
+    """Every full variable name in the tables of docs/interface.md (the
+    contract) is in CONTRACT, so the hard-coded contract above cannot
+    silently fall behind the document."""
+    doc = helpers.REPO / "docs" / "interface.md"
+    text = "\n".join(line for line in doc.read_text().splitlines() if line.startswith("|"))
     names = set()
     for tok in re.findall(r"`([^`]+)`", text):
         if re.fullmatch(r"[A-Za-z][A-Za-z0-9]*(\.[A-Za-z][A-Za-z0-9]*)+(\[\d+\])?", tok) or tok in (
@@ -241,10 +240,10 @@ def test_interface_md_names_covered():
             "slack",
         ):
             names.add(tok)
-    names -= {"Tether.fmu", "PHYSICS.md", "INTERFACE.md"}
     names = {n for n in names if not n.endswith(".md") and not n.endswith(".fmu")}
+    assert len(names) > 50, f"only {len(names)} names found in {doc}'s tables"
     missing = sorted(n for n in names if n not in CONTRACT)
-    assert not missing, f"INTERFACE.md names not in the test contract: {missing}"
+    assert not missing, f"docs/interface.md names not in the test contract: {missing}"
 
 
 def test_default_experiment(fmu_path):

@@ -4,8 +4,8 @@
 //! a [`table::Table`] (one row per variable, each naming its value
 //! reference) and implements [`Model`]; [`Component`] turns it into a
 //! [`cosim::CoSimulation`], the contract every FMI face drives. The faces
-//! (the `fmi2` crate today; an FMI 3.0 crate can sit beside it) hold only
-//! their version's C ABI, state machine and XML schema.
+//! (the `fmi2` and `fmi3` crates, with what both share in `fmi-abi`) hold
+//! only their version's C ABI, state machine and XML schema.
 //!
 //! - [`table`]: the typed variable table, range checks, the value-reference
 //!   ledger check;

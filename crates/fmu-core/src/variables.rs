@@ -117,13 +117,13 @@ impl fmt::Display for Initial {
 /// (Enumerations go through the Integer calls).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum BaseType {
-    /// `fmi2GetReal` / `fmi2SetReal`.
+    /// Real numbers (FMI 2.0 Real, FMI 3.0 Float64).
     Real,
-    /// `fmi2GetInteger` / `fmi2SetInteger` (Integer and Enumeration).
+    /// Integers (FMI 2.0 Integer, FMI 3.0 Int32), Enumerations included.
     Integer,
-    /// `fmi2GetBoolean` / `fmi2SetBoolean`.
+    /// Booleans.
     Boolean,
-    /// `fmi2GetString` / `fmi2SetString`.
+    /// Strings.
     String,
 }
 

@@ -257,7 +257,7 @@ impl Model for ReelController {
     ) -> Result<(), String> {
         if let Some(tol) = self.tolerance.filter(|t| !(1e-12..=1e-2).contains(t)) {
             log.warning(&format!(
-                "fmi2SetupExperiment tolerance = {} is outside [1e-12, 1e-2]; the controller does not use it (its program has the fixed step program.step)",
+                "the experiment's tolerance = {} is outside [1e-12, 1e-2]; the controller does not use it (its program has the fixed step program.step)",
                 fmt(tol)
             ));
         }

@@ -1,4 +1,4 @@
-//! The Rupp-type deployment/retrieval law of PHYSICS.md section 8 and the
+//! The Rupp-type deployment/retrieval law of docs/physics.md section 8 and the
 //! nominal length program it is built on: the in-plane two-body model of a
 //! massless tether (the pendulum of varying length in the orbital frame,
 //! A >> B), deployed by the nominal term of the law itself. Knows nothing of

@@ -121,7 +121,13 @@ fn a_tension_reel_stops_at_its_floor_and_the_run_goes_on() {
         .iter()
         .position(|s| s.locked)
         .expect("locked at the floor");
-    assert!((samples[first].reel_length - floor).abs() <= 1e-9 * floor);
+    let landing = samples[first].reel_length - floor;
+    println!(
+        "floor: held at t = {} s, {landing:e} m from the floor, lowest {:e} m",
+        samples[first].t,
+        lowest - floor
+    );
+    assert!(landing.abs() <= 1e-9 * floor);
     assert!(samples.iter().all(|s| !s.locked || s.speed == 0.0));
     assert_within_drive_limits(&params, &samples);
 }
@@ -170,6 +176,14 @@ fn a_reel_whose_segment_is_cut_holds_and_the_energy_stays_put() {
     let cut = samples.iter().position(|s| s.broken).expect("broke");
     assert!(cut <= 1, "the start is above the breaking tension");
     let e_cut = samples[cut + 1].energy;
+    let drift = samples[cut + 1..]
+        .iter()
+        .map(|s| (s.energy - e_cut).abs())
+        .fold(0.0, f64::max);
+    println!(
+        "cut at the reel: energy drift after the cut {:e} relative",
+        drift / e_cut.abs()
+    );
     for s in &samples[cut + 1..] {
         assert!(s.locked && s.speed == 0.0, "{s:?}");
         // Two pieces in free flight and a reel that holds: the energy is
@@ -217,6 +231,11 @@ fn a_cut_stub_is_reeled_in_within_the_drive_limits_and_stops_at_the_floor() {
     // Somewhere on the way it ran at its speed limit: 990 m of stub at
     // 5 m/s2 reach 25 m/s within 5 s.
     let fastest = samples.iter().map(|s| s.speed.abs()).fold(0.0, f64::max);
+    println!(
+        "cut stub: fastest {fastest} m/s, held at t = {} s, {:e} m from the floor",
+        samples.iter().find(|s| s.locked).map_or(f64::NAN, |s| s.t),
+        end.reel_length - floor
+    );
     assert!(fastest >= 0.999 * params.reel_max_speed, "{fastest}");
     assert_within_drive_limits(&params, &samples);
     // Energy balance of the reel, from the end of the pulse: the tether
@@ -232,14 +251,21 @@ fn a_cut_stub_is_reeled_in_within_the_drive_limits_and_stops_at_the_floor() {
         .max(cut);
     let s0 = samples[start];
     let reel_ke = 0.5 * params.reel_inertia * s0.speed * s0.speed;
+    let mut margin = f64::INFINITY;
     for s in &samples[start..] {
         let retrieved = s0.reel_length - s.reel_length;
         let bound = command * retrieved.max(0.0) + reel_ke;
+        margin = margin.min(bound - (s.energy - s0.energy));
         assert!(
             s.energy - s0.energy <= bound * (1.0 + 1e-6),
             "{s:?}: {bound}"
         );
     }
+    let end_bound = command * (s0.reel_length - end.reel_length) + reel_ke;
+    println!(
+        "cut stub: energy gain {:.1} J, bound at the end {end_bound:.1} J, least margin {margin:.1} J",
+        end.energy - s0.energy
+    );
 }
 
 #[test]

@@ -39,6 +39,9 @@ pub const VALIDATION: &[(&str, &str, &str, &str)] = &[
     ("tension-mode reel, first 10 ms", "reel.speed = (T_A - T_cmd) dt / m_r", "2e-3", "2.7e-4"),
     ("tension-mode reel, brake at 0.7 and 1.3 T_gg", "pays out / reels in", "sign", "+4.7 km / -2.3 km in 600 s"),
     ("Rupp-type deployment 100 m to 20 km, 2 orbits", "within 4 deg of the vertical, below 0.1 m/s (SEDS-2: 4 deg, 0.02 m/s)", "4 deg, 0.1 m/s", "-2.06 deg, 0.017 m/s, L = 20008.0 m"),
+    ("tension-mode reel retrieving 1 km to reel.minLength = 500 m at 20 N", "holds at the floor, the run goes on", "1e-9 of the floor", "held at 170 s, 3.1e-7 m below; before: failed at 190 s"),
+    ("tension-mode reel whose own segment is cut (5 segments, 43 N)", "holds; two pieces in free flight keep their energy", "1e-9 relative", "3.2e-12; before: failed at 127.8 s at 63 m/s"),
+    ("cut stub of 1 km reeled in under uniform gravity at 60 N", "speed <= reel.maxSpeed, acceleration <= reel.maxAcceleration, energy gain <= T_cmd x retrieved + m_r v^2/2", "1e-9 (limits)", "25.0 m/s, held at the floor at 50 s; gain 23.1 kJ <= 56.3 kJ"),
 ];
 
 /// The validation table as Markdown (docs/validation.md).

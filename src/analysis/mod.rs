@@ -2,6 +2,7 @@
 //! matrix of the simulated equations ([`linear`]) and its modes
 //! ([`modes`]), the subject of seed 001 (PHYSICS.md section 9).
 
+pub mod deflation;
 pub mod linear;
 pub mod matfile;
 pub mod modes;
@@ -24,6 +25,22 @@ use state_space::StateSpace;
 /// of the 120 x 120 matrix, 5.4 ms of it for the eigenvalues alone). The
 /// exported model is always decomposed densely (every mode).
 pub const DENSE_STATES: usize = 60;
+
+/// The most modes the Krylov path gives where the dense decomposition is
+/// affordable ([`DENSE_MANY_STATES`]): up to 12 it agrees with the dense
+/// decomposition to 1e-7 on every test system at every mesh; beyond, the
+/// deflated runs (module [`deflation`]) agree to 1e-7 on the default orbit
+/// and the rigid ends at 20, 100 and 400 segments, but one mode of an
+/// exactly degenerate swing pair of the 100-segment hanging cable (the
+/// 20th in-plane, at 452 rad/s) came 1.9e-6 off.
+pub const KRYLOV_EXACT_MODES: usize = 12;
+
+/// The largest state whose modes come from the dense decomposition when
+/// more than [`KRYLOV_EXACT_MODES`] are asked for: 600 states, 100
+/// segments, where the decomposition with eigenvectors takes 0.3 to 0.6 s,
+/// about what 48 modes by deflated Krylov-Schur runs take (at 400 segments
+/// it takes 10 to 17 s against 1 s: docs/linear-analysis.md).
+pub const DENSE_MANY_STATES: usize = 600;
 
 /// The largest state analysed at all: 240 000 states (20 000 segments),
 /// about 200 MB of Krylov vectors.
@@ -91,7 +108,9 @@ pub fn modes_outputs(sim: &Simulation) -> Result<ModesOutputs, String> {
     let (sys, q, p) = (&sim.system, &sim.q, &sim.p);
     let basis = Reduction::new(sys, t, q, p);
     let states = 2 * basis.n();
-    let spectrum = if states <= DENSE_STATES {
+    let dense =
+        states <= DENSE_STATES || (count > KRYLOV_EXACT_MODES && states <= DENSE_MANY_STATES);
+    let spectrum = if dense {
         let lin = StateMatrix::new(sys, t, q, p);
         modes::spectrum(sys, q, &lin)
     } else if states <= MAX_STATES {

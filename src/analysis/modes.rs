@@ -173,8 +173,8 @@ pub fn spectrum(sys: &TetherSystem, q: &[Vec3], lin: &StateMatrix) -> Result<Spe
 }
 
 /// The lowest `count` modes of the linearisation of `sys` at `(t, q, p)`
-/// and its fastest eigenvalues, by Krylov-Schur iteration on O(N)
-/// operators (module `shift_invert`).
+/// and its fastest eigenvalues, by deflated Krylov-Schur iteration on O(N)
+/// operators (modules `shift_invert` and `deflation`).
 pub fn lowest_spectrum(
     sys: &TetherSystem,
     q: &[Vec3],
@@ -182,11 +182,11 @@ pub fn lowest_spectrum(
     jac: &Jacobian,
     count: usize,
 ) -> Result<Spectrum, String> {
-    // Twice the modes (conjugates) and room for neutral motions and for
-    // the last pair of the set, which may come without its partner.
-    let sigma = shift_invert::shift(sys.frame(basis.t).omega);
-    let (values, vectors) = shift_invert::nearest_shift(basis, jac, 2 * count + 8, sigma)?;
+    let omega = sys.frame(basis.t).omega;
+    let sigma = shift_invert::shift(omega);
     let fastest = shift_invert::fastest_estimate(basis, jac);
+    let neutral = neutral_threshold(fastest.norm(), omega);
+    let (values, vectors) = shift_invert::nearest_shift(basis, jac, count, sigma, neutral)?;
     let mut all = values.clone();
     all.extend([fastest, fastest.conj()]);
     Ok(assemble(
@@ -482,7 +482,8 @@ mod tests {
 
     /// The Krylov-Schur path (shift-invert on the O(N) solve) finds the same
     /// lowest modes and classes as the dense eigen-decomposition, to 1e-7
-    /// of each eigenvalue, on the default, rigid ends with a tension-mode
+    /// of each eigenvalue, none missing and none invented, for 1 to 48
+    /// modes ([`COUNTS`]), on the default, rigid ends with a tension-mode
     /// reel (a free spin about the tether line, a slow attitude mode of
     /// B, and the uncontrolled reel's divergence, a real eigenvalue), and
     /// a hanging cable with A fixed. Measured: 1e-12 on the librations,
@@ -520,11 +521,12 @@ mod tests {
                 let sparse = lowest_spectrum(&sim.system, &sim.q, &lin.basis, &jac, count)
                     .expect("converged");
                 assert_eq!(sparse.modes.len(), count, "{name}");
-                assert_modes_agree(
+                let worst = assert_modes_agree(
                     &format!("{name}, {count} modes"),
                     &dense.modes,
                     &sparse.modes,
                 );
+                println!("{name}, {count} modes: worst eigenvalue error {worst:e}");
             }
             let sparse =
                 lowest_spectrum(&sim.system, &sim.q, &lin.basis, &jac, 8).expect("converged");
@@ -554,14 +556,14 @@ mod tests {
     }
 
     /// The `modes.count` values checked against the dense decomposition,
-    /// 1 to 12 (`MAX_MODES` of the interface). Beyond, a mode can be
-    /// missing where two are (nearly) degenerate: at 16 on the hanging
-    /// cable (swings in x and in y of one frequency, of which a
-    /// single-vector Krylov iteration finds the second only through
-    /// round-off), at 24 on the rigid case (a string mode pair in and out
-    /// of the plane, 1e-4 apart, whose second vector faer gets wrong). The
-    /// default orbit case agrees up to 32 (measured).
-    const COUNTS: [usize; 4] = [1, 4, 8, 12];
+    /// 1 to 48 (`MAX_MODES` of the interface). Without the deflated runs
+    /// (module `deflation`) a mode went missing where two are (nearly)
+    /// degenerate: at 16 on the hanging cable (swings in x and in y of one
+    /// frequency, of which a single-vector Krylov iteration finds the
+    /// second only through round-off), at 24 on the rigid case (a string
+    /// mode pair in and out of the plane, 1e-4 apart, whose second vector
+    /// faer gets wrong).
+    const COUNTS: [usize; 6] = [1, 4, 8, 12, 24, 48];
 
     /// Each of the first dense modes against the nearest Krylov one, to 1e-7
     /// of its eigenvalue, and of the same class where its |eigenvalue| is
@@ -571,7 +573,8 @@ mod tests {
     /// functions moved to libm). A degenerate pair's shapes are any mix of
     /// the two (the hanging cable's swings in x and y), and the order
     /// within a class of two modes of one |eigenvalue| is round-off too.
-    fn assert_modes_agree(name: &str, dense: &[Mode], sparse: &[Mode]) {
+    fn assert_modes_agree(name: &str, dense: &[Mode], sparse: &[Mode]) -> f64 {
+        let mut worst = 0.0_f64;
         let mut unmatched: Vec<&Mode> = sparse.iter().collect();
         for d in dense.iter().take(sparse.len()) {
             let nearest = (0..unmatched.len())
@@ -584,6 +587,7 @@ mod tests {
             let s = unmatched.swap_remove(nearest);
             let err = (d.eigenvalue - s.eigenvalue).norm() / d.eigenvalue.norm();
             assert!(err < 1e-7, "{name}: {d:?} {s:?} {err:e}");
+            worst = worst.max(err);
             let norm = d.eigenvalue.norm();
             let distinct = dense
                 .iter()
@@ -593,6 +597,204 @@ mod tests {
             if distinct {
                 assert_eq!((d.kind, d.order), (s.kind, s.order), "{name}: {d:?}");
             }
+        }
+        worst
+    }
+
+    /// The cases of the larger meshes: the default orbit, rigid ends with a
+    /// tension-mode reel, and the hanging cable with A fixed, with
+    /// `segments` segments.
+    fn cases(segments: i32) -> [(&'static str, Params); 3] {
+        let mut rigid = Params {
+            reel_tension_mode: true,
+            tether_segments: segments,
+            ..Params::default()
+        };
+        rigid.ends[End::A].body.rigid = true;
+        rigid.ends[End::A].body.attachment = [10.0, 0.0, 0.0];
+        rigid.ends[End::B].body.rigid = true;
+        rigid.ends[End::B].body.attachment = [-0.75, 0.0, 0.0];
+        rigid.ends[End::B].body.inertia = [125.0, 150.0, 175.0, 0.0, 0.0, 0.0];
+        let hanging = Params {
+            gravity_model: crate::model::params::GravityModel::Uniform,
+            end_a_fixed: true,
+            tether_length: 100.0,
+            init_deploy_up: false,
+            tether_segments: segments,
+            ..Params::default()
+        };
+        let default = Params {
+            tether_segments: segments,
+            ..Params::default()
+        };
+        [("default", default), ("rigid", rigid), ("hanging", hanging)]
+    }
+
+    /// 48 modes at 100 segments (600 states) on the default and rigid
+    /// cases: the same
+    /// modes and classes as the dense decomposition, to 1e-7 of each
+    /// eigenvalue, every degenerate pair with both its modes (the matching
+    /// is one to one). The Krylov path before deflation took 5.6 s for the
+    /// default case. (The hanging cable at 100 segments is not here: one
+    /// mode of an exactly degenerate swing pair, the 20th in-plane at 452
+    /// rad/s, comes 1.9e-6 off; `modes_outputs` decomposes it densely,
+    /// `analysis::DENSE_MANY_STATES`.)
+    #[test]
+    fn forty_eight_modes_agree_with_the_dense_decomposition_at_100_segments() {
+        for (name, params) in cases(100).into_iter().take(2) {
+            let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
+            let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
+            let dense = spectrum(&sim.system, &sim.q, &lin).expect("converged");
+            let jac = Jacobian::new(&sim.system, sim.t, &sim.q, &sim.p);
+            let sparse =
+                lowest_spectrum(&sim.system, &sim.q, &lin.basis, &jac, 48).expect("converged");
+            assert_eq!(sparse.modes.len(), 48, "{name}");
+            let worst = assert_modes_agree(
+                &format!("{name}, 100 segments"),
+                &dense.modes,
+                &sparse.modes,
+            );
+            println!("{name}, 100 segments, 48 modes: worst eigenvalue error {worst:e}");
+        }
+    }
+
+    /// The lowest `count` modes' eigenvalues among every eigenvalue
+    /// `values` of a dense decomposition (the selection of `assemble`).
+    fn lowest_of(values: &[Complex<f64>], omega: f64, count: usize) -> Vec<Complex<f64>> {
+        let largest = values.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        let neutral = neutral_threshold(largest, omega);
+        let mut low: Vec<Complex<f64>> = values
+            .iter()
+            .copied()
+            .filter(|v| v.im >= 0.0 && v.norm() > neutral)
+            .collect();
+        low.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+        low.truncate(count);
+        low
+    }
+
+    /// 48 modes at 400 segments (2400 states, the dense export's limit) on
+    /// the default orbit: the eigenvalues of the dense decomposition's 48
+    /// lowest modes (the eigenvalues alone: with eigenvectors the 2400 x
+    /// 2400 decomposition takes 10 to 17 s here), to 1e-7 each, one to
+    /// one. The first of them are the librations of the formulas: pitch
+    /// 2 pi / (sqrt(3) Omega), roll pi / Omega, to first order in L / r
+    /// (5e-3 at 20 km, as tests/python/test_modes.py, with J2 off).
+    #[test]
+    fn forty_eight_modes_agree_with_the_dense_eigenvalues_at_400_segments() {
+        let params = Params {
+            tether_segments: 400,
+            planet_j2: 0.0,
+            ..Params::default()
+        };
+        let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
+        let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
+        let values: Vec<Complex<f64>> = lin
+            .a
+            .eigenvalues()
+            .expect("converged")
+            .into_iter()
+            .map(|v: c64| Complex::new(v.re, v.im))
+            .collect();
+        let omega = sim.system.frame(sim.t).omega;
+        let dense = lowest_of(&values, omega, 48);
+        let jac = Jacobian::new(&sim.system, sim.t, &sim.q, &sim.p);
+        let sparse = lowest_spectrum(&sim.system, &sim.q, &lin.basis, &jac, 48).expect("converged");
+        assert_eq!(sparse.modes.len(), 48);
+        let mut unmatched: Vec<Complex<f64>> = sparse.modes.iter().map(|m| m.eigenvalue).collect();
+        let mut worst = 0.0_f64;
+        for d in &dense {
+            let (k, err) = unmatched
+                .iter()
+                .enumerate()
+                .map(|(k, s)| (k, (d - s).norm() / d.norm()))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .expect("one Krylov mode per dense one");
+            assert!(err < 1e-7, "{d} {} {err:e}", unmatched[k]);
+            worst = worst.max(err);
+            unmatched.swap_remove(k);
+        }
+        println!("400 segments, 48 modes: worst eigenvalue error {worst:e}");
+        let tau = std::f64::consts::TAU;
+        let pitch = tau / (3f64.sqrt() * omega);
+        let roll = tau / (2.0 * omega);
+        let m = &sparse.modes;
+        assert_eq!((m[0].kind, m[1].kind), (Kind::Pitch, Kind::Roll));
+        let (e_p, e_r) = (
+            (m[0].period - pitch).abs() / pitch,
+            (m[1].period - roll).abs() / roll,
+        );
+        println!(
+            "pitch {} s ({e_p:e}), roll {} s ({e_r:e})",
+            m[0].period, m[1].period
+        );
+        assert!(e_p < 5e-3 && e_r < 5e-3);
+    }
+}
+
+/// The cost table of docs/linear-analysis.md: `cargo test --release --lib
+/// modes_cost_table -- --ignored --nocapture` prints the wall time of one
+/// analysis (`modes_outputs`, as the FMU runs it: Jacobian, reduction and
+/// modes) for 8, 12 and 48 modes at 20, 100 and 400 segments, the median
+/// of five runs, and of the dense decomposition of the same state matrix
+/// (median of three). A benchmark, not a test: nothing is asserted.
+#[cfg(test)]
+mod cost {
+    use super::*;
+    use crate::model::{Params, Simulation};
+    use std::time::{Duration, Instant};
+
+    fn median(runs: usize, mut f: impl FnMut()) -> Duration {
+        let mut times: Vec<Duration> = (0..runs)
+            .map(|_| {
+                let t0 = Instant::now();
+                f();
+                t0.elapsed()
+            })
+            .collect();
+        times.sort();
+        times[runs / 2]
+    }
+
+    #[test]
+    #[ignore]
+    fn modes_cost_table() {
+        println!("| segments | states | 8 modes | 12 modes | 48 modes | dense (every mode) |");
+        println!("|---|---|---|---|---|---|");
+        for n in [20, 100, 400] {
+            let mut row = Vec::new();
+            let mut states = 0;
+            for count in [8, 12, 48] {
+                let params = Params {
+                    tether_segments: n,
+                    modes_count: count,
+                    ..Params::default()
+                };
+                let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
+                let t = median(5, || {
+                    let out = crate::analysis::modes_outputs(&sim).expect("analysable");
+                    assert_eq!(out.period.len(), count as usize);
+                });
+                row.push(format!("{:.1} ms", t.as_secs_f64() * 1e3));
+                let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
+                states = lin.a.nrows();
+            }
+            let params = Params {
+                tether_segments: n,
+                ..Params::default()
+            };
+            let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
+            let dense = median(3, || {
+                let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
+                spectrum(&sim.system, &sim.q, &lin).expect("converged");
+            });
+            println!(
+                "| {n} | {states} | {} | {} | {} | {:.1} ms |",
+                row[0],
+                row[1],
+                row[2],
+                dense.as_secs_f64() * 1e3
+            );
         }
     }
 }

@@ -275,7 +275,7 @@ impl<'a> Product<'a> {
 }
 
 /// A real operator applied column by column.
-trait Apply: Sync + std::fmt::Debug {
+pub(super) trait Apply: Sync + std::fmt::Debug {
     fn dim(&self) -> usize;
     fn apply_to(&self, x: &[f64]) -> Vec<f64>;
 }
@@ -328,57 +328,6 @@ impl<T: Apply> LinOp<f64> for Operator<'_, T> {
     }
 }
 
-/// The `count` eigenvalues of largest magnitude of `op` with their
-/// eigenvectors (Krylov-Schur to `tolerance`), each checked against `op`
-/// itself ([`verified`]), or why not.
-///
-/// faer 0.24's `partial_eigen` can report as converged Ritz pairs whose
-/// residual `|op v - mu v|` is of the order of `|mu|` (measured on the
-/// default 20-segment tether asked for 40 eigenvalues: 10 of the 40, at
-/// residual/|mu| 0.02 to 0.9, beside converged pairs at 1e-12): they would
-/// be reported as modes that do not exist. The check drops them, and when
-/// a subspace size leaves any out the iteration runs again with the next
-/// size ([`SUBSPACES`]); the attempt that verifies the most pairs is kept.
-fn largest<T: Apply>(op: &T, count: usize, tolerance: f64) -> Result<Eigenpairs, String> {
-    let n = op.dim();
-    let count = count.min(n);
-    let mut best: Option<Eigenpairs> = None;
-    let mut tried = Vec::with_capacity(SUBSPACES.len());
-    for max_dim in SUBSPACES.map(|f| subspace(f(count), count, n)) {
-        // The same size gives the same (deterministic) iteration again.
-        if tried.contains(&max_dim) {
-            continue;
-        }
-        tried.push(max_dim);
-        let (values, vectors) = krylov_schur(op, count, max_dim, tolerance)?;
-        let kept = verified(op, values, vectors, tolerance.sqrt());
-        if kept.0.len() == count {
-            return Ok(kept);
-        }
-        if best.as_ref().is_none_or(|b| kept.0.len() > b.0.len()) {
-            best = Some(kept);
-        }
-    }
-    match best {
-        Some(b) if !b.0.is_empty() => Ok(b),
-        _ => Err(format!(
-            "the Krylov-Schur iteration on {n} states converged on no eigenvalue"
-        )),
-    }
-}
-
-/// The largest Krylov subspace dimensions asked for `count` eigenvalues,
-/// in order (the first is faer's usual choice).
-const SUBSPACES: [fn(usize) -> usize; 3] = [|c| 3 * c / 2 + 8, |c| 2 * c + 8, |c| c + 16];
-
-/// The subspace dimension faer 0.24's `partial_eigen` uses when asked for
-/// `asked` with `count` eigenvalues of an `n`-state operator: at least
-/// `max(64, 2 count)`, at most `n`. Below 29 eigenvalues (8 modes ask for
-/// 24) the three [`SUBSPACES`] are all 64: one attempt.
-fn subspace(asked: usize, count: usize, n: usize) -> usize {
-    asked.max(64).max(2 * count).min(n)
-}
-
 /// The pairs `(mu, v)` of `values` and `vectors` that are eigenpairs of
 /// `op`, `|op v - mu v| <= bound |mu| |v|` (with `op` real, the real and
 /// imaginary parts of `v` are applied separately), and the repeated
@@ -390,7 +339,7 @@ fn subspace(asked: usize, count: usize, n: usize) -> usize {
 /// from the Schur form, which divides by the difference of the two
 /// eigenvalues). Such a pair is kept, with the vector of its verified
 /// twin: the two modes are one physical motion in two directions.
-fn verified<T: Apply>(
+pub(super) fn verified<T: Apply>(
     op: &T,
     values: Vec<Complex<f64>>,
     vectors: Vec<Vec<Complex<f64>>>,
@@ -420,7 +369,7 @@ fn verified<T: Apply>(
 }
 
 /// `|op v - mu v| / (|mu| |v|)`.
-fn relative_residual<T: Apply>(op: &T, mu: Complex<f64>, v: &[Complex<f64>]) -> f64 {
+pub(super) fn relative_residual<T: Apply>(op: &T, mu: Complex<f64>, v: &[Complex<f64>]) -> f64 {
     let re: Vec<f64> = v.iter().map(|z| z.re).collect();
     let im: Vec<f64> = v.iter().map(|z| z.im).collect();
     let (a_re, a_im) = (op.apply_to(&re), op.apply_to(&im));
@@ -435,13 +384,15 @@ fn relative_residual<T: Apply>(op: &T, mu: Complex<f64>, v: &[Complex<f64>]) -> 
 }
 
 /// One run of faer's Krylov-Schur iteration for the `count` eigenvalues of
-/// largest magnitude of `op`, with a subspace of at most `max_dim`: the
-/// pairs it reports converged.
-fn krylov_schur<T: Apply>(
+/// largest magnitude of `op`, with a subspace of at most `max_dim`, from
+/// the start vector [`start_vector`] `start`: the pairs it reports
+/// converged.
+pub(super) fn krylov_schur<T: Apply>(
     op: &T,
     count: usize,
     max_dim: usize,
     tolerance: f64,
+    start: u64,
 ) -> Result<Eigenpairs, String> {
     let n = op.dim();
     let params = PartialEigenParams {
@@ -451,10 +402,7 @@ fn krylov_schur<T: Apply>(
         ..PartialEigenParams::default()
     };
     let a = Operator(op);
-    // A start vector with every component (a fixed, reproducible pattern).
-    let mut v0 = Col::<f64>::from_fn(n, |i| 1.0 + ((i * 7919) % 101) as f64 / 101.0);
-    let norm = v0.norm_l2();
-    v0 /= norm;
+    let v0 = start_vector(n, start);
     let mut mem = MemBuffer::new(partial_eigen_scratch(&a, count, Par::Seq, params));
     let mut vectors = Mat::<c64>::zeros(n, count);
     let mut values = vec![c64::new(0.0, 0.0); count];
@@ -483,15 +431,53 @@ fn krylov_schur<T: Apply>(
     Ok((vals, vecs))
 }
 
-/// The `count` eigenvalues of `A` nearest the shift, with eigenvectors.
+/// A unit start vector of `n` components, every one nonzero: `start` 0 is
+/// the fixed pattern `1 + (7919 i mod 101) / 101`, others a reproducible
+/// pseudo-random vector (a 64-bit linear congruential generator seeded by
+/// `start`), independent of the first, so that a deflated run does not
+/// start without a component along a degenerate partner (module
+/// [`super::deflation`]).
+fn start_vector(n: usize, start: u64) -> Col<f64> {
+    let mut state = start.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    let mut v0 = Col::<f64>::from_fn(n, |i| {
+        if start == 0 {
+            1.0 + ((i * 7919) % 101) as f64 / 101.0
+        } else {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            // In [0.5, 1.5), with a random sign.
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            if state & 1 == 0 {
+                0.5 + u
+            } else {
+                -0.5 - u
+            }
+        }
+    });
+    let norm = v0.norm_l2();
+    v0 /= norm;
+    v0
+}
+
+/// The eigenvalues of `A` nearest the shift `sigma` (1/s), with
+/// eigenvectors: every one below the `modes`-th mode's magnitude that is
+/// not a neutral motion (|lambda| at most `neutral`, 1/s), and some more
+/// (module [`super::deflation`]).
 pub fn nearest_shift(
     basis: &Reduction,
     jac: &Jacobian,
-    count: usize,
+    modes: usize,
     sigma: f64,
+    neutral: f64,
 ) -> Result<Eigenpairs, String> {
     let op = ShiftInvert::new(basis, jac, sigma)?;
-    let (mu, vecs) = largest(&op, count, 1e-10)?;
+    let wanted = super::deflation::Wanted {
+        modes,
+        sigma,
+        neutral,
+    };
+    let (mu, vecs) = super::deflation::largest(&op, &wanted, 1e-10)?;
     let one = Complex::new(1.0, 0.0);
     Ok((mu.iter().map(|m| one / m + sigma).collect(), vecs))
 }

@@ -94,12 +94,11 @@ const REALS: &[ParameterSpec<Settings>] = &[
 
 /// The largest `profile.points`: a point every 0.1% of the tether.
 const MAX_PROFILE_POINTS: f64 = 1001.0;
-/// The largest `modes.count`: the analysis asks its Krylov-Schur iteration
-/// for twice as many eigenvalues and eight more, and up to 12 modes its
-/// results are checked against the dense decomposition
-/// (`analysis::modes` tests; beyond, a mode of a degenerate pair can be
-/// missing).
-const MAX_MODES: f64 = 12.0;
+/// The largest `modes.count`: up to 48 modes the deflated Krylov-Schur
+/// path's results are checked against the dense decomposition, at 20, 100
+/// and 400 segments (`analysis::modes` tests); 48 modes cost about 1 s of
+/// analysis at 400 segments (docs/linear-analysis.md).
+const MAX_MODES: f64 = 48.0;
 
 /// The planet, gravity, orbit, tether, initial state, solver, reel,
 /// environment and breaking parameters.

@@ -45,8 +45,19 @@
 //! Rayleigh-Ritz projection of `T` on the whole subspace found, which is
 //! invariant (`T z = mu z + Q Q^T T z` for a vector `z` of `P T P`):
 //! every eigenpair of `T` in it, degenerate ones included, each checked
-//! against `T` itself. When only the first run gave wanted modes (the
-//! usual case up to 12 modes) its pairs are returned as they are.
+//! against `T` itself ([`RITZ_BOUND`]). When only the first run gave
+//! wanted modes (the usual case up to 12 modes) its pairs are returned as
+//! they are.
+//!
+//! ## Limits
+//!
+//! Checked against the dense decomposition (module `modes` tests) for up
+//! to 48 modes on the default orbit, rigid ends with a tension reel and the
+//! hanging cable at 20 segments, the first two at 100 and the default at
+//! 400: every eigenvalue within 1e-7, none missing. On the hanging cable
+//! at 100 segments one mode of an exactly repeated swing pair (the 20th
+//! in-plane, 452 rad/s) comes 1.9e-6 off. `super::modes_outputs`
+//! decomposes meshes up to 100 segments densely beyond 12 modes.
 
 use super::shift_invert::{krylov_schur, verified, Apply, Eigenpairs};
 use faer::{c64, Mat};
@@ -350,10 +361,13 @@ const REFINEMENT: usize = 2;
 /// The space found is the dominant invariant subspace of `op` only to the
 /// accuracy of the vectors that make it up, and faer's vectors of a nearly
 /// degenerate pair are poor (relative residuals up to 4e-6 measured, on the
-/// rigid case's string pairs 1e-4 apart, beside 1e-12 for the others):
-/// their Ritz pairs then miss the bound (1.1e-5 measured). Each step of
-/// subspace iteration shrinks the components outside the subspace by the
-/// ratio of the largest eigenvalue outside to the least inside.
+/// rigid case's string pairs 1e-5 apart, beside 1e-12 for the others).
+/// Each step of subspace iteration shrinks the components outside the
+/// subspace by the ratio of the largest eigenvalue outside to the least
+/// inside. Measured on the rigid case at 100 segments, with [`RITZ_BOUND`]:
+/// no step, 2 and 6 steps all leave the second mode of some nearly
+/// degenerate pairs at residuals of 1e-5 to 8e-5 (that mixing stays
+/// inside the subspace); 2 steps give the fewest such.
 fn rayleigh_ritz<T: Apply>(op: &T, space: &Orthonormal, bound: f64) -> Result<Eigenpairs, String> {
     let mut refined = Orthonormal(space.0.clone());
     for _ in 0..REFINEMENT {

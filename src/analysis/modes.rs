@@ -730,6 +730,76 @@ mod tests {
         );
         assert!(e_p < 5e-3 && e_r < 5e-3);
     }
+
+    /// 48 modes of a heavy subsatellite's line (B at 10 t, 400 segments,
+    /// J2 off) by the deflated Krylov path: the librations, then the
+    /// lateral string modes in and out of the plane, each order k of both
+    /// present, against the lumped string between fixed ends,
+    /// `omega_k = 2 (N / L) sqrt(T / rho) sin(k pi / (2 N))` (the continuum's
+    /// `k pi / L sqrt(T / rho)` less the mesh's `(k pi / 2N)^2 / 6`), T the
+    /// mean of the two ends' tensions, within 2% (the bound of
+    /// tests/python/test_modes.py for the first): the formula wants a
+    /// uniform tension and fixed ends, and the tether's 100 kg changes the
+    /// tension along it by 1%, B's finite mass and the gravity-gradient and
+    /// Coriolis terms shift a string mode by `rho L / (m_B (k pi)^2)` and
+    /// `(Omega / omega)^2`. Measured: 22 orders of each, 3.2e-3 at worst
+    /// (order 22).
+    #[test]
+    fn string_modes_of_a_heavy_subsatellite_match_the_lumped_string() {
+        let mut params = Params {
+            tether_segments: 400,
+            planet_j2: 0.0,
+            ..Params::default()
+        };
+        params.ends[End::B].mass = 1e4;
+        let mut sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
+        let ends = sim.outputs().ends;
+        let tension = 0.5 * (ends[End::A].tension + ends[End::B].tension);
+        let basis = Reduction::new(&sim.system, sim.t, &sim.q, &sim.p);
+        let jac = Jacobian::new(&sim.system, sim.t, &sim.q, &sim.p);
+        let spectrum = lowest_spectrum(&sim.system, &sim.q, &basis, &jac, 48).expect("converged");
+        let (l, rho, n) = (params.tether_length, params.tether_linear_density, 400.0);
+        let mut worst = (0.0_f64, 0);
+        let mut counts = [0u32; 2];
+        for m in &spectrum.modes {
+            let side = match m.kind {
+                Kind::LateralInPlane => 0,
+                Kind::LateralOutOfPlane => 1,
+                _ => continue,
+            };
+            counts[side] += 1;
+            let k = f64::from(m.order);
+            let omega = 2.0
+                * (n / l)
+                * (tension / rho).sqrt()
+                * libm::sin(k * std::f64::consts::PI / (2.0 * n));
+            let err =
+                (m.period - std::f64::consts::TAU / omega).abs() * omega / std::f64::consts::TAU;
+            if err > worst.0 {
+                worst = (err, m.order);
+            }
+            assert!(
+                err < 2e-2,
+                "{:?} order {}: {} s against {} s",
+                m.kind,
+                m.order,
+                m.period,
+                std::f64::consts::TAU / omega
+            );
+        }
+        println!(
+            "string modes {counts:?}: worst {:e} at order {}",
+            worst.0, worst.1
+        );
+        assert_eq!(
+            (spectrum.modes[0].kind, spectrum.modes[1].kind),
+            (Kind::Pitch, Kind::Roll)
+        );
+        assert!(
+            counts[0] >= 20 && counts[1] >= 20 && counts[0].abs_diff(counts[1]) <= 1,
+            "{counts:?}"
+        );
+    }
 }
 
 /// The cost table of docs/linear-analysis.md: `cargo test --release --lib

@@ -354,6 +354,35 @@ def test_structural_parameters_size_the_arrays(segments, record):
            f"profile.points 21 vs 11, modes.count 4 vs 8; periods {np.round(fine['modes.period'], 3).tolist()} s")
 
 
+@pytest.mark.parametrize("segments", [20, 100])
+def test_forty_eight_modes_hold_the_eight(segments, record):
+    """modes.count = 48 (the range's top, docs/linear-analysis.md) at
+    initialization: 48 modes, slowest first, every one classified, and the
+    first eight are the default 8-mode result: the same classes and orders
+    and periods within 1e-8 (at 20 segments the 8 come from one
+    Krylov-Schur run, the 48 from deflated runs and a Rayleigh-Ritz
+    projection, each converged to a relative residual of 1e-10; at 100 the
+    48 come from the dense decomposition; the analysis' tests put both
+    within 1e-9 of the dense eigenvalues)."""
+    start = {"tether.segments": segments, "analysis.modes": True}
+    names = {"modes.period": "modes.count", "modes.kind": "modes.count", "modes.order": "modes.count"}
+    runs = []
+    for count in (8, 48):
+        unit = configured_unit({"modes.count": count}, start)
+        unit.step(0.0, 1.0)
+        runs.append(arrays(unit, {n: count for n in names}))
+        unit.close()
+    eight, many = runs
+    assert len(many["modes.period"]) == 48
+    assert np.all(many["modes.period"] > 0.0) and np.all(np.diff(many["modes.period"]) <= 0.0)
+    assert np.all(many["modes.kind"] > 0)
+    for n in ("modes.kind", "modes.order"):
+        assert list(many[n][:8]) == list(eight[n]), n
+    np.testing.assert_allclose(many["modes.period"][:8], eight["modes.period"], rtol=1e-8, atol=0.0)
+    record(f"modes.count 48, {segments} segments",
+           f"48 modes, periods {many['modes.period'][0]:.1f} to {many['modes.period'][-1]:.3f} s; first 8 as the 8-mode run")
+
+
 def test_reel_controller_has_no_configuration_mode():
     """ReelController has no structural parameter: EnterConfigurationMode
     is refused with a message that says so."""

@@ -217,60 +217,72 @@ fn small_eigenpairs(h: &Mat<f64>) -> Result<Eigenpairs, String> {
                 .collect()
         })
         .collect();
-    let hc = Mat::<c64>::from_fn(k, k, |i, j| c64::new(h[(i, j)], 0.0));
-    let apply = |y: &[Complex<f64>]| -> Vec<Complex<f64>> {
-        (0..k)
-            .map(|i| (0..k).map(|j| y[j] * h[(i, j)]).sum())
-            .collect()
-    };
-    let residual = |mu: Complex<f64>, y: &[Complex<f64>]| {
-        let hy = apply(y);
-        let r: f64 = hy.iter().zip(y).map(|(a, b)| (a - mu * b).norm_sqr()).sum();
-        let n: f64 = y.iter().map(|b| b.norm_sqr()).sum();
-        (r / n).sqrt() / mu.norm()
-    };
     let mut done = vec![false; k];
     for j in 0..k {
-        if done[j] || residual(values[j], &vectors[j]) <= 1e-10 {
+        if done[j] || small_residual(h, values[j], &vectors[j]) <= 1e-10 {
             continue;
         }
         let mu = values[j];
         let cluster: Vec<usize> = (0..k)
             .filter(|&i| !done[i] && (values[i] - mu).norm() <= 1e-6 * mu.norm())
             .collect();
-        let shifted = Mat::<c64>::from_fn(k, k, |r, c| {
-            hc[(r, c)]
-                - if r == c {
-                    c64::new(mu.re, mu.im)
-                } else {
-                    c64::new(0.0, 0.0)
-                }
-        });
-        let svd = shifted
-            .svd()
-            .map_err(|e| format!("the SVD of a {k} x {k} Rayleigh-Ritz matrix failed ({e:?})"))?;
-        let mut order: Vec<usize> = (0..k).collect();
-        order.sort_by(|&a, &b| svd.S()[a].re.total_cmp(&svd.S()[b].re));
-        let m = cluster.len();
-        // The cluster's subspace Y (orthonormal columns) and h on it.
-        let y: Vec<Vec<Complex<f64>>> = order[..m]
-            .iter()
-            .map(|&col| {
-                (0..k)
-                    .map(|r| Complex::new(svd.V()[(r, col)].re, svd.V()[(r, col)].im))
-                    .collect()
-            })
-            .collect();
-        let hy: Vec<Vec<Complex<f64>>> = y.iter().map(|v| apply(v)).collect();
-        let g = Mat::<c64>::from_fn(m, m, |a, b| {
-            let z: Complex<f64> = y[a].iter().zip(&hy[b]).map(|(u, w)| u.conj() * w).sum();
-            c64::new(z.re, z.im)
-        });
-        let small = g.eigen().ok();
-        for (slot, &i) in cluster.iter().enumerate() {
-            // The eigenpair of g where its vector is good; else the
-            // singular vector with its Rayleigh quotient (a semisimple
-            // repeated eigenvalue: g is mu times the identity).
+        let (nus, zs) = repeated(h, mu, cluster.len())?;
+        for ((&i, nu), z) in cluster.iter().zip(nus).zip(zs) {
+            values[i] = nu;
+            vectors[i] = z;
+            done[i] = true;
+        }
+    }
+    Ok((values, vectors))
+}
+
+/// `h y` for a real `h` and a complex `y`.
+fn mat_vec(h: &Mat<f64>, y: &[Complex<f64>]) -> Vec<Complex<f64>> {
+    (0..h.nrows())
+        .map(|i| (0..h.ncols()).map(|j| y[j] * h[(i, j)]).sum())
+        .collect()
+}
+
+/// `|h y - mu y| / (|mu| |y|)`.
+fn small_residual(h: &Mat<f64>, mu: Complex<f64>, y: &[Complex<f64>]) -> f64 {
+    let hy = mat_vec(h, y);
+    let r: f64 = hy.iter().zip(y).map(|(a, b)| (a - mu * b).norm_sqr()).sum();
+    let n: f64 = y.iter().map(|b| b.norm_sqr()).sum();
+    (r / n).sqrt() / mu.norm()
+}
+
+/// The `m` eigenpairs of `h` of the cluster at `mu` ([`small_eigenpairs`]):
+/// the right singular vectors `Y` of the `m` smallest singular values of
+/// `h - mu`, and the eigenpairs of `Y^H h Y` where their vectors are good,
+/// else each singular vector with its Rayleigh quotient (a semisimple
+/// repeated eigenvalue: `Y^H h Y` is `mu` times the identity).
+fn repeated(h: &Mat<f64>, mu: Complex<f64>, m: usize) -> Result<Eigenpairs, String> {
+    let k = h.nrows();
+    let shifted = Mat::<c64>::from_fn(k, k, |r, c| {
+        let d = if r == c { mu } else { Complex::new(0.0, 0.0) };
+        c64::new(h[(r, c)] - d.re, -d.im)
+    });
+    let svd = shifted
+        .svd()
+        .map_err(|e| format!("the SVD of a {k} x {k} Rayleigh-Ritz matrix failed ({e:?})"))?;
+    let mut order: Vec<usize> = (0..k).collect();
+    order.sort_by(|&a, &b| svd.S()[a].re.total_cmp(&svd.S()[b].re));
+    let y: Vec<Vec<Complex<f64>>> = order[..m]
+        .iter()
+        .map(|&col| {
+            (0..k)
+                .map(|r| Complex::new(svd.V()[(r, col)].re, svd.V()[(r, col)].im))
+                .collect()
+        })
+        .collect();
+    let hy: Vec<Vec<Complex<f64>>> = y.iter().map(|v| mat_vec(h, v)).collect();
+    let g = Mat::<c64>::from_fn(m, m, |a, b| {
+        let z: Complex<f64> = y[a].iter().zip(&hy[b]).map(|(u, w)| u.conj() * w).sum();
+        c64::new(z.re, z.im)
+    });
+    let small = g.eigen().ok();
+    Ok((0..m)
+        .map(|slot| {
             let from_g = small.as_ref().map(|e| {
                 let nu = Complex::new(e.S()[slot].re, e.S()[slot].im);
                 let z: Vec<Complex<f64>> = (0..k)
@@ -285,8 +297,8 @@ fn small_eigenpairs(h: &Mat<f64>) -> Result<Eigenpairs, String> {
                     .collect();
                 (nu, z)
             });
-            let (nu, z) = match from_g {
-                Some((nu, z)) if residual(nu, &z) <= 1e-10 => (nu, z),
+            match from_g {
+                Some((nu, z)) if small_residual(h, nu, &z) <= 1e-10 => (nu, z),
                 _ => {
                     let q: Complex<f64> = y[slot]
                         .iter()
@@ -295,13 +307,9 @@ fn small_eigenpairs(h: &Mat<f64>) -> Result<Eigenpairs, String> {
                         .sum();
                     (q, y[slot].clone())
                 }
-            };
-            values[i] = nu;
-            vectors[i] = z;
-            done[i] = true;
-        }
-    }
-    Ok((values, vectors))
+            }
+        })
+        .unzip())
 }
 
 /// The largest Krylov subspace dimension faer 0.24's `partial_eigen`

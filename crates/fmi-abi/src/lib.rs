@@ -4,6 +4,7 @@
 //! function table; the pieces below are the same in both, and hold the
 //! unsafe code both need to read what a host passes:
 //!
+//! - [`exports`]: the expansions of a face's table of C functions;
 //! - [`host`]: arrays and strings from host pointers, checked for NULL and
 //!   impossible lengths;
 //! - [`tag`]: the tag that marks a live instance behind an opaque pointer;
@@ -17,6 +18,7 @@
 
 #![warn(missing_docs)]
 
+pub mod exports;
 pub mod fmu_states;
 pub mod host;
 pub mod step;

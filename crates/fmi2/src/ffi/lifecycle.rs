@@ -1,0 +1,419 @@
+//! `fmi2Instantiate`, `fmi2FreeInstance`, `fmi2SetDebugLogging`,
+//! `fmi2SetupExperiment`, the initialization mode, `fmi2Terminate` and
+//! `fmi2Reset`.
+
+use std::ffi::c_int;
+
+use fmi_abi::host;
+use fmu_core::guard::guarded;
+
+use super::with_instance;
+use crate::instance::{mask, parse_resource_location, FmiState, Instance};
+use crate::logger::host_logger;
+use crate::types::*;
+use crate::variables::standard_log_categories;
+use crate::xml::guid;
+use crate::{CoSimulation, Experiment, InstanceContext};
+
+/// `fmi2Instantiate`. Returns NULL (with a log message where a logger
+/// exists) for NULL `functions`, NULL instance name or GUID, a type other
+/// than fmi2CoSimulation, a GUID mismatch, or a panic in the model.
+/// An unusable resource location is logged as a warning and passed to the
+/// model as `None`.
+///
+/// # Safety
+/// Pointer arguments must be NULL or valid as the FMI 2.0 standard says.
+pub unsafe fn instantiate<M: CoSimulation>(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        instantiate_with_guid::<M>(
+            instance_name,
+            fmu_type,
+            fmu_guid,
+            fmu_resource_location,
+            functions,
+            visible,
+            logging_on,
+            fresh_guid::<M>,
+        )
+    }
+}
+
+/// The model's GUID, computed afresh: its model description rendered and
+/// hashed ([`guid`]; about 7 million instructions for the tether).
+pub fn fresh_guid<M: CoSimulation>() -> String {
+    guid(&M::model_info())
+}
+
+/// [`instantiate`], with the expected GUID from `expected_guid`, which
+/// `export_fmi2!` takes from a [`fmi_abi::token::TokenMemo`]: the GUID is a constant of the
+/// build, and computing it was three quarters of an instantiation's cost.
+///
+/// # Safety
+/// As [`instantiate`].
+#[allow(clippy::too_many_arguments)] // the seven of fmi2Instantiate, and the GUID
+pub unsafe fn instantiate_with_guid<M: CoSimulation>(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+    expected_guid: fn() -> String,
+) -> fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: non-NULL; the host passes a valid struct. Copied because the
+    // host may free it after this call.
+    let cbs = unsafe { std::ptr::read(functions) };
+    let result = guarded(|| {
+        // SAFETY: forwarded caller contract.
+        unsafe {
+            instantiate_inner::<M>(
+                instance_name,
+                fmu_type,
+                fmu_guid,
+                fmu_resource_location,
+                &cbs,
+                logging_on != 0,
+                expected_guid,
+            )
+        }
+    });
+    match result {
+        Ok(p) => p,
+        Err(panic) => {
+            let _ = guarded(|| {
+                // SAFETY: forwarded caller contract.
+                let name = unsafe { host::string(instance_name) }.unwrap_or_else(|| "?".into());
+                let log = host_logger(
+                    cbs.logger,
+                    cbs.component_environment,
+                    &name,
+                    &standard_log_categories(),
+                    false,
+                );
+                log.fatal(&format!("fmi2Instantiate: internal error (panic): {panic}"));
+            });
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// `fmi2Instantiate`'s checks of the FMU type and the GUID.
+fn check_type_and_guid(
+    fmu_type: c_int,
+    received: Option<&str>,
+    expected: &str,
+) -> Result<(), String> {
+    if fmu_type != FMI2_CO_SIMULATION {
+        let kind = if fmu_type == FMI2_MODEL_EXCHANGE {
+            " (fmi2ModelExchange)"
+        } else {
+            ""
+        };
+        return Err(format!(
+            "fmuType {fmu_type}{kind} is not supported; this FMU implements co-simulation only (fmi2CoSimulation = 1)"
+        ));
+    }
+    match received {
+        None => Err("fmuGUID is NULL".into()),
+        Some(g) if g != expected => Err(format!("wrong GUID: expected {expected}, received {g}")),
+        Some(_) => Ok(()),
+    }
+}
+
+unsafe fn instantiate_inner<M: CoSimulation>(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    cbs: &fmi2CallbackFunctions,
+    logging_on: bool,
+    expected_guid: fn() -> String,
+) -> fmi2Component {
+    let info = M::model_info().fmi2_view();
+    let categories = info.all_log_categories();
+    // SAFETY: NULL or NUL-terminated by the caller's contract.
+    let name = unsafe { host::string(instance_name) };
+    let logger = host_logger(
+        cbs.logger,
+        cbs.component_environment,
+        name.as_deref().unwrap_or("?"),
+        &categories,
+        logging_on,
+    );
+    let Some(name) = name else {
+        logger.error("fmi2Instantiate: instanceName is NULL");
+        return std::ptr::null_mut();
+    };
+    let expected = expected_guid();
+    // SAFETY: NULL or NUL-terminated by the caller's contract.
+    let received = unsafe { host::string(fmu_guid) };
+    if let Err(e) = check_type_and_guid(fmu_type, received.as_deref(), &expected) {
+        logger.error(&format!("fmi2Instantiate: {e}"));
+        return std::ptr::null_mut();
+    }
+    // SAFETY: NULL or NUL-terminated by the caller's contract.
+    let resource_dir = match unsafe { host::string(fmu_resource_location) } {
+        None => None,
+        Some(uri) => match parse_resource_location(&uri) {
+            Ok(dir) => dir,
+            Err(e) => {
+                logger.warning(&format!(
+                    "fmi2Instantiate: {e}; continuing without resources"
+                ));
+                None
+            }
+        },
+    };
+    let ctx = InstanceContext {
+        instance_name: name,
+        resource_dir,
+    };
+    let model = M::instantiate(&ctx);
+    match Instance::new(model, logger, ctx, expected, info.variables) {
+        Ok(inst) => {
+            inst.logger.event("fmi2Instantiate: instance created");
+            Box::into_raw(Box::new(inst)) as fmi2Component
+        }
+        Err(e) => {
+            // The logger moved into the failed constructor; log afresh.
+            let log = host_logger(
+                cbs.logger,
+                cbs.component_environment,
+                "?",
+                &categories,
+                false,
+            );
+            log.error(&format!("fmi2Instantiate: {e}"));
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// `fmi2FreeInstance`: frees the instance and every FMU state it still owns.
+/// Accepted in every state; an invalid pointer is ignored.
+///
+/// # Safety
+/// `c` must be NULL or a pointer to at least 8 readable bytes.
+pub unsafe fn free_instance<M: CoSimulation>(c: fmi2Component) {
+    // SAFETY: forwarded caller contract.
+    let Some(inst) = (unsafe { Instance::<M>::from_ptr(c) }) else {
+        return;
+    };
+    let _ = guarded(|| {
+        inst.logger.event("fmi2FreeInstance");
+        inst.fmu_states.free_all();
+        inst.invalidate();
+        // SAFETY: `c` was created by Box::into_raw in `instantiate`.
+        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+    });
+}
+
+/// `fmi2SetDebugLogging`; an unknown or NULL category is fmi2Error.
+///
+/// # Safety
+/// `c` as in [`free_instance`]; `categories` NULL or `n_categories` strings.
+pub unsafe fn set_debug_logging<M: CoSimulation>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> Status {
+    const F: &str = "fmi2SetDebugLogging";
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::SET_DEBUG_LOGGING, |inst| {
+            let Some(ptrs) = host::slice(&inst.logger, F, "categories", categories, n_categories)
+            else {
+                return Status::Error;
+            };
+            let mut names = Vec::with_capacity(ptrs.len());
+            for (i, &p) in ptrs.iter().enumerate() {
+                match host::string(p) {
+                    Some(s) => names.push(s),
+                    None => {
+                        inst.logger.error(&format!("{F}: categories[{i}] is NULL"));
+                        return Status::Error;
+                    }
+                }
+            }
+            let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+            match inst.logger.set_debug_logging(F, logging_on != 0, &refs) {
+                Ok(()) => Status::Ok,
+                Err(e) => {
+                    inst.logger.error(&e);
+                    Status::Error
+                }
+            }
+        })
+    }
+}
+
+/// `fmi2SetupExperiment`: stores the experiment, passes it to the model and
+/// sets the current time to `start_time`.
+///
+/// # Safety
+/// `c` as in [`free_instance`].
+pub unsafe fn setup_experiment<M: CoSimulation>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> Status {
+    const F: &str = "fmi2SetupExperiment";
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::SETUP_EXPERIMENT, |inst| {
+            let exp = Experiment {
+                tolerance: (tolerance_defined != 0).then_some(tolerance),
+                start_time,
+                stop_time: (stop_time_defined != 0).then_some(stop_time),
+            };
+            if !start_time.is_finite() {
+                inst.logger
+                    .error(&format!("{F}: startTime = {start_time} is not finite"));
+                return Status::Error;
+            }
+            if let Some(t) = exp.tolerance {
+                if !(t.is_finite() && t > 0.0) {
+                    inst.logger
+                        .error(&format!("{F}: tolerance = {t} must be finite and > 0"));
+                    return Status::Error;
+                }
+            }
+            if let Some(t) = exp.stop_time {
+                if t.is_nan() || t < start_time {
+                    inst.logger.error(&format!(
+                        "{F}: stopTime = {t} must not be less than startTime = {start_time}"
+                    ));
+                    return Status::Error;
+                }
+            }
+            if inst.logger.debug_enabled(crate::variables::LOG_EVENTS) {
+                inst.logger.event(&format!("{F}: {exp:?}"));
+            }
+            inst.experiment = Some(exp);
+            inst.time = start_time;
+            inst.last_successful_time = start_time;
+            inst.model.setup_experiment(exp);
+            Status::Ok
+        })
+    }
+}
+
+/// `fmi2EnterInitializationMode`. If the host skipped
+/// `fmi2SetupExperiment`, the model gets start time 0 without tolerance or
+/// stop time.
+///
+/// # Safety
+/// `c` as in [`free_instance`].
+pub unsafe fn enter_initialization_mode<M: CoSimulation>(c: fmi2Component) -> Status {
+    const F: &str = "fmi2EnterInitializationMode";
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::ENTER_INITIALIZATION_MODE, |inst| {
+            if inst.experiment.is_none() {
+                let exp = Experiment {
+                    tolerance: None,
+                    start_time: 0.0,
+                    stop_time: None,
+                };
+                inst.experiment = Some(exp);
+                inst.time = 0.0;
+                inst.last_successful_time = 0.0;
+                inst.model.setup_experiment(exp);
+            }
+            match inst.model.enter_initialization_mode(&inst.logger) {
+                Ok(()) => {
+                    inst.state = FmiState::InitializationMode;
+                    inst.logger.event(&format!("{F}: state InitializationMode"));
+                    Status::Ok
+                }
+                Err(e) => {
+                    inst.logger.error(&format!("{F}: {e}"));
+                    inst.state = FmiState::Error;
+                    Status::Error
+                }
+            }
+        })
+    }
+}
+
+/// `fmi2ExitInitializationMode`; a model error gives fmi2Error and state Error.
+///
+/// # Safety
+/// `c` as in [`free_instance`].
+pub unsafe fn exit_initialization_mode<M: CoSimulation>(c: fmi2Component) -> Status {
+    const F: &str = "fmi2ExitInitializationMode";
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::EXIT_INITIALIZATION_MODE, |inst| {
+            match inst.model.exit_initialization_mode(&inst.logger) {
+                Ok(()) => {
+                    inst.state = FmiState::StepComplete;
+                    inst.logger.event(&format!("{F}: state StepComplete"));
+                    Status::Ok
+                }
+                Err(e) => {
+                    inst.logger.error(&format!("{F}: {e}"));
+                    inst.state = FmiState::Error;
+                    Status::Error
+                }
+            }
+        })
+    }
+}
+
+/// `fmi2Terminate`: calls the model's `terminate`, state Terminated.
+///
+/// # Safety
+/// `c` as in [`free_instance`].
+pub unsafe fn terminate<M: CoSimulation>(c: fmi2Component) -> Status {
+    const F: &str = "fmi2Terminate";
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::TERMINATE, |inst| {
+            inst.model.terminate();
+            inst.state = FmiState::Terminated;
+            inst.logger.event(&format!("{F}: state Terminated"));
+            Status::Ok
+        })
+    }
+}
+
+/// `fmi2Reset`: a fresh model with every start value, time 0, state
+/// Instantiated; debug-logging settings and FMU states are kept.
+///
+/// # Safety
+/// `c` as in [`free_instance`].
+pub unsafe fn reset<M: CoSimulation>(c: fmi2Component) -> Status {
+    const F: &str = "fmi2Reset";
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::RESET, |inst| {
+            inst.model = M::instantiate(&inst.ctx);
+            inst.state = FmiState::Instantiated;
+            inst.time = 0.0;
+            inst.last_successful_time = 0.0;
+            inst.terminated = false;
+            inst.experiment = None;
+            inst.strings.clear();
+            inst.logger.event(&format!("{F}: state Instantiated"));
+            Status::Ok
+        })
+    }
+}

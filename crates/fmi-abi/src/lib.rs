@@ -7,6 +7,8 @@
 //! - [`exports`]: the expansions of a face's table of C functions;
 //! - [`host`]: arrays and strings from host pointers, checked for NULL and
 //!   impossible lengths;
+//! - [`instance`]: the instance both faces share, generic over a [`instance::Face`]
+//!   (status, state, masks, lookup), and the guard every C function runs in;
 //! - [`tag`]: the tag that marks a live instance behind an opaque pointer;
 //! - [`fmu_states`]: the FMU states an instance hands out, and the frame
 //!   of their serialized bytes;
@@ -21,6 +23,7 @@
 pub mod exports;
 pub mod fmu_states;
 pub mod host;
+pub mod instance;
 pub mod step;
 pub mod tag;
 pub mod token;

@@ -1,5 +1,8 @@
 //! The checks of a communication step's arguments, the same in both faces'
-//! `DoStep`.
+//! `DoStep`, and of the experiment (`fmi2SetupExperiment`,
+//! `fmi3EnterInitializationMode`).
+
+use fmu_core::Experiment;
 
 /// What the face knows when a step is asked for.
 #[derive(Clone, Copy, Debug)]
@@ -59,6 +62,32 @@ pub fn check_step(limits: StepLimits<'_>, t: f64, h: f64) -> Result<(), String> 
     }
 }
 
+/// The experiment of a tolerance, start time and stop time (s), or why it
+/// is refused: a start time that is not finite, a tolerance that is not
+/// finite and positive, a stop time before the start time (or NaN).
+pub fn check_experiment(
+    tolerance: Option<f64>,
+    start_time: f64,
+    stop_time: Option<f64>,
+) -> Result<Experiment, String> {
+    if !start_time.is_finite() {
+        return Err(format!("startTime = {start_time} is not finite"));
+    }
+    if let Some(t) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
+        return Err(format!("tolerance = {t} must be finite and > 0"));
+    }
+    if let Some(t) = stop_time.filter(|t| t.is_nan() || *t < start_time) {
+        return Err(format!(
+            "stopTime = {t} must not be less than startTime = {start_time}"
+        ));
+    }
+    Ok(Experiment {
+        tolerance,
+        start_time,
+        stop_time,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -94,5 +123,14 @@ mod tests {
         assert!(check_step(late, 1e17, 1.0)
             .unwrap_err()
             .contains("resolution"));
+    }
+
+    #[test]
+    fn experiment_checks() {
+        assert!(check_experiment(Some(1e-6), 0.0, Some(10.0)).is_ok());
+        assert!(check_experiment(None, 0.0, None).is_ok());
+        assert!(check_experiment(Some(-1.0), 0.0, None).is_err());
+        assert!(check_experiment(None, f64::INFINITY, None).is_err());
+        assert!(check_experiment(None, 2.0, Some(1.0)).is_err());
     }
 }

@@ -1,23 +1,18 @@
-//! One FMU instance: the model, its logger, the FMI 2.0 co-simulation state
-//! machine, value-reference lookup and the FMU-state framing.
+//! One FMU instance: the FMI 2.0 co-simulation state machine ([`FmiState`],
+//! [`mask`], [`settable`]), the resource location, and [`Fmi2`], what the
+//! shared skeleton `fmi_abi::instance` needs of FMI 2.0. The instance
+//! itself (model, logger, value-reference lookup, FMU-state framing) is
+//! `fmi_abi::instance::Instance<Fmi2, M>`.
 
 use std::path::PathBuf;
 
-use fmi_abi::fmu_states::{self, FaceState, FmuStates};
-use fmi_abi::host::StringStore;
-use fmi_abi::tag::{tagged, Tag};
-use fmi_abi::value_refs::VariableIndex;
-use fmu_core::snapshot::{Reader, Writer};
-
-use crate::logger::Logger;
-use crate::types::fmi2Component;
+use crate::types::Status;
 use crate::variables::{BaseType, Causality, Initial, ScalarVariable, Variability};
-use crate::{CoSimulation, Experiment, InstanceContext};
 
 /// Tag at offset 0 of every live [`Instance`]; cleared when it is freed.
 pub(crate) const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"FMI2INST");
 /// First bytes of a serialized FMU state of this face; the layout version
-/// that follows is [`snapshot::LAYOUT_VERSION`].
+/// that follows is [`fmu_core::snapshot::LAYOUT_VERSION`].
 pub const STATE_MAGIC: [u8; 8] = *b"FMI2STAT";
 
 /// The states of the FMI 2.0 co-simulation state machine (section 4.2.4).
@@ -251,224 +246,110 @@ fn percent_decode(s: &str) -> Result<Vec<u8>, String> {
     Ok(out)
 }
 
-/// The layer's part of an FMU state.
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) struct LayerState {
-    pub time: f64,
-    pub terminated: bool,
-    pub last_successful_time: f64,
-    pub state: FmiState,
-    pub experiment: Option<Experiment>,
-}
+/// One FMU instance behind an `fmi2Component`: the shared skeleton over
+/// FMI 2.0.
+pub type Instance<M> = fmi_abi::instance::Instance<Fmi2, M>;
 
-/// Write the face's fields, then the model's state, into an FMU-state
-/// payload, and seal it (magic, layout version, GUID, checksum).
-pub(crate) fn encode_state(
-    layer: &LayerState,
-    guid: &str,
-    save: impl FnOnce(&mut Writer),
-) -> Vec<u8> {
-    let face = FaceState {
-        time: layer.time,
-        terminated: layer.terminated,
-        last_successful_time: layer.last_successful_time,
-        state: layer.state as u8,
-        experiment: layer.experiment,
-    };
-    fmu_states::encode(&STATE_MAGIC, &face, guid, save)
-}
+/// FMI 2.0 for the shared skeleton: `fmi2Status`, [`FmiState`] with its
+/// 16-bit masks, lookup by [`BaseType`]. An fmi2Error leaves the state as
+/// the function set it (the Error state is the model's).
+pub struct Fmi2;
 
-/// Check a serialized FMU state and read the face's fields; returns them
-/// and a reader positioned at the model's state.
-pub(crate) fn decode_state<'a>(
-    bytes: &'a [u8],
-    expected_guid: &str,
-) -> Result<(LayerState, Reader<'a>), String> {
-    // Neither Fatal nor StepCanceled (no asynchronous steps) is ever saved.
-    let saved = |s: u8| {
-        FmiState::from_u8(s).is_some_and(|s| !matches!(s, FmiState::Fatal | FmiState::StepCanceled))
-    };
-    let (face, r) = fmu_states::decode(bytes, &STATE_MAGIC, expected_guid, saved)?;
-    let layer = LayerState {
-        time: face.time,
-        terminated: face.terminated,
-        last_successful_time: face.last_successful_time,
-        state: FmiState::from_u8(face.state).unwrap_or(FmiState::Error),
-        experiment: face.experiment,
-    };
-    Ok((layer, r))
-}
+impl fmi_abi::instance::Face for Fmi2 {
+    type Status = Status;
+    type State = FmiState;
+    type Mask = u16;
+    type Access = BaseType;
+    type Options = ();
 
-/// One FMU instance behind an `fmi2Component`.
-///
-/// `#[repr(C)]` with the magic tag first, so it can be checked through a
-/// pointer without knowing `M`.
-#[repr(C)]
-pub struct Instance<M: CoSimulation> {
-    tag: Tag,
-    pub(crate) state: FmiState,
-    pub(crate) model: M,
-    pub(crate) logger: Logger,
-    pub(crate) ctx: InstanceContext,
-    pub(crate) guid: String,
-    pub(crate) variables: Vec<ScalarVariable>,
-    index: VariableIndex<BaseType>,
-    pub(crate) time: f64,
-    pub(crate) experiment: Option<Experiment>,
-    pub(crate) terminated: bool,
-    pub(crate) last_successful_time: f64,
-    /// Storage behind the pointers returned by `fmi2GetString`.
-    pub(crate) strings: StringStore,
-    /// The live FMU states allocated by this instance.
-    pub(crate) fmu_states: FmuStates,
-}
+    const OK: Status = Status::Ok;
+    const ERROR: Status = Status::Error;
+    const FATAL: Status = Status::Fatal;
+    const INSTANTIATED: FmiState = FmiState::Instantiated;
+    const TERMINATED: FmiState = FmiState::Terminated;
+    const FATAL_STATE: FmiState = FmiState::Fatal;
+    const BETWEEN_STEPS: FmiState = FmiState::StepComplete;
+    const INSTANCE_MAGIC: u64 = INSTANCE_MAGIC;
+    const STATE_MAGIC: [u8; 8] = STATE_MAGIC;
 
-impl<M: CoSimulation> Instance<M> {
-    /// A new instance in state Instantiated. `Err` if the variable table has
-    /// duplicate value references.
-    pub(crate) fn new(
-        model: M,
-        logger: Logger,
-        ctx: InstanceContext,
-        guid: String,
-        variables: Vec<ScalarVariable>,
-    ) -> Result<Self, String> {
-        let index = VariableIndex::new(&variables, ScalarVariable::base_type)?;
-        Ok(Instance {
-            tag: Tag::new(INSTANCE_MAGIC),
-            state: FmiState::Instantiated,
-            model,
-            logger,
-            ctx,
-            guid,
-            variables,
-            index,
-            time: 0.0,
-            experiment: None,
-            terminated: false,
-            last_successful_time: 0.0,
-            strings: StringStore::default(),
-            fmu_states: FmuStates::default(),
-        })
+    fn in_mask(state: FmiState, mask: u16) -> bool {
+        state.bit() & mask != 0
     }
 
-    /// The instance behind `c`, if `c` is non-NULL, aligned and carries the
-    /// live-instance tag.
-    ///
-    /// # Safety
-    /// `c` must be NULL or point to readable memory of at least 8 bytes;
-    /// if it carries the tag it must be an instance of this `M` created by
-    /// this crate and not be used concurrently.
-    pub(crate) unsafe fn from_ptr<'a>(c: fmi2Component) -> Option<&'a mut Self> {
-        // SAFETY: forwarded caller contract; `Instance` is `#[repr(C)]`
-        // with its tag first, and only instances carry INSTANCE_MAGIC.
-        unsafe { tagged::<Self>(c, INSTANCE_MAGIC) }
+    fn state_name(state: FmiState) -> &'static str {
+        state.name()
     }
 
-    /// Clear the tag before the memory is released.
-    pub(crate) fn invalidate(&mut self) {
-        self.tag.clear();
+    fn state_byte(state: FmiState) -> u8 {
+        state as u8
     }
 
-    /// Check that `func` may be called now; logs and returns false if not.
-    pub(crate) fn allowed(&self, func: &str, mask: u16) -> bool {
-        if self.state.bit() & mask != 0 {
-            true
-        } else {
-            self.logger
-                .error(&format!("{func} called in state {}", self.state.name()));
-            false
-        }
+    /// Neither Fatal nor StepCanceled (no asynchronous steps) is ever saved.
+    fn saved_state(byte: u8) -> Option<FmiState> {
+        FmiState::from_u8(byte).filter(|s| !matches!(s, FmiState::Fatal | FmiState::StepCanceled))
     }
 
-    /// Find the variable of `vr` accessed as `base`; a failure is logged
-    /// as `func: ...`.
-    pub(crate) fn lookup_logged(&self, func: &str, vr: u32, base: BaseType) -> Option<usize> {
-        match self.index.find_or_message(&self.variables, func, vr, base) {
-            Ok(i) => Some(i),
-            Err(e) => {
-                self.logger.error(&e);
-                None
-            }
-        }
+    fn access_of(v: &ScalarVariable) -> BaseType {
+        v.base_type()
     }
 
-    pub(crate) fn layer_state(&self) -> LayerState {
-        LayerState {
-            time: self.time,
-            terminated: self.terminated,
-            last_successful_time: self.last_successful_time,
-            state: self.state,
-            experiment: self.experiment,
-        }
+    fn settable(v: &ScalarVariable, state: FmiState) -> bool {
+        settable(v, state)
     }
 
-    /// The complete serialized state of this instance.
-    pub(crate) fn snapshot(&self) -> Vec<u8> {
-        encode_state(&self.layer_state(), &self.guid, |w| {
-            self.model.save_state(w)
-        })
-    }
-
-    /// Validate `blob` and build the model it describes, without touching
-    /// this instance.
-    pub(crate) fn restore_candidate(&self, blob: &[u8]) -> Result<(LayerState, M), String> {
-        let (layer, mut r) = decode_state(blob, &self.guid)?;
-        let mut model = M::instantiate(&self.ctx);
-        model
-            .load_state(&mut r)
-            .and_then(|()| r.finish())
-            .map_err(|e| format!("the model rejected the FMU state: {e}"))?;
-        // Between steps the face's time is the model's (fuzz/state_bytes,
-        // finding 6: a forged time made the next step integrate from the
-        // model's time to the forged one).
-        if let Some(t) = model
-            .time()
-            .filter(|_| layer.state == FmiState::StepComplete)
-        {
-            if t.to_bits() != layer.time.to_bits() {
-                return Err(format!(
-                    "FMU state is inconsistent: its communication time is {} s but the model's time is {t} s",
-                    layer.time
-                ));
-            }
-        }
-        Ok((layer, model))
-    }
-}
-
-impl<M: CoSimulation> fmu_states::Saving for Instance<M> {
-    fn log(&self) -> &Logger {
-        &self.logger
-    }
-
-    fn states(&mut self) -> &mut FmuStates {
-        &mut self.fmu_states
-    }
-
-    fn snapshot(&self) -> Vec<u8> {
-        Instance::snapshot(self)
-    }
-
-    fn check(&self, blob: &[u8]) -> Result<(), String> {
-        self.restore_candidate(blob).map(|_| ())
-    }
-
-    fn restore(&mut self, blob: &[u8]) -> Result<(), String> {
-        let (layer, model) = self.restore_candidate(blob)?;
-        self.model = model;
-        self.time = layer.time;
-        self.terminated = layer.terminated;
-        self.last_successful_time = layer.last_successful_time;
-        self.state = layer.state;
-        self.experiment = layer.experiment;
-        Ok(())
-    }
+    fn after_error(_state: &mut FmiState) {}
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Experiment;
+    use fmi_abi::fmu_states::{self, FaceState};
+    use fmi_abi::instance::Face;
+    use fmu_core::snapshot::{Reader, Writer};
+
+    // The FMU-state framing of this face (what `Instance::snapshot` and
+    // `restore_candidate` do around the model's bytes).
+    /// The layer's part of an FMU state.
+    #[derive(Clone, Debug, PartialEq)]
+    struct LayerState {
+        pub time: f64,
+        pub terminated: bool,
+        pub last_successful_time: f64,
+        pub state: FmiState,
+        pub experiment: Option<Experiment>,
+    }
+
+    /// Write the face's fields, then the model's state, into an FMU-state
+    /// payload, and seal it (magic, layout version, GUID, checksum).
+    fn encode_state(layer: &LayerState, guid: &str, save: impl FnOnce(&mut Writer)) -> Vec<u8> {
+        let face = FaceState {
+            time: layer.time,
+            terminated: layer.terminated,
+            last_successful_time: layer.last_successful_time,
+            state: layer.state as u8,
+            experiment: layer.experiment,
+        };
+        fmu_states::encode(&STATE_MAGIC, &face, guid, save)
+    }
+
+    /// Check a serialized FMU state and read the face's fields; returns them
+    /// and a reader positioned at the model's state.
+    fn decode_state<'a>(
+        bytes: &'a [u8],
+        expected_guid: &str,
+    ) -> Result<(LayerState, Reader<'a>), String> {
+        let saved = |s: u8| Fmi2::saved_state(s).is_some();
+        let (face, r) = fmu_states::decode(bytes, &STATE_MAGIC, expected_guid, saved)?;
+        let layer = LayerState {
+            time: face.time,
+            terminated: face.terminated,
+            last_successful_time: face.last_successful_time,
+            state: FmiState::from_u8(face.state).unwrap_or(FmiState::Error),
+            experiment: face.experiment,
+        };
+        Ok((layer, r))
+    }
 
     #[test]
     fn resource_locations() {

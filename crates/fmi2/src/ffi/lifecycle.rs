@@ -8,7 +8,7 @@ use fmi_abi::host;
 use fmu_core::guard::guarded;
 
 use super::with_instance;
-use crate::instance::{mask, parse_resource_location, FmiState, Instance};
+use crate::instance::{mask, parse_resource_location, Fmi2, FmiState, Instance};
 use crate::logger::host_logger;
 use crate::types::*;
 use crate::variables::standard_log_categories;
@@ -182,10 +182,10 @@ unsafe fn instantiate_inner<M: CoSimulation>(
         resource_dir,
     };
     let model = M::instantiate(&ctx);
-    match Instance::new(model, logger, ctx, expected, info.variables) {
+    match Instance::new(model, logger, ctx, expected, info.variables, ()) {
         Ok(inst) => {
             inst.logger.event("fmi2Instantiate: instance created");
-            Box::into_raw(Box::new(inst)) as fmi2Component
+            inst.into_raw()
         }
         Err(e) => {
             // The logger moved into the failed constructor; log afresh.
@@ -209,16 +209,7 @@ unsafe fn instantiate_inner<M: CoSimulation>(
 /// `c` must be NULL or a pointer to at least 8 readable bytes.
 pub unsafe fn free_instance<M: CoSimulation>(c: fmi2Component) {
     // SAFETY: forwarded caller contract.
-    let Some(inst) = (unsafe { Instance::<M>::from_ptr(c) }) else {
-        return;
-    };
-    let _ = guarded(|| {
-        inst.logger.event("fmi2FreeInstance");
-        inst.fmu_states.free_all();
-        inst.invalidate();
-        // SAFETY: `c` was created by Box::into_raw in `instantiate`.
-        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
-    });
+    unsafe { fmi_abi::instance::free::<Fmi2, M>(c, "fmi2FreeInstance") }
 }
 
 /// `fmi2SetDebugLogging`; an unknown or NULL category is fmi2Error.
@@ -235,28 +226,7 @@ pub unsafe fn set_debug_logging<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SET_DEBUG_LOGGING, |inst| {
-            let Some(ptrs) = host::slice(&inst.logger, F, "categories", categories, n_categories)
-            else {
-                return Status::Error;
-            };
-            let mut names = Vec::with_capacity(ptrs.len());
-            for (i, &p) in ptrs.iter().enumerate() {
-                match host::string(p) {
-                    Some(s) => names.push(s),
-                    None => {
-                        inst.logger.error(&format!("{F}: categories[{i}] is NULL"));
-                        return Status::Error;
-                    }
-                }
-            }
-            let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-            match inst.logger.set_debug_logging(F, logging_on != 0, &refs) {
-                Ok(()) => Status::Ok,
-                Err(e) => {
-                    inst.logger.error(&e);
-                    Status::Error
-                }
-            }
+            inst.set_debug_logging(F, logging_on != 0, categories, n_categories)
         })
     }
 }
@@ -278,38 +248,11 @@ pub unsafe fn setup_experiment<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SETUP_EXPERIMENT, |inst| {
-            let exp = Experiment {
-                tolerance: (tolerance_defined != 0).then_some(tolerance),
-                start_time,
-                stop_time: (stop_time_defined != 0).then_some(stop_time),
-            };
-            if !start_time.is_finite() {
-                inst.logger
-                    .error(&format!("{F}: startTime = {start_time} is not finite"));
+            let tolerance = (tolerance_defined != 0).then_some(tolerance);
+            let stop_time = (stop_time_defined != 0).then_some(stop_time);
+            if !inst.begin_experiment(F, tolerance, start_time, stop_time) {
                 return Status::Error;
             }
-            if let Some(t) = exp.tolerance {
-                if !(t.is_finite() && t > 0.0) {
-                    inst.logger
-                        .error(&format!("{F}: tolerance = {t} must be finite and > 0"));
-                    return Status::Error;
-                }
-            }
-            if let Some(t) = exp.stop_time {
-                if t.is_nan() || t < start_time {
-                    inst.logger.error(&format!(
-                        "{F}: stopTime = {t} must not be less than startTime = {start_time}"
-                    ));
-                    return Status::Error;
-                }
-            }
-            if inst.logger.debug_enabled(crate::variables::LOG_EVENTS) {
-                inst.logger.event(&format!("{F}: {exp:?}"));
-            }
-            inst.experiment = Some(exp);
-            inst.time = start_time;
-            inst.last_successful_time = start_time;
-            inst.model.setup_experiment(exp);
             Status::Ok
         })
     }
@@ -332,10 +275,7 @@ pub unsafe fn enter_initialization_mode<M: CoSimulation>(c: fmi2Component) -> St
                     start_time: 0.0,
                     stop_time: None,
                 };
-                inst.experiment = Some(exp);
-                inst.time = 0.0;
-                inst.last_successful_time = 0.0;
-                inst.model.setup_experiment(exp);
+                inst.start_experiment(exp);
             }
             match inst.model.enter_initialization_mode(&inst.logger) {
                 Ok(()) => {
@@ -385,14 +325,7 @@ pub unsafe fn exit_initialization_mode<M: CoSimulation>(c: fmi2Component) -> Sta
 pub unsafe fn terminate<M: CoSimulation>(c: fmi2Component) -> Status {
     const F: &str = "fmi2Terminate";
     // SAFETY: forwarded caller contract.
-    unsafe {
-        with_instance::<M>(c, F, mask::TERMINATE, |inst| {
-            inst.model.terminate();
-            inst.state = FmiState::Terminated;
-            inst.logger.event(&format!("{F}: state Terminated"));
-            Status::Ok
-        })
-    }
+    unsafe { with_instance::<M>(c, F, mask::TERMINATE, |inst| inst.terminate(F)) }
 }
 
 /// `fmi2Reset`: a fresh model with every start value, time 0, state
@@ -403,17 +336,5 @@ pub unsafe fn terminate<M: CoSimulation>(c: fmi2Component) -> Status {
 pub unsafe fn reset<M: CoSimulation>(c: fmi2Component) -> Status {
     const F: &str = "fmi2Reset";
     // SAFETY: forwarded caller contract.
-    unsafe {
-        with_instance::<M>(c, F, mask::RESET, |inst| {
-            inst.model = M::instantiate(&inst.ctx);
-            inst.state = FmiState::Instantiated;
-            inst.time = 0.0;
-            inst.last_successful_time = 0.0;
-            inst.terminated = false;
-            inst.experiment = None;
-            inst.strings.clear();
-            inst.logger.event(&format!("{F}: state Instantiated"));
-            Status::Ok
-        })
-    }
+    unsafe { with_instance::<M>(c, F, mask::RESET, |inst| inst.reset(F)) }
 }

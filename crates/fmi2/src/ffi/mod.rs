@@ -17,9 +17,7 @@
 
 use std::ffi::c_char;
 
-use fmu_core::guard::guarded;
-
-use crate::instance::{FmiState, Instance};
+use crate::instance::{Fmi2, FmiState, Instance};
 pub use crate::types::*;
 use crate::CoSimulation;
 
@@ -36,7 +34,8 @@ pub use step::*;
 pub use values::*;
 
 /// Run `body` on the instance behind `c` if it is valid and `func` is
-/// allowed in its state; a panic becomes fmi2Fatal and state Fatal.
+/// allowed in its state; a panic becomes fmi2Fatal and state Fatal
+/// (`fmi_abi::instance::with_instance` for FMI 2.0).
 ///
 /// # Safety
 /// `c` must be NULL or a pointer to at least 8 readable bytes.
@@ -47,25 +46,7 @@ pub(crate) unsafe fn with_instance<M: CoSimulation>(
     body: impl FnOnce(&mut Instance<M>) -> Status,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    let Some(inst) = (unsafe { Instance::<M>::from_ptr(c) }) else {
-        return Status::Error;
-    };
-    let result = guarded(|| {
-        if !inst.allowed(func, mask) {
-            return Status::Error;
-        }
-        body(&mut *inst)
-    });
-    match result {
-        Ok(s) => s,
-        Err(panic) => {
-            inst.state = FmiState::Fatal;
-            let msg = format!("{func}: internal error (panic): {panic}");
-            // Logging must not unwind into the host either.
-            let _ = guarded(|| inst.logger.fatal(&msg));
-            Status::Fatal
-        }
-    }
+    unsafe { fmi_abi::instance::with_instance::<Fmi2, M>(c, func, mask, body) }
 }
 
 /// The state-machine state of the instance behind `c` (`None` for an
@@ -75,7 +56,7 @@ pub(crate) unsafe fn with_instance<M: CoSimulation>(
 /// `c` as in [`free_instance`](lifecycle::free_instance).
 pub unsafe fn instance_state<M: CoSimulation>(c: fmi2Component) -> Option<FmiState> {
     // SAFETY: forwarded caller contract.
-    unsafe { Instance::<M>::from_ptr(c) }.map(|i| i.state)
+    unsafe { fmi_abi::instance::state_of::<Fmi2, M>(c) }
 }
 
 /// `fmi2GetTypesPlatform`: `"default"`.
@@ -86,10 +67,4 @@ pub fn get_types_platform() -> *const c_char {
 /// `fmi2GetVersion`: `"2.0"`.
 pub fn get_version() -> *const c_char {
     c"2.0".as_ptr()
-}
-
-pub(crate) fn not_supported<M: CoSimulation>(inst: &Instance<M>, func: &str, why: &str) -> Status {
-    inst.logger
-        .error(&format!("{func} is not supported: {why}"));
-    Status::Error
 }

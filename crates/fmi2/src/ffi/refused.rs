@@ -2,7 +2,7 @@
 //! derivatives, input and output derivatives, asynchronous steps
 //! (fmi2Error, saying why).
 
-use super::{not_supported, with_instance};
+use super::with_instance;
 use crate::instance::mask;
 use crate::types::*;
 use crate::CoSimulation;
@@ -24,7 +24,7 @@ pub unsafe fn get_directional_derivative<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::GET_DIRECTIONAL_DERIVATIVE, |inst| {
-            not_supported(inst, F, "providesDirectionalDerivative is false")
+            inst.not_supported(F, "providesDirectionalDerivative is false")
         })
     }
 }
@@ -44,7 +44,7 @@ pub unsafe fn set_real_input_derivatives<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SET_REAL_INPUT_DERIVATIVES, |inst| {
-            not_supported(inst, F, "canInterpolateInputs is false")
+            inst.not_supported(F, "canInterpolateInputs is false")
         })
     }
 }
@@ -64,7 +64,7 @@ pub unsafe fn get_real_output_derivatives<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::GET_REAL_OUTPUT_DERIVATIVES, |inst| {
-            not_supported(inst, F, "maxOutputDerivativeOrder is 0")
+            inst.not_supported(F, "maxOutputDerivativeOrder is 0")
         })
     }
 }
@@ -79,7 +79,7 @@ pub unsafe fn cancel_step<M: CoSimulation>(c: fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::ALL_BUT_FATAL, |inst| {
-            not_supported(inst, F, "fmi2DoStep never runs asynchronously")
+            inst.not_supported(F, "fmi2DoStep never runs asynchronously")
         })
     }
 }

@@ -2,8 +2,6 @@
 
 use std::ffi::c_int;
 
-use fmi_abi::step::{check_step, StepLimits};
-
 use super::with_instance;
 use crate::instance::{mask, FmiState, Instance};
 use crate::types::*;
@@ -35,35 +33,19 @@ pub unsafe fn do_step<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::DO_STEP, |inst| {
-            let limits = StepLimits {
-                now: inst.time,
-                max_step: M::MAX_COMMUNICATION_STEP,
-                stop_time: inst.experiment.and_then(|e| e.stop_time),
-                stop_set_by: "fmi2SetupExperiment",
-            };
-            if let Err(e) = check_step(limits, t, h) {
-                inst.logger.error(&format!("{F}: {e}"));
+            if !inst.step_allowed(F, t, h, "fmi2SetupExperiment") {
                 return Status::Error;
-            }
-            if inst.logger.debug_enabled(crate::variables::LOG_EVENTS) {
-                inst.logger.event(&format!("{F}: t = {t:?}, h = {h:?}"));
             }
             match inst.model.do_step(t, h, &inst.logger) {
                 StepOutcome::Complete => {
-                    inst.time = t + h;
-                    inst.last_successful_time = inst.time;
+                    inst.step_reached(t + h);
                     Status::Ok
                 }
                 StepOutcome::Discard {
                     last_successful_time,
                     message,
                 } => {
-                    inst.logger.discard(&format!(
-                        "{F}: step discarded at t = {last_successful_time:?}: {message}"
-                    ));
-                    inst.terminated = true;
-                    inst.last_successful_time = last_successful_time;
-                    inst.time = last_successful_time;
+                    inst.step_discarded(F, last_successful_time, &message);
                     inst.state = FmiState::StepFailed;
                     Status::Discard
                 }

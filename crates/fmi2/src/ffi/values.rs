@@ -5,7 +5,7 @@
 use fmi_abi::host;
 
 use super::with_instance;
-use crate::instance::{mask, settable, Instance};
+use crate::instance::{mask, Instance};
 use crate::types::*;
 use crate::variables::BaseType;
 use crate::CoSimulation;
@@ -76,29 +76,7 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
             let Some(vals) = host::slice(&inst.logger, func, "value[]", value, nvr) else {
                 return Status::Error;
             };
-            for &r in vrs {
-                let Some(i) = inst.lookup_logged(func, r, base) else {
-                    return Status::Error;
-                };
-                let v = &inst.variables[i];
-                if !settable(v, inst.state) {
-                    inst.logger.error(&format!(
-                        "{func}: variable \"{}\" (vr {r}, causality {}, variability {}) cannot be set in state {}",
-                        v.name,
-                        v.causality,
-                        v.variability,
-                        inst.state.name()
-                    ));
-                    return Status::Error;
-                }
-            }
-            for (&r, &x) in vrs.iter().zip(vals) {
-                if let Err(e) = set(inst, r, x) {
-                    inst.logger.error(&format!("{func}: {e}"));
-                    return Status::Error;
-                }
-            }
-            Status::Ok
+            inst.set_checked(func, base, vrs, vals, &mut set)
         })
     }
 }

@@ -4,11 +4,11 @@
 
 use fmi_abi::host;
 use fmu_core::guard::guarded;
-use fmu_core::variables::{standard_log_categories, Causality, LOG_EVENTS};
-use fmu_core::{CoSimulation, Experiment, InstanceContext};
+use fmu_core::variables::{standard_log_categories, Causality};
+use fmu_core::{CoSimulation, InstanceContext};
 
-use super::{not_supported, with_instance};
-use crate::instance::{parse_resource_path, Instance, Options};
+use super::with_instance;
+use crate::instance::{parse_resource_path, with_time, Fmi3, Instance, Options};
 use crate::logger::host_logger;
 use crate::state::{mask, State};
 use crate::types::*;
@@ -155,10 +155,17 @@ unsafe fn instantiate_inner<M: CoSimulation>(
         &standard_log_categories(),
         false,
     );
-    match Instance::new(model, logger, ctx, options, expected, info.variables) {
+    match Instance::new(
+        model,
+        logger,
+        ctx,
+        expected,
+        with_time(info.variables),
+        options,
+    ) {
         Ok(inst) => {
             inst.logger.event(&format!("{F}: instance created"));
-            Box::into_raw(Box::new(inst)) as fmi3Instance
+            inst.into_raw()
         }
         Err(e) => {
             failure_log.error(&format!("{F}: {e}"));
@@ -198,16 +205,7 @@ pub unsafe fn instantiate_other<M: CoSimulation>(
 /// `c` must be NULL or a pointer to at least 8 readable bytes.
 pub unsafe fn free_instance<M: CoSimulation>(c: fmi3Instance) {
     // SAFETY: forwarded caller contract.
-    let Some(inst) = (unsafe { Instance::<M>::from_ptr(c) }) else {
-        return;
-    };
-    let _ = guarded(|| {
-        inst.logger.event("fmi3FreeInstance");
-        inst.fmu_states.free_all();
-        inst.invalidate();
-        // SAFETY: `c` was created by Box::into_raw in `instantiate_inner`.
-        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
-    });
+    unsafe { fmi_abi::instance::free::<Fmi3, M>(c, "fmi3FreeInstance") }
 }
 
 /// `fmi3SetDebugLogging`; an unknown or NULL category is fmi3Error.
@@ -224,57 +222,9 @@ pub unsafe fn set_debug_logging<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SETABLE, |inst| {
-            let Some(ptrs) = host::slice(&inst.logger, F, "categories", categories, n_categories)
-            else {
-                return Status::Error;
-            };
-            let mut names = Vec::with_capacity(ptrs.len());
-            for (i, &p) in ptrs.iter().enumerate() {
-                match host::string(p) {
-                    Some(s) => names.push(s),
-                    None => {
-                        inst.logger.error(&format!("{F}: categories[{i}] is NULL"));
-                        return Status::Error;
-                    }
-                }
-            }
-            let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-            match inst.logger.set_debug_logging(F, boolean(logging_on), &refs) {
-                Ok(()) => Status::Ok,
-                Err(e) => {
-                    inst.logger.error(&e);
-                    Status::Error
-                }
-            }
+            inst.set_debug_logging(F, boolean(logging_on), categories, n_categories)
         })
     }
-}
-
-/// The experiment of `fmi3EnterInitializationMode`, checked.
-fn experiment(
-    tolerance_defined: fmi3Boolean,
-    tolerance: f64,
-    start_time: f64,
-    stop_time_defined: fmi3Boolean,
-    stop_time: f64,
-) -> Result<Experiment, String> {
-    let exp = Experiment {
-        tolerance: boolean(tolerance_defined).then_some(tolerance),
-        start_time,
-        stop_time: boolean(stop_time_defined).then_some(stop_time),
-    };
-    if !start_time.is_finite() {
-        return Err(format!("startTime = {start_time} is not finite"));
-    }
-    if let Some(t) = exp.tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
-        return Err(format!("tolerance = {t} must be finite and > 0"));
-    }
-    if let Some(t) = exp.stop_time.filter(|t| t.is_nan() || *t < start_time) {
-        return Err(format!(
-            "stopTime = {t} must not be less than startTime = {start_time}"
-        ));
-    }
-    Ok(exp)
 }
 
 /// `fmi3EnterInitializationMode`: takes the experiment (tolerance, start
@@ -295,23 +245,11 @@ pub unsafe fn enter_initialization_mode<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::ENTER_INITIALIZATION_MODE, |inst| {
-            let exp = match experiment(
-                tolerance_defined,
-                tolerance,
-                start_time,
-                stop_time_defined,
-                stop_time,
-            ) {
-                Ok(exp) => exp,
-                Err(e) => {
-                    inst.logger.error(&format!("{F}: {e}"));
-                    return Status::Error;
-                }
-            };
-            if inst.logger.debug_enabled(LOG_EVENTS) {
-                inst.logger.event(&format!("{F}: {exp:?}"));
+            let tolerance = boolean(tolerance_defined).then_some(tolerance);
+            let stop_time = boolean(stop_time_defined).then_some(stop_time);
+            if !inst.begin_experiment(F, tolerance, start_time, stop_time) {
+                return Status::Error;
             }
-            inst.start_experiment(exp);
             match inst.model.enter_initialization_mode(&inst.logger) {
                 Ok(()) => {
                     inst.state = State::InitializationMode;
@@ -370,7 +308,7 @@ pub unsafe fn enter_configuration_mode<M: CoSimulation>(c: fmi3Instance) -> Stat
                 .iter()
                 .any(|v| v.causality == Causality::StructuralParameter);
             if !structural {
-                return not_supported(inst, F, "the FMU has no structural parameters");
+                return inst.not_supported(F, "the FMU has no structural parameters");
             }
             inst.state = State::ConfigurationMode;
             inst.logger.event(&format!("{F}: state Configuration Mode"));
@@ -402,14 +340,7 @@ pub unsafe fn exit_configuration_mode<M: CoSimulation>(c: fmi3Instance) -> Statu
 pub unsafe fn terminate<M: CoSimulation>(c: fmi3Instance) -> Status {
     const F: &str = "fmi3Terminate";
     // SAFETY: forwarded caller contract.
-    unsafe {
-        with_instance::<M>(c, F, mask::TERMINATE, |inst| {
-            inst.model.terminate();
-            inst.state = State::Terminated;
-            inst.logger.event(&format!("{F}: state Terminated"));
-            Status::Ok
-        })
-    }
+    unsafe { with_instance::<M>(c, F, mask::TERMINATE, |inst| inst.terminate(F)) }
 }
 
 /// `fmi3Reset`: a fresh model with every start value, time 0, state
@@ -420,19 +351,7 @@ pub unsafe fn terminate<M: CoSimulation>(c: fmi3Instance) -> Status {
 pub unsafe fn reset<M: CoSimulation>(c: fmi3Instance) -> Status {
     const F: &str = "fmi3Reset";
     // SAFETY: forwarded caller contract.
-    unsafe {
-        with_instance::<M>(c, F, mask::SETABLE, |inst| {
-            inst.model = M::instantiate(&inst.ctx);
-            inst.state = State::Instantiated;
-            inst.time = 0.0;
-            inst.last_successful_time = 0.0;
-            inst.terminated = false;
-            inst.experiment = None;
-            inst.strings.clear();
-            inst.logger.event(&format!("{F}: state Instantiated"));
-            Status::Ok
-        })
-    }
+    unsafe { with_instance::<M>(c, F, mask::SETABLE, |inst| inst.reset(F)) }
 }
 
 /// `fmi3EnterEventMode`, `fmi3EnterStepMode`, `fmi3UpdateDiscreteStates`
@@ -486,14 +405,5 @@ mod tests {
             ..r
         };
         assert!(check_request(Some("a"), Some("{t}"), "{t}", &intermediate).is_err());
-    }
-
-    #[test]
-    fn experiment_checks() {
-        assert!(experiment(1, 1e-6, 0.0, 1, 10.0).is_ok());
-        assert!(experiment(0, f64::NAN, 0.0, 0, f64::NAN).is_ok());
-        assert!(experiment(1, -1.0, 0.0, 0, 0.0).is_err());
-        assert!(experiment(0, 0.0, f64::INFINITY, 0, 0.0).is_err());
-        assert!(experiment(0, 0.0, 2.0, 1, 1.0).is_err());
     }
 }

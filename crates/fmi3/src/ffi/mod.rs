@@ -19,10 +19,9 @@
 
 use std::ffi::c_char;
 
-use fmu_core::guard::guarded;
 use fmu_core::CoSimulation;
 
-use crate::instance::Instance;
+use crate::instance::{Fmi3, Instance};
 use crate::state::State;
 pub use crate::types::*;
 
@@ -35,7 +34,7 @@ pub mod values;
 /// Run `body` on the instance behind `c` if it is valid and `func` is
 /// allowed in its state. An fmi3Error (including a call in the wrong
 /// state) sends the instance to Terminated; a panic becomes fmi3Fatal and
-/// state Fatal.
+/// state Fatal (`fmi_abi::instance::with_instance` for FMI 3.0).
 ///
 /// # Safety
 /// `c` must be NULL or a pointer to at least 8 readable bytes.
@@ -46,38 +45,7 @@ unsafe fn with_instance<M: CoSimulation>(
     body: impl FnOnce(&mut Instance<M>) -> Status,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    let Some(inst) = (unsafe { Instance::<M>::from_ptr(c) }) else {
-        return Status::Error;
-    };
-    let result = guarded(|| {
-        if !inst.allowed(func, mask) {
-            return Status::Error;
-        }
-        body(&mut *inst)
-    });
-    match result {
-        Ok(Status::Error) => {
-            if inst.state != State::Fatal {
-                inst.state = State::Terminated;
-            }
-            Status::Error
-        }
-        Ok(s) => s,
-        Err(panic) => {
-            inst.state = State::Fatal;
-            let msg = format!("{func}: internal error (panic): {panic}");
-            // Logging must not unwind into the host either.
-            let _ = guarded(|| inst.logger.fatal(&msg));
-            Status::Fatal
-        }
-    }
-}
-
-/// Log that `func` is not provided, and why; fmi3Error.
-fn not_supported<M: CoSimulation>(inst: &Instance<M>, func: &str, why: &str) -> Status {
-    inst.logger
-        .error(&format!("{func} is not supported: {why}"));
-    Status::Error
+    unsafe { fmi_abi::instance::with_instance::<Fmi3, M>(c, func, mask, body) }
 }
 
 /// Refuse `func` on the instance behind `c` in any state but Fatal,
@@ -89,7 +57,7 @@ unsafe fn refuse<M: CoSimulation>(c: fmi3Instance, func: &str, why: &str) -> Sta
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, func, crate::state::mask::SETABLE, |inst| {
-            not_supported(inst, func, why)
+            inst.not_supported(func, why)
         })
     }
 }
@@ -101,7 +69,7 @@ unsafe fn refuse<M: CoSimulation>(c: fmi3Instance, func: &str, why: &str) -> Sta
 /// `c` must be NULL or a pointer to at least 8 readable bytes.
 pub unsafe fn instance_state<M: CoSimulation>(c: fmi3Instance) -> Option<State> {
     // SAFETY: forwarded caller contract.
-    unsafe { Instance::<M>::from_ptr(c) }.map(|i| i.state)
+    unsafe { fmi_abi::instance::state_of::<Fmi3, M>(c) }
 }
 
 /// `fmi3GetVersion`: `"3.0"`.

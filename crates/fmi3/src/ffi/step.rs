@@ -1,11 +1,10 @@
 //! `fmi3DoStep`, the variable dependencies, and the derivative functions
 //! this FMU does not provide.
 
-use fmi_abi::step::{check_step, StepLimits};
-use fmu_core::variables::{Causality, LOG_EVENTS};
+use fmu_core::variables::Causality;
 use fmu_core::{CoSimulation, StepOutcome};
 
-use super::{not_supported, with_instance};
+use super::with_instance;
 use crate::instance::Instance;
 use crate::state::mask;
 use crate::types::*;
@@ -32,18 +31,8 @@ fn step<M: CoSimulation>(inst: &mut Instance<M>, t: f64, h: f64) -> (Status, Ste
         early_return: false,
         last_successful_time: inst.time,
     };
-    let limits = StepLimits {
-        now: inst.time,
-        max_step: M::MAX_COMMUNICATION_STEP,
-        stop_time: inst.experiment.and_then(|e| e.stop_time),
-        stop_set_by: "fmi3EnterInitializationMode",
-    };
-    if let Err(e) = check_step(limits, t, h) {
-        inst.logger.error(&format!("{F}: {e}"));
+    if !inst.step_allowed(F, t, h, "fmi3EnterInitializationMode") {
         return (Status::Error, report);
-    }
-    if inst.logger.debug_enabled(LOG_EVENTS) {
-        inst.logger.event(&format!("{F}: t = {t:?}, h = {h:?}"));
     }
     let outcome = if inst.options.early_return_allowed {
         inst.model.do_step_returning_early(t, h, &inst.logger)
@@ -54,8 +43,7 @@ fn step<M: CoSimulation>(inst: &mut Instance<M>, t: f64, h: f64) -> (Status, Ste
         StepOutcome::EarlyReturn { time, reason } if time > t && time < t + h => {
             inst.logger
                 .event(&format!("{F}: early return at t = {time:?} s: {reason}"));
-            inst.time = time;
-            inst.last_successful_time = time;
+            inst.step_reached(time);
             report.early_return = true;
             report.last_successful_time = time;
             (Status::Ok, report)
@@ -67,8 +55,7 @@ fn step<M: CoSimulation>(inst: &mut Instance<M>, t: f64, h: f64) -> (Status, Ste
             (Status::Error, report)
         }
         StepOutcome::Complete => {
-            inst.time = t + h;
-            inst.last_successful_time = inst.time;
+            inst.step_reached(t + h);
             report.last_successful_time = inst.time;
             (Status::Ok, report)
         }
@@ -76,12 +63,7 @@ fn step<M: CoSimulation>(inst: &mut Instance<M>, t: f64, h: f64) -> (Status, Ste
             last_successful_time,
             message,
         } => {
-            inst.logger.discard(&format!(
-                "{F}: step discarded at t = {last_successful_time:?}: {message}"
-            ));
-            inst.terminated = true;
-            inst.last_successful_time = last_successful_time;
-            inst.time = last_successful_time;
+            inst.step_discarded(F, last_successful_time, &message);
             report.terminate_simulation = true;
             report.last_successful_time = last_successful_time;
             (Status::Discard, report)
@@ -246,8 +228,7 @@ pub unsafe fn refuse_derivatives<M: CoSimulation>(c: fmi3Instance, func: &str) -
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, func, mask::DERIVATIVES, |inst| {
-            not_supported(
-                inst,
+            inst.not_supported(
                 func,
                 "providesDirectionalDerivatives and providesAdjointDerivatives are false",
             )
@@ -265,7 +246,7 @@ pub unsafe fn get_output_derivatives<M: CoSimulation>(c: fmi3Instance) -> Status
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::OUTPUT_DERIVATIVES, |inst| {
-            not_supported(inst, F, "maxOutputDerivativeOrder is 0")
+            inst.not_supported(F, "maxOutputDerivativeOrder is 0")
         })
     }
 }

@@ -13,7 +13,7 @@ use fmu_core::CoSimulation;
 
 use super::with_instance;
 use crate::instance::{Access, Instance};
-use crate::state::{mask, settable};
+use crate::state::mask;
 use crate::types::*;
 
 /// `nValues` against the element count of the value references: one per
@@ -134,29 +134,7 @@ unsafe fn set_values<M: CoSimulation, T: Copy>(
             let Some(vals) = host::slice(&inst.logger, func, "values", value, n_values) else {
                 return Status::Error;
             };
-            for &r in vrs {
-                let Some(i) = inst.lookup_logged(func, r, access) else {
-                    return Status::Error;
-                };
-                let v = &inst.variables[i];
-                if !settable(v, inst.state) {
-                    inst.logger.error(&format!(
-                        "{func}: variable \"{}\" (vr {r}, causality {}, variability {}) cannot be set in state {}",
-                        v.name,
-                        v.causality,
-                        v.variability,
-                        inst.state.name()
-                    ));
-                    return Status::Error;
-                }
-            }
-            for (&r, &x) in vrs.iter().zip(vals) {
-                if let Err(e) = set(inst, r, x) {
-                    inst.logger.error(&format!("{func}: {e}"));
-                    return Status::Error;
-                }
-            }
-            Status::Ok
+            inst.set_checked(func, access, vrs, vals, &mut set)
         })
     }
 }

@@ -47,6 +47,9 @@ pub trait Face: Sized + 'static {
     const INSTANTIATED: Self::State;
     /// The state after `fmiXTerminate`.
     const TERMINATED: Self::State;
+    /// The state after the model refused a change of mode (FMI 2.0:
+    /// Error; FMI 3.0: none, [`Face::after_error`] decides).
+    const MODEL_ERROR_STATE: Option<Self::State>;
     /// The state after a panic: only freeing the instance is allowed.
     const FATAL_STATE: Self::State;
     /// The state between steps, in which the communication time of an FMU
@@ -72,6 +75,14 @@ pub trait Face: Sized + 'static {
     /// What a function's fmiXError does to the state (FMI 3.0: Terminated;
     /// FMI 2.0: nothing, the function sets the Error state itself).
     fn after_error(state: &mut Self::State);
+
+    /// The status of a call of [`fmu_states`] (which logged any failure).
+    fn status_of(r: Result<(), fmu_states::Logged>) -> Self::Status {
+        match r {
+            Ok(()) => Self::OK,
+            Err(fmu_states::Logged) => Self::ERROR,
+        }
+    }
 }
 
 /// One FMU instance behind an opaque `fmi2Component` / `fmi3Instance`.
@@ -366,6 +377,46 @@ impl<F: Face, M: CoSimulation> Instance<F, M> {
         ));
         self.terminated = true;
         self.step_reached(last_successful_time);
+    }
+
+    /// `fmiXSetFMUState` on this instance: the state behind `state`
+    /// restored (checked completely first: on error nothing changes), and
+    /// the state-machine state it holds logged.
+    pub fn restore_fmu_state(&mut self, func: &str, state: *mut c_void) -> F::Status {
+        let r = fmu_states::set(self, func, state);
+        if r.is_ok() {
+            self.logger.event(&format!(
+                "{func}: restored, state {}",
+                F::state_name(self.state)
+            ));
+        }
+        F::status_of(r)
+    }
+
+    /// The model's answer `result` to `func`'s change of mode: Ok is state
+    /// `next`, logged as `func: state <name>`; Err is logged as `func: ...`,
+    /// state [`Face::MODEL_ERROR_STATE`] (if any) and fmiXError.
+    pub fn mode_changed(
+        &mut self,
+        func: &str,
+        result: Result<(), String>,
+        next: F::State,
+    ) -> F::Status {
+        match result {
+            Ok(()) => {
+                self.state = next;
+                self.logger
+                    .event(&format!("{func}: state {}", F::state_name(next)));
+                F::OK
+            }
+            Err(e) => {
+                self.logger.error(&format!("{func}: {e}"));
+                if let Some(s) = F::MODEL_ERROR_STATE {
+                    self.state = s;
+                }
+                F::ERROR
+            }
+        }
     }
 
     /// The face's part of an FMU state.

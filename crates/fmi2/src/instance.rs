@@ -267,6 +267,7 @@ impl fmi_abi::instance::Face for Fmi2 {
     const FATAL: Status = Status::Fatal;
     const INSTANTIATED: FmiState = FmiState::Instantiated;
     const TERMINATED: FmiState = FmiState::Terminated;
+    const MODEL_ERROR_STATE: Option<FmiState> = Some(FmiState::Error);
     const FATAL_STATE: FmiState = FmiState::Fatal;
     const BETWEEN_STEPS: FmiState = FmiState::StepComplete;
     const INSTANCE_MAGIC: u64 = INSTANCE_MAGIC;

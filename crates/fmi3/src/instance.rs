@@ -114,6 +114,7 @@ impl Face for Fmi3 {
     const FATAL: Status = Status::Fatal;
     const INSTANTIATED: State = State::Instantiated;
     const TERMINATED: State = State::Terminated;
+    const MODEL_ERROR_STATE: Option<State> = None;
     const FATAL_STATE: State = State::Fatal;
     const BETWEEN_STEPS: State = State::StepMode;
     const INSTANCE_MAGIC: u64 = INSTANCE_MAGIC;

@@ -2,19 +2,13 @@
 //! serialization functions, over `fmi_abi::fmu_states`.
 
 use fmi_abi::fmu_states;
+use fmi_abi::instance::Face;
 
 use super::with_instance;
 use crate::instance::mask;
+use crate::instance::Fmi2;
 use crate::types::*;
 use crate::CoSimulation;
-
-/// The status of an FMU-state call.
-fn status(r: Result<(), fmu_states::Logged>) -> Status {
-    match r {
-        Ok(()) => Status::Ok,
-        Err(fmu_states::Logged) => Status::Error,
-    }
-}
 
 /// `fmi2GetFMUstate`: a new state, or the host's `*state` overwritten when
 /// it is a state of this instance.
@@ -26,7 +20,7 @@ pub unsafe fn get_fmu_state<M: CoSimulation>(c: fmi2Component, state: *mut fmi2F
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            status(fmu_states::get(inst, F, state))
+            Fmi2::status_of(fmu_states::get(inst, F, state))
         })
     }
 }
@@ -42,12 +36,7 @@ pub unsafe fn set_fmu_state<M: CoSimulation>(c: fmi2Component, state: fmi2FMUsta
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            let r = fmu_states::set(inst, F, state);
-            if r.is_ok() {
-                inst.logger
-                    .event(&format!("{F}: restored, state {}", inst.state.name()));
-            }
-            status(r)
+            inst.restore_fmu_state(F, state)
         })
     }
 }
@@ -65,7 +54,7 @@ pub unsafe fn free_fmu_state<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            status(fmu_states::free(inst, F, state))
+            Fmi2::status_of(fmu_states::free(inst, F, state))
         })
     }
 }
@@ -83,7 +72,7 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            status(fmu_states::size(inst, F, state, size))
+            Fmi2::status_of(fmu_states::size(inst, F, state, size))
         })
     }
 }
@@ -103,7 +92,7 @@ pub unsafe fn serialize_fmu_state<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            status(fmu_states::serialize(inst, F, state, buf as *mut u8, size))
+            Fmi2::status_of(fmu_states::serialize(inst, F, state, buf as *mut u8, size))
         })
     }
 }
@@ -125,7 +114,7 @@ pub unsafe fn de_serialize_fmu_state<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::FMU_STATE, |inst| {
-            status(fmu_states::deserialize(
+            Fmi2::status_of(fmu_states::deserialize(
                 inst,
                 F,
                 buf as *const u8,

@@ -277,18 +277,8 @@ pub unsafe fn enter_initialization_mode<M: CoSimulation>(c: fmi2Component) -> St
                 };
                 inst.start_experiment(exp);
             }
-            match inst.model.enter_initialization_mode(&inst.logger) {
-                Ok(()) => {
-                    inst.state = FmiState::InitializationMode;
-                    inst.logger.event(&format!("{F}: state InitializationMode"));
-                    Status::Ok
-                }
-                Err(e) => {
-                    inst.logger.error(&format!("{F}: {e}"));
-                    inst.state = FmiState::Error;
-                    Status::Error
-                }
-            }
+            let r = inst.model.enter_initialization_mode(&inst.logger);
+            inst.mode_changed(F, r, FmiState::InitializationMode)
         })
     }
 }
@@ -302,18 +292,8 @@ pub unsafe fn exit_initialization_mode<M: CoSimulation>(c: fmi2Component) -> Sta
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::EXIT_INITIALIZATION_MODE, |inst| {
-            match inst.model.exit_initialization_mode(&inst.logger) {
-                Ok(()) => {
-                    inst.state = FmiState::StepComplete;
-                    inst.logger.event(&format!("{F}: state StepComplete"));
-                    Status::Ok
-                }
-                Err(e) => {
-                    inst.logger.error(&format!("{F}: {e}"));
-                    inst.state = FmiState::Error;
-                    Status::Error
-                }
-            }
+            let r = inst.model.exit_initialization_mode(&inst.logger);
+            inst.mode_changed(F, r, FmiState::StepComplete)
         })
     }
 }

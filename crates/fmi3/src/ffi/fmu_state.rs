@@ -5,19 +5,13 @@
 //! continue.
 
 use fmi_abi::fmu_states;
+use fmi_abi::instance::Face;
 use fmu_core::CoSimulation;
 
 use super::with_instance;
+use crate::instance::Fmi3;
 use crate::state::mask;
 use crate::types::*;
-
-/// The status of an FMU-state call.
-fn status(r: Result<(), fmu_states::Logged>) -> Status {
-    match r {
-        Ok(()) => Status::Ok,
-        Err(fmu_states::Logged) => Status::Error,
-    }
-}
 
 /// `fmi3GetFMUState`: a new state, or the host's `*state` overwritten when
 /// it is a state of this instance.
@@ -29,7 +23,7 @@ pub unsafe fn get_fmu_state<M: CoSimulation>(c: fmi3Instance, state: *mut fmi3FM
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SETABLE, |inst| {
-            status(fmu_states::get(inst, F, state))
+            Fmi3::status_of(fmu_states::get(inst, F, state))
         })
     }
 }
@@ -42,16 +36,7 @@ pub unsafe fn get_fmu_state<M: CoSimulation>(c: fmi3Instance, state: *mut fmi3FM
 pub unsafe fn set_fmu_state<M: CoSimulation>(c: fmi3Instance, state: fmi3FMUState) -> Status {
     const F: &str = "fmi3SetFMUState";
     // SAFETY: forwarded caller contract.
-    unsafe {
-        with_instance::<M>(c, F, mask::SETABLE, |inst| {
-            let r = fmu_states::set(inst, F, state);
-            if r.is_ok() {
-                inst.logger
-                    .event(&format!("{F}: restored, state {}", inst.state.name()));
-            }
-            status(r)
-        })
-    }
+    unsafe { with_instance::<M>(c, F, mask::SETABLE, |inst| inst.restore_fmu_state(F, state)) }
 }
 
 /// `fmi3FreeFMUState`: NULL `state` or `*state` is a no-op; sets `*state`
@@ -64,7 +49,7 @@ pub unsafe fn free_fmu_state<M: CoSimulation>(c: fmi3Instance, state: *mut fmi3F
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SETABLE, |inst| {
-            status(fmu_states::free(inst, F, state))
+            Fmi3::status_of(fmu_states::free(inst, F, state))
         })
     }
 }
@@ -82,7 +67,7 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SETABLE, |inst| {
-            status(fmu_states::size(inst, F, state, size))
+            Fmi3::status_of(fmu_states::size(inst, F, state, size))
         })
     }
 }
@@ -102,7 +87,7 @@ pub unsafe fn serialize_fmu_state<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SETABLE, |inst| {
-            status(fmu_states::serialize(inst, F, state, buf, size))
+            Fmi3::status_of(fmu_states::serialize(inst, F, state, buf, size))
         })
     }
 }
@@ -123,7 +108,7 @@ pub unsafe fn deserialize_fmu_state<M: CoSimulation>(
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::SETABLE, |inst| {
-            status(fmu_states::deserialize(inst, F, buf, size, state))
+            Fmi3::status_of(fmu_states::deserialize(inst, F, buf, size, state))
         })
     }
 }

@@ -250,18 +250,8 @@ pub unsafe fn enter_initialization_mode<M: CoSimulation>(
             if !inst.begin_experiment(F, tolerance, start_time, stop_time) {
                 return Status::Error;
             }
-            match inst.model.enter_initialization_mode(&inst.logger) {
-                Ok(()) => {
-                    inst.state = State::InitializationMode;
-                    inst.logger
-                        .event(&format!("{F}: state Initialization Mode"));
-                    Status::Ok
-                }
-                Err(e) => {
-                    inst.logger.error(&format!("{F}: {e}"));
-                    Status::Error
-                }
-            }
+            let r = inst.model.enter_initialization_mode(&inst.logger);
+            inst.mode_changed(F, r, State::InitializationMode)
         })
     }
 }
@@ -277,17 +267,8 @@ pub unsafe fn exit_initialization_mode<M: CoSimulation>(c: fmi3Instance) -> Stat
     // SAFETY: forwarded caller contract.
     unsafe {
         with_instance::<M>(c, F, mask::EXIT_INITIALIZATION_MODE, |inst| {
-            match inst.model.exit_initialization_mode(&inst.logger) {
-                Ok(()) => {
-                    inst.state = State::StepMode;
-                    inst.logger.event(&format!("{F}: state Step Mode"));
-                    Status::Ok
-                }
-                Err(e) => {
-                    inst.logger.error(&format!("{F}: {e}"));
-                    Status::Error
-                }
-            }
+            let r = inst.model.exit_initialization_mode(&inst.logger);
+            inst.mode_changed(F, r, State::StepMode)
         })
     }
 }

@@ -7,7 +7,7 @@
 //! (the status type, the state type and its masks, how a call looks a
 //! variable up, what an error does to the state, the magic numbers). Each
 //! face implements [`Face`] for a unit type (`fmi2::instance::Fmi2`,
-//! `fmi3::state::Fmi3`) and names `Instance<ThatFace, M>` its `Instance<M>`;
+//! `fmi3::instance::Fmi3`) and names `Instance<ThatFace, M>` its `Instance<M>`;
 //! its C functions stay in its `ffi/` modules.
 
 use std::ffi::{c_char, c_void};
@@ -341,7 +341,7 @@ impl<F: Face, M: CoSimulation> Instance<F, M> {
     }
 
     /// Check the arguments of a step from `t` over `h` (s)
-    /// ([`check_step`](crate::step::check_step); `stop_set_by` is the
+    /// ([`check_step`]; `stop_set_by` is the
     /// function that set the stop time) and log the step at debug level;
     /// false, logged as `func: ...`, if it is refused.
     pub fn step_allowed(&self, func: &str, t: f64, h: f64, stop_set_by: &str) -> bool {

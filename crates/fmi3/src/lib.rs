@@ -4,11 +4,15 @@
 //! [`export_fmi3!`] emits every function of `fmi3Functions.h` for a type
 //! implementing [`fmu_core::CoSimulation`] (normally
 //! `fmu_core::Component<Model>`) in a `cdylib`. This crate holds only what
-//! is FMI 3.0: the C types ([`types`]), the state machine ([`state`]), the
-//! instance ([`instance`]), the C functions ([`ffi`]), the host logger
-//! ([`logger`]) and the FMI 3.0 `modelDescription.xml` with its
-//! instantiation token ([`xml`]). What both faces' C ABIs share is in
-//! `fmi-abi`.
+//! is FMI 3.0: the C types ([`types`]), the table of exported functions
+//! ([`exports`]), the state machine ([`state`]), what the shared skeleton
+//! needs of FMI 3.0 ([`instance`]: `Access`, `Options`, `Fmi3`), the C
+//! functions ([`ffi`]), the host logger ([`logger`]) and the FMI 3.0
+//! `modelDescription.xml` with its instantiation token ([`xml`]). What
+//! both faces' C ABIs share is in `fmi-abi`: the instance and the guard
+//! every C function runs in (`fmi_abi::instance`, generic over
+//! `fmi_abi::instance::Face`), the expansions of the export table, host
+//! arrays and strings, FMU states.
 //!
 //! ```ignore
 //! // in the cdylib's lib.rs

@@ -53,7 +53,7 @@ pub(crate) unsafe fn with_instance<M: CoSimulation>(
 /// invalid pointer). A diagnostic for Rust-side tests; not an FMI function.
 ///
 /// # Safety
-/// `c` as in [`free_instance`](lifecycle::free_instance).
+/// `c` as in [`free_instance`].
 pub unsafe fn instance_state<M: CoSimulation>(c: fmi2Component) -> Option<FmiState> {
     // SAFETY: forwarded caller contract.
     unsafe { fmi_abi::instance::state_of::<Fmi2, M>(c) }

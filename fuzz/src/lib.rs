@@ -423,7 +423,7 @@ pub fn fix_checksum(blob: &mut [u8]) {
 
 /// The time field of a serialized FMU state (the first field of the
 /// payload, after magic, layout version, GUID and payload length; see
-/// fmu_core::snapshot::seal and fmi2::instance::encode_state), or `None`
+/// fmu_core::snapshot::seal and fmi_abi::fmu_states::encode), or `None`
 /// when the bytes are too short to hold it.
 pub fn state_time(blob: &[u8]) -> Option<f64> {
     let mut r = fmu_core::snapshot::Reader::new(blob);

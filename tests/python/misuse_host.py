@@ -372,7 +372,7 @@ class StateLayout:
     """Offsets of the fields of a serialized FMU state: the frame of
     crates/fmu-core snapshot.rs (magic 8, layout version u32, GUID length
     u64, GUID, payload length u64, payload, FNV-1a checksum u64) around the
-    payload of crates/fmi2 instance.rs encode_state: the face's fields (time
+    payload of crates/fmi-abi fmu_states.rs encode: the face's fields (time
     f64, terminated u8, lastSuccessfulTime f64, state u8, experiment u8 and,
     when it is 1, tolerance (u8 flag and f64), start f64, stop (u8 flag and
     f64)), then the model's data (fmu_core::Component: initialized u8, the

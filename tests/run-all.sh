@@ -65,7 +65,7 @@ echo "$first" | sed 's/^/sha256 (identical after a rebuild): /'
 step "pytest: the packaged FMU through fmpy (both cores: pytest-xdist, one test file per worker)"
 .venv/bin/python -m pytest -q -n 2 --dist loadfile --durations=15 tests/python
 
-step "AddressSanitizer: the misuse suite on an ASan build (needs nightly Rust; skipped without it)"
+step "AddressSanitizer: the misuse suites of both faces and both FMUs on ASan builds (stable rustc, RUSTC_BOOTSTRAP=1)"
 tests/asan.sh
 
 step "benchmark smoke run (keeps the bench scripts working; asserts nothing about time)"

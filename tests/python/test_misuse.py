@@ -12,9 +12,13 @@ MISUSE_TIMEOUT seconds in a case is killed, that case is counted as a crash
 or a hang, and a new worker carries on after it. So a crash is a failed
 test with the case's name, never a dead pytest.
 
-Environment (tests/asan.sh sets them to run the suite on an ASan build):
-  MISUSE_SO       the shared library to drive (default: the packaged FMU's)
-  MISUSE_PRELOAD  LD_PRELOAD for the workers (the ASan runtime)
+Environment (tests/asan.sh sets them to run the suites on ASan builds):
+  MISUSE_SO       the shared library to drive (default: the packaged FMU's);
+                  test_misuse_controller.py and test_misuse_fmi3.py read
+                  MISUSE_CONTROLLER_SO, MISUSE_FMI3_TETHER_SO and
+                  MISUSE_FMI3_CONTROLLER_SO (library_or)
+  MISUSE_PRELOAD  LD_PRELOAD for the workers (the ASan runtime), in every
+                  suite (worker_env)
   MISUSE_TIMEOUT  seconds a case may take (default 30)
 The counts by category are printed and written to
 target/results/misuse_summary.json.
@@ -49,6 +53,23 @@ CASE_NAMES = list(misuse_host.Cases(misuse_host.Model(helpers.CHECKED_IN_MD, VAR
 
 def _category(name):
     return name.split("/", 1)[0]
+
+
+def library_or(variable, packaged):
+    """The shared library a suite drives: the environment's `variable` when
+    set (tests/asan.sh: an ASan build), else `packaged` (the FMU's)."""
+    return os.environ.get(variable) or str(packaged)
+
+
+def worker_env():
+    """The workers' environment: with MISUSE_PRELOAD, that library (the ASan
+    runtime) preloaded, and Python's allocator on malloc so that ASan sees
+    every host buffer."""
+    env = dict(os.environ)
+    if os.environ.get("MISUSE_PRELOAD"):
+        env["LD_PRELOAD"] = os.environ["MISUSE_PRELOAD"]
+        env["PYTHONMALLOC"] = "malloc"  # so that ASan sees every buffer
+    return env
 
 
 def run_cases(names, so, md, variables_md, env, timeout=TIMEOUT, worker=WORKER):
@@ -112,11 +133,8 @@ def run_cases(names, so, md, variables_md, env, timeout=TIMEOUT, worker=WORKER):
 
 @pytest.fixture(scope="module")
 def outcomes(unzipped):
-    so = os.environ.get("MISUSE_SO") or str(helpers.shared_library())
-    env = dict(os.environ)
-    if os.environ.get("MISUSE_PRELOAD"):
-        env["LD_PRELOAD"] = os.environ["MISUSE_PRELOAD"]
-        env["PYTHONMALLOC"] = "malloc"  # so that ASan sees every buffer
+    so = library_or("MISUSE_SO", helpers.shared_library())
+    env = worker_env()
     t0 = time.perf_counter()
     results = run_cases(CASE_NAMES, so, unzipped / "modelDescription.xml", VARIABLES_MD, env)
     seconds = time.perf_counter() - t0

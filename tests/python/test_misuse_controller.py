@@ -10,7 +10,6 @@ apply."""
 from __future__ import annotations
 
 import collections
-import os
 import tempfile
 import zipfile
 from pathlib import Path
@@ -19,7 +18,7 @@ import pytest
 
 import helpers
 import misuse_host
-from test_misuse import run_cases
+from test_misuse import library_or, run_cases, worker_env
 
 CONTROLLER = helpers.REPO / "target" / "fmu" / "ReelController.fmu"
 MD = helpers.REPO / "crates" / "reel-controller" / "modelDescription" / "modelDescription.xml"
@@ -33,8 +32,8 @@ def outcomes():
     with tempfile.TemporaryDirectory(prefix="controller-misuse-") as d:
         with zipfile.ZipFile(CONTROLLER) as zf:
             zf.extractall(d)
-        so = Path(d, "binaries", "linux64", "ReelController.so")
-        yield run_cases(CASE_NAMES, so, Path(d, "modelDescription.xml"), VARIABLES_MD, dict(os.environ))
+        so = library_or("MISUSE_CONTROLLER_SO", Path(d, "binaries", "linux64", "ReelController.so"))
+        yield run_cases(CASE_NAMES, so, Path(d, "modelDescription.xml"), VARIABLES_MD, worker_env())
 
 
 def test_no_crash_no_hang_and_enough_cases(outcomes, record):

@@ -13,7 +13,6 @@ Terminated and recovers by fmi3Reset."""
 from __future__ import annotations
 
 import collections
-import os
 import tempfile
 import zipfile
 from pathlib import Path
@@ -22,16 +21,20 @@ import pytest
 
 import helpers
 import misuse_host3
-from test_misuse import run_cases
+from test_misuse import library_or, run_cases, worker_env
 
 VARIABLES_MD = helpers.REPO / "docs" / "variables.md"
+# name: (FMU, checked-in model description, the variable that overrides its
+# library: test_misuse.library_or)
 FMUS = {
     "Tether": (helpers.REPO / "target" / "fmu" / "Tether-fmi3.fmu",
-               helpers.REPO / "modelDescription" / "modelDescription-fmi3.xml"),
+               helpers.REPO / "modelDescription" / "modelDescription-fmi3.xml", "MISUSE_FMI3_TETHER_SO"),
     "ReelController": (helpers.REPO / "target" / "fmu" / "ReelController-fmi3.fmu",
-                       helpers.REPO / "crates" / "reel-controller" / "modelDescription" / "modelDescription-fmi3.xml"),
+                       helpers.REPO / "crates" / "reel-controller" / "modelDescription" / "modelDescription-fmi3.xml",
+                       "MISUSE_FMI3_CONTROLLER_SO"),
 }
-CASES = {name: list(misuse_host3.Cases(misuse_host3.Model(md, VARIABLES_MD)).cases) for name, (_, md) in FMUS.items()}
+CASES = {name: list(misuse_host3.Cases(misuse_host3.Model(md, VARIABLES_MD)).cases)
+         for name, (_, md, _) in FMUS.items()}
 PARAMS = [(name, case) for name, cases in CASES.items() for case in cases]
 
 
@@ -39,13 +42,13 @@ PARAMS = [(name, case) for name, cases in CASES.items() for case in cases]
 def outcomes():
     results = {}
     with tempfile.TemporaryDirectory(prefix="misuse-fmi3-") as d:
-        for name, (fmu, _) in FMUS.items():
+        for name, (fmu, _, variable) in FMUS.items():
             assert fmu.is_file(), f"{fmu} missing: build it with ./fmu-build.sh"
             with zipfile.ZipFile(fmu) as zf:
                 zf.extractall(Path(d, name))
-            so = Path(d, name, "binaries", "x86_64-linux", f"{name}.so")
+            so = library_or(variable, Path(d, name, "binaries", "x86_64-linux", f"{name}.so"))
             results[name] = run_cases(CASES[name], so, Path(d, name, "modelDescription.xml"), VARIABLES_MD,
-                                      dict(os.environ), worker=Path(misuse_host3.__file__))
+                                      worker_env(), worker=Path(misuse_host3.__file__))
     return results
 
 

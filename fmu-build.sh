@@ -110,15 +110,15 @@ source_sha() {
 sources="$(source_sha)"
 
 # ---- compile ---------------------------------------------------------------------
-# linux64: the two cdylibs, then the packer, which runs here; it is built for the
-# same target so that it shares the compiled model with the binaries (two cargo
-# runs, as before: the cdylibs' dependency features do not depend on the packer's).
+# linux64: the four cdylibs, the packer (which runs here) and the linear
+# model's command-line tool (src/bin/tether-linear.rs), in one cargo run for
+# the same target: one feature set (fmu-core's "package" for the packer
+# too), so that the model is compiled once for all of them (three runs with
+# three feature sets of fmu-core compiled it three times: 50 s each on two
+# busy cores); the zip code is dead in the cdylibs, and the linker drops it.
 t0=$SECONDS
 LIBS=(-p fmi2-tether -p fmi2-reel-controller -p fmi3-tether -p fmi3-reel-controller)
-"$LINUX64_CARGO" zigbuild --release --lib "${LIBS[@]}"
-"$LINUX64_CARGO" zigbuild --release -q -p packer
-# The linear model's command-line tool (src/bin/tether-linear.rs).
-"$LINUX64_CARGO" zigbuild --release -q -p tether-fmu --bin tether-linear
+"$LINUX64_CARGO" zigbuild --release "${LIBS[@]}" -p packer -p tether-fmu --lib --bin packer --bin tether-linear
 say "linux64 compiled in $((SECONDS - t0)) s"
 LINUX_OUT="$TARGET_DIR/$LINUX_TARGET/release"
 
@@ -146,10 +146,18 @@ if $win64; then
     t0=$SECONDS
     # Its own target dir: a second compiler, and a std built from source.
     # --no-insert-timestamp: the PE header's link time would differ per build.
+    # The single-precision gemm kernels optimised, as before: mingw's linker
+    # keeps them in the DLLs, and unoptimised they doubled Tether.dll (the
+    # workspace's Cargo.toml compiles them at opt-level 0 for the zig-linked
+    # binaries, which drop them).
+    f32_kernels=()
+    for k in nano-gemm-f32 nano-gemm-c32 gemm-f32 gemm-c32; do
+        f32_kernels+=(--config "profile.release.package.$k.opt-level=3")
+    done
     RUSTC_BOOTSTRAP=1 RUSTC="$WIN_RUSTC" \
         CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER="$WIN_LINKER" \
         CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="-C link-arg=-Wl,--no-insert-timestamp" \
-        "$WIN_CARGO" build --locked --release --lib "${LIBS[@]}" \
+        "$WIN_CARGO" build --locked --release --lib "${LIBS[@]}" "${f32_kernels[@]}" \
         -Zbuild-std=std,panic_unwind --target "$WIN_TARGET" --target-dir "$WIN_TARGET_DIR" \
         || { [[ -z "$a64_pid" ]] || kill "$a64_pid" 2>/dev/null; die "the win64 build failed"; }
     say "win64 compiled in $((SECONDS - t0)) s"

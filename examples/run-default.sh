@@ -3,11 +3,35 @@
 # package the FMU, then simulate the default experiment (one orbit of the
 # TSS-like system) with fmpy, writing target/results/default_scenario.csv and
 # target/results/default_scenario.png. Works on a fresh machine.
+#
+# A first run installs only what it needs (tests/setup-venv.sh --first-run:
+# the zig linker, fmpy, numpy, matplotlib; tests/setup-venv.sh without a
+# flag adds the test suite's), and downloads them while cargo compiles: the
+# zig tools first (the build links with them), the rest in the background.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-tests/setup-venv.sh
+step() { printf 'run-default: [%3d s] %s\n' "$SECONDS" "$*" >&2; }
+
+step "Python environment: the zig tools"
+tests/setup-venv.sh --toolchain
+mkdir -p target
+step "Python environment: fmpy, numpy, matplotlib in the background (log: target/setup-venv.log)"
+tests/setup-venv.sh --first-run >target/setup-venv.log 2>&1 &
+venv_pid=$!
 # linux64 only: the win64 binaries (./fmu-build.sh without the flag) would
 # about triple the first build's time, and fmpy here loads linux64.
-./fmu-build.sh --linux64-only
-exec .venv/bin/python examples/default_scenario.py "$@"
+step "build and package the FMUs (linux64)"
+if ! ./fmu-build.sh --linux64-only; then
+    wait "$venv_pid" || true
+    exit 1
+fi
+step "waiting for the Python environment"
+if ! wait "$venv_pid"; then
+    cat target/setup-venv.log >&2
+    echo "run-default: tests/setup-venv.sh --first-run failed" >&2
+    exit 1
+fi
+step "simulate the default experiment"
+.venv/bin/python examples/default_scenario.py "$@"
+step "done"

@@ -4,6 +4,13 @@
 # toolchain/requirements.txt (the zig linker of the linux64 build) into it.
 # Idempotent: when .venv exists and was set up from the current requirements file,
 # it only checks that the interpreter works and returns.
+#
+#   tests/setup-venv.sh               everything (tests/run-all.sh)
+#   tests/setup-venv.sh --toolchain   only toolchain/requirements.txt (the build's zig tools)
+#   tests/setup-venv.sh --first-run   what examples/run-default.sh needs: the zig
+#                                     tools, fmpy, numpy and matplotlib (their pins
+#                                     from tests/requirements.txt); a later call
+#                                     without a flag installs the rest
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -11,12 +18,33 @@ VENV=.venv
 REQ=tests/requirements.txt
 BENCH_REQ=benches/requirements.txt
 ZIG_REQ=toolchain/requirements.txt
+mode="${1:-all}"
+case "$mode" in
+    all) files=("$REQ" "$BENCH_REQ" "$ZIG_REQ") ;;
+    --toolchain) files=("$ZIG_REQ") ;;
+    --first-run) files=("$ZIG_REQ") ;;
+    *) echo "usage: $0 [--toolchain | --first-run]" >&2; exit 2 ;;
+esac
+# The first run's packages, with the pins of tests/requirements.txt.
+first_run=()
+if [[ "$mode" == --first-run ]]; then
+    mapfile -t first_run < <(grep -E '^(fmpy|numpy|matplotlib)[~=<>!]' "$REQ")
+    ((${#first_run[@]} == 3)) || { echo "setup-venv: fmpy, numpy and matplotlib not all pinned in $REQ" >&2; exit 1; }
+fi
+# One stamp per mode; the full installation satisfies every mode.
 STAMP="$VENV/.requirements.sha256"
-want="$(cat "$REQ" "$BENCH_REQ" "$ZIG_REQ" | sha256sum | cut -d' ' -f1)"
+FULL_STAMP="$STAMP"
+[[ "$mode" == all ]] || STAMP="$VENV/.requirements${mode#-}.sha256"
+full_want="$(cat "$REQ" "$BENCH_REQ" "$ZIG_REQ" | sha256sum | cut -d' ' -f1)"
+want="$( (cat "${files[@]}"; printf '%s\n' "${first_run[@]}") | sha256sum | cut -d' ' -f1)"
+[[ "$mode" == all ]] && want="$full_want"
 
-if [[ -x "$VENV/bin/python" ]] && "$VENV/bin/python" -c 'import sys' 2>/dev/null \
-    && [[ -f "$STAMP" ]] && [[ "$(cat "$STAMP")" == "$want" ]]; then
-    exit 0
+if [[ -x "$VENV/bin/python" ]] && "$VENV/bin/python" -c 'import sys' 2>/dev/null; then
+    for stamp_want in "$FULL_STAMP:$full_want" "$STAMP:$want"; do
+        if [[ -f "${stamp_want%%:*}" ]] && [[ "$(cat "${stamp_want%%:*}")" == "${stamp_want#*:}" ]]; then
+            exit 0
+        fi
+    done
 fi
 
 if ! [[ -x "$VENV/bin/python" ]] || ! "$VENV/bin/python" -c 'import sys' 2>/dev/null; then
@@ -25,6 +53,8 @@ if ! [[ -x "$VENV/bin/python" ]] || ! "$VENV/bin/python" -c 'import sys' 2>/dev/
     python3 -m venv "$VENV"
 fi
 
-echo "setup-venv: installing $REQ, $BENCH_REQ and $ZIG_REQ" >&2
-"$VENV/bin/python" -m pip install --disable-pip-version-check -q -r "$REQ" -r "$BENCH_REQ" -r "$ZIG_REQ"
+reqs=()
+for f in "${files[@]}"; do reqs+=(-r "$f"); done
+echo "setup-venv: installing ${files[*]}${first_run[*]:+ and ${first_run[*]}}" >&2
+"$VENV/bin/python" -m pip install --disable-pip-version-check -q "${reqs[@]}" "${first_run[@]}"
 echo "$want" > "$STAMP"

@@ -93,6 +93,14 @@ fn assert_within_drive_limits(params: &Params, samples: &[Sample]) {
     }
 }
 
+/// The shortest retrievable length of a run (m).
+fn lowest_reel_length(samples: &[Sample]) -> f64 {
+    samples
+        .iter()
+        .map(|s| s.reel_length)
+        .fold(f64::INFINITY, f64::min)
+}
+
 fn short_tether() -> Params {
     Params {
         tether_length: 1000.0,
@@ -110,10 +118,7 @@ fn a_tension_reel_stops_at_its_floor_and_the_run_goes_on() {
     let params = short_tether();
     let samples = run(&params, (20.0, 0.0), (Vec3::zeros(), 0.0), (1.0, 400.0)).unwrap();
     let floor = params.reel_min_length;
-    let lowest = samples
-        .iter()
-        .map(|s| s.reel_length)
-        .fold(f64::INFINITY, f64::min);
+    let lowest = lowest_reel_length(&samples);
     // The landing is refined to 1e-9 of the nominal segment length or the
     // floor, whichever is larger.
     assert!(lowest >= floor * (1.0 - 1e-9), "{lowest}");
@@ -316,10 +321,7 @@ fn a_slack_line_is_reeled_in_within_the_drive_limits() {
     // rebound pulls harder than the command).
     assert!(samples.iter().any(|s| s.locked));
     let floor = params.reel_min_length;
-    let lowest = samples
-        .iter()
-        .map(|s| s.reel_length)
-        .fold(f64::INFINITY, f64::min);
+    let lowest = lowest_reel_length(&samples);
     assert!(lowest >= floor * (1.0 - 1e-9), "{lowest}");
 }
 

@@ -3,11 +3,14 @@
 // after it defines `LIB` (the cdylib's name) and `SYMBOLS` (the face's
 // `EXPORTED_SYMBOLS`).
 //
-// Cargo builds a test's package's cdylib before the test, in the folder of
-// the test binary (`target/<profile>/deps/lib<LIB>.so`; a cdylib's name
-// has no hash), whatever the target folder and triple; `cargo build`
-// copies it one folder up, `cargo test` does not, so the copy there may be
-// stale. `nm -D --defined-only` lists what its dynamic symbol table
+// Cargo builds a test's package's library before the test when it is an
+// rlib (a cdylib alone is never built by `cargo test`), and rustc writes
+// every crate type of the library in that one compile: so each of these
+// packages is `crate-type = ["cdylib", "rlib"]`, and its cdylib lands in
+// the folder of the test binary (`target/<profile>/deps/lib<LIB>.so`; a
+// cdylib's name has no hash), whatever the target folder and triple.
+// `cargo build` copies it one folder up, `cargo test` does not, so the
+// copy there may be stale. `nm -D --defined-only` lists what its dynamic symbol table
 // defines, as a host's dlsym sees it.
 
 use std::collections::BTreeSet;

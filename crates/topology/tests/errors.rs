@@ -357,6 +357,10 @@ fn lengths_and_segment_counts_have_ranges() {
         &error(&edit("length = 100", "length = 2e8"), ErrorKind::Topology),
         "length = 2e8 m; allowed: (0, 1e8] m",
     );
+    has(
+        &error(&edit("length = 100", "length = inf"), ErrorKind::Syntax),
+        "net.toml:21:10: line[0].length: inf is not a finite number",
+    );
     for n in ["0", "-1", "100001", "99999999999"] {
         let msg = error(
             &edit("segments = 4", &format!("segments = {n}")),

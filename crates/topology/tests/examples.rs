@@ -253,3 +253,28 @@ fn defaults_are_the_tether_fmus() {
     assert_eq!((seg.drag_coefficient, seg.breaking_tension), (2.2, 0.0));
     assert_eq!(example("seed002_kevlar.toml").orbit.inclination, 0.497419);
 }
+
+#[test]
+fn the_complete_example_of_the_format_page_loads() {
+    let page = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../docs/network-file.md"),
+    )
+    .expect("docs/network-file.md");
+    let start = page.find("```toml\n").expect("a TOML example") + "```toml\n".len();
+    let text = &page[start..];
+    let text = &text[..text.find("```").expect("its end")];
+    let t = topology::parse(text, "network-file.md").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(counts(&t), (2, 2, 3, 22));
+    assert_eq!(
+        t.points[t.point_id("arm_tip").expect("arm_tip").index()].kind,
+        PointKind::Coupled
+    );
+    let leash = &t.lines[t.line_id("leash").expect("leash").index()];
+    // ke L and ka L with L = 1 m; ka replaced inline.
+    let s = leash.segments[0];
+    assert_eq!(
+        (s.ea, s.damping, s.law),
+        (50.0, 2.0, Law::LowTension { kappa: 0.01 })
+    );
+    assert!(t.lines[0].reel.is_some());
+}

@@ -23,7 +23,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 seconds="${FUZZ_SMOKE_SECONDS:-20}"
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-    targets=(fmi_calls fmi3_calls state_bytes parameters)
+    targets=(fmi_calls fmi3_calls state_bytes parameters topology)
 fi
 
 now() { date +%s; }
@@ -112,11 +112,14 @@ smoke_one() {
     fi
     # Structured targets: long inputs at once (a full parameter set is a few
     # hundred bytes); state_bytes keeps libFuzzer's default (its inputs are
-    # whole states of up to 8 kB).
+    # whole states of up to 8 kB); topology's are network files, whose seeds
+    # are up to 5 kB, grown from them at libFuzzer's pace.
     local len_opts=()
-    if [[ "$t" != state_bytes ]]; then
-        len_opts=(-len_control=0 -max_len=2048)
-    fi
+    case "$t" in
+        state_bytes) ;;
+        topology) len_opts=(-max_len=8192) ;;
+        *) len_opts=(-len_control=0 -max_len=2048) ;;
+    esac
     echo "==> $t: replay the $(ls "$scratch/$t" | wc -l) corpus inputs, then fuzz for ${seconds} s"
     # 1. The committed corpus, strictly: every input must pass, and fast
     #    (the corpus holds no input slower than 0.3 s).

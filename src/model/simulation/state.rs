@@ -328,6 +328,13 @@ impl Simulation {
                 p.len()
             ));
         }
+        if s.broken.is_some_and(|b| b >= sim.system.segments()) {
+            return Err(format!(
+                "saved state is inconsistent: segment {} is broken, of {} segments",
+                s.broken.map_or(0, |b| b + 1),
+                sim.system.segments()
+            ));
+        }
         sim.driver.restore_carried(&carried, q.len())?;
         let sys = &mut sim.system;
         sys.environment.current = s.current;
@@ -394,5 +401,41 @@ mod tests {
                 "{n} bytes"
             );
         }
+    }
+
+    /// A saved state with one bit flipped in any byte (bit 6, as the misuse
+    /// suite's sealed-body case flips it behind a recomputed checksum) is
+    /// rejected, or restores a run that steps on without a panic. The
+    /// broken segment's index was not checked against the segment count,
+    /// and a flip in it (0 -> 64, segment 63 of 4) panicked in the reel's
+    /// length; every other byte already held.
+    #[test]
+    fn a_saved_state_with_a_flipped_bit_is_rejected_or_steps_on() {
+        let mut params = Params {
+            reel_tension_mode: true,
+            tether_breaking_tension: 43.0,
+            tether_segments: 4,
+            ..Params::default()
+        };
+        params.ends[End::B].body.rigid = true;
+        let mut sim = Simulation::new(&params, 0.0, 0.5, params.solver_rel_tol).unwrap();
+        sim.set_reel_tension(5.0);
+        sim.advance(20.0).unwrap();
+        let bytes = saved(&sim);
+        let mut panics = Vec::new();
+        for i in 0..bytes.len() {
+            let mut bad = bytes.clone();
+            bad[i] ^= 0x40;
+            let outcome = std::panic::catch_unwind(|| {
+                if let Ok(mut restored) = Simulation::load(&params, &mut Reader::new(&bad)) {
+                    let t = restored.t;
+                    let _ = restored.advance(t + 1.0);
+                }
+            });
+            if outcome.is_err() {
+                panics.push(i);
+            }
+        }
+        assert!(panics.is_empty(), "bytes whose flip panicked, of {}: {panics:?}", bytes.len());
     }
 }

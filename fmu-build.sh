@@ -26,8 +26,9 @@
 # docs/platforms.md has the details.
 #
 # Usage: ./fmu-build.sh                 linux64, win64 and aarch64 (works from any directory)
-#        ./fmu-build.sh --linux64-only  (or FMU_PLATFORMS=linux64) the quick build,
-#                                       for examples/run-default.sh
+#        ./fmu-build.sh --linux64-only  (or FMU_PLATFORMS=linux64) all four FMUs, linux64 only
+#        ./fmu-build.sh --quick         Tether.fmu (FMI 2.0) alone, linux64 only: what
+#                                       examples/run-default.sh needs
 # Output: target/fmu/Tether.fmu, target/fmu/ReelController.fmu,
 # target/fmu/Tether-fmi3.fmu and target/fmu/ReelController-fmi3.fmu (paths
 # printed on the last four lines)
@@ -38,10 +39,12 @@ ROOT="$PWD"
 TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target}"
 
 PLATFORMS="${FMU_PLATFORMS:-linux64 win64 aarch64}"
+quick=false
 case "${1:-}" in
     --linux64-only) PLATFORMS=linux64 ;;
+    --quick) PLATFORMS=linux64; quick=true ;;
     "") ;;
-    *) echo "usage: $0 [--linux64-only]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--linux64-only | --quick]" >&2; exit 2 ;;
 esac
 win64=false
 [[ " $PLATFORMS " == *" win64 "* ]] && win64=true
@@ -118,7 +121,13 @@ sources="$(source_sha)"
 # busy cores); the zip code is dead in the cdylibs, and the linker drops it.
 t0=$SECONDS
 LIBS=(-p fmi2-tether -p fmi2-reel-controller -p fmi3-tether -p fmi3-reel-controller)
-"$LINUX64_CARGO" zigbuild --release "${LIBS[@]}" -p packer -p tether-fmu --lib --bin packer --bin tether-linear
+if $quick; then
+    # Tether.fmu's cdylib and the packer only: three cdylibs and the
+    # tether-linear binary fewer to compile and link.
+    "$LINUX64_CARGO" zigbuild --release -p fmi2-tether -p packer --lib --bin packer
+else
+    "$LINUX64_CARGO" zigbuild --release "${LIBS[@]}" -p packer -p tether-fmu --lib --bin packer --bin tether-linear
+fi
 say "linux64 compiled in $((SECONDS - t0)) s"
 LINUX_OUT="$TARGET_DIR/$LINUX_TARGET/release"
 
@@ -283,7 +292,7 @@ fi
 
 mkdir -p "$ROOT/target/fmu"
 # The linear model's command-line tool, beside the FMUs (docs/linear-analysis.md).
-cp "$LINUX_OUT/tether-linear" "$ROOT/target/fmu/tether-linear"
+$quick || cp "$LINUX_OUT/tether-linear" "$ROOT/target/fmu/tether-linear"
 # package <lib name> <modelIdentifier> <FMI version 2|3>: target/fmu/<id>.fmu
 # for FMI 2.0, target/fmu/<id>-fmi3.fmu for FMI 3.0.
 package() {
@@ -322,6 +331,7 @@ package() {
 }
 
 package tether_fmi2 Tether 2
+$quick && exit 0
 package reel_controller_fmi2 ReelController 2
 package tether_fmi3 Tether 3
 package reel_controller_fmi3 ReelController 3

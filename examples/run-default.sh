@@ -19,10 +19,12 @@ mkdir -p target
 step "Python environment: fmpy, numpy, matplotlib in the background (log: target/setup-venv.log)"
 tests/setup-venv.sh --first-run >target/setup-venv.log 2>&1 &
 venv_pid=$!
-# linux64 only: the win64 binaries (./fmu-build.sh without the flag) would
-# about triple the first build's time, and fmpy here loads linux64.
-step "build and package the FMUs (linux64)"
-if ! ./fmu-build.sh --linux64-only; then
+# Tether.fmu, linux64 only (--quick): the win64 binaries (./fmu-build.sh
+# without the flag) would about triple the first build's time, fmpy here
+# loads linux64, and the default experiment needs neither ReelController
+# nor the FMI 3.0 twins.
+step "build and package Tether.fmu (linux64)"
+if ! ./fmu-build.sh --quick; then
     wait "$venv_pid" || true
     exit 1
 fi

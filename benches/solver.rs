@@ -19,11 +19,9 @@ use tether_fmu::model::Simulation;
 use tether_fmu::solver::{BorderedLu, BorderedMatrix, Vec3};
 
 fn simulation(segments: i32) -> Simulation {
-    let params = Params {
-        tether_segments: segments,
-        ..Params::default()
-    };
-    Simulation::new(&params, 0.0, 0.0, params.solver_rel_tol).expect("valid defaults")
+    let mut params = Params::default();
+    params.physics.tether.segments = segments;
+    Simulation::new(&params, 0.0, 0.0, params.solver.rel_tol).expect("valid defaults")
 }
 
 fn one_orbit(segments: i32) -> f64 {

@@ -103,7 +103,7 @@ fn main() {
     }
     let params = settings.params.clone();
     let t0 = Instant::now();
-    let mut sim = Simulation::new(&params, 0.0, rate, params.solver_rel_tol)
+    let mut sim = Simulation::new(&params, 0.0, rate, params.solver.rel_tol)
         .unwrap_or_else(|e| panic!("{e}"));
     sim.set_reel_tension(tension);
     for (name, value) in &inputs {

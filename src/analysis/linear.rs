@@ -542,36 +542,33 @@ mod tests {
     /// electrodynamic force by 3e-4.
     #[test]
     fn state_matrix_matches_finite_differences() {
-        let mut rigid = Params::default();
-        rigid.ends[End::A].body.rigid = true;
-        rigid.ends[End::A].body.attachment = [10.0, 0.0, 0.0];
-        rigid.ends[End::B].body.rigid = true;
-        rigid.ends[End::B].body.attachment = [-0.75, 0.0, 0.0];
-        let mut drag = Params {
-            atmosphere_exponential: true,
-            orbit_altitude: 250e3,
-            ..Params::default()
-        };
-        drag.ends[End::B].drag_area = 1.0;
+        let rigid = Params::default().with(|p| {
+            let ends = &mut p.physics.ends;
+            ends[End::A].body.rigid = true;
+            ends[End::A].body.attachment = [10.0, 0.0, 0.0];
+            ends[End::B].body.rigid = true;
+            ends[End::B].body.attachment = [-0.75, 0.0, 0.0];
+        });
+        let drag = Params::default().with(|p| {
+            p.physics.environment.exponential_atmosphere = true;
+            p.physics.orbit.altitude = 250e3;
+            p.physics.ends[End::B].drag_area = 1.0;
+        });
         let cases = [
             ("default", Params::default()),
             ("rigid", rigid),
             (
                 "reel",
-                Params {
-                    reel_tension_mode: true,
-                    ..Params::default()
-                },
+                Params::default().with(|p| p.reel.tension_mode = true),
             ),
             (
                 "hanging",
-                Params {
-                    gravity_model: GravityModel::Uniform,
-                    end_a_fixed: true,
-                    tether_length: 100.0,
-                    init_deploy_up: false,
-                    ..Params::default()
-                },
+                Params::default().with(|p| {
+                    p.physics.gravity.model = GravityModel::Uniform;
+                    p.physics.a_fixed = true;
+                    p.physics.tether.length = 100.0;
+                    p.physics.initial.deploy_up = false;
+                }),
             ),
             ("drag", drag),
         ];

@@ -16,6 +16,33 @@ use linear::{Jacobian, Reduction, StateMatrix};
 use modes::Spectrum;
 use state_space::StateSpace;
 
+/// The linear analysis' parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AnalysisParams {
+    /// The modes are analysed at the start of the run (and every
+    /// `interval`).
+    pub modes: bool,
+    /// Modes reported, slowest first.
+    pub modes_count: i32,
+    /// Simulated time between analyses after the start (s); 0: at the
+    /// start only. It may change during a run.
+    pub interval: f64,
+    /// The MAT-file the linear model is written to; empty: none. It may
+    /// change during a run.
+    pub export_file: String,
+    /// When the linear model is written (s): at the first communication
+    /// point at or after it (at the start if it is not after the start
+    /// time). It may change during a run.
+    pub export_time: f64,
+}
+
+impl AnalysisParams {
+    /// The modes reported, as a length.
+    pub fn modes_count(&self) -> usize {
+        usize::try_from(self.modes_count).unwrap_or(0)
+    }
+}
+
 /// The largest state (twice the coordinates) whose modes outputs come
 /// from a dense eigen-decomposition: 60 states, 5 segments. Larger states
 /// go to the Krylov-Schur iteration on O(N) operators (module
@@ -100,7 +127,7 @@ pub fn export(sim: &Simulation, path: &std::path::Path) -> Result<(), String> {
 /// The modes of `sim` at its current state, as the FMU reports them, or
 /// why there are none.
 pub fn modes_outputs(sim: &Simulation) -> Result<ModesOutputs, String> {
-    let (t, count) = (sim.t, sim.params.modes_count());
+    let (t, count) = (sim.t, sim.params.analysis.modes_count());
     let fail = |why: String| format!("t = {t} s: no linear analysis: {why}");
     if let Some(why) = unavailable(sim) {
         return Err(fail(why));

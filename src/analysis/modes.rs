@@ -492,22 +492,21 @@ mod tests {
     /// against an eigenvalue of 1.5e-3 1/s).
     #[test]
     fn the_krylov_path_agrees_with_the_dense_decomposition() {
-        let mut rigid = Params {
-            reel_tension_mode: true,
-            ..Params::default()
-        };
-        rigid.ends[End::A].body.rigid = true;
-        rigid.ends[End::A].body.attachment = [10.0, 0.0, 0.0];
-        rigid.ends[End::B].body.rigid = true;
-        rigid.ends[End::B].body.attachment = [-0.75, 0.0, 0.0];
-        rigid.ends[End::B].body.inertia = [125.0, 150.0, 175.0, 0.0, 0.0, 0.0];
-        let hanging = Params {
-            gravity_model: crate::model::params::GravityModel::Uniform,
-            end_a_fixed: true,
-            tether_length: 100.0,
-            init_deploy_up: false,
-            ..Params::default()
-        };
+        let rigid = Params::default().with(|p| {
+            p.reel.tension_mode = true;
+            let ends = &mut p.physics.ends;
+            ends[End::A].body.rigid = true;
+            ends[End::A].body.attachment = [10.0, 0.0, 0.0];
+            ends[End::B].body.rigid = true;
+            ends[End::B].body.attachment = [-0.75, 0.0, 0.0];
+            ends[End::B].body.inertia = [125.0, 150.0, 175.0, 0.0, 0.0, 0.0];
+        });
+        let hanging = Params::default().with(|p| {
+            p.physics.gravity.model = crate::model::params::GravityModel::Uniform;
+            p.physics.a_fixed = true;
+            p.physics.tether.length = 100.0;
+            p.physics.initial.deploy_up = false;
+        });
         for (name, params) in [
             ("default", Params::default()),
             ("rigid", rigid),
@@ -605,28 +604,24 @@ mod tests {
     /// tension-mode reel, and the hanging cable with A fixed, with
     /// `segments` segments.
     fn cases(segments: i32) -> [(&'static str, Params); 3] {
-        let mut rigid = Params {
-            reel_tension_mode: true,
-            tether_segments: segments,
-            ..Params::default()
-        };
-        rigid.ends[End::A].body.rigid = true;
-        rigid.ends[End::A].body.attachment = [10.0, 0.0, 0.0];
-        rigid.ends[End::B].body.rigid = true;
-        rigid.ends[End::B].body.attachment = [-0.75, 0.0, 0.0];
-        rigid.ends[End::B].body.inertia = [125.0, 150.0, 175.0, 0.0, 0.0, 0.0];
-        let hanging = Params {
-            gravity_model: crate::model::params::GravityModel::Uniform,
-            end_a_fixed: true,
-            tether_length: 100.0,
-            init_deploy_up: false,
-            tether_segments: segments,
-            ..Params::default()
-        };
-        let default = Params {
-            tether_segments: segments,
-            ..Params::default()
-        };
+        let rigid = Params::default().with(|p| {
+            p.reel.tension_mode = true;
+            p.physics.tether.segments = segments;
+            let ends = &mut p.physics.ends;
+            ends[End::A].body.rigid = true;
+            ends[End::A].body.attachment = [10.0, 0.0, 0.0];
+            ends[End::B].body.rigid = true;
+            ends[End::B].body.attachment = [-0.75, 0.0, 0.0];
+            ends[End::B].body.inertia = [125.0, 150.0, 175.0, 0.0, 0.0, 0.0];
+        });
+        let hanging = Params::default().with(|p| {
+            p.physics.gravity.model = crate::model::params::GravityModel::Uniform;
+            p.physics.a_fixed = true;
+            p.physics.tether.length = 100.0;
+            p.physics.initial.deploy_up = false;
+            p.physics.tether.segments = segments;
+        });
+        let default = Params::default().with(|p| p.physics.tether.segments = segments);
         [("default", default), ("rigid", rigid), ("hanging", hanging)]
     }
 
@@ -682,11 +677,10 @@ mod tests {
     /// (5e-3 at 20 km, as tests/python/test_modes.py, with J2 off).
     #[test]
     fn forty_eight_modes_agree_with_the_dense_eigenvalues_at_400_segments() {
-        let params = Params {
-            tether_segments: 400,
-            planet_j2: 0.0,
-            ..Params::default()
-        };
+        let params = Params::default().with(|p| {
+            p.physics.tether.segments = 400;
+            p.physics.planet.j2 = 0.0;
+        });
         let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
         let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
         let values: Vec<Complex<f64>> = lin
@@ -746,19 +740,19 @@ mod tests {
     /// (order 22).
     #[test]
     fn string_modes_of_a_heavy_subsatellite_match_the_lumped_string() {
-        let mut params = Params {
-            tether_segments: 400,
-            planet_j2: 0.0,
-            ..Params::default()
-        };
-        params.ends[End::B].mass = 1e4;
+        let params = Params::default().with(|p| {
+            p.physics.tether.segments = 400;
+            p.physics.planet.j2 = 0.0;
+            p.physics.ends[End::B].mass = 1e4;
+        });
         let mut sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
         let ends = sim.outputs().ends;
         let tension = 0.5 * (ends[End::A].tension + ends[End::B].tension);
         let basis = Reduction::new(&sim.system, sim.t, &sim.q, &sim.p);
         let jac = Jacobian::new(&sim.system, sim.t, &sim.q, &sim.p);
         let spectrum = lowest_spectrum(&sim.system, &sim.q, &basis, &jac, 48).expect("converged");
-        let (l, rho, n) = (params.tether_length, params.tether_linear_density, 400.0);
+        let line = &params.physics.tether;
+        let (l, rho, n) = (line.length, line.linear_density, 400.0);
         let mut worst = (0.0_f64, 0);
         let mut counts = [0u32; 2];
         for m in &spectrum.modes {
@@ -835,11 +829,10 @@ mod cost {
             let mut row = Vec::new();
             let mut states = 0;
             for count in [8, 12, 48] {
-                let params = Params {
-                    tether_segments: n,
-                    modes_count: count,
-                    ..Params::default()
-                };
+                let params = Params::default().with(|p| {
+                    p.physics.tether.segments = n;
+                    p.analysis.modes_count = count;
+                });
                 let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
                 let t = median(5, || {
                     let out = crate::analysis::modes_outputs(&sim).expect("analysable");
@@ -849,10 +842,7 @@ mod cost {
                 let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
                 states = lin.a.nrows();
             }
-            let params = Params {
-                tether_segments: n,
-                ..Params::default()
-            };
+            let params = Params::default().with(|p| p.physics.tether.segments = n);
             let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
             let dense = median(3, || {
                 let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);

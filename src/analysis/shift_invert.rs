@@ -542,16 +542,12 @@ mod tests {
     /// condition number, (omega_max / sigma)^2 = 1e9 here; measured 6e-10.
     #[test]
     fn the_shifted_solve_inverts_the_product() {
-        let mut rigid = Params {
-            reel_tension_mode: true,
-            ..Params::default()
-        };
-        rigid.ends[End::A].body.rigid = true;
-        rigid.ends[End::B].body.rigid = true;
-        let held = Params {
-            end_a_fixed: true,
-            ..Params::default()
-        };
+        let rigid = Params::default().with(|p| {
+            p.reel.tension_mode = true;
+            p.physics.ends[End::A].body.rigid = true;
+            p.physics.ends[End::B].body.rigid = true;
+        });
+        let held = Params::default().with(|p| p.physics.a_fixed = true);
         for params in [rigid, held] {
             let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
             let basis = Reduction::new(&sim.system, sim.t, &sim.q, &sim.p);

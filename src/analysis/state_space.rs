@@ -272,7 +272,7 @@ fn output_matrices(
     basis: &Reduction,
     inputs: &[Input],
 ) -> (Mat<f64>, Mat<f64>, Vec<(String, &'static str)>, Vec<f64>) {
-    let (sys, t, radius) = (&sim.system, sim.t, sim.params.planet_radius);
+    let (sys, t, radius) = (&sim.system, sim.t, sim.params.physics.planet.radius);
     let attitude: Vec<usize> = (0..basis.n())
         .filter(|&k| matches!(basis.coordinates[k].kind, Block::Attitude(_)))
         .collect();
@@ -325,7 +325,7 @@ fn output_matrices(
 /// displacement, then rate (`OUTPUTS.len()` x 2 nf), by central
 /// differences (module docs).
 fn output_gradient(sim: &Simulation, basis: &Reduction) -> Mat<f64> {
-    let (sys, t, radius) = (&sim.system, sim.t, sim.params.planet_radius);
+    let (sys, t, radius) = (&sim.system, sim.t, sim.params.physics.planet.radius);
     let nf = basis.full.len();
     let shortest = sys.shortest_segment(t, &sim.q, &sim.p);
     let mut full = Mat::<f64>::zeros(OUTPUTS.len(), 2 * nf);

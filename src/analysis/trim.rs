@@ -145,10 +145,7 @@ mod tests {
     /// 2e-11 m/s^2; measured below 1e-10).
     #[test]
     fn the_default_system_trims_to_rest() {
-        let params = Params {
-            planet_j2: 0.0,
-            ..Params::default()
-        };
+        let params = Params::default().with(|p| p.physics.planet.j2 = 0.0);
         let mut sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
         sim.set_current(2.0);
         let (mut q, mut p) = (sim.q.clone(), sim.p.clone());
@@ -180,19 +177,19 @@ mod tests {
         use crate::model::params::GravityModel;
         use crate::model::End;
         let (g, rho, l, pull) = (9.80665, 0.005, 100.0, 49.0);
-        let mut params = Params {
-            gravity_model: GravityModel::Uniform,
-            tether_length: l,
-            tether_linear_density: rho,
-            tether_ea: 1e5,
-            tether_damping: 0.0,
-            tether_segments: 10,
-            init_pitch: 0.5 * std::f64::consts::PI,
-            init_deploy_up: false,
-            ..Params::default()
-        };
-        params.ends[End::A].mass = 1e3;
-        params.ends[End::B].mass = 2.5;
+        let params = Params::default().with(|p| {
+            let phys = &mut p.physics;
+            phys.gravity.model = GravityModel::Uniform;
+            phys.tether.length = l;
+            phys.tether.linear_density = rho;
+            phys.tether.material.ea = 1e5;
+            phys.tether.material.damping = 0.0;
+            phys.tether.segments = 10;
+            phys.initial.pitch = 0.5 * std::f64::consts::PI;
+            phys.initial.deploy_up = false;
+            phys.ends[End::A].mass = 1e3;
+            phys.ends[End::B].mass = 2.5;
+        });
         let mut sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
         let half_line = 0.5 * rho * l * g;
         for (end, along, mass) in [(End::A, pull, 1e3), (End::B, -pull, 2.5)] {

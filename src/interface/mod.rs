@@ -116,7 +116,7 @@ impl Tether {
     }
 
     fn rel_tol(&self, params: &Params) -> f64 {
-        self.experiment.tolerance.unwrap_or(params.solver_rel_tol)
+        self.experiment.tolerance.unwrap_or(params.solver.rel_tol)
     }
 
     /// The simulation, built from the settings if needed.
@@ -128,7 +128,7 @@ impl Tether {
                 Simulation::new(&settings.params, t0, settings.inputs.reel_rate, rel_tol)?;
             apply_inputs(&mut sim, &settings.inputs);
             self.trim_failure = None;
-            if settings.params.init_trim {
+            if settings.params.physics.initial.trim {
                 let (mut q, mut p) = (sim.q.clone(), sim.p.clone());
                 match crate::analysis::trim::trim(&sim.system, sim.t, &mut q, &mut p) {
                     Ok(_) => sim.replace_state(&q, &p),
@@ -166,14 +166,14 @@ impl Tether {
     /// be done is logged as a warning, and its outputs say "not
     /// available"; the simulation goes on untouched.
     fn analyse_if_due(sim: &mut Simulation, params: &Params, at_init: bool, log: &Logger) {
-        if !params.analysis_modes {
+        let analysis = &params.analysis;
+        if !analysis.modes {
             return;
         }
         let due = match sim.modes() {
             _ if at_init => true,
             Some(last) => {
-                params.analysis_interval > 0.0
-                    && sim.t >= last.time + params.analysis_interval * (1.0 - 1e-12)
+                analysis.interval > 0.0 && sim.t >= last.time + analysis.interval * (1.0 - 1e-12)
             }
             None => true,
         };
@@ -182,7 +182,7 @@ impl Tether {
         }
         let modes = crate::analysis::modes_outputs(sim).unwrap_or_else(|why| {
             log.warning(&why);
-            ModesOutputs::none(sim.t, sim.params.modes_count())
+            ModesOutputs::none(sim.t, sim.params.analysis.modes_count())
         });
         if log.debug_enabled("logEvents") && modes.period[0] > 0.0 {
             log.event(&format!(
@@ -203,8 +203,8 @@ impl Tether {
         exported: &mut bool,
         log: &Logger,
     ) -> Result<(), String> {
-        let path = &params.analysis_export_file;
-        if *exported || path.is_empty() || sim.t < params.analysis_export_time * (1.0 - 1e-12) {
+        let path = &params.analysis.export_file;
+        if *exported || path.is_empty() || sim.t < params.analysis.export_time * (1.0 - 1e-12) {
             return Ok(());
         }
         *exported = true;
@@ -321,9 +321,9 @@ impl Model for Tether {
 
     fn identity() -> ModelInfo {
         // One orbit of the default system (its circular orbit's period).
-        let p = Params::default();
-        let a = p.planet_radius + p.orbit_altitude;
-        let period = std::f64::consts::TAU * (a.powi(3) / p.planet_mu).sqrt();
+        let p = Params::default().physics;
+        let a = p.planet.radius + p.orbit.altitude;
+        let period = std::f64::consts::TAU * (a.powi(3) / p.planet.mu).sqrt();
         ModelInfo {
             model_name: "Tether".into(),
             model_identifier: "Tether".into(),
@@ -369,7 +369,7 @@ impl Model for Tether {
             let rel_tol = self.rel_tol(&settings.params);
             if let Some(sim) = self.sim.as_mut() {
                 sim.rel_tol = rel_tol;
-                sim.params.solver_max_steps = settings.params.solver_max_steps;
+                sim.params.solver.max_steps = settings.params.solver.max_steps;
             }
         } else {
             // Before initialization the initial state depends on every

@@ -187,11 +187,11 @@ const PROFILE_POINTS_VR: u32 = 77;
 const MODES_COUNT_VR: u32 = 78;
 
 fn profile_points(s: &Settings) -> usize {
-    s.params.profile_points()
+    s.params.outputs.profile_points()
 }
 
 fn modes_count(s: &Settings) -> usize {
-    s.params.modes_count()
+    s.params.analysis.modes_count()
 }
 
 /// Element `k` of an output array; 0 beyond its end (the FMI 2.0 numbered

@@ -4,6 +4,7 @@
 //! an end is an [`Ends`] indexed by [`End`], never an `a`/`b` pair of
 //! fields.
 
+use super::rigid_body::BodyParams;
 use std::ops::{Index, IndexMut};
 
 /// One end of the tether: A holds the reel, B is the far end.
@@ -38,6 +39,19 @@ impl End {
             End::B => "endB",
         }
     }
+}
+
+/// The parameters of one end body.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EndParams {
+    /// Mass at t = 0 (kg); A's includes the tether still on its reel.
+    pub mass: f64,
+    /// Drag coefficient (1).
+    pub drag_coefficient: f64,
+    /// Drag reference area (m^2); 0: no drag.
+    pub drag_area: f64,
+    /// Rigid-body description.
+    pub body: BodyParams,
 }
 
 /// One `T` per end, indexed by [`End`].

@@ -63,6 +63,29 @@ pub fn density(h: f64) -> f64 {
     rho0 * libm::exp(-(km - h0) / scale)
 }
 
+/// The environment's parameters (the planet's are
+/// [`PlanetParams`](super::gravity::PlanetParams), the line's drag
+/// coefficient and diameter [`LineParams`](super::tether::LineParams)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnvironmentParams {
+    /// Drag in the exponential atmosphere is on (under central gravity).
+    pub exponential_atmosphere: bool,
+    /// The planet's magnetic dipole.
+    pub magnetic: MagneticParams,
+}
+
+/// The planet's magnetic dipole.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MagneticParams {
+    /// Field strength at the magnetic equator on the planet's surface (T).
+    pub b0: f64,
+    /// Tilt of the dipole from the spin axis (rad).
+    pub tilt: f64,
+    /// Inertial longitude of the dipole's northern end at t = 0 (rad); it
+    /// turns with the planet.
+    pub tilt_longitude: f64,
+}
+
 /// Environment parameters and inputs.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Environment {

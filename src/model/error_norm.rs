@@ -9,7 +9,7 @@
 //! its length (details at [`ErrorScales::weights`]).
 
 use super::end::End;
-use super::params::{GravityModel, Params};
+use super::params::{GravityModel, PhysicsParams};
 use super::system::TetherSystem;
 use crate::solver::Vec3;
 
@@ -33,14 +33,14 @@ pub struct ErrorScales {
 }
 
 impl ErrorScales {
-    /// The scales of the system of `params` whose characteristic rate is
-    /// `omega_ref` (rad/s).
-    pub fn new(params: &Params, omega_ref: f64) -> Self {
+    /// The scales of the physical system `phys` whose characteristic rate
+    /// is `omega_ref` (rad/s).
+    pub fn new(phys: &PhysicsParams, omega_ref: f64) -> Self {
         Self {
             omega_ref,
-            omega_wave: bounce_rate(params),
-            length_scale: params.tether_length,
-            strain_scale: characteristic_strain(params, omega_ref),
+            omega_wave: bounce_rate(phys),
+            length_scale: phys.tether.length,
+            strain_scale: characteristic_strain(phys, omega_ref),
         }
     }
 
@@ -174,30 +174,29 @@ pub fn weighted_norm(sys: &TetherSystem, w: &[f64], eq: &[Vec3], ep: &[Vec3]) ->
 /// `3 m_red Omega^2 L` of the end bodies in central gravity (docs/physics.md
 /// section 5, case 2), the weight of B and the tether under uniform gravity;
 /// at least 1e-9.
-pub fn characteristic_strain(params: &Params, orbit_rate: f64) -> f64 {
-    let (ma, mb) = (params.ends[End::A].mass, params.ends[End::B].mass);
-    let m = if params.end_a_fixed {
+pub fn characteristic_strain(phys: &PhysicsParams, orbit_rate: f64) -> f64 {
+    let (ma, mb) = (phys.ends[End::A].mass, phys.ends[End::B].mass);
+    let m = if phys.a_fixed {
         mb
     } else {
         ma * mb / (ma + mb)
     };
-    let tension = match params.gravity_model {
-        GravityModel::Central => 3.0 * m * orbit_rate * orbit_rate * params.tether_length,
-        GravityModel::Uniform => {
-            (mb + params.tether_linear_density * params.tether_length) * params.gravity_g
-        }
+    let line = &phys.tether;
+    let tension = match phys.gravity.model {
+        GravityModel::Central => 3.0 * m * orbit_rate * orbit_rate * line.length,
+        GravityModel::Uniform => (mb + line.linear_density * line.length) * phys.gravity.g,
     };
-    (tension / params.tether_ea).max(1e-9)
+    (tension / line.material.ea).max(1e-9)
 }
 
 /// Elastic bounce rate of the end bodies on the tether (rad/s), with the
 /// reduced mass of the end bodies (B's mass alone when A is prescribed).
-pub fn bounce_rate(params: &Params) -> f64 {
-    let (ma, mb) = (params.ends[End::A].mass, params.ends[End::B].mass);
-    let m = if params.end_a_fixed {
+pub fn bounce_rate(phys: &PhysicsParams) -> f64 {
+    let (ma, mb) = (phys.ends[End::A].mass, phys.ends[End::B].mass);
+    let m = if phys.a_fixed {
         mb
     } else {
         ma * mb / (ma + mb)
     };
-    (params.tether_ea / (params.tether_length * m)).sqrt()
+    (phys.tether.material.ea / (phys.tether.length * m)).sqrt()
 }

@@ -305,7 +305,7 @@ impl<'a> StepEvents<'a> {
             self.stop |= self.stop_at_events;
             self.report.warnings.push(format!(
                 "retrieval stopped at reel.minLength = {} m at t = {t} s; {}",
-                self.params.reel_min_length,
+                self.params.reel.min_length,
                 stop.describe()
             ));
         }
@@ -316,7 +316,7 @@ impl<'a> StepEvents<'a> {
     /// segment when that carries the breaking tension. Returns true when it
     /// broke.
     fn detect_break(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
-        let limit = self.params.tether_breaking_tension;
+        let limit = self.params.physics.tether.breaking_tension;
         let (tension, segment) = self.problem.system.largest_tension(t, q, p);
         let reached = tension >= limit;
         if !reached {
@@ -344,7 +344,7 @@ impl<'a> StepEvents<'a> {
             return None;
         }
         self.floor_tries += 1;
-        let above = reel::reel_length(self.problem.system) - self.params.reel_min_length;
+        let above = reel::reel_length(self.problem.system) - self.params.reel.min_length;
         let frac = (above.max(0.0) / (above.max(0.0) + short)).clamp(0.05, 0.9);
         Some(h * frac)
     }
@@ -353,7 +353,7 @@ impl<'a> StepEvents<'a> {
     /// crossed the breaking tension by more than 0.1%: the regula-falsi
     /// step on the largest tension, at most 40 times. `None`: keep it.
     fn break_retry(&mut self, t: f64, h: f64, q: &[Vec3], p: &[Vec3]) -> Option<f64> {
-        let limit = self.params.tether_breaking_tension;
+        let limit = self.params.physics.tether.breaking_tension;
         let before = self.breaking.before;
         let after = self.problem.system.largest_tension(t + h, q, p).0;
         if after > limit * (1.0 + 1e-3) && before < limit && self.breaking.tries < 40 {
@@ -391,7 +391,7 @@ impl<'a> StepHooks for StepEvents<'a> {
     }
 
     fn watch_attempt(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
-        let on = self.params.tether_breaking_tension > 0.0
+        let on = self.params.physics.tether.breaking_tension > 0.0
             && self.problem.system.broken_segment.is_none();
         self.breaking.on = on;
         self.breaking.before = if on {

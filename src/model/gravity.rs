@@ -8,6 +8,39 @@
 
 use crate::solver::{Mat3, Vec3};
 
+/// The central body.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanetParams {
+    /// Gravitational parameter (m^3/s^2).
+    pub mu: f64,
+    /// Equatorial radius (m).
+    pub radius: f64,
+    /// Oblateness coefficient J2 (1); 0 switches the zonal term off.
+    pub j2: f64,
+    /// Rotation rate about the spin axis (rad/s), which the atmosphere and
+    /// the magnetic field turn with.
+    pub rotation_rate: f64,
+}
+
+/// Gravity field model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GravityModel {
+    /// Point-mass planet `mu / r^2`, plus J2 when the planet's J2 is not
+    /// zero.
+    Central = 1,
+    /// Constant `g` along -z of a ground frame.
+    Uniform = 2,
+}
+
+/// The gravity field's parameters (the planet's are [`PlanetParams`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GravityParams {
+    /// Which field.
+    pub model: GravityModel,
+    /// The uniform field's acceleration (m/s^2).
+    pub g: f64,
+}
+
 /// The gravity field.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Gravity {

@@ -16,14 +16,35 @@ use super::environment::Environment;
 use super::error_norm::ErrorScales;
 use super::frame::{FrameState, Reference, Trajectory};
 use super::gravity::Gravity;
-use super::orbit::{Elements, KeplerOrbit};
-use super::params::{GravityModel, Params};
-use super::reel::DriveLimits;
+use super::orbit::KeplerOrbit;
+use super::params::{GravityModel, Params, PhysicsParams};
 use super::rigid_body::{rotation_from_matrix, RigidBody};
 use super::system::{EndBody, TensionReel, TetherSystem};
-use super::tether::Material;
 use crate::solver::Vec3;
 use fmu_core::table::format_real;
+
+/// The initial state's parameters: the straight line's direction and
+/// libration rates, its stretch, or the relative equilibrium.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InitialParams {
+    /// In-plane libration angle of the straight tether (rad).
+    pub pitch: f64,
+    /// Out-of-plane libration angle of the straight tether (rad).
+    pub roll: f64,
+    /// Pitch rate relative to the orbital frame (rad/s).
+    pub pitch_rate: f64,
+    /// Roll rate relative to the orbital frame (rad/s).
+    pub roll_rate: f64,
+    /// B starts above A (radially outwards; up under uniform gravity),
+    /// else below.
+    pub deploy_up: bool,
+    /// The segments start at the stretch of the relative equilibrium on
+    /// the local vertical, else unstretched.
+    pub equilibrium_stretch: bool,
+    /// Start at the relative equilibrium under the initial inputs (the
+    /// linear analysis' trim) instead of the straight line.
+    pub trim: bool,
+}
 
 /// The orbital frame at the reference point: radial, along-track and normal
 /// unit vectors (ground frame: z, x, y) and the frame's angular velocity.
@@ -85,18 +106,19 @@ pub struct InitialState {
 /// Build the initial state at time `t0` (s) with the reel paying out at
 /// `reel_rate` (m/s). Parameters must already be valid.
 pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<InitialState, String> {
-    let n = params.tether_segments as usize;
-    let l = params.tether_length / n as f64;
-    let origin = origin(params, t0);
+    let phys = &params.physics;
+    let n = phys.tether.segments as usize;
+    let l = phys.tether.length / n as f64;
+    let origin = origin(phys, t0);
     let mut system = tether_system(params, &origin, vec![l; n], t0, reel_rate);
-    let (mut q, mut p, strains) = straight_line(params, &system, &origin, t0, reel_rate);
+    let (mut q, mut p, strains) = straight_line(phys, &system, &origin, t0, reel_rate);
     // To components and rates in the reference's rotating frame.
     let f = system.trajectory.reference().frame_at(t0);
     for (x, v) in q.iter_mut().zip(p.iter_mut()) {
         (*x, *v) = f.from_inertial(x, v);
     }
-    add_extra_blocks(params, &mut system, &f, &mut q, &mut p, reel_rate)?;
-    if params.end_a_fixed {
+    add_extra_blocks(phys, &mut system, &f, &mut q, &mut p, reel_rate)?;
+    if phys.a_fixed {
         p[1] = Vec3::zeros();
     } else {
         system.recentre(t0, &mut q, &mut p);
@@ -110,11 +132,11 @@ pub fn initial_state(params: &Params, t0: f64, reel_rate: f64) -> Result<Initial
     {
         return Err(format!(
             "the initial state is not finite; {}",
-            orbit_summary(params)
+            orbit_summary(phys)
         ));
     }
-    check_above_surface(params, &system, &f, &q, &strains)?;
-    let scales = ErrorScales::new(params, origin.omega_ref);
+    check_above_surface(phys, &system, &f, &q, &strains)?;
+    let scales = ErrorScales::new(phys, origin.omega_ref);
     Ok(InitialState {
         system,
         scales,
@@ -138,24 +160,18 @@ struct Origin {
 
 /// The gravity model and the reference of the state at `t0` (s): the orbit
 /// of the `orbit.*` elements, or the fixed ground frame.
-fn origin(params: &Params, t0: f64) -> Origin {
-    match params.gravity_model {
+fn origin(phys: &PhysicsParams, t0: f64) -> Origin {
+    let planet = &phys.planet;
+    match phys.gravity.model {
         GravityModel::Central => {
-            let el = Elements {
-                perigee_radius: params.planet_radius + params.orbit_altitude,
-                eccentricity: params.orbit_eccentricity,
-                inclination: params.orbit_inclination,
-                raan: params.orbit_raan,
-                arg_perigee: params.orbit_arg_perigee,
-                true_anomaly: params.orbit_true_anomaly,
-            };
-            let orbit = KeplerOrbit::from_elements(params.planet_mu, &el, t0);
+            let el = phys.orbit.elements(planet.radius);
+            let orbit = KeplerOrbit::from_elements(planet.mu, &el, t0);
             let gravity = Gravity::Central {
-                mu: params.planet_mu,
-                radius: params.planet_radius,
-                j2: params.planet_j2,
+                mu: planet.mu,
+                radius: planet.radius,
+                j2: planet.j2,
             };
-            let omega = (params.planet_mu / orbit.semi_major_axis().powi(3)).sqrt();
+            let omega = (planet.mu / orbit.semi_major_axis().powi(3)).sqrt();
             Origin {
                 gravity,
                 reference: Reference::Kepler(orbit),
@@ -165,11 +181,9 @@ fn origin(params: &Params, t0: f64) -> Origin {
             }
         }
         GravityModel::Uniform => {
-            let omega = (params.gravity_g / params.tether_length).sqrt().max(1e-6);
+            let omega = (phys.gravity.g / phys.tether.length).sqrt().max(1e-6);
             Origin {
-                gravity: Gravity::Uniform {
-                    g: params.gravity_g,
-                },
+                gravity: Gravity::Uniform { g: phys.gravity.g },
                 reference: Reference::Fixed,
                 frame: OrbitalFrame::ground(),
                 r_ref: Vec3::zeros(),
@@ -189,15 +203,12 @@ fn tether_system(
     t0: f64,
     reel_rate: f64,
 ) -> TetherSystem {
+    let (phys, reel) = (&params.physics, &params.reel);
     TetherSystem {
         gravity: origin.gravity,
-        material: Material {
-            ea: params.tether_ea,
-            damping: params.tether_damping,
-            kappa: params.tether_kappa,
-        },
-        density: params.tether_linear_density,
-        ends: Ends(params.ends.0.map(|e| EndBody {
+        material: phys.tether.material,
+        density: phys.tether.linear_density,
+        ends: Ends(phys.ends.0.map(|e| EndBody {
             mass: e.mass,
             thrust: Vec3::zeros(),
             drag_area: e.drag_coefficient * e.drag_area,
@@ -205,19 +216,16 @@ fn tether_system(
         })),
         seg_len,
         trajectory: Trajectory::new(origin.reference),
-        a_prescribed: params.end_a_fixed,
+        a_prescribed: phys.a_fixed,
         t_ref: t0,
         reel_rate,
-        environment: environment(params, 0.0),
+        environment: environment(phys, 0.0),
         broken_segment: None,
-        tension_reel: params.reel_tension_mode.then_some(TensionReel {
+        tension_reel: reel.tension_mode.then_some(TensionReel {
             command: 0.0,
-            inertia: params.reel_inertia,
+            inertia: reel.inertia,
             locked: false,
-            limits: DriveLimits {
-                max_speed: params.reel_max_speed,
-                max_acceleration: params.reel_max_acceleration,
-            },
+            limits: reel.limits,
         }),
     }
 }
@@ -227,7 +235,7 @@ fn tether_system(
 /// out at `reel_rate` (m/s): inertial offsets from the reference point (m)
 /// and their rates (m/s), and the segments' strains (1).
 fn straight_line(
-    params: &Params,
+    phys: &PhysicsParams,
     system: &TetherSystem,
     origin: &Origin,
     t0: f64,
@@ -238,16 +246,17 @@ fn straight_line(
     let frame = &origin.frame;
     let mut masses = vec![0.0; n + 2];
     system.node_masses(t0, &[], &[], &mut masses);
-    let sign = if params.init_deploy_up { 1.0 } else { -1.0 };
-    let strains = if params.init_equilibrium_stretch {
-        equilibrium_strains(params, system, &masses, &origin.r_ref, frame, sign)
+    let init = &phys.initial;
+    let sign = if init.deploy_up { 1.0 } else { -1.0 };
+    let strains = if init.equilibrium_stretch {
+        equilibrium_strains(phys, system, &masses, &origin.r_ref, frame, sign)
     } else {
         vec![0.0; n]
     };
-    let (s_node, pivot) = stations(l, &strains, &masses, params.end_a_fixed);
-    let (u, du_dtheta, du_dphi) = frame.direction(params.init_pitch, params.init_roll);
+    let (s_node, pivot) = stations(l, &strains, &masses, phys.a_fixed);
+    let (u, du_dtheta, du_dphi) = frame.direction(init.pitch, init.roll);
     let line = u * sign;
-    let libration_velocity = du_dtheta * params.init_pitch_rate + du_dphi * params.init_roll_rate;
+    let libration_velocity = du_dtheta * init.pitch_rate + du_dphi * init.roll_rate;
     let mut q = vec![Vec3::zeros(); n + 2];
     let mut p = vec![Vec3::zeros(); n + 2];
     for i in 1..n + 2 {
@@ -266,7 +275,7 @@ fn straight_line(
 /// the orbital frame of `f` and turning at their initial rates relative to
 /// it.
 fn add_extra_blocks(
-    params: &Params,
+    phys: &PhysicsParams,
     system: &mut TetherSystem,
     f: &FrameState,
     q: &mut Vec<Vec3>,
@@ -281,11 +290,11 @@ fn add_extra_blocks(
         .ok_or_else(|| {
             format!(
                 "the orbital frame at t = 0 is not finite; {}",
-                orbit_summary(params)
+                orbit_summary(phys)
             )
         })?;
     for end in End::BOTH {
-        let body = &params.ends[end].body;
+        let body = &phys.ends[end].body;
         if body.rigid {
             system.ends[end].rigid = Some(RigidBody {
                 inertia: body.inertia_matrix(),
@@ -295,7 +304,7 @@ fn add_extra_blocks(
             });
         }
     }
-    for body in [&params.ends[End::A].body, &params.ends[End::B].body] {
+    for body in [&phys.ends[End::A].body, &phys.ends[End::B].body] {
         if body.rigid {
             q.push(Vec3::zeros());
             p.push(Vec3::from(body.initial_rate));
@@ -307,7 +316,7 @@ fn add_extra_blocks(
 /// In central gravity, every node of the initial state `q` (frame `f`)
 /// must lie above the planet's surface; `strains` (1) for the message.
 fn check_above_surface(
-    params: &Params,
+    phys: &PhysicsParams,
     system: &TetherSystem,
     f: &FrameState,
     q: &[Vec3],
@@ -319,18 +328,18 @@ fn check_above_surface(
     let l = system.seg_len[0];
     for (i, x) in q.iter().enumerate().skip(1) {
         let r = (f.k + x).norm();
-        if r <= params.planet_radius {
+        if r <= phys.planet.radius {
             let stretched: f64 = strains.iter().map(|e| l * (1.0 + e)).sum();
             return Err(format!(
                 "the initial tether reaches below the planet surface: node {i} at radius {r:e} m < planet.radius = {} m, with orbit.altitude = {} m, tether.length = {} m ({} m stretched; tether.EA = {} N, tether.linearDensity = {} kg/m), endA.mass = {} kg, endB.mass = {} kg; allowed: parameters that keep the whole initial tether above the surface",
-                format_real(params.planet_radius),
-                format_real(params.orbit_altitude),
-                format_real(params.tether_length),
+                format_real(phys.planet.radius),
+                format_real(phys.orbit.altitude),
+                format_real(phys.tether.length),
                 format_real(stretched),
-                format_real(params.tether_ea),
-                format_real(params.tether_linear_density),
-                format_real(params.ends[End::A].mass),
-                format_real(params.ends[End::B].mass),
+                format_real(phys.tether.material.ea),
+                format_real(phys.tether.linear_density),
+                format_real(phys.ends[End::A].mass),
+                format_real(phys.ends[End::B].mass),
             ));
         }
     }
@@ -338,32 +347,35 @@ fn check_above_surface(
 }
 
 /// The parameters that shape the initial state, for messages.
-fn orbit_summary(params: &Params) -> String {
+fn orbit_summary(phys: &PhysicsParams) -> String {
     format!(
         "planet.mu = {} m3/s2, planet.radius = {} m, orbit.altitude = {} m, orbit.eccentricity = {}, tether.length = {} m, tether.EA = {} N, tether.linearDensity = {} kg/m, endA.mass = {} kg, endB.mass = {} kg",
-        format_real(params.planet_mu),
-        format_real(params.planet_radius),
-        format_real(params.orbit_altitude),
-        format_real(params.orbit_eccentricity),
-        format_real(params.tether_length),
-        format_real(params.tether_ea),
-        format_real(params.tether_linear_density),
-        format_real(params.ends[End::A].mass),
-        format_real(params.ends[End::B].mass),
+        format_real(phys.planet.mu),
+        format_real(phys.planet.radius),
+        format_real(phys.orbit.altitude),
+        format_real(phys.orbit.eccentricity),
+        format_real(phys.tether.length),
+        format_real(phys.tether.material.ea),
+        format_real(phys.tether.linear_density),
+        format_real(phys.ends[End::A].mass),
+        format_real(phys.ends[End::B].mass),
     )
 }
 
-/// The environment from the parameters, with tether current `current` (A).
-pub fn environment(params: &Params, current: f64) -> Environment {
+/// The environment of the physical system, with tether current `current`
+/// (A).
+pub fn environment(phys: &PhysicsParams, current: f64) -> Environment {
+    let magnetic = &phys.environment.magnetic;
     Environment {
-        atmosphere: params.atmosphere_exponential && params.gravity_model == GravityModel::Central,
-        radius: params.planet_radius,
-        rotation_rate: params.planet_rotation_rate,
-        tether_cd: params.tether_drag_coefficient,
-        tether_diameter: params.tether_diameter,
-        b0: params.magnetic_b0,
-        tilt: params.magnetic_tilt,
-        tilt_longitude: params.magnetic_tilt_longitude,
+        atmosphere: phys.environment.exponential_atmosphere
+            && phys.gravity.model == GravityModel::Central,
+        radius: phys.planet.radius,
+        rotation_rate: phys.planet.rotation_rate,
+        tether_cd: phys.tether.drag_coefficient,
+        tether_diameter: phys.tether.diameter,
+        b0: magnetic.b0,
+        tilt: magnetic.tilt,
+        tilt_longitude: magnetic.tilt_longitude,
         current,
     }
 }
@@ -395,7 +407,7 @@ fn stations(l: f64, strains: &[f64], masses: &[f64], a_prescribed: bool) -> (Vec
 /// positions, so this is iterated (strains are small; four passes converge
 /// to rounding for any realistic tether).
 fn equilibrium_strains(
-    params: &Params,
+    phys: &PhysicsParams,
     system: &TetherSystem,
     masses: &[f64],
     r_ref: &Vec3,
@@ -407,7 +419,7 @@ fn equilibrium_strains(
     let mut strains = vec![0.0; n];
     let line = frame.radial * sign;
     for _ in 0..4 {
-        let (s_node, pivot) = stations(l, &strains, masses, params.end_a_fixed);
+        let (s_node, pivot) = stations(l, &strains, masses, phys.a_fixed);
         let positions: Vec<Vec3> = (0..n + 2)
             .map(|i| r_ref + line * (s_node[i] - pivot))
             .collect();
@@ -420,7 +432,7 @@ fn equilibrium_strains(
                 (system.gravity.acceleration(&positions[i]) + positions[i] * omega2).dot(&line)
             })
             .collect();
-        if !params.end_a_fixed {
+        if !phys.a_fixed {
             // Relative to the centre of mass, which carries the mean: the
             // recursion then closes exactly at A whatever the rate, and a free
             // fall under uniform gravity gives zero tension.

@@ -29,6 +29,39 @@ pub struct Elements {
     pub true_anomaly: f64,
 }
 
+/// The orbit of the reference point at t = 0 (the centre of mass, or A
+/// when A is fixed): the classical elements, the perigee given by its
+/// altitude above a sphere of the planet's equatorial radius.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OrbitParams {
+    /// Perigee altitude (m).
+    pub altitude: f64,
+    /// Eccentricity (1).
+    pub eccentricity: f64,
+    /// Inclination (rad).
+    pub inclination: f64,
+    /// Right ascension of the ascending node (rad).
+    pub raan: f64,
+    /// Argument of perigee (rad).
+    pub arg_perigee: f64,
+    /// True anomaly at t = 0 (rad).
+    pub true_anomaly: f64,
+}
+
+impl OrbitParams {
+    /// The elements about a planet of equatorial radius `radius` (m).
+    pub fn elements(&self, radius: f64) -> Elements {
+        Elements {
+            perigee_radius: radius + self.altitude,
+            eccentricity: self.eccentricity,
+            inclination: self.inclination,
+            raan: self.raan,
+            arg_perigee: self.arg_perigee,
+            true_anomaly: self.true_anomaly,
+        }
+    }
+}
+
 impl KeplerOrbit {
     /// The orbit with the given elements, the body at `true_anomaly` at `epoch`.
     pub fn from_elements(mu: f64, el: &Elements, epoch: f64) -> Self {

@@ -18,6 +18,21 @@ pub const PROFILE_POINTS: usize = 11;
 /// always in FMI 2.0 (`modes.period[1]` to `[8]`).
 pub const MODES: usize = 8;
 
+/// The resolution of the profile outputs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OutputParams {
+    /// Points of the tension profile and the shape, equally spaced along
+    /// the unstretched arc length from A to B, both ends included.
+    pub profile_points: i32,
+}
+
+impl OutputParams {
+    /// The profile's points, as a length.
+    pub fn profile_points(&self) -> usize {
+        usize::try_from(self.profile_points).unwrap_or(0)
+    }
+}
+
 /// The lowest modes of the last linear analysis (`analysis.modes`), as
 /// the FMU reports them. A mode that is not available (no analysis yet,
 /// one that could not be done, fewer modes) has period 0 and kind 0.

@@ -130,7 +130,7 @@ pub fn reel_length(sys: &TetherSystem) -> f64 {
 /// floor, within `1e-9` of the larger of the floor and the nominal
 /// segment length (m).
 fn at_floor(sys: &TetherSystem, params: &Params) -> bool {
-    let floor = params.reel_min_length;
+    let floor = params.reel.min_length;
     let nominal = params.nominal_segment_length(sys.seg_len.iter().sum());
     reel_length(sys) <= floor + 1e-9 * floor.max(nominal)
 }
@@ -141,7 +141,7 @@ fn at_floor(sys: &TetherSystem, params: &Params) -> bool {
 /// gap would feed the far piece).
 pub fn effective_rate(sys: &TetherSystem, params: &Params, commanded: f64) -> f64 {
     let length = reel_length(sys);
-    let floor = params.reel_min_length;
+    let floor = params.reel.min_length;
     let severed = sys.broken_segment == Some(0);
     if severed || (commanded < 0.0 && length <= floor * (1.0 + 1e-12)) {
         0.0
@@ -164,7 +164,7 @@ pub fn step_limit(sys: &TetherSystem, params: &Params, rate: f64) -> f64 {
     if rate > 0.0 {
         ((MAX_DURING_STEP * nominal - l0) / rate).max(0.0)
     } else if rate < 0.0 {
-        let to_floor = (reel_length(sys) - params.reel_min_length) / -rate;
+        let to_floor = (reel_length(sys) - params.reel.min_length) / -rate;
         let to_floor = if to_floor > 0.0 {
             to_floor
         } else {
@@ -187,13 +187,31 @@ pub fn step_limit(sys: &TetherSystem, params: &Params, rate: f64) -> f64 {
 /// `SPEED_BAND max_speed / max_acceleration` instead of jumping onto it.
 pub const SPEED_BAND: f64 = 0.01;
 
+/// The reel's parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReelParams {
+    /// Retrieval stops at this deployed length (m).
+    pub min_length: f64,
+    /// Unstretched length of the segments inserted or removed at the reel
+    /// (m); 0: the deployed length over the initial segment count
+    /// ([`Params::nominal_segment_length`]).
+    pub segment_length: f64,
+    /// The reel is braked by a commanded tension, its payout speed a
+    /// state, instead of following a commanded rate.
+    pub tension_mode: bool,
+    /// Equivalent inertia of the reel referred to the tether exit (kg),
+    /// in tension mode.
+    pub inertia: f64,
+    /// The drive's limits, in tension mode.
+    pub limits: DriveLimits,
+}
+
 /// The drive of a tension-mode reel: its largest speed and acceleration.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DriveLimits {
-    /// Largest payout or retrieval speed (m/s), `reel.maxSpeed`.
+    /// Largest payout or retrieval speed (m/s).
     pub max_speed: f64,
-    /// Largest payout acceleration either way (m/s^2),
-    /// `reel.maxAcceleration`.
+    /// Largest payout acceleration either way (m/s^2).
     pub max_acceleration: f64,
 }
 
@@ -385,7 +403,7 @@ pub fn below_floor(sys: &TetherSystem, params: &Params, q: &[Vec3]) -> Option<f6
     if reel.locked || sys.broken_segment == Some(0) {
         return None;
     }
-    let floor = params.reel_min_length;
+    let floor = params.reel.min_length;
     let nominal = params.nominal_segment_length(sys.seg_len.iter().sum());
     let short = floor - (reel_length(sys) + q[r].x);
     (short > 1e-9 * floor.max(nominal)).then_some(short)
@@ -413,7 +431,10 @@ mod tests {
             a_prescribed: false,
             t_ref: 0.0,
             reel_rate: 0.0,
-            environment: crate::model::init::environment(&crate::model::Params::default(), 0.0),
+            environment: crate::model::init::environment(
+                &crate::model::Params::default().physics,
+                0.0,
+            ),
             broken_segment: None,
             tension_reel: None,
         }

@@ -56,11 +56,8 @@ fn run(
     pulse: (Vec3, f64),
     (dt, stop): (f64, f64),
 ) -> Result<Vec<Sample>, SolverFailure> {
-    let params = Params {
-        reel_tension_mode: true,
-        ..params.clone()
-    };
-    let mut sim = Simulation::new(&params, 0.0, speed, params.solver_rel_tol).expect("valid");
+    let params = params.clone().with(|p| p.reel.tension_mode = true);
+    let mut sim = Simulation::new(&params, 0.0, speed, params.solver.rel_tol).expect("valid");
     sim.set_reel_tension(command);
     sim.set_thrust(End::B, pulse.0);
     let mut samples = vec![sample(&mut sim)];
@@ -79,7 +76,8 @@ fn run(
 /// theorem), to round-off. A lock zeroes the speed at once and is
 /// excused.
 fn assert_within_drive_limits(params: &Params, samples: &[Sample]) {
-    let (v_max, a_max) = (params.reel_max_speed, params.reel_max_acceleration);
+    let limits = params.reel.limits;
+    let (v_max, a_max) = (limits.max_speed, limits.max_acceleration);
     for w in samples.windows(2) {
         let (a, b) = (w[0], w[1]);
         assert!(b.speed.abs() <= v_max * (1.0 + 1e-9), "{b:?}");
@@ -102,11 +100,10 @@ fn lowest_reel_length(samples: &[Sample]) -> f64 {
 }
 
 fn short_tether() -> Params {
-    Params {
-        tether_length: 1000.0,
-        reel_min_length: 500.0,
-        ..Params::default()
-    }
+    Params::default().with(|p| {
+        p.physics.tether.length = 1000.0;
+        p.reel.min_length = 500.0;
+    })
 }
 
 #[test]
@@ -117,7 +114,7 @@ fn a_tension_reel_stops_at_its_floor_and_the_run_goes_on() {
     // step and resumed from below it.
     let params = short_tether();
     let samples = run(&params, (20.0, 0.0), (Vec3::zeros(), 0.0), (1.0, 400.0)).unwrap();
-    let floor = params.reel_min_length;
+    let floor = params.reel.min_length;
     let lowest = lowest_reel_length(&samples);
     // The landing is refined to 1e-9 of the nominal segment length or the
     // floor, whichever is larger.
@@ -139,11 +136,8 @@ fn a_tension_reel_stops_at_its_floor_and_the_run_goes_on() {
 
 #[test]
 fn with_early_return_a_tension_reel_stops_the_step_at_its_floor() {
-    let params = Params {
-        reel_tension_mode: true,
-        ..short_tether()
-    };
-    let mut sim = Simulation::new(&params, 0.0, 0.0, params.solver_rel_tol).unwrap();
+    let params = short_tether().with(|p| p.reel.tension_mode = true);
+    let mut sim = Simulation::new(&params, 0.0, 0.0, params.solver.rel_tol).unwrap();
     sim.set_reel_tension(20.0);
     let mut report = sim.advance_with(1000.0, true).unwrap();
     while !report.reached_min_length {
@@ -153,7 +147,7 @@ fn with_early_return_a_tension_reel_stops_the_step_at_its_floor() {
     assert!(sim.t < 1000.0);
     let length = reel_length(&sim.system);
     assert!(
-        (length - params.reel_min_length).abs() <= 1e-9 * params.reel_min_length,
+        (length - params.reel.min_length).abs() <= 1e-9 * params.reel.min_length,
         "{length}"
     );
     assert!(sim.system.tension_reel().is_some_and(|r| r.locked));
@@ -162,14 +156,12 @@ fn with_early_return_a_tension_reel_stops_the_step_at_its_floor() {
 /// The case of the issue: rigid ends, 5 segments, a break at 43 N, which
 /// the 44 N of the start exceeds in segment 1, at the reel.
 fn cut_at_the_reel() -> Params {
-    let mut params = Params {
-        tether_segments: 5,
-        tether_breaking_tension: 43.0,
-        ..Params::default()
-    };
-    params.ends[End::A].body.rigid = true;
-    params.ends[End::B].body.rigid = true;
-    params
+    Params::default().with(|p| {
+        p.physics.tether.segments = 5;
+        p.physics.tether.breaking_tension = 43.0;
+        p.physics.ends[End::A].body.rigid = true;
+        p.physics.ends[End::B].body.rigid = true;
+    })
 }
 
 #[test]
@@ -206,16 +198,15 @@ fn a_reel_whose_segment_is_cut_holds_and_the_energy_stays_put() {
 /// A 1 km line hanging from a fixed A in uniform gravity, with a 1 kg tip
 /// mass, cut at the tip by a 300 N downward pulse on B.
 fn hanging_cut_at_the_tip() -> Params {
-    let mut params = Params {
-        gravity_model: GravityModel::Uniform,
-        end_a_fixed: true,
-        init_deploy_up: false,
-        tether_length: 1000.0,
-        tether_breaking_tension: 100.0,
-        ..Params::default()
-    };
-    params.ends[End::B].mass = 1.0;
-    params
+    Params::default().with(|p| {
+        let phys = &mut p.physics;
+        phys.gravity.model = GravityModel::Uniform;
+        phys.a_fixed = true;
+        phys.initial.deploy_up = false;
+        phys.tether.length = 1000.0;
+        phys.tether.breaking_tension = 100.0;
+        phys.ends[End::B].mass = 1.0;
+    })
 }
 
 #[test]
@@ -228,7 +219,7 @@ fn a_cut_stub_is_reeled_in_within_the_drive_limits_and_stops_at_the_floor() {
     let end = samples.last().unwrap();
     // The whole stub in: the reel holds at the floor.
     assert!(end.locked && end.speed == 0.0, "{end:?}");
-    let floor = params.reel_min_length;
+    let floor = params.reel.min_length;
     assert!(
         (end.reel_length - floor).abs() <= 1e-9 * floor.max(50.0),
         "{end:?}"
@@ -241,7 +232,7 @@ fn a_cut_stub_is_reeled_in_within_the_drive_limits_and_stops_at_the_floor() {
         samples.iter().find(|s| s.locked).map_or(f64::NAN, |s| s.t),
         end.reel_length - floor
     );
-    assert!(fastest >= 0.999 * params.reel_max_speed, "{fastest}");
+    assert!(fastest >= 0.999 * params.reel.limits.max_speed, "{fastest}");
     assert_within_drive_limits(&params, &samples);
     // Energy balance of the reel, from the end of the pulse: the tether
     // gains at most the work of the drive's pull over the length
@@ -255,7 +246,7 @@ fn a_cut_stub_is_reeled_in_within_the_drive_limits_and_stops_at_the_floor() {
         .expect("after the pulse")
         .max(cut);
     let s0 = samples[start];
-    let reel_ke = 0.5 * params.reel_inertia * s0.speed * s0.speed;
+    let reel_ke = 0.5 * params.reel.inertia * s0.speed * s0.speed;
     let mut margin = f64::INFINITY;
     for s in &samples[start..] {
         let retrieved = s0.reel_length - s.reel_length;
@@ -278,24 +269,25 @@ fn with_no_load_command_a_falling_tip_is_held_to_the_drive_limits() {
     // A 500 kg tip hanging from 1 km of line in uniform gravity, no brake:
     // the reel would let it fall at g; the drive pays out at 5 m/s2 up to
     // 25 m/s instead, the line taut under m (g - a).
-    let mut params = Params {
-        gravity_model: GravityModel::Uniform,
-        end_a_fixed: true,
-        init_deploy_up: false,
-        tether_length: 1000.0,
-        ..Params::default()
-    };
-    params.ends[End::B].mass = 500.0;
+    let params = Params::default().with(|p| {
+        let phys = &mut p.physics;
+        phys.gravity.model = GravityModel::Uniform;
+        phys.a_fixed = true;
+        phys.initial.deploy_up = false;
+        phys.tether.length = 1000.0;
+        phys.ends[End::B].mass = 500.0;
+    });
     let samples = run(&params, (0.0, 0.0), (Vec3::zeros(), 0.0), (0.5, 40.0)).unwrap();
     assert_within_drive_limits(&params, &samples);
     // 5 m/s2 for 5 s, then the band's settling (time constant 0.05 s).
     let at = |t: f64| samples.iter().find(|s| s.t >= t).unwrap().speed;
-    let a_max = params.reel_max_acceleration;
+    let limits = params.reel.limits;
+    let (v_max, a_max) = (limits.max_speed, limits.max_acceleration);
     assert!((at(2.0) - 2.0 * a_max).abs() <= 1e-6 * a_max, "{}", at(2.0));
-    assert!((at(10.0) - params.reel_max_speed).abs() <= 1e-6 * params.reel_max_speed);
+    assert!((at(10.0) - v_max).abs() <= 1e-6 * v_max);
     assert!(samples
         .iter()
-        .all(|s| s.speed.abs() <= params.reel_max_speed * (1.0 + 1e-9)));
+        .all(|s| s.speed.abs() <= v_max * (1.0 + 1e-9)));
 }
 
 #[test]
@@ -306,21 +298,21 @@ fn a_slack_line_is_reeled_in_within_the_drive_limits() {
     // arriving at 23 m/s on 10 m of line meshed in half-metre segments
     // rings until the step size collapses at 100 s, as it does when a rate
     // -mode reel retrieves it at 20 m/s (at 51 s).
-    let mut params = Params {
-        gravity_model: GravityModel::Uniform,
-        gravity_g: 0.0,
-        end_a_fixed: true,
-        init_equilibrium_stretch: false,
-        tether_length: 1000.0,
-        ..Params::default()
-    };
-    params.ends[End::B].mass = 5.0;
+    let params = Params::default().with(|p| {
+        let phys = &mut p.physics;
+        phys.gravity.model = GravityModel::Uniform;
+        phys.gravity.g = 0.0;
+        phys.a_fixed = true;
+        phys.initial.equilibrium_stretch = false;
+        phys.tether.length = 1000.0;
+        phys.ends[End::B].mass = 5.0;
+    });
     let samples = run(&params, (5.0, 0.0), (Vec3::zeros(), 0.0), (1.0, 92.0)).unwrap();
     assert_within_drive_limits(&params, &samples);
     // It held at the floor, and let go only to pay out (the tip's
     // rebound pulls harder than the command).
     assert!(samples.iter().any(|s| s.locked));
-    let floor = params.reel_min_length;
+    let floor = params.reel.min_length;
     let lowest = lowest_reel_length(&samples);
     assert!(lowest >= floor * (1.0 - 1e-9), "{lowest}");
 }
@@ -329,10 +321,7 @@ fn a_slack_line_is_reeled_in_within_the_drive_limits() {
 fn a_command_above_the_breaking_tension_breaks_the_line_and_the_reel_holds() {
     // 60 N against a 50 N breaking tension: the reel retrieves until the
     // line breaks at the reel's segment, where the tension is largest.
-    let params = Params {
-        tether_breaking_tension: 50.0,
-        ..Params::default()
-    };
+    let params = Params::default().with(|p| p.physics.tether.breaking_tension = 50.0);
     let samples = run(&params, (60.0, 0.0), (Vec3::zeros(), 0.0), (2.0, 400.0)).unwrap();
     assert_within_drive_limits(&params, &samples);
     let cut = samples.iter().position(|s| s.broken).expect("broke");

@@ -39,11 +39,66 @@
 //! combined centre of mass, as it should be.
 
 use crate::solver::{Mat3, Vec3};
+use fmu_core::table::format_real;
 use nalgebra::UnitQuaternion;
 
 /// `phi` is folded into the reference attitude when `|phi|` exceeds this
 /// (rad), far from the singularity of `J_r` at `2 pi`.
 pub const REBASE_ANGLE: f64 = 0.5;
+
+/// The rigid-body parameters of one end body.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BodyParams {
+    /// The body is rigid (with attitude) rather than a point mass.
+    pub rigid: bool,
+    /// Inertia tensor about the centre of mass, body axes (kg m^2):
+    /// `xx, yy, zz, xy, xz, yz` (the products of inertia are the matrix's
+    /// off-diagonal entries, so `I_xy = -sum m x y`).
+    pub inertia: [f64; 6],
+    /// Tether attachment point from the centre of mass, body axes (m).
+    pub attachment: [f64; 3],
+    /// Initial body rates relative to the orbital frame, body axes (rad/s).
+    pub initial_rate: [f64; 3],
+}
+
+impl BodyParams {
+    /// The inertia tensor as a matrix (kg m^2).
+    pub fn inertia_matrix(&self) -> Mat3 {
+        let [xx, yy, zz, xy, xz, yz] = self.inertia;
+        Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+    }
+
+    /// Physical-inertia check: positive definite, and each principal
+    /// moment at most the sum of the other two (a real mass distribution).
+    pub(super) fn check(&self, end: &str) -> Option<String> {
+        if !self.inertia.iter().all(|x| x.is_finite()) {
+            // Already reported by the range check; an eigen-decomposition of
+            // non-finite entries would not converge.
+            return None;
+        }
+        let m = self.inertia_matrix();
+        let mut eig: Vec<f64> = m.symmetric_eigenvalues().iter().copied().collect();
+        eig.sort_by(f64::total_cmp);
+        let (a, b, c) = (eig[0], eig[1], eig[2]);
+        let [xx, yy, zz, xy, xz, yz] = self.inertia;
+        let listed = format!(
+            "{end}.inertia.xx = {}, .yy = {}, .zz = {}, .xy = {}, .xz = {}, .yz = {} kg.m2",
+            format_real(xx),
+            format_real(yy),
+            format_real(zz),
+            format_real(xy),
+            format_real(xz),
+            format_real(yz)
+        );
+        if a.is_nan() || a <= 0.0 {
+            Some(format!("{listed} is not positive definite (principal moments {a:e}, {b:e}, {c:e}); allowed: a positive definite tensor"))
+        } else if c > (a + b) * (1.0 + 1e-9) {
+            Some(format!("{listed} has principal moments {a:e}, {b:e}, {c:e}: the largest exceeds the sum of the other two, which no mass distribution gives; allowed: I3 <= I1 + I2"))
+        } else {
+            None
+        }
+    }
+}
 
 /// The constant description of a rigid end body and its attitude reference.
 #[derive(Clone, Debug, PartialEq)]

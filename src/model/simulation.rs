@@ -36,7 +36,7 @@ use super::error_norm::ErrorScales;
 use super::events::{Peak, StepEvents};
 use super::init::initial_state;
 use super::outputs::{self, ModesOutputs, Outputs};
-use super::params::{automatic_max_steps, Params, SolverMethod};
+use super::params::Params;
 use super::problem::Problem;
 use super::system::{End, TetherSystem};
 use crate::solver::{Driver, Failure, Method, Settings, SolverStats, State, Vec3};
@@ -144,8 +144,8 @@ impl Simulation {
         self.outputs_stale = false;
         self.outputs = outputs::compute(
             &self.system,
-            self.params.planet_radius,
-            self.params.profile_points(),
+            self.params.physics.planet.radius,
+            self.params.outputs.profile_points(),
             self.t,
             &self.q,
             &self.p,
@@ -153,7 +153,7 @@ impl Simulation {
         self.outputs.modes = self
             .modes
             .clone()
-            .unwrap_or_else(|| ModesOutputs::none(0.0, self.params.modes_count()));
+            .unwrap_or_else(|| ModesOutputs::none(0.0, self.params.analysis.modes_count()));
         let stats = &self.driver.stats;
         self.outputs.solver_steps = i32::try_from(stats.steps).unwrap_or(i32::MAX);
         self.outputs.solver_rejected = i32::try_from(stats.rejected).unwrap_or(i32::MAX);
@@ -249,10 +249,7 @@ impl Simulation {
     /// tethers with few segments.
     fn settings(&self) -> Settings {
         Settings {
-            method: match self.params.solver_method {
-                SolverMethod::Implicit => Method::Implicit,
-                SolverMethod::Explicit => Method::Explicit,
-            },
+            method: self.params.solver.method,
             rtol: self.rel_tol,
             max_attempts: self.max_steps(),
             max_first_step: self.scales.max_first_step(),
@@ -262,10 +259,7 @@ impl Simulation {
     /// Internal step attempts allowed in one communication step
     /// (`solver.maxSteps`).
     pub fn max_steps(&self) -> u64 {
-        match self.params.solver_max_steps {
-            n if n > 0 => n as u64,
-            _ => automatic_max_steps(self.q.len()),
-        }
+        self.params.solver.max_attempts(self.q.len())
     }
 
     /// The message of a failed advance to `t_end` (s).
@@ -279,7 +273,7 @@ impl Simulation {
     /// Why a communication step to `t_end` (s) ran out of steps at `t` (s),
     /// and what to do about it.
     fn too_many_steps(&self, max_steps: u64, t: f64, t_end: f64) -> String {
-        let limit = if self.params.solver_max_steps > 0 {
+        let limit = if self.params.solver.max_steps > 0 {
             format!("solver.maxSteps = {max_steps}")
         } else {
             format!(
@@ -287,12 +281,12 @@ impl Simulation {
                 self.q.len()
             )
         };
-        let advice = match self.params.solver_method {
-            SolverMethod::Explicit => {
+        let advice = match self.params.solver.method {
+            Method::Explicit => {
                 "; the explicit integrator's step is bounded by the tether's fastest axial mode: \
                  solver.method = implicit (1) is not"
             }
-            SolverMethod::Implicit => "",
+            Method::Implicit => "",
         };
         format!(
             "{max_steps} internal step attempts ({limit}) reached t = {t} s of the step to {t_end} s; \

@@ -40,6 +40,26 @@ pub struct Material {
     pub kappa: f64,
 }
 
+/// The parameters of one line: its length and mesh at t = 0, its tension
+/// law, and what its weight, drag and breaking depend on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineParams {
+    /// Deployed unstretched length at t = 0 (m).
+    pub length: f64,
+    /// Segments at t = 0.
+    pub segments: i32,
+    /// The tension law.
+    pub material: Material,
+    /// Mass per unstretched length (kg/m).
+    pub linear_density: f64,
+    /// Drag coefficient (1), on the velocity component normal to the line.
+    pub drag_coefficient: f64,
+    /// Diameter, for drag (m).
+    pub diameter: f64,
+    /// Tension at which a segment severs (N); 0: unbreakable.
+    pub breaking_tension: f64,
+}
+
 /// The state of one segment and its force.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SegmentForce {

@@ -38,6 +38,43 @@ pub enum Method {
     Explicit,
 }
 
+/// The integrator's parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SolverParams {
+    /// The one-step method.
+    pub method: Method,
+    /// Step attempts (accepted or not) allowed in one advance; 0:
+    /// automatic ([`automatic_max_steps`]). It may change during a run.
+    pub max_steps: i32,
+    /// Relative tolerance (1). It may change during a run.
+    pub rel_tol: f64,
+}
+
+impl SolverParams {
+    /// The step attempts allowed in one advance of a state of `blocks`
+    /// 3-vector blocks.
+    pub fn max_attempts(&self, blocks: usize) -> u64 {
+        match self.max_steps {
+            n if n > 0 => n as u64,
+            _ => automatic_max_steps(blocks),
+        }
+    }
+}
+
+/// The automatic step budget: internal step attempts (accepted or not)
+/// per advance for a state of `blocks` 3-vector blocks: 2e6
+/// block-attempts, never fewer than 500 attempts (90 909 for 22 blocks,
+/// a tether of 20 segments; 1996 for 1002). An advance of hundreds of
+/// seconds needs a few hundred at the default tolerance. Measured on the
+/// tether (2 shared cores) until a hopeless advance gives up: about 1 s
+/// for the explicit integrator on a tether too stiff for it (200
+/// segments, EA 1e13 N), 3 s for the implicit one stuck at microsecond
+/// steps (1000 segments, EA 1e13 N), up to 17 s with the low-tension law,
+/// whose every tension is a Newton solve.
+pub fn automatic_max_steps(blocks: usize) -> u64 {
+    (2_000_000 / blocks.max(1) as u64).max(500)
+}
+
 /// What one advance may do.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settings {

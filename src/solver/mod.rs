@@ -24,7 +24,9 @@ pub mod step_control;
 
 pub use block_tridiagonal::{BlockThomas, BlockTridiagonal, SingularBlock};
 pub use bordered::{BorderedLu, BorderedMatrix};
-pub use driver::{Driver, Failure, Method, Settings, State, StepHooks, Verdict};
+pub use driver::{
+    automatic_max_steps, Driver, Failure, Method, Settings, SolverParams, State, StepHooks, Verdict,
+};
 
 /// A 3-vector of the state (position in m, velocity in m/s).
 pub type Vec3 = nalgebra::Vector3<f64>;

@@ -20,7 +20,7 @@ struct Panel {
 /// (tensions, elongation, libration), or the solver's message.
 fn run() -> Result<(Vec<f64>, Vec<Panel>), String> {
     let params = Params::default();
-    let mut sim = Simulation::new(&params, 0.0, 0.0, params.solver_rel_tol)?;
+    let mut sim = Simulation::new(&params, 0.0, 0.0, params.solver.rel_tol)?;
     let (mut t, mut ta, mut tb, mut el, mut pitch, mut roll) =
         (vec![], vec![], vec![], vec![], vec![], vec![]);
     let mut k = 0usize;

@@ -204,7 +204,7 @@ fn read_system(sys: &mut TetherSystem, params: &Params, r: &mut Reader) -> Resul
     let reference = if r.bool()? {
         let (r0, v0, epoch) = (read_vec3(r)?, read_vec3(r)?, r.f64()?);
         Reference::Kepler(KeplerOrbit {
-            mu: params.planet_mu,
+            mu: params.physics.planet.mu,
             r0,
             v0,
             epoch,
@@ -313,7 +313,7 @@ impl Simulation {
         read_system(&mut sim.system, params, r)?;
         let (q, p) = (read_vec3s(r)?, read_vec3s(r)?);
         let carried = r.f64s()?;
-        let modes = read_modes(r, params.modes_count())?;
+        let modes = read_modes(r, params.analysis.modes_count())?;
         let blocks = sim.system.segments() + 2 + sim.system.extras().count;
         let finite = q
             .iter()
@@ -367,14 +367,13 @@ mod tests {
     /// same steps.
     #[test]
     fn a_restored_run_saves_the_same_bytes_and_continues_identically() {
-        let mut params = Params {
-            reel_tension_mode: true,
-            tether_breaking_tension: 43.0,
-            ..Params::default()
-        };
-        params.ends[End::A].body.rigid = true;
-        params.ends[End::B].body.rigid = true;
-        let mut sim = Simulation::new(&params, 0.0, 0.5, params.solver_rel_tol).unwrap();
+        let params = Params::default().with(|p| {
+            p.reel.tension_mode = true;
+            p.physics.tether.breaking_tension = 43.0;
+            p.physics.ends[End::A].body.rigid = true;
+            p.physics.ends[End::B].body.rigid = true;
+        });
+        let mut sim = Simulation::new(&params, 0.0, 0.5, params.solver.rel_tol).unwrap();
         sim.set_reel_tension(5.0);
         sim.set_thrust(End::B, Vec3::new(0.0, 0.1, 0.0));
         let report = sim.advance(20.0).unwrap();

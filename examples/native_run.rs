@@ -13,7 +13,7 @@
 use fmu_core::table::{Access, Base};
 use fmu_core::Value;
 use std::time::Instant;
-use tether_fmu::interface::{table, Settings};
+use tether_fmu::interface::{table, validate, Settings};
 use tether_fmu::model::{End, Simulation};
 use tether_fmu::solver::Vec3;
 
@@ -102,6 +102,7 @@ fn main() {
         i += 1;
     }
     let params = settings.params.clone();
+    validate(&params).unwrap_or_else(|e| panic!("{e}"));
     let t0 = Instant::now();
     let mut sim = Simulation::new(&params, 0.0, rate, params.solver.rel_tol)
         .unwrap_or_else(|e| panic!("{e}"));

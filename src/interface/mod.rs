@@ -8,8 +8,10 @@
 //! `crates/fmus/fmi2-tether` and `crates/fmus/fmi3-tether`.
 
 mod parameters;
+mod relations;
 mod signals;
 
+pub use relations::validate;
 pub use signals::INPUT_LIMIT;
 
 use crate::model::end::{End, Ends};
@@ -122,6 +124,7 @@ impl Tether {
     /// The simulation, built from the settings if needed.
     fn simulation(&mut self, settings: &Settings) -> Result<&mut Simulation, String> {
         if self.sim.is_none() {
+            validate(&settings.params)?;
             let rel_tol = self.rel_tol(&settings.params);
             let t0 = self.experiment.start_time;
             let mut sim =
@@ -457,6 +460,8 @@ impl Model for Tether {
         let initialized = r.bool()?;
         let exported = r.bool()?;
         let sim = if r.bool()? {
+            validate(&settings.params)
+                .map_err(|e| format!("saved state cannot be rebuilt: {e}"))?;
             Some(Simulation::load(&settings.params, r)?)
         } else {
             None

@@ -1,8 +1,8 @@
 //! The physics of the tether system, knowing nothing of FMI.
 //!
-//! - [`params`]: the parameters grouped by concern, with units, defaults
-//!   and relations (their names and supported ranges are the FMU's
-//!   variable table, `crate::interface`);
+//! - [`params`]: the parameters grouped by concern, with units and
+//!   defaults (their names, supported ranges and the checks of their
+//!   relations are the FMU's variable table's, `crate::interface`);
 //! - [`end`]: the two ends of the tether, and data per end;
 //! - [`gravity`]: central (with J2) and uniform gravity;
 //! - [`environment`]: atmosphere and drag, magnetic field and the

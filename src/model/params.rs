@@ -6,10 +6,10 @@
 //! of all of them are [`Params::default`]'s.
 //!
 //! Their names and supported ranges are the rows of the FMU's variable
-//! table (`crate::interface`), which checks every value against its range;
-//! [`Params::validate`] checks the relations between parameters.
+//! table (`crate::interface`), which checks every value against its range
+//! and the relations between them (`crate::interface::validate`) before a
+//! run is built.
 
-use super::end::End;
 pub use super::end::EndParams;
 use super::end::Ends;
 pub use super::environment::{EnvironmentParams, MagneticParams};
@@ -65,36 +65,6 @@ pub struct PhysicsParams {
 pub const MAX_SEGMENTS: i32 = 100_000;
 
 impl Params {
-    /// Validate the relations between parameters (each value's own range
-    /// is the variable table's to check). All problems are reported, one
-    /// per line.
-    pub fn validate(&self) -> Result<(), String> {
-        let mut problems = Vec::new();
-        let (phys, reel) = (&self.physics, &self.reel);
-        let (length, segments) = (phys.tether.length, phys.tether.segments.max(1) as f64);
-        if reel.segment_length > 0.0 && reel.segment_length < 1e-3 * length / segments {
-            problems.push(format!(
-                "reel.segmentLength = {:e} m is below 1e-3 of the initial segment length {:e} m; allowed: 0 or [{:e}, 1e8] m",
-                reel.segment_length,
-                length / segments,
-                1e-3 * length / segments
-            ));
-        }
-        for (end, p) in phys.ends.iter() {
-            if p.body.rigid {
-                problems.extend(p.body.check(end.prefix()));
-            }
-        }
-        if phys.ends[End::A].body.rigid && phys.a_fixed {
-            problems.push("endA.rigid = true with endA.fixed = true: a prescribed A has no attitude dynamics; allowed: at most one of them true".to_string());
-        }
-        if problems.is_empty() {
-            Ok(())
-        } else {
-            Err(problems.join("\n"))
-        }
-    }
-
     /// Nominal unstretched length of the segments inserted or removed at the
     /// reel when `deployed` metres are deployed (m): the reel's segment
     /// length when set, else `deployed` over the initial segment count. The
@@ -250,38 +220,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn defaults_are_valid_and_match_the_interface() {
+    fn defaults_match_the_interface() {
         let p = Params::default();
-        p.validate().expect("defaults valid");
         assert_eq!(p.physics.planet.mu, 3.986004418e14);
         assert_eq!(p.physics.tether.segments, 20);
         let phys = &p.physics;
         assert!(phys.initial.deploy_up && phys.initial.equilibrium_stretch && !phys.a_fixed);
         assert_eq!(p.solver.method, Method::Implicit);
-    }
-
-    #[test]
-    fn unphysical_inertia_tensors_are_named_with_their_moments() {
-        let mut p = Params::default();
-        let b = &mut p.physics.ends[End::B].body;
-        b.rigid = true;
-        b.inertia = [100.0, 100.0, 300.0, 0.0, 0.0, 0.0];
-        let msg = p.validate().unwrap_err();
-        assert!(
-            msg.contains("endB.inertia.xx = 100") && msg.contains("I3 <= I1 + I2"),
-            "{msg}"
-        );
-        p.physics.ends[End::B].body.inertia = [100.0, 100.0, 100.0, 150.0, 0.0, 0.0];
-        let msg = p.validate().unwrap_err();
-        assert!(msg.contains("not positive definite"), "{msg}");
-        p.physics.ends[End::B].body.inertia = [100.0, 100.0, 300.0, 0.0, 0.0, 0.0];
-        p.physics.ends[End::B].body.rigid = false;
-        p.validate().expect("ignored for a point mass");
-        p.physics.ends[End::A].body.rigid = true;
-        p.physics.a_fixed = true;
-        assert!(p
-            .validate()
-            .unwrap_err()
-            .contains("endA.rigid = true with endA.fixed = true"));
     }
 }

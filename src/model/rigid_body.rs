@@ -39,7 +39,6 @@
 //! combined centre of mass, as it should be.
 
 use crate::solver::{Mat3, Vec3};
-use fmu_core::table::format_real;
 use nalgebra::UnitQuaternion;
 
 /// `phi` is folded into the reference attitude when `|phi|` exceeds this
@@ -61,6 +60,16 @@ pub struct BodyParams {
     pub initial_rate: [f64; 3],
 }
 
+/// Why an inertia tensor is not that of a real mass distribution, with
+/// its principal moments (kg m^2, ascending).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum UnphysicalInertia {
+    /// It is not positive definite.
+    NotPositiveDefinite([f64; 3]),
+    /// The largest principal moment exceeds the sum of the other two.
+    LargestExceedsSum([f64; 3]),
+}
+
 impl BodyParams {
     /// The inertia tensor as a matrix (kg m^2).
     pub fn inertia_matrix(&self) -> Mat3 {
@@ -68,32 +77,23 @@ impl BodyParams {
         Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
     }
 
-    /// Physical-inertia check: positive definite, and each principal
-    /// moment at most the sum of the other two (a real mass distribution).
-    pub(super) fn check(&self, end: &str) -> Option<String> {
+    /// What keeps the inertia tensor from being physical: it must be
+    /// positive definite, and each principal moment at most the sum of the
+    /// other two (to 1e-9). `None` when it is physical, or when an entry is
+    /// not finite (an eigen-decomposition of those would not converge).
+    pub fn unphysical_inertia(&self) -> Option<UnphysicalInertia> {
         if !self.inertia.iter().all(|x| x.is_finite()) {
-            // Already reported by the range check; an eigen-decomposition of
-            // non-finite entries would not converge.
             return None;
         }
         let m = self.inertia_matrix();
         let mut eig: Vec<f64> = m.symmetric_eigenvalues().iter().copied().collect();
         eig.sort_by(f64::total_cmp);
-        let (a, b, c) = (eig[0], eig[1], eig[2]);
-        let [xx, yy, zz, xy, xz, yz] = self.inertia;
-        let listed = format!(
-            "{end}.inertia.xx = {}, .yy = {}, .zz = {}, .xy = {}, .xz = {}, .yz = {} kg.m2",
-            format_real(xx),
-            format_real(yy),
-            format_real(zz),
-            format_real(xy),
-            format_real(xz),
-            format_real(yz)
-        );
+        let moments = [eig[0], eig[1], eig[2]];
+        let [a, b, c] = moments;
         if a.is_nan() || a <= 0.0 {
-            Some(format!("{listed} is not positive definite (principal moments {a:e}, {b:e}, {c:e}); allowed: a positive definite tensor"))
+            Some(UnphysicalInertia::NotPositiveDefinite(moments))
         } else if c > (a + b) * (1.0 + 1e-9) {
-            Some(format!("{listed} has principal moments {a:e}, {b:e}, {c:e}: the largest exceeds the sum of the other two, which no mass distribution gives; allowed: I3 <= I1 + I2"))
+            Some(UnphysicalInertia::LargestExceedsSum(moments))
         } else {
             None
         }

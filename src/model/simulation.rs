@@ -101,9 +101,10 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Validate `params` and build the initial state at `t0` (s).
+    /// Build the initial state of `params` at `t0` (s). The caller has
+    /// checked the parameters: each within its supported range, and the
+    /// relations between them (for the FMU: `crate::interface::validate`).
     pub fn new(params: &Params, t0: f64, reel_rate: f64, rel_tol: f64) -> Result<Self, String> {
-        params.validate()?;
         let init = initial_state(params, t0, reel_rate)?;
         let mut sim = Simulation {
             params: params.clone(),

@@ -45,6 +45,61 @@ use nalgebra::UnitQuaternion;
 /// (rad), far from the singularity of `J_r` at `2 pi`.
 pub const REBASE_ANGLE: f64 = 0.5;
 
+/// The rigid-body parameters of one end body.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BodyParams {
+    /// The body is rigid (with attitude) rather than a point mass.
+    pub rigid: bool,
+    /// Inertia tensor about the centre of mass, body axes (kg m^2):
+    /// `xx, yy, zz, xy, xz, yz` (the products of inertia are the matrix's
+    /// off-diagonal entries, so `I_xy = -sum m x y`).
+    pub inertia: [f64; 6],
+    /// Tether attachment point from the centre of mass, body axes (m).
+    pub attachment: [f64; 3],
+    /// Initial body rates relative to the orbital frame, body axes (rad/s).
+    pub initial_rate: [f64; 3],
+}
+
+/// Why an inertia tensor is not that of a real mass distribution, with
+/// its principal moments (kg m^2, ascending).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum UnphysicalInertia {
+    /// It is not positive definite.
+    NotPositiveDefinite([f64; 3]),
+    /// The largest principal moment exceeds the sum of the other two.
+    LargestExceedsSum([f64; 3]),
+}
+
+impl BodyParams {
+    /// The inertia tensor as a matrix (kg m^2).
+    pub fn inertia_matrix(&self) -> Mat3 {
+        let [xx, yy, zz, xy, xz, yz] = self.inertia;
+        Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+    }
+
+    /// What keeps the inertia tensor from being physical: it must be
+    /// positive definite, and each principal moment at most the sum of the
+    /// other two (to 1e-9). `None` when it is physical, or when an entry is
+    /// not finite (an eigen-decomposition of those would not converge).
+    pub fn unphysical_inertia(&self) -> Option<UnphysicalInertia> {
+        if !self.inertia.iter().all(|x| x.is_finite()) {
+            return None;
+        }
+        let m = self.inertia_matrix();
+        let mut eig: Vec<f64> = m.symmetric_eigenvalues().iter().copied().collect();
+        eig.sort_by(f64::total_cmp);
+        let moments = [eig[0], eig[1], eig[2]];
+        let [a, b, c] = moments;
+        if a.is_nan() || a <= 0.0 {
+            Some(UnphysicalInertia::NotPositiveDefinite(moments))
+        } else if c > (a + b) * (1.0 + 1e-9) {
+            Some(UnphysicalInertia::LargestExceedsSum(moments))
+        } else {
+            None
+        }
+    }
+}
+
 /// The constant description of a rigid end body and its attitude reference.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RigidBody {

@@ -410,14 +410,13 @@ mod tests {
     /// length; every other byte already held.
     #[test]
     fn a_saved_state_with_a_flipped_bit_is_rejected_or_steps_on() {
-        let mut params = Params {
-            reel_tension_mode: true,
-            tether_breaking_tension: 43.0,
-            tether_segments: 4,
-            ..Params::default()
-        };
-        params.ends[End::B].body.rigid = true;
-        let mut sim = Simulation::new(&params, 0.0, 0.5, params.solver_rel_tol).unwrap();
+        let params = Params::default().with(|p| {
+            p.reel.tension_mode = true;
+            p.physics.tether.breaking_tension = 43.0;
+            p.physics.tether.segments = 4;
+            p.physics.ends[End::B].body.rigid = true;
+        });
+        let mut sim = Simulation::new(&params, 0.0, 0.5, params.solver.rel_tol).unwrap();
         sim.set_reel_tension(5.0);
         sim.advance(20.0).unwrap();
         let bytes = saved(&sim);

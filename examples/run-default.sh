@@ -17,7 +17,7 @@ step "Python environment: the zig tools"
 tests/setup-venv.sh --toolchain
 mkdir -p target
 step "Python environment: fmpy, numpy, matplotlib in the background (log: target/setup-venv.log)"
-tests/setup-venv.sh --first-run >target/setup-venv.log 2>&1 &
+nice -n 19 tests/setup-venv.sh --first-run >target/setup-venv.log 2>&1 &
 venv_pid=$!
 # Tether.fmu, linux64 only (--quick): the win64 binaries (./fmu-build.sh
 # without the flag) would about triple the first build's time, fmpy here

@@ -47,14 +47,41 @@ if [[ -x "$VENV/bin/python" ]] && "$VENV/bin/python" -c 'import sys' 2>/dev/null
     done
 fi
 
+# The interpreter's own pip can install into the venv (pip >= 22.3:
+# --python), which spares a first run the venv's ensurepip (5 s, before
+# cargo can start): the venv is then made without pip, and the full
+# installation adds it.
+system_pip=false
+python3 -c 'import sys, pip; sys.exit(tuple(map(int, pip.__version__.split(".")[:2])) < (22, 3))' 2>/dev/null \
+    && system_pip=true
 if ! [[ -x "$VENV/bin/python" ]] || ! "$VENV/bin/python" -c 'import sys' 2>/dev/null; then
     echo "setup-venv: creating $VENV" >&2
     rm -rf "$VENV"
-    python3 -m venv "$VENV"
+    if $system_pip && [[ "$mode" != all ]]; then
+        python3 -m venv --without-pip "$VENV"
+    else
+        python3 -m venv "$VENV"
+    fi
 fi
+if [[ "$mode" == all ]] && ! "$VENV/bin/python" -m pip --version >/dev/null 2>&1; then
+    "$VENV/bin/python" -m ensurepip -q
+fi
+# pip_install <pip install arguments>: with the venv's pip, or the
+# interpreter's for a venv made without one.
+pip_install() {
+    if "$VENV/bin/python" -m pip --version >/dev/null 2>&1; then
+        "$VENV/bin/python" -m pip install --disable-pip-version-check -q "$@"
+    else
+        python3 -m pip --python "$VENV/bin/python" install --disable-pip-version-check -q "$@"
+    fi
+}
 
 reqs=()
 for f in "${files[@]}"; do reqs+=(-r "$f"); done
+# The first run's packages without their byte-code (9 s of CPU less while
+# cargo compiles; Python compiles what it imports, once).
+no_compile=()
+[[ "$mode" == --first-run ]] && no_compile=(--no-compile)
 echo "setup-venv: installing ${files[*]}${first_run[*]:+ and ${first_run[*]}}" >&2
-"$VENV/bin/python" -m pip install --disable-pip-version-check -q "${reqs[@]}" "${first_run[@]}"
+pip_install "${no_compile[@]}" "${reqs[@]}" "${first_run[@]}"
 echo "$want" > "$STAMP"

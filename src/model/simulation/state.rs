@@ -434,6 +434,10 @@ mod tests {
                 panics.push(i);
             }
         }
-        assert!(panics.is_empty(), "bytes whose flip panicked, of {}: {panics:?}", bytes.len());
+        assert!(
+            panics.is_empty(),
+            "bytes whose flip panicked, of {}: {panics:?}",
+            bytes.len()
+        );
     }
 }

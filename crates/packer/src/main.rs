@@ -291,6 +291,20 @@ fn run(args: &[String]) -> Result<(), String> {
             }
             Ok(())
         }
+        Some("exports") => {
+            // The names a binary of the face must export, one a line, from
+            // the face's function table (fmu-build.sh checks each binary
+            // against them).
+            let symbols = match args[1..] {
+                [ref flag, ref v] if flag == "--fmi" => match Version::parse(v)? {
+                    Version::Fmi2 => fmi2::EXPORTED_SYMBOLS,
+                    Version::Fmi3 => fmi3::exports::EXPORTED_SYMBOLS,
+                },
+                _ => return Err("usage: packer exports --fmi 2|3".into()),
+            };
+            println!("{}", symbols.join("\n"));
+            Ok(())
+        }
         Some("write-docs") if args.len() == 1 => {
             write(&root().join("docs/variables.md"), &variables_md())?;
             let path = root().join("docs/validation.md");
@@ -299,7 +313,7 @@ fn run(args: &[String]) -> Result<(), String> {
             write(&path, &validation_md(&current)?)
         }
         _ => Err(format!(
-            "{PACKAGE_USAGE} | write-model-descriptions | write-docs"
+            "{PACKAGE_USAGE} | exports --fmi 2|3 | write-model-descriptions | write-docs"
         )),
     }
 }

@@ -10,7 +10,8 @@
 //! - [`orbit`]: Kepler orbits, the reference trajectory of the state;
 //! - [`frame`]: the reference frame of the state and its cache;
 //! - [`tether`]: the tension law of a segment;
-//! - [`system`]: the lumped-mass equations of motion;
+//! - [`system`]: the lumped-mass equations of motion (by concern: layout,
+//!   masses, segments, slack switching, forces, Jacobian);
 //! - [`error_norm`]: the scales of the integrator's error norm;
 //! - [`init`]: the initial state;
 //! - [`reel`]: the reel's limits on a step, its payout, node insertion and

@@ -48,6 +48,7 @@
 
 mod error;
 mod ids;
+mod layout;
 mod source;
 mod syntax;
 mod topology;
@@ -55,6 +56,7 @@ mod validate;
 
 pub use error::{ErrorKind, Location, Problem, TopologyError};
 pub use ids::{BodyId, LineId, MaterialId, PointId};
+pub use layout::{Block, CouplingViolation, Layout, LayoutError, LayoutSummary};
 pub use topology::{
     Anchor, Attachment, Body, BodyKind, Damping, Environment, Gravity, Law, Line, Material, Method,
     Orbit, Outputs, Point, PointKind, Reel, ReelMode, Rigid, Segment, Solver, Stiffness, Topology,

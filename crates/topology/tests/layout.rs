@@ -109,11 +109,44 @@ fn check_invariants(t: &Topology, counts: &[usize], layout: &Layout) {
     if let Err(v) = layout.check() {
         panic!("{v}");
     }
+    check_couplings_from_lookups(t, counts, layout);
     assert_eq!(
         &Layout::plan(t, counts).expect("replan"),
         layout,
         "deterministic"
     );
+}
+
+/// The invariant again, from the topology and the public lookups rather
+/// than `Layout::couplings`: each segment's end nodes, each rigid body's
+/// attitude with the node next to each of its attachments, each reel with
+/// segment 0's nodes are chain neighbours or touch the border.
+fn check_couplings_from_lookups(t: &Topology, counts: &[usize], layout: &Layout) {
+    let chain = |i: usize| layout.chains().iter().position(|r| r.contains(&i));
+    let ok = |i: Option<usize>, j: Option<usize>| {
+        let (Some(i), Some(j)) = (i, j) else { return };
+        let neighbours = i.abs_diff(j) <= 1 && chain(i).is_some() && chain(i) == chain(j);
+        assert!(
+            neighbours || layout.in_border(i) || layout.in_border(j),
+            "{:?} and {:?}",
+            layout.blocks()[i],
+            layout.blocks()[j]
+        );
+    };
+    let attitude = |anchor: Anchor| match anchor {
+        Anchor::Body { body, .. } => layout.attitude(body),
+        Anchor::Point(_) => None,
+    };
+    for (l, line) in t.lines.iter().enumerate() {
+        let (id, n) = (LineId::new(l), counts[l]);
+        for s in 0..n {
+            ok(layout.line_node(id, s), layout.line_node(id, s + 1));
+        }
+        ok(attitude(line.a), layout.line_node(id, 1));
+        ok(attitude(line.b), layout.line_node(id, n - 1));
+        ok(layout.reel(id), layout.line_node(id, 0));
+        ok(layout.reel(id), layout.line_node(id, 1));
+    }
 }
 
 /// Every lookup names the block it says.

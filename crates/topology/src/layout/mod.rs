@@ -323,3 +323,29 @@ impl Layout {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The check is not vacuous: a star's junction put into a chain
+    /// breaks the invariant, and the check says where.
+    #[test]
+    fn a_junction_inside_a_chain_is_caught() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/networks/star3_uniform.toml"
+        );
+        let network = crate::load(std::path::Path::new(path)).expect("the example");
+        let mut layout = Layout::initial(&network).expect("a layout");
+        assert!(layout.check().is_ok());
+        let n = layout.len();
+        layout.chains = std::iter::once(1..n).collect();
+        layout.border = n..n;
+        let v = layout.check().expect_err("the ring has three neighbours");
+        assert!(
+            v.blocks.0 == Block::Point(PointId::new(3))
+                || v.blocks.1 == Block::Point(PointId::new(3))
+        );
+    }
+}

@@ -35,14 +35,14 @@ fn bent_state(sys: &TetherSystem) -> (Vec<Vec3>, Vec<Vec3>) {
     let mut q = vec![Vec3::zeros(); blocks];
     let mut p = vec![Vec3::zeros(); blocks];
     for s in 0..sys.segments() {
-        let angle = 0.3 * (s as f64).sin();
+        let angle = 0.3 * libm::sin(s as f64);
         let stretch = 1.01 + 0.01 * (s % 3) as f64;
-        let d = Vec3::new(angle.cos(), angle.sin(), 0.1 * angle) * (10.0 * stretch);
+        let d = Vec3::new(libm::cos(angle), libm::sin(angle), 0.1 * angle) * (10.0 * stretch);
         q[s + 2] = q[s + 1] + d;
     }
     for (i, v) in p.iter_mut().enumerate().skip(1) {
         let x = i as f64;
-        *v = Vec3::new(0.01 * x.cos(), -0.02 * x.sin(), 0.005 * x);
+        *v = Vec3::new(0.01 * libm::cos(x), -0.02 * libm::sin(x), 0.005 * x);
     }
     (q, p)
 }

@@ -12,30 +12,16 @@
 #
 # Cargo calls it as `rustc-sancov.sh <rustc> <arguments...>`.
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../toolchain/own-crates.sh"
 rustc="$1"
 shift
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-crate=""
-source=""
-prev=""
-for arg in "$@"; do
-    [[ "$prev" == "--crate-name" ]] && crate="$arg"
-    [[ -z "$source" && "$arg" == *.rs ]] && source="$arg"
-    prev="$arg"
-done
-# The project's crates are those whose source lies in this repository (the
-# registry's are under $CARGO_HOME); build scripts run on the build machine,
-# without libFuzzer, so they stay plain.
-if [[ -n "$source" && "$crate" != build_script_* ]]; then
-    case "$(realpath -m "$source")" in
-        "$root"/*)
-            link=()
-            # The fuzz targets link with the host's C compiler (libFuzzer is
-            # C++ built by the host's g++, against libstdc++), not with the
-            # zig linker the dependencies were built for.
-            [[ " $* " == *" --crate-type bin "* ]] && link=("-Clinker=${FUZZ_LINKER:-cc}")
-            # shellcheck disable=SC2086 # SANCOV_FLAGS is a list of flags
-            exec "$rustc" "$@" ${SANCOV_FLAGS:?rustc-sancov.sh: SANCOV_FLAGS is not set} "${link[@]}" ;;
-    esac
+if is_own_crate "$@"; then
+    link=()
+    # The fuzz targets link with the host's C compiler (libFuzzer is C++
+    # built by the host's g++, against libstdc++), not with the zig linker
+    # the dependencies were built for.
+    [[ " $* " == *" --crate-type bin "* ]] && link=("-Clinker=${FUZZ_LINKER:-cc}")
+    # shellcheck disable=SC2086 # SANCOV_FLAGS is a list of flags
+    exec "$rustc" "$@" ${SANCOV_FLAGS:?rustc-sancov.sh: SANCOV_FLAGS is not set} "${link[@]}"
 fi
 exec "$rustc" "$@"

@@ -17,28 +17,14 @@
 # allocator, and the checks cover the code that handles the host's
 # pointers (fmi-abi and the faces).
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../toolchain/own-crates.sh"
 rustc="$1"
 shift
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-crate=""
-source=""
-prev=""
-for arg in "$@"; do
-    [[ "$prev" == "--crate-name" ]] && crate="$arg"
-    [[ -z "$source" && "$arg" == *.rs ]] && source="$arg"
-    prev="$arg"
-done
-# The project's crates are those whose source lies in this repository (the
-# registry's are under $CARGO_HOME); build scripts run on the build
-# machine, uninstrumented.
-if [[ -n "$source" && "$crate" != build_script_* ]]; then
-    case "$(realpath -m "$source")" in
-        "$root"/*)
-            link=()
-            # The cdylibs link with the host's cc: the ASan runtime's
-            # symbols stay undefined in them (the host preloads libasan).
-            [[ " $* " == *" --crate-type cdylib "* ]] && link=(-Clinker=cc)
-            RUSTC_BOOTSTRAP=1 exec "$rustc" "$@" -Zsanitizer=address "${link[@]}" ;;
-    esac
+if is_own_crate "$@"; then
+    link=()
+    # The cdylibs link with the host's cc: the ASan runtime's symbols stay
+    # undefined in them (the host preloads libasan).
+    [[ " $* " == *" --crate-type cdylib "* ]] && link=(-Clinker=cc)
+    RUSTC_BOOTSTRAP=1 exec "$rustc" "$@" -Zsanitizer=address "${link[@]}"
 fi
 exec "$rustc" "$@"

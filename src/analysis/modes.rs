@@ -492,26 +492,8 @@ mod tests {
     /// against an eigenvalue of 1.5e-3 1/s).
     #[test]
     fn the_krylov_path_agrees_with_the_dense_decomposition() {
-        let rigid = Params::default().with(|p| {
-            p.reel.tension_mode = true;
-            let ends = &mut p.physics.ends;
-            ends[End::A].body.rigid = true;
-            ends[End::A].body.attachment = [10.0, 0.0, 0.0];
-            ends[End::B].body.rigid = true;
-            ends[End::B].body.attachment = [-0.75, 0.0, 0.0];
-            ends[End::B].body.inertia = [125.0, 150.0, 175.0, 0.0, 0.0, 0.0];
-        });
-        let hanging = Params::default().with(|p| {
-            p.physics.gravity.model = crate::model::params::GravityModel::Uniform;
-            p.physics.a_fixed = true;
-            p.physics.tether.length = 100.0;
-            p.physics.initial.deploy_up = false;
-        });
-        for (name, params) in [
-            ("default", Params::default()),
-            ("rigid", rigid),
-            ("hanging", hanging),
-        ] {
+        // The default mesh: 20 segments.
+        for (name, params) in cases(20) {
             let sim = Simulation::new(&params, 0.0, 0.0, 1e-6).expect("valid");
             let lin = StateMatrix::new(&sim.system, sim.t, &sim.q, &sim.p);
             let dense = spectrum(&sim.system, &sim.q, &lin).expect("converged");

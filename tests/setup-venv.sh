@@ -64,7 +64,7 @@ if ! [[ -x "$VENV/bin/python" ]] || ! "$VENV/bin/python" -c 'import sys' 2>/dev/
     fi
 fi
 if [[ "$mode" == all ]] && ! "$VENV/bin/python" -m pip --version >/dev/null 2>&1; then
-    "$VENV/bin/python" -m ensurepip -q
+    "$VENV/bin/python" -m ensurepip >/dev/null
 fi
 # pip_install <pip install arguments>: with the venv's pip, or the
 # interpreter's for a venv made without one.

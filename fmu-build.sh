@@ -126,7 +126,10 @@ if $quick; then
     # tether-linear binary fewer to compile and link.
     "$LINUX64_CARGO" zigbuild --release -p fmi2-tether -p packer --lib --bin packer
 else
-    "$LINUX64_CARGO" zigbuild --release "${LIBS[@]}" -p packer -p tether-fmu --lib --bin packer --bin tether-linear
+    # The network crate too, though no FMU needs it yet: `cargo test
+    # --workspace` builds faer with its "sparse" feature for it, and a
+    # build without it would compile faer and everything above it again.
+    "$LINUX64_CARGO" zigbuild --release "${LIBS[@]}" -p packer -p tether-fmu -p tether-network --lib --bin packer --bin tether-linear
 fi
 say "linux64 compiled in $((SECONDS - t0)) s"
 LINUX_OUT="$TARGET_DIR/$LINUX_TARGET/release"

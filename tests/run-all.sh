@@ -52,7 +52,7 @@ step "build and package the FMUs: linux64 (glibc 2.17 baseline), win64 and (FMI 
 step "reproducible packaging: a rebuild from the same sources gives byte-identical FMUs and binaries, per platform"
 fmus=(target/fmu/Tether.fmu target/fmu/ReelController.fmu target/fmu/Tether-fmi3.fmu target/fmu/ReelController-fmi3.fmu)
 first="$(tests/fmu-hashes.sh "${fmus[@]}")"
-touch src/lib.rs crates/reel-controller/src/lib.rs crates/fmus/*/src/lib.rs crates/packer/src/main.rs   # force the models, binaries and packer to recompile
+touch src/lib.rs crates/model/src/lib.rs crates/reel-controller/src/lib.rs crates/fmus/*/src/lib.rs crates/packer/src/main.rs   # force the models, binaries and packer to recompile
 ./fmu-build.sh >/dev/null
 second="$(tests/fmu-hashes.sh "${fmus[@]}")"
 if [[ "$first" != "$second" ]]; then

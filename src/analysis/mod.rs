@@ -16,32 +16,7 @@ use linear::{Jacobian, Reduction, StateMatrix};
 use modes::Spectrum;
 use state_space::StateSpace;
 
-/// The linear analysis' parameters.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AnalysisParams {
-    /// The modes are analysed at the start of the run (and every
-    /// `interval`).
-    pub modes: bool,
-    /// Modes reported, slowest first.
-    pub modes_count: i32,
-    /// Simulated time between analyses after the start (s); 0: at the
-    /// start only. It may change during a run.
-    pub interval: f64,
-    /// The MAT-file the linear model is written to; empty: none. It may
-    /// change during a run.
-    pub export_file: String,
-    /// When the linear model is written (s): at the first communication
-    /// point at or after it (at the start if it is not after the start
-    /// time). It may change during a run.
-    pub export_time: f64,
-}
-
-impl AnalysisParams {
-    /// The modes reported, as a length.
-    pub fn modes_count(&self) -> usize {
-        usize::try_from(self.modes_count).unwrap_or(0)
-    }
-}
+pub use crate::model::params::AnalysisParams;
 
 /// The largest state (twice the coordinates) whose modes outputs come
 /// from a dense eigen-decomposition: 60 states, 5 segments. Larger states

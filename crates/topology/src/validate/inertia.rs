@@ -1,5 +1,5 @@
 //! The physical-inertia check of a rigid body, the Tether FMU's
-//! (`BodyParams::check` in src/model/params.rs): the tensor is positive
+//! (`BodyParams::check` in crates/model/src/model/params.rs): the tensor is positive
 //! definite, and each principal moment is at most the sum of the other
 //! two (what every real mass distribution gives). The principal moments
 //! come from a cyclic Jacobi iteration on the symmetric 3x3 matrix: only

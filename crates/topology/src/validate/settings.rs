@@ -1,6 +1,6 @@
 //! The sections that are not items: `version`, `[orbit]`,
 //! `[environment]`, `[solver]`, `[outputs]`. Defaults and ranges are the
-//! Tether FMU's (`Params::default` in src/model/params.rs, the ranges of
+//! Tether FMU's (`Params::default` in crates/model/src/model/params.rs, the ranges of
 //! src/interface/parameters.rs, docs/variables.md).
 
 use super::{Item, Range, Report};

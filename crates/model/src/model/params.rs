@@ -6,8 +6,8 @@
 //! of all of them are [`Params::default`]'s.
 //!
 //! Their names and supported ranges are the rows of the FMU's variable
-//! table (`crate::interface`), which checks every value against its range
-//! and the relations between them (`crate::interface::validate`) before a
+//! table (`tether_fmu::interface`), which checks every value against its
+//! range and the relations between them (`tether_fmu::interface::validate`) before a
 //! run is built.
 
 pub use super::end::EndParams;
@@ -20,7 +20,6 @@ pub use super::outputs::OutputParams;
 pub use super::reel::{DriveLimits, ReelParams};
 pub use super::rigid_body::BodyParams;
 pub use super::tether::{LineParams, Material};
-pub use crate::analysis::AnalysisParams;
 pub use crate::solver::{Method, SolverParams};
 
 /// All parameters of a run.
@@ -83,8 +82,7 @@ impl Params {
 
     /// These parameters changed by `change` (for tests: the defaults with a
     /// few of them changed).
-    #[cfg(test)]
-    pub(crate) fn with(mut self, change: impl FnOnce(&mut Params)) -> Params {
+    pub fn with(mut self, change: impl FnOnce(&mut Params)) -> Params {
         change(&mut self);
         self
     }
@@ -227,5 +225,32 @@ mod tests {
         let phys = &p.physics;
         assert!(phys.initial.deploy_up && phys.initial.equilibrium_stretch && !phys.a_fixed);
         assert_eq!(p.solver.method, Method::Implicit);
+    }
+}
+
+/// The linear analysis' parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AnalysisParams {
+    /// The modes are analysed at the start of the run (and every
+    /// `interval`).
+    pub modes: bool,
+    /// Modes reported, slowest first.
+    pub modes_count: i32,
+    /// Simulated time between analyses after the start (s); 0: at the
+    /// start only. It may change during a run.
+    pub interval: f64,
+    /// The MAT-file the linear model is written to; empty: none. It may
+    /// change during a run.
+    pub export_file: String,
+    /// When the linear model is written (s): at the first communication
+    /// point at or after it (at the start if it is not after the start
+    /// time). It may change during a run.
+    pub export_time: f64,
+}
+
+impl AnalysisParams {
+    /// The modes reported, as a length.
+    pub fn modes_count(&self) -> usize {
+        usize::try_from(self.modes_count).unwrap_or(0)
     }
 }

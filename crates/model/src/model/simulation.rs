@@ -87,7 +87,7 @@ pub struct Simulation {
     pub driver: Driver,
     /// The retrieval stop at `reel.minLength` has been reported.
     pub min_length_warned: bool,
-    /// The last linear analysis (`crate::analysis`), if one was made.
+    /// The last linear analysis (`tether_fmu::analysis`), if one was made.
     modes: Option<ModesOutputs>,
     outputs: Outputs,
     /// An input changed since `outputs` was computed.
@@ -103,7 +103,7 @@ pub struct Simulation {
 impl Simulation {
     /// Build the initial state of `params` at `t0` (s). The caller has
     /// checked the parameters: each within its supported range, and the
-    /// relations between them (for the FMU: `crate::interface::validate`).
+    /// relations between them (for the FMU: `tether_fmu::interface::validate`).
     pub fn new(params: &Params, t0: f64, reel_rate: f64, rel_tol: f64) -> Result<Self, String> {
         let init = initial_state(params, t0, reel_rate)?;
         let mut sim = Simulation {

@@ -133,18 +133,34 @@ impl BlockThomas {
     /// Solve in place for a block right-hand side of `C` columns (a vector
     /// for `C = 1`, a block column of a matrix for `C = 3`).
     pub fn solve_blocks<const C: usize>(&self, rhs: &mut [SMatrix<f64, 3, C>]) {
+        self.forward_blocks(rhs);
+        self.backward_blocks(rhs);
+    }
+
+    /// The first half of a solve, in place: the forward elimination
+    /// `r_i <- r_i - W_i r_{i-1}`.
+    pub fn forward_blocks<const C: usize>(&self, rhs: &mut [SMatrix<f64, 3, C>]) {
         let n = self.pivot_inv.len();
         if n == 0 {
             return;
         }
         let rhs = &mut rhs[..n];
-        // Forward elimination, then back substitution, each with the
-        // previous result carried in a local (no bounds checks).
+        // The previous result carried in a local (no bounds checks).
         let mut prev = rhs[0];
         for (r, w) in rhs[1..].iter_mut().zip(&self.multiplier[1..]) {
             *r -= w * prev;
             prev = *r;
         }
+    }
+
+    /// The second half of a solve, in place, after [`Self::forward_blocks`]:
+    /// the back substitution `x_i = D'_i^-1 (r_i - U_i x_{i+1})`.
+    pub fn backward_blocks<const C: usize>(&self, rhs: &mut [SMatrix<f64, 3, C>]) {
+        let n = self.pivot_inv.len();
+        if n == 0 {
+            return;
+        }
+        let rhs = &mut rhs[..n];
         let mut next = self.pivot_inv[n - 1] * rhs[n - 1];
         rhs[n - 1] = next;
         let back = rhs[..n - 1]
@@ -156,6 +172,13 @@ impl BlockThomas {
             *r = inv * (*r - up * next);
             next = *r;
         }
+    }
+
+    /// The inverse of the last pivot block `D'_{n-1}`: what the last
+    /// unknown is, after the forward elimination, in terms of its
+    /// right-hand side.
+    pub fn last_pivot_inverse(&self) -> Option<&Mat3> {
+        self.pivot_inv.last()
     }
 }
 

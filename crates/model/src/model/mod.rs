@@ -2,7 +2,7 @@
 //!
 //! - [`params`]: the parameters grouped by concern, with units and
 //!   defaults (their names, supported ranges and the checks of their
-//!   relations are the FMU's variable table's, `crate::interface`);
+//!   relations are the FMU's variable table's, `tether_fmu::interface`);
 //! - [`end`]: the two ends of the tether, and data per end;
 //! - [`gravity`]: central (with J2) and uniform gravity;
 //! - [`environment`]: atmosphere and drag, magnetic field and the

@@ -22,7 +22,7 @@
 //! What remains out is the reference point's acceleration, the
 //! mass-weighted mean that every node row carries: a uniform translation,
 //! which the linear analysis projects out exactly (module
-//! `crate::analysis::linear`). A body's own drag is mapped like a force at
+//! `tether_fmu::analysis::linear`). A body's own drag is mapped like a force at
 //! its tether attachment (the torque of its rate about the centre of mass,
 //! of order 1e-7 N s/m times the attachment offset, is left out).
 

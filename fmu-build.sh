@@ -115,10 +115,10 @@ sources="$(source_sha)"
 # ---- compile ---------------------------------------------------------------------
 # linux64: the four cdylibs, the packer (which runs here) and the linear
 # model's command-line tool (src/bin/tether-linear.rs), in one cargo run for
-# the same target: one feature set (fmu-core's "package" for the packer
-# too), so that the model is compiled once for all of them (three runs with
-# three feature sets of fmu-core compiled it three times: 50 s each on two
-# busy cores); the zip code is dead in the cdylibs, and the linker drops it.
+# the same target: one feature set for all of them, so that the model is
+# compiled once (three runs with three feature sets of fmu-core, when the zip
+# writing was one of its features, compiled it three times: 50 s each on two
+# busy cores).
 t0=$SECONDS
 LIBS=(-p fmi2-tether -p fmi2-reel-controller -p fmi3-tether -p fmi3-reel-controller)
 if $quick; then

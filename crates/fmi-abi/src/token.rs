@@ -4,7 +4,7 @@
 
 use std::sync::OnceLock;
 
-/// Length of a token as `fmu_core::xml` writes it: `{8-4-4-4-12}`.
+/// Length of a token as `fmu_xml` writes it: `{8-4-4-4-12}`.
 const TOKEN_LEN: usize = 38;
 
 /// A memo for a `static`. It holds the bytes inline, not on the heap, so

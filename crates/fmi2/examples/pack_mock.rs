@@ -15,7 +15,7 @@ fn main() -> std::io::Result<()> {
     let xml = fmi2::xml::model_description(&info);
     let binary = std::fs::read(so)?;
     let path = fmi2::linux64_binary_path(&info.model_identifier);
-    fmu_core::package::write_fmu(std::path::Path::new(out), &xml, &path, &binary, &[])?;
+    fmu_package::write_fmu(std::path::Path::new(out), &xml, &path, &binary, &[])?;
     println!("{out}");
     Ok(())
 }

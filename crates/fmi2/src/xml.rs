@@ -7,7 +7,7 @@
 
 use std::io;
 
-use fmu_core::xml::{
+use fmu_xml::{
     bool_str, close, hashed_document, model_attributes, write_log_categories_and_experiment,
     write_units, Doc, Elem,
 };
@@ -15,7 +15,7 @@ use quick_xml::events::{BytesDecl, BytesText, Event};
 
 use crate::variables::{Causality, Initial, ModelInfo, VariableType};
 
-pub use fmu_core::xml::format_f64;
+pub use fmu_xml::format_f64;
 
 /// The GUID of the model: a hash of its `modelDescription.xml`.
 pub fn guid(info: &ModelInfo) -> String {
@@ -183,7 +183,7 @@ fn write_structure(w: &mut Doc, info: &ModelInfo) -> io::Result<()> {
 /// outputs with initial approx or calculated, and the calculated parameters,
 /// in ascending order.
 pub fn initial_unknown_indices(info: &ModelInfo) -> Vec<usize> {
-    fmu_core::xml::initial_unknown_positions(info)
+    fmu_xml::initial_unknown_positions(info)
         .into_iter()
         .map(|i| i + 1)
         .collect()
@@ -193,7 +193,7 @@ pub fn initial_unknown_indices(info: &ModelInfo) -> Vec<usize> {
 mod tests {
     use super::*;
 
-    /// The GUID is the content hash (its shape: `fmu_core::xml`) of this
+    /// The GUID is the content hash (its shape: `fmu_xml`) of this
     /// document: it changes with the interface and is written into it.
     #[test]
     fn guid_is_a_hash_of_the_document() {

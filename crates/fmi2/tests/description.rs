@@ -143,9 +143,9 @@ fn fmu_writer_is_deterministic() {
     let a = dir.join("a/Mock.fmu");
     let b = dir.join("b/Mock.fmu");
     let bin = fmi2::linux64_binary_path("Mock");
-    fmu_core::package::write_fmu(&a, &xml, &bin, &so, extra).unwrap();
+    fmu_package::write_fmu(&a, &xml, &bin, &so, extra).unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1100));
-    fmu_core::package::write_fmu(&b, &xml, &bin, &so, extra).unwrap();
+    fmu_package::write_fmu(&b, &xml, &bin, &so, extra).unwrap();
     let (ba, bb) = (std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
     assert_eq!(ba, bb);
     let mut zip = zip::ZipArchive::new(std::io::Cursor::new(ba)).unwrap();

@@ -15,7 +15,7 @@
 
 use std::io;
 
-use fmu_core::xml::{
+use fmu_xml::{
     bool_str, close, hashed_document, model_attributes, write_log_categories_and_experiment,
     write_units, Doc, Elem,
 };
@@ -203,7 +203,7 @@ fn write_structure(w: &mut Doc, info: &ModelInfo) -> io::Result<()> {
             .attr("dependencies", "")
             .empty(w)?;
     }
-    for i in fmu_core::xml::initial_unknown_positions(info) {
+    for i in fmu_xml::initial_unknown_positions(info) {
         Elem::new("InitialUnknown")
             .attr(
                 "valueReference",

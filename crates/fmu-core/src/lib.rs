@@ -14,10 +14,10 @@
 //! - [`logger`]: categories, filtering and severities of log messages;
 //! - [`snapshot`]: the one binary encoding of FMU states and its frame;
 //! - [`guard`]: the panic guard of every entry point;
-//! - [`package`] (feature `package`): deterministic FMU archives, for the
-//!   packer binaries only;
-//! - [`xml`] (feature `xml`): what the faces' `modelDescription.xml`
-//!   writers share.
+//!
+//! Deterministic FMU archives are the `fmu-package` crate's (the packer's
+//! only), and what the faces' `modelDescription.xml` writers share is the
+//! `fmu-xml` crate's.
 
 #![warn(missing_docs)]
 
@@ -25,14 +25,10 @@ pub mod component;
 pub mod cosim;
 pub mod guard;
 pub mod logger;
-#[cfg(feature = "package")]
-pub mod package;
 pub mod snapshot;
 pub mod table;
 pub mod units;
 pub mod variables;
-#[cfg(feature = "xml")]
-pub mod xml;
 
 pub use component::{Component, Model};
 pub use cosim::{CoSimulation, Experiment, InstanceContext, StepOutcome};

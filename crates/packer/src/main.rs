@@ -265,7 +265,7 @@ fn package(args: &[String]) -> Result<(), String> {
         .iter()
         .map(|(p, b)| (p.as_str(), b.as_slice()))
         .collect();
-    fmu_core::package::write_fmu(
+    fmu_package::write_fmu(
         Path::new(a.out),
         &a.version.model_description(&info),
         &a.version.linux_binary(id),

@@ -1,4 +1,4 @@
-//! What every face's `modelDescription.xml` writer shares (feature `xml`):
+//! What every face's `modelDescription.xml` writer shares:
 //! doubles that round-trip, an element builder over `quick-xml`, the
 //! content hash that becomes the GUID (FMI 2.0) or instantiation token
 //! (FMI 3.0), and the parts whose schema is the same in FMI 2.0 and 3.0
@@ -10,7 +10,7 @@ use quick_xml::events::{BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
-use crate::variables::{Causality, Initial, ModelInfo};
+use fmu_core::variables::{Causality, Initial, ModelInfo};
 
 /// An XML document in memory.
 pub type Doc = Writer<Vec<u8>>;

@@ -39,6 +39,8 @@ impl<'a> Problem<'a> {
 }
 
 impl SecondOrderSystem for Problem<'_> {
+    type Matrix = BorderedMatrix;
+
     #[inline]
     fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
         self.note(self.system.acceleration(t, q, p, a));

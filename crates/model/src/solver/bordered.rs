@@ -18,7 +18,7 @@
 //! exactly the block-Thomas solve; with `k` extra blocks a solve costs one
 //! chain solve plus O(N k).
 
-use super::{BlockThomas, BlockTridiagonal, Mat3, SingularBlock, Vec3};
+use super::{BlockThomas, BlockTridiagonal, Mat3, NewtonMatrix, SingularBlock, Vec3};
 use nalgebra::{DMatrix, DVector, LU};
 
 /// A block-tridiagonal chain of `n_chain` 3x3 blocks bordered by `n_extra`
@@ -235,6 +235,44 @@ impl BorderedMatrix {
         combine(&mut self.corner, &a1.corner, &a2.corner);
         for e in 0..self.n_extra {
             self.corner[e * self.n_extra + e] += Mat3::identity();
+        }
+    }
+}
+
+impl NewtonMatrix for BorderedMatrix {
+    type Lu = BorderedLu;
+
+    fn mul_vec(&self, x: &[Vec3], out: &mut [Vec3]) {
+        BorderedMatrix::mul_vec(self, x, out)
+    }
+
+    fn set_identity_minus(&mut self, s1: f64, a1: &Self, s2: f64, a2: &Self) {
+        BorderedMatrix::set_identity_minus(self, s1, a1, s2, a2)
+    }
+
+    fn factor_into(&self, lu: &mut BorderedLu) -> Result<(), SingularBlock> {
+        lu.factor(self)
+    }
+
+    fn solve_with(lu: &BorderedLu, rhs: &mut [Vec3]) {
+        lu.solve(rhs)
+    }
+
+    fn flat_shape(&self) -> (usize, usize) {
+        (self.n_chain(), self.n_extra())
+    }
+
+    fn to_flat(&self) -> Vec<f64> {
+        BorderedMatrix::to_flat(self)
+    }
+
+    fn load_flat(&mut self, (n_chain, n_extra): (usize, usize), data: &[f64]) -> bool {
+        match BorderedMatrix::from_flat(n_chain, n_extra, data) {
+            Some(m) => {
+                *self = m;
+                true
+            }
+            None => false,
         }
     }
 }

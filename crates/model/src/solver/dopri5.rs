@@ -6,7 +6,10 @@
 
 use nalgebra::Complex;
 
-use super::{add_scaled, fit, Attempt, OneStepMethod, SecondOrderSystem, SolverStats, Step, Vec3};
+use super::{
+    add_scaled, fit, Attempt, NewtonMatrix, OneStepMethod, SecondOrderSystem, SolverStats, Step,
+    Vec3,
+};
 
 const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
 const A: [[f64; 6]; 7] = [
@@ -66,12 +69,12 @@ pub struct Dopri5 {
     fsal_at: Option<f64>,
 }
 
-impl OneStepMethod for Dopri5 {
+impl<M: NewtonMatrix> OneStepMethod<M> for Dopri5 {
     fn order(&self) -> u32 {
         5
     }
 
-    fn attempt<S: SecondOrderSystem>(
+    fn attempt<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         step: Step,

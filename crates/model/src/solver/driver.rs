@@ -25,7 +25,10 @@
 use super::dopri5::Dopri5;
 use super::sdirk4::Sdirk4;
 use super::step_control::{starting_step, StepControl};
-use super::{Attempt, OneStepMethod, SecondOrderSystem, SolverStats, Step, Vec3};
+use super::{
+    Attempt, BorderedMatrix, NewtonMatrix, OneStepMethod, SecondOrderSystem, SolverStats, Step,
+    Vec3,
+};
 use std::fmt;
 
 /// The one-step method that advances the state.
@@ -200,14 +203,15 @@ struct Planned {
     end: f64,
 }
 
-/// The integrators, the step-size controller and the counters of one run.
+/// The integrators, the step-size controller and the counters of one run,
+/// for systems whose Jacobians are `M`s.
 #[derive(Clone, Debug, Default)]
-pub struct Driver {
+pub struct Driver<M: NewtonMatrix = BorderedMatrix> {
     /// Step-size controller memory (saved in FMU states).
     pub control: StepControl,
     /// Counters since the start of the run.
     pub stats: SolverStats,
-    sdirk: Sdirk4,
+    sdirk: Sdirk4<M>,
     dopri: Dopri5,
     /// The state before the attempt in progress, kept while the hooks may
     /// refuse it.
@@ -215,11 +219,11 @@ pub struct Driver {
     backup_p: Vec<Vec3>,
 }
 
-impl Driver {
+impl<M: NewtonMatrix> Driver<M> {
     /// Integrate `state` to `t_end` (s), with `hooks` between the steps;
     /// `Ok` also when the hooks stopped the advance earlier
     /// ([`StepHooks::stop_here`]: the time reached is in `state`).
-    pub fn advance<H: StepHooks>(
+    pub fn advance<H: StepHooks<System = S>, S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         hooks: &mut H,
         mut state: State<'_>,
@@ -228,7 +232,7 @@ impl Driver {
     ) -> Result<(), Failure> {
         // The explicit method's FSAL value is not part of a saved state (the
         // implicit method's carry is: `carried`), so no advance relies on it.
-        self.dopri.reset_history();
+        OneStepMethod::<M>::reset_history(&mut self.dopri);
         let mut attempts = 0u64;
         while *state.t < t_end {
             let t = *state.t;
@@ -264,7 +268,7 @@ impl Driver {
     }
 
     /// The next step from `(t, q, p)` towards `t_end` (s).
-    fn plan<H: StepHooks>(
+    fn plan<H: StepHooks<System = S>, S: SecondOrderSystem<Matrix = M>>(
         &self,
         hooks: &H,
         t: f64,
@@ -302,7 +306,7 @@ impl Driver {
 
     /// Attempt `step` from `state` and act on the outcome: the state and
     /// time move on, or the controller picks the size of the next try.
-    fn take<H: StepHooks>(
+    fn take<H: StepHooks<System = S>, S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         hooks: &mut H,
         mut step: Planned,
@@ -372,7 +376,7 @@ impl Driver {
     /// (the snap case of tests/python/test_slack.py over 5 s: 444 000
     /// right-hand sides and 27 500 Jacobians against 418 000 and 17 300),
     /// for the steps after a jump resolve its transient.
-    fn attempt_to_jump<S: SecondOrderSystem>(
+    fn attempt_to_jump<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         method: Method,
@@ -394,7 +398,7 @@ impl Driver {
     }
 
     /// One attempt of `step` by `method`.
-    fn attempt<S: SecondOrderSystem>(
+    fn attempt<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         method: Method,
@@ -404,7 +408,9 @@ impl Driver {
         let (q, p) = (&mut state.q[..], &mut state.p[..]);
         match method {
             Method::Implicit => self.sdirk.attempt(sys, step, q, p, &mut self.stats),
-            Method::Explicit => self.dopri.attempt(sys, step, q, p, &mut self.stats),
+            Method::Explicit => {
+                OneStepMethod::<M>::attempt(&mut self.dopri, sys, step, q, p, &mut self.stats)
+            }
         }
     }
 
@@ -412,7 +418,7 @@ impl Driver {
     fn order(&self, method: Method) -> u32 {
         match method {
             Method::Implicit => self.sdirk.order(),
-            Method::Explicit => self.dopri.order(),
+            Method::Explicit => OneStepMethod::<M>::order(&self.dopri),
         }
     }
 
@@ -420,7 +426,7 @@ impl Driver {
     /// the implicit method's Jacobian), for when the system changes under
     /// them.
     pub fn reset_history(&mut self) {
-        self.dopri.reset_history();
+        OneStepMethod::<M>::reset_history(&mut self.dopri);
         self.sdirk.reset_history();
     }
 

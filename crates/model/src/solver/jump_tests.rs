@@ -42,6 +42,8 @@ fn accel(x: f64, v: f64, contact: bool) -> Vec3 {
 }
 
 impl SecondOrderSystem for Ball {
+    type Matrix = BorderedMatrix;
+
     fn acceleration(&self, _t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
         a[0] = accel(q[0].x, p[0].x, in_contact(q[0].x, p[0].x));
     }

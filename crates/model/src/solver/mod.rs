@@ -33,16 +33,57 @@ pub type Vec3 = nalgebra::Vector3<f64>;
 /// A 3x3 Jacobian block.
 pub type Mat3 = nalgebra::Matrix3<f64>;
 
+use std::fmt::Debug;
+
+/// The Jacobians `da/dq`, `da/dp` a [`SecondOrderSystem`] writes, and the
+/// Newton matrix `I - s1 da/dp - s2 da/dq` of an implicit stage, with its
+/// factorisation: all the implicit integrator needs of the system's
+/// structure. A tether's chain is a [`BorderedMatrix`]; a network's is
+/// another type with its own structure (crates/network).
+pub trait NewtonMatrix: Clone + Debug + Default {
+    /// The factorisation.
+    type Lu: Clone + Debug + Default;
+
+    /// `out = self * x`.
+    fn mul_vec(&self, x: &[Vec3], out: &mut [Vec3]);
+
+    /// `self = I - s1 * a1 - s2 * a2`.
+    fn set_identity_minus(&mut self, s1: f64, a1: &Self, s2: f64, a2: &Self);
+
+    /// Factor `self` into `lu`, reusing its storage; fails when the matrix
+    /// is singular or not finite.
+    fn factor_into(&self, lu: &mut Self::Lu) -> Result<(), SingularBlock>;
+
+    /// Solve in place with a factorisation: `rhs <- M^{-1} rhs`.
+    fn solve_with(lu: &Self::Lu, rhs: &mut [Vec3]);
+
+    /// The matrix's size in a saved state: chain blocks and border blocks.
+    fn flat_shape(&self) -> (usize, usize);
+
+    /// Every entry, for a saved state.
+    fn to_flat(&self) -> Vec<f64>;
+
+    /// Set every entry from `data`, as [`Self::to_flat`] wrote it for a
+    /// matrix of `shape` ([`Self::flat_shape`]); false when `data` does not
+    /// fit (it comes from a host's bytes).
+    fn load_flat(&mut self, shape: (usize, usize), data: &[f64]) -> bool;
+}
+
 /// A second-order ODE `q'' = a(t, q, q')` whose unknowns are 3-vectors
-/// ("blocks"): a chain of blocks coupled only to their neighbours, then a
-/// few extra blocks coupled to anything, so that `da/dq` and `da/dp` are
-/// block tridiagonal with a dense border.
+/// ("blocks"), with a structured Jacobian ([`NewtonMatrix`]): for a
+/// tether, a chain of blocks coupled only to their neighbours, then a few
+/// extra blocks coupled to anything, so that `da/dq` and `da/dp` are block
+/// tridiagonal with a dense border.
 pub trait SecondOrderSystem {
+    /// The structure of its Jacobians.
+    type Matrix: NewtonMatrix;
+
     /// Accelerations `a(t, q, p)` (m/s^2) into `a`.
     fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]);
 
     /// `da/dq` (1/s^2) and `da/dp` (1/s) at `(t, q, p)`, each resized by the
-    /// system to its chain and border ([`BorderedMatrix::resize_zeroed`]).
+    /// system to its structure (for a tether's chain
+    /// [`BorderedMatrix::resize_zeroed`]).
     /// Approximations are allowed (the Newton iteration is a simplified
     /// one), but the closer the better.
     fn jacobian(
@@ -50,8 +91,8 @@ pub trait SecondOrderSystem {
         t: f64,
         q: &[Vec3],
         p: &[Vec3],
-        da_dq: &mut BorderedMatrix,
-        da_dp: &mut BorderedMatrix,
+        da_dq: &mut Self::Matrix,
+        da_dp: &mut Self::Matrix,
     );
 
     /// Piecewise-smooth systems (a tether's slack kink) have elements that
@@ -111,8 +152,8 @@ pub trait SecondOrderSystem {
         q: &[Vec3],
         p: &[Vec3],
         _b: &[bool],
-        da_dq: &mut BorderedMatrix,
-        da_dp: &mut BorderedMatrix,
+        da_dq: &mut Self::Matrix,
+        da_dp: &mut Self::Matrix,
     ) {
         self.jacobian(t, q, p, da_dq, da_dp)
     }
@@ -226,15 +267,16 @@ pub struct Step {
     pub rtol: f64,
 }
 
-/// A one-step method with an embedded error estimate.
-pub trait OneStepMethod {
+/// A one-step method with an embedded error estimate, for systems whose
+/// Jacobians are `M`s.
+pub trait OneStepMethod<M: NewtonMatrix = BorderedMatrix> {
     /// Order of the propagated solution; the error estimate is of order
     /// `order() - 1`, so the step-size exponent is `1 / order()`.
     fn order(&self) -> u32;
 
     /// Try `step` from the state `(q, p)`. On acceptance `q` and `p` are
     /// overwritten.
-    fn attempt<S: SecondOrderSystem>(
+    fn attempt<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         step: Step,

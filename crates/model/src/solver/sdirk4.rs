@@ -49,7 +49,7 @@
 //! bit for bit.
 
 use super::{
-    add_scaled, fit, Attempt, BorderedLu, BorderedMatrix, Jump, OneStepMethod, SecondOrderSystem,
+    add_scaled, fit, Attempt, BorderedMatrix, Jump, NewtonMatrix, OneStepMethod, SecondOrderSystem,
     SolverStats, Span, Step, Vec3,
 };
 
@@ -83,13 +83,14 @@ const NEWTON_KAPPA: f64 = 1e-3;
 /// Newton iterations per stage before giving up.
 const NEWTON_MAX_ITER: usize = 8;
 
-/// Workspace and settings of the SDIRK4 integrator.
+/// Workspace and settings of the SDIRK4 integrator, for systems whose
+/// Jacobians are `M`s.
 #[derive(Clone, Debug, Default)]
-pub struct Sdirk4 {
-    da_dq: BorderedMatrix,
-    da_dp: BorderedMatrix,
-    newton: BorderedMatrix,
-    lu: BorderedLu,
+pub struct Sdirk4<M: NewtonMatrix = BorderedMatrix> {
+    da_dq: M,
+    da_dp: M,
+    newton: M,
+    lu: M::Lu,
     xt: Vec<Vec3>,
     vt: Vec<Vec3>,
     /// Stage position increment `X - xt` (m): the Newton unknown. Solving for
@@ -158,7 +159,7 @@ const THETA_REUSE: f64 = 0.02;
 /// is as accurate as a fresh Jacobian each step at a fraction of its cost.
 const MAX_AGE: usize = 10;
 
-impl Sdirk4 {
+impl<M: NewtonMatrix> Sdirk4<M> {
     fn fit_all(&mut self, n: usize) {
         for w in [
             &mut self.xt,
@@ -188,14 +189,14 @@ impl Sdirk4 {
         self.newton
             .set_identity_minus(hg, &self.da_dp, hg * hg, &self.da_dq);
         self.carry.factored_h = h;
-        self.lu.factor(&self.newton).is_ok()
+        self.newton.factor_into(&mut self.lu).is_ok()
     }
 
     /// Jacobian at `(t, q, p)` and the Newton matrix for step `h`. At the
     /// start of a step (`new_branches`) the held branches become those of
     /// `(t, q, p)`; within one (at a Newton iterate) they stay.
     #[allow(clippy::too_many_arguments)]
-    fn factor_at<S: SecondOrderSystem>(
+    fn factor_at<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         t: f64,
@@ -218,7 +219,7 @@ impl Sdirk4 {
 
     /// Solve stage `i` by simplified Newton; on success `x`, `v` hold the
     /// stage position and velocity and `acc` its acceleration.
-    fn solve_stage<S: SecondOrderSystem>(
+    fn solve_stage<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         t_stage: f64,
@@ -261,7 +262,7 @@ impl Sdirk4 {
     /// converged (the stage is then finished); false when they diverge,
     /// stall or go non-finite.
     #[allow(clippy::too_many_arguments)]
-    fn newton<S: SecondOrderSystem>(
+    fn newton<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         t_stage: f64,
@@ -297,7 +298,7 @@ impl Sdirk4 {
             if !finite {
                 return false;
             }
-            self.lu.solve(&mut self.dx);
+            M::solve_with(&self.lu, &mut self.dx);
             for ((z, dv), d) in self.z[..n].iter_mut().zip(self.dv.iter_mut()).zip(&self.dx) {
                 *z += d;
                 *dv = d / hg;
@@ -327,7 +328,7 @@ impl Sdirk4 {
     /// The embedded error estimate of the stages just solved, for a step of
     /// `h` (s) over `n` blocks, relative to `rtol`: `e = h sum (b - bhat) k`,
     /// filtered by `(I - h g J)^-1`.
-    fn error_estimate<S: SecondOrderSystem>(
+    fn error_estimate<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         h: f64,
@@ -348,14 +349,20 @@ impl Sdirk4 {
 
     /// The error `(eq, ep)` of a step of `h` (s) over `n` blocks, filtered
     /// by `(I - h g J)^-1`, relative to `rtol`. Uses `jp_e`, `dx`, `dv`.
-    fn filtered_norm<S: SecondOrderSystem>(&mut self, sys: &S, h: f64, n: usize, rtol: f64) -> f64 {
+    fn filtered_norm<S: SecondOrderSystem<Matrix = M>>(
+        &mut self,
+        sys: &S,
+        h: f64,
+        n: usize,
+        rtol: f64,
+    ) -> f64 {
         let hg = h * GAMMA;
         // z_q = N^-1 (e_q + h g (e_p - Jp e_q)), z_p = (z_q - e_q) / (h g).
         self.da_dp.mul_vec(&self.eq, &mut self.jp_e);
         for k in 0..n {
             self.dx[k] = self.eq[k] + (self.ep[k] - self.jp_e[k]) * hg;
         }
-        self.lu.solve(&mut self.dx);
+        M::solve_with(&self.lu, &mut self.dx);
         for k in 0..n {
             self.dv[k] = (self.dx[k] - self.eq[k]) / hg;
         }
@@ -372,7 +379,7 @@ impl Sdirk4 {
     /// its own branches, left in `a_own`), which is a local error of
     /// `da (t_i - t_s)^2 / 2` in position and `da (t_i - t_s)` in velocity.
     #[allow(clippy::too_many_arguments)]
-    fn switch_cost<S: SecondOrderSystem>(
+    fn switch_cost<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         step: Step,
@@ -417,7 +424,7 @@ impl Sdirk4 {
     /// jump by [`PAST_JUMP`] of its time, or by less where that overshoot
     /// would cost more than half the tolerance (the cost grows at least as
     /// fast as the overshoot).
-    fn shortened<S: SecondOrderSystem>(
+    fn shortened<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         step: Step,
@@ -449,7 +456,7 @@ impl Sdirk4 {
     /// `since` (s) past `jump` in a step of `h` (s) over `n` blocks: the
     /// local error `da since^2 / 2` in position and `da since` in
     /// velocity, filtered and measured like the embedded estimate.
-    fn held_past<S: SecondOrderSystem>(
+    fn held_past<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         jump: &Jump,
@@ -472,7 +479,7 @@ impl Sdirk4 {
     /// switching error of the stages and the step to retry with when it
     /// exceeds the tolerance; `None` when a stage's Newton iteration
     /// failed.
-    fn stages<S: SecondOrderSystem>(
+    fn stages<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         step: Step,
@@ -528,7 +535,7 @@ impl Sdirk4 {
     }
 }
 
-impl Sdirk4 {
+impl<M: NewtonMatrix> Sdirk4<M> {
     /// What this integrator carries to its next step, as numbers for a
     /// saved state (empty when nothing is carried).
     pub fn carried(&self) -> Vec<f64> {
@@ -543,8 +550,8 @@ impl Sdirk4 {
             c.blocks as f64,
             c.factored_h,
             c.age as f64,
-            self.da_dq.n_chain() as f64,
-            self.da_dq.n_extra() as f64,
+            self.da_dq.flat_shape().0 as f64,
+            self.da_dq.flat_shape().1 as f64,
             branches as f64,
         ];
         if c.start_acceleration {
@@ -600,10 +607,12 @@ impl Sdirk4 {
             branches.extend(flags.iter().map(|&f| f == 1.0));
             rest = tail;
             let half = rest.len() / 2;
-            self.da_dq =
-                BorderedMatrix::from_flat(n_chain, n_extra, &rest[..half]).ok_or_else(bad)?;
-            self.da_dp =
-                BorderedMatrix::from_flat(n_chain, n_extra, &rest[half..]).ok_or_else(bad)?;
+            let shape = (n_chain, n_extra);
+            if !self.da_dq.load_flat(shape, &rest[..half])
+                || !self.da_dp.load_flat(shape, &rest[half..])
+            {
+                return Err(bad());
+            }
             rest = &[];
         }
         if !rest.is_empty() {
@@ -625,12 +634,12 @@ impl Sdirk4 {
     }
 }
 
-impl OneStepMethod for Sdirk4 {
+impl<M: NewtonMatrix> OneStepMethod<M> for Sdirk4<M> {
     fn order(&self) -> u32 {
         4
     }
 
-    fn attempt<S: SecondOrderSystem>(
+    fn attempt<S: SecondOrderSystem<Matrix = M>>(
         &mut self,
         sys: &S,
         step: Step,
@@ -783,6 +792,8 @@ mod convergence {
     }
 
     impl SecondOrderSystem for Oscillator {
+        type Matrix = BorderedMatrix;
+
         fn acceleration(&self, _t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
             for i in 0..q.len() {
                 a[i] = -q[i] * (self.w * self.w) - p[i] * (2.0 * self.z * self.w);
@@ -913,6 +924,8 @@ mod switching {
     }
 
     impl SecondOrderSystem for Bounce {
+        type Matrix = BorderedMatrix;
+
         fn acceleration(&self, _t: f64, q: &[Vec3], _p: &[Vec3], a: &mut [Vec3]) {
             a[0] = accel(q[0].x, in_contact(q[0].x));
         }

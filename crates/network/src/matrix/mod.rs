@@ -19,10 +19,11 @@ pub use lu::{BorderSolve, NetworkLu, DENSE_BORDER_BLOCKS};
 pub use pattern::{Pattern, PatternError, Touch};
 
 use std::sync::Arc;
-use tether_model::solver::{BlockTridiagonal, Mat3, Vec3};
+use tether_model::solver::{BlockTridiagonal, Mat3, NewtonMatrix, SingularBlock, Vec3};
 
-/// A matrix of 3x3 blocks with the structure of a [`Pattern`].
-#[derive(Clone, Debug)]
+/// A matrix of 3x3 blocks with the structure of a [`Pattern`]; the
+/// default is the empty matrix.
+#[derive(Clone, Debug, Default)]
 pub struct NetworkMatrix {
     pattern: Arc<Pattern>,
     /// The chains `A_c`.
@@ -185,6 +186,67 @@ impl NetworkMatrix {
     /// The link blocks `B` and `C`, and the corner, for the factorisation.
     pub(crate) fn parts(&self) -> (&[BlockTridiagonal], &[Mat3], &[Mat3], &[Mat3]) {
         (&self.chains, &self.col, &self.row, &self.corner)
+    }
+}
+
+/// The implicit integrator's view (tether-model's `Sdirk4<NetworkMatrix>`).
+impl NewtonMatrix for NetworkMatrix {
+    type Lu = NetworkLu;
+
+    fn mul_vec(&self, x: &[Vec3], out: &mut [Vec3]) {
+        NetworkMatrix::mul_vec(self, x, out)
+    }
+
+    fn set_identity_minus(&mut self, s1: f64, a1: &Self, s2: f64, a2: &Self) {
+        NetworkMatrix::set_identity_minus(self, s1, a1, s2, a2)
+    }
+
+    fn factor_into(&self, lu: &mut NetworkLu) -> Result<(), SingularBlock> {
+        lu.factor(self)
+    }
+
+    fn solve_with(lu: &NetworkLu, rhs: &mut [Vec3]) {
+        lu.solve(rhs)
+    }
+
+    fn flat_shape(&self) -> (usize, usize) {
+        (self.pattern.n_chain(), self.pattern.n_border())
+    }
+
+    /// The chains' lower, diagonal and upper blocks chain by chain, then
+    /// `B`, `C` and the corner, each block column-major.
+    fn to_flat(&self) -> Vec<f64> {
+        let chains = self
+            .chains
+            .iter()
+            .flat_map(|c| [&c.lower, &c.diag, &c.upper]);
+        chains
+            .chain([&self.col, &self.row, &self.corner])
+            .flat_map(|blocks| blocks.iter().flat_map(|b| b.iter().copied()))
+            .collect()
+    }
+
+    /// The pattern is this matrix's own (the network's layout, which a
+    /// saved state does not carry): `shape` and the length of `data` must
+    /// match it.
+    fn load_flat(&mut self, shape: (usize, usize), data: &[f64]) -> bool {
+        let blocks = 3 * self.pattern.n_chain()
+            + 2 * self.pattern.links().len()
+            + self.pattern.corner().len();
+        if shape != self.flat_shape() || Some(data.len()) != blocks.checked_mul(9) {
+            return false;
+        }
+        let mut from = data.chunks_exact(9).map(Mat3::from_column_slice);
+        let chains = self
+            .chains
+            .iter_mut()
+            .flat_map(|c| [&mut c.lower, &mut c.diag, &mut c.upper]);
+        for part in chains.chain([&mut self.col, &mut self.row, &mut self.corner]) {
+            for (b, f) in part.iter_mut().zip(from.by_ref()) {
+                *b = f;
+            }
+        }
+        true
     }
 }
 

@@ -65,6 +65,23 @@ pub struct Touch {
     pub links: Vec<usize>,
 }
 
+impl Default for Pattern {
+    /// No blocks.
+    fn default() -> Pattern {
+        Pattern {
+            starts: vec![0],
+            n_border: 0,
+            links: Vec::new(),
+            corner: Vec::new(),
+            touches: Vec::new(),
+            schur: Vec::new(),
+            corner_in_schur: Vec::new(),
+            chain_schur: Vec::new(),
+            arrow: Vec::new(),
+        }
+    }
+}
+
 impl Pattern {
     /// The pattern of chains of `chain_lengths` blocks (each at least one)
     /// and `n_border` border blocks, with the chain-to-border `links`

@@ -392,7 +392,7 @@ fn todays_tether_in_all_four_combinations() {
             assert_eq!(layout.chains().len(), 1);
             assert_eq!(layout.chains()[0], 1..n + 2);
             assert_eq!(layout.border(), n + 2..want.len());
-            // The reel couples the nodes of segment 0 (crates/model/src/model/system.rs
+            // The reel couples the nodes of segment 0 (crates/model/src/model/system/
             // reel_jacobian: blocks 1 and 2).
             if tension {
                 let r = n + 2;

@@ -10,7 +10,7 @@
 //! border: junctions and cycle breaks (points, then bodies, by id), the
 //! tension-mode reels (by line id), the rigid bodies' attitudes (by body
 //! id). One line between two bodies with its reel at A gives exactly the
-//! Tether FMU's order (crates/model/src/model/system.rs `TetherSystem::extras`).
+//! Tether FMU's order (crates/model/src/model/system/ `TetherSystem::extras`).
 //!
 //! ```
 //! # let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"),
@@ -265,10 +265,10 @@ impl Layout {
     ///   end of each segment at one of its attachments (that node's
     ///   attitude too, for one segment between two rigid bodies);
     /// - a tension-mode reel, the two end nodes of its line's segment 0
-    ///   and the attitudes there (crates/model/src/model/system.rs `reel_jacobian`).
+    ///   and the attitudes there (crates/model/src/model/system/ `reel_jacobian`).
     ///
     /// The reference couples to itself only (its gravity gradient), as in
-    /// crates/model/src/model/system.rs `jacobian_with`.
+    /// crates/model/src/model/system/ `jacobian_with`.
     pub fn couplings(&self) -> Vec<(usize, usize)> {
         let mut pairs = Vec::new();
         let mut add = |i: Option<usize>, j: Option<usize>| {

@@ -1,0 +1,386 @@
+//! A network of lines, points and bodies as a second-order system for the
+//! integrators of tether-model, its Jacobians in a [`NetworkMatrix`].
+//!
+//! Lumped masses: each line node carries half of each neighbouring
+//! segment; a point or a body adds its own mass to its node. Every segment
+//! follows the tension law of its material (tether-model's
+//! [`Material`]: bilinear or low-tension, Kelvin-Voigt damping, slack
+//! above zero strain), pulling its two nodes toward each other.
+//!
+//! This version covers free and fixed points, point-mass bodies and
+//! uniform gravity (zero for free space), in a non-rotating frame. A
+//! network that needs more (an orbit, a rigid body, a coupled point, a
+//! reel) is refused by [`Network::new`] with a message naming the item.
+
+use crate::matrix::{NetworkMatrix, Pattern};
+use std::sync::Arc;
+use tether_model::model::tether::{Material, SegmentForce};
+use tether_model::solver::{SecondOrderSystem, Vec3};
+use topology::{Anchor, Block, Gravity, Law, Layout, LineId, PointKind, Topology};
+
+#[cfg(test)]
+mod tests;
+
+/// One end of a segment: a node of the state, or a fixed point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum End {
+    /// Block of the state.
+    Node(usize),
+    /// A fixed point, at this position (m).
+    Fixed(Vec3),
+}
+
+/// One segment of a line.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    pub line: LineId,
+    /// Its index along the line, from end A.
+    pub index: usize,
+    pub ends: [End; 2],
+    /// Unstretched length (m).
+    pub length: f64,
+    pub material: Material,
+}
+
+/// A network ready to integrate: its layout, the pattern of its Jacobian,
+/// the masses of its blocks and its segments.
+#[derive(Clone, Debug)]
+pub struct Network {
+    layout: Layout,
+    pattern: Arc<Pattern>,
+    /// Mass of each block (kg); 0 for the reference block, which nothing
+    /// moves in this version.
+    masses: Vec<f64>,
+    segments: Vec<Segment>,
+    /// Uniform gravity (m/s^2), along -z.
+    gravity: Vec3,
+}
+
+/// Why a topology cannot be built into a network (yet): the item and
+/// what it needs.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Unsupported(pub String);
+
+impl std::fmt::Display for Unsupported {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Unsupported {}
+
+impl Network {
+    /// The network of `topology` with its file's segment counts.
+    pub fn new(topology: &Topology) -> Result<Network, Unsupported> {
+        supported(topology)?;
+        let layout = Layout::initial(topology).map_err(|e| Unsupported(e.to_string()))?;
+        let pattern = Arc::new(pattern_of(&layout)?);
+        let mut masses = vec![0.0; layout.len()];
+        for (i, p) in topology.points.iter().enumerate() {
+            if let Some(b) = layout.point(topology::PointId::new(i)) {
+                masses[b] += p.mass;
+            }
+        }
+        for (i, body) in topology.bodies.iter().enumerate() {
+            if let Some(b) = layout.body(topology::BodyId::new(i)) {
+                masses[b] += body.mass;
+            }
+        }
+        let mut segments = Vec::new();
+        for (l, line) in topology.lines.iter().enumerate() {
+            let id = LineId::new(l);
+            for (k, s) in line.segments.iter().enumerate() {
+                let end = |node: usize| match layout.line_node(id, node) {
+                    Some(b) => End::Node(b),
+                    None => End::Fixed(anchor_position(
+                        topology,
+                        if node == 0 { line.a } else { line.b },
+                    )),
+                };
+                let ends = [end(k), end(k + 1)];
+                for e in ends {
+                    if let End::Node(b) = e {
+                        masses[b] += 0.5 * s.mass();
+                    }
+                }
+                segments.push(Segment {
+                    line: id,
+                    index: k,
+                    ends,
+                    length: s.length,
+                    material: Material {
+                        ea: s.ea,
+                        damping: s.damping,
+                        kappa: match s.law {
+                            Law::Bilinear => 0.0,
+                            Law::LowTension { kappa } => kappa,
+                        },
+                    },
+                });
+            }
+        }
+        if let Some(b) = (1..masses.len()).find(|&b| masses[b] <= 0.0) {
+            return Err(Unsupported(format!(
+                "block {b} ({:?}) has no mass: give its point, body or line a mass",
+                layout.blocks()[b]
+            )));
+        }
+        Ok(Network {
+            layout,
+            pattern,
+            masses,
+            segments,
+            gravity: Vec3::new(0.0, 0.0, -topology.environment.g),
+        })
+    }
+
+    /// The layout of the state.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// The structure of the Jacobians.
+    pub fn pattern(&self) -> &Arc<Pattern> {
+        &self.pattern
+    }
+
+    /// Mass of each block (kg).
+    pub fn masses(&self) -> &[f64] {
+        &self.masses
+    }
+
+    /// The segments, line by line from end A.
+    pub fn segments(&self) -> &[Segment] {
+        &self.segments
+    }
+
+    /// The state at t = 0 (positions m, velocities m/s): points and bodies
+    /// where the file puts them, each line's interior nodes evenly along
+    /// the straight line between its ends, moving as they do in between.
+    pub fn initial_state(&self, topology: &Topology) -> (Vec<Vec3>, Vec<Vec3>) {
+        let n = self.layout.len();
+        let (mut q, mut p) = (vec![Vec3::zeros(); n], vec![Vec3::zeros(); n]);
+        for (b, block) in self.layout.blocks().iter().enumerate() {
+            let (x, v) = match *block {
+                Block::Point(id) => {
+                    let point = &topology.points[id.index()];
+                    (point.position, point.velocity)
+                }
+                Block::Body(id) => {
+                    let body = &topology.bodies[id.index()];
+                    (body.position, body.velocity)
+                }
+                _ => continue,
+            };
+            q[b] = Vec3::from(x);
+            p[b] = Vec3::from(v);
+        }
+        for (l, line) in topology.lines.iter().enumerate() {
+            let id = LineId::new(l);
+            let n_seg = line.segments.len();
+            let at = |anchor| {
+                (
+                    anchor_position(topology, anchor),
+                    anchor_velocity(topology, anchor),
+                )
+            };
+            let ((xa, va), (xb, vb)) = (at(line.a), at(line.b));
+            for k in 1..n_seg {
+                if let Some(b) = self.layout.line_node(id, k) {
+                    let f = k as f64 / n_seg as f64;
+                    q[b] = xa + (xb - xa) * f;
+                    p[b] = va + (vb - va) * f;
+                }
+            }
+        }
+        (q, p)
+    }
+
+    /// Position and velocity of a segment end.
+    fn end_state(end: End, q: &[Vec3], p: &[Vec3]) -> (Vec3, Vec3) {
+        match end {
+            End::Node(b) => (q[b], p[b]),
+            End::Fixed(x) => (x, Vec3::zeros()),
+        }
+    }
+
+    /// The force state of segment `s` at `(q, p)`.
+    pub fn segment_force(&self, s: &Segment, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
+        let (xa, va) = Self::end_state(s.ends[0], q, p);
+        let (xb, vb) = Self::end_state(s.ends[1], q, p);
+        s.material.segment(&(xb - xa), &(vb - va), s.length, 0.0)
+    }
+
+    /// Kinetic energy (J).
+    pub fn kinetic_energy(&self, p: &[Vec3]) -> f64 {
+        self.masses
+            .iter()
+            .zip(p)
+            .map(|(m, v)| 0.5 * m * v.norm_squared())
+            .sum()
+    }
+
+    /// Strain energy of the segments (J) plus the potential of uniform
+    /// gravity (J, zero at z = 0).
+    pub fn potential_energy(&self, q: &[Vec3], p: &[Vec3]) -> f64 {
+        let strain: f64 = self
+            .segments
+            .iter()
+            .map(|s| {
+                let f = self.segment_force(s, q, p);
+                s.material.strain_energy(f.strain.max(0.0), s.length)
+            })
+            .sum();
+        let weight: f64 = self
+            .masses
+            .iter()
+            .zip(q)
+            .map(|(m, x)| -m * self.gravity.dot(x))
+            .sum();
+        strain + weight
+    }
+}
+
+impl SecondOrderSystem for Network {
+    type Matrix = NetworkMatrix;
+
+    fn acceleration(&self, _t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
+        // The forces (N) first, into `a`.
+        a.iter_mut().for_each(|x| *x = Vec3::zeros());
+        for s in &self.segments {
+            let f = self.segment_force(s, q, p);
+            let pull = f.direction * f.tension;
+            if let End::Node(b) = s.ends[0] {
+                a[b] += pull;
+            }
+            if let End::Node(b) = s.ends[1] {
+                a[b] -= pull;
+            }
+        }
+        for (ab, &m) in a.iter_mut().zip(&self.masses) {
+            *ab = if m > 0.0 {
+                *ab / m + self.gravity
+            } else {
+                Vec3::zeros()
+            };
+        }
+    }
+
+    fn jacobian(
+        &self,
+        _t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        dq: &mut NetworkMatrix,
+        dp: &mut NetworkMatrix,
+    ) {
+        *dq = NetworkMatrix::zeros(Arc::clone(&self.pattern));
+        *dp = NetworkMatrix::zeros(Arc::clone(&self.pattern));
+        for s in &self.segments {
+            let f = self.segment_force(s, q, p);
+            // The force on end A is T u(d), d = x_B - x_A: its derivative
+            // with respect to d is (k, c); on end B the force is opposite.
+            let (k, c) = s.material.segment_jacobian(&f, s.length);
+            let nodes = s.ends.map(|e| match e {
+                End::Node(b) => Some(b),
+                End::Fixed(_) => None,
+            });
+            for (side, sign) in [(0, 1.0), (1, -1.0)] {
+                let Some(r) = nodes[side] else { continue };
+                let inv_m = sign / self.masses[r];
+                for (other, d_sign) in [(0, -1.0), (1, 1.0)] {
+                    let Some(col) = nodes[other] else { continue };
+                    *dq.block_mut(r, col) += k * (inv_m * d_sign);
+                    *dp.block_mut(r, col) += c * (inv_m * d_sign);
+                }
+            }
+        }
+    }
+
+    fn error_weights(&self, _q: &[Vec3], _p: &[Vec3], _rtol: f64, w: &mut Vec<f64>) {
+        // Scales: the mean segment length (m) and that length per second
+        // (m/s), the same for every block.
+        let scale =
+            self.segments.iter().map(|s| s.length).sum::<f64>() / self.segments.len().max(1) as f64;
+        w.clear();
+        w.extend([1.0 / scale, 1.0 / scale]);
+    }
+
+    fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+        let sum: f64 = eq.iter().map(|v| (v * w[0]).norm_squared()).sum::<f64>()
+            + ep.iter().map(|v| (v * w[1]).norm_squared()).sum::<f64>();
+        (sum / (6 * eq.len().max(1)) as f64).sqrt()
+    }
+}
+
+/// Refuse what this version does not model, naming the item.
+fn supported(t: &Topology) -> Result<(), Unsupported> {
+    if t.environment.gravity != Gravity::Uniform {
+        return Err(Unsupported(
+            "environment.gravity = \"central\": networks in orbit are not modelled yet; use \"uniform\"".into(),
+        ));
+    }
+    for p in &t.points {
+        if p.kind == PointKind::Coupled {
+            return Err(Unsupported(format!(
+                "point {}: coupled points are not modelled yet",
+                p.name
+            )));
+        }
+    }
+    for b in &t.bodies {
+        if matches!(b.kind, topology::BodyKind::Rigid(_)) {
+            return Err(Unsupported(format!(
+                "body {}: rigid bodies are not modelled yet",
+                b.name
+            )));
+        }
+    }
+    for l in &t.lines {
+        if l.reel.is_some() {
+            return Err(Unsupported(format!(
+                "line {}: reels are not modelled yet",
+                l.name
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The pattern of a layout: the reference block as a chain of its own,
+/// then the layout's chains, then its border; the layout's couplings
+/// between a chain and the border as links, within the border as the
+/// corner.
+fn pattern_of(layout: &Layout) -> Result<Pattern, Unsupported> {
+    let border = layout.border();
+    let mut lengths = vec![1];
+    lengths.extend(layout.chains().iter().map(|c| c.len()));
+    let (mut links, mut corner) = (Vec::new(), Vec::new());
+    for (i, j) in layout.couplings() {
+        match (layout.in_border(i), layout.in_border(j)) {
+            (false, false) => {}
+            (false, true) => links.push((i, j - border.start)),
+            (true, false) => links.push((j, i - border.start)),
+            (true, true) => corner.push((i - border.start, j - border.start)),
+        }
+    }
+    Pattern::new(&lengths, border.len(), &links, &corner).map_err(|e| Unsupported(e.0))
+}
+
+/// Where a point or a body is at t = 0 (m): a point body's attachments
+/// are at its centre (rigid bodies, whose attachments are offset, are not
+/// modelled yet).
+fn anchor_position(t: &Topology, anchor: Anchor) -> Vec3 {
+    match anchor {
+        Anchor::Point(id) => Vec3::from(t.points[id.index()].position),
+        Anchor::Body { body, .. } => Vec3::from(t.bodies[body.index()].position),
+    }
+}
+
+/// How a point or a body attachment moves at t = 0 (m/s).
+fn anchor_velocity(t: &Topology, anchor: Anchor) -> Vec3 {
+    match anchor {
+        Anchor::Point(id) => Vec3::from(t.points[id.index()].velocity),
+        Anchor::Body { body, .. } => Vec3::from(t.bodies[body.index()].velocity),
+    }
+}

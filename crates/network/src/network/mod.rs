@@ -18,8 +18,13 @@ use tether_model::model::tether::{Material, SegmentForce};
 use tether_model::solver::{SecondOrderSystem, Vec3};
 use topology::{Anchor, Block, Gravity, Law, Layout, LineId, PointKind, Topology};
 
+mod error_norm;
+mod run;
 #[cfg(test)]
 mod tests;
+
+pub use error_norm::ErrorScales;
+pub use run::Run;
 
 /// One end of a segment: a node of the state, or a fixed point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -54,6 +59,8 @@ pub struct Network {
     segments: Vec<Segment>,
     /// Uniform gravity (m/s^2), along -z.
     gravity: Vec3,
+    /// The scales of the error norm.
+    scales: ErrorScales,
 }
 
 /// Why a topology cannot be built into a network (yet): the item and
@@ -125,13 +132,22 @@ impl Network {
                 layout.blocks()[b]
             )));
         }
-        Ok(Network {
+        let mut network = Network {
             layout,
             pattern,
             masses,
             segments,
             gravity: Vec3::new(0.0, 0.0, -topology.environment.g),
-        })
+            scales: ErrorScales {
+                length_scale: 1.0,
+                omega_ref: 1.0,
+                omega_wave: Vec::new(),
+                strain_scale: Vec::new(),
+            },
+        };
+        let (q, p) = network.initial_state(topology);
+        network.scales = ErrorScales::new(&network, &q, &p, topology.environment.g);
+        Ok(network)
     }
 
     /// The layout of the state.
@@ -297,19 +313,12 @@ impl SecondOrderSystem for Network {
         }
     }
 
-    fn error_weights(&self, _q: &[Vec3], _p: &[Vec3], _rtol: f64, w: &mut Vec<f64>) {
-        // Scales: the mean segment length (m) and that length per second
-        // (m/s), the same for every block.
-        let scale =
-            self.segments.iter().map(|s| s.length).sum::<f64>() / self.segments.len().max(1) as f64;
-        w.clear();
-        w.extend([1.0 / scale, 1.0 / scale]);
+    fn error_weights(&self, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
+        self.scales.weights(self, q, p, rtol, w);
     }
 
     fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
-        let sum: f64 = eq.iter().map(|v| (v * w[0]).norm_squared()).sum::<f64>()
-            + ep.iter().map(|v| (v * w[1]).norm_squared()).sum::<f64>();
-        (sum / (6 * eq.len().max(1)) as f64).sqrt()
+        error_norm::weighted_norm(self, w, eq, ep)
     }
 }
 

@@ -262,3 +262,106 @@ fn what_is_not_modelled_yet_is_refused_by_name() {
     let e = Network::new(&t).unwrap_err();
     assert!(e.0.contains(&format!("point {}", t.points[0].name)), "{e}");
 }
+
+/// Three massless lines (EA 1e5 N, unstretched 100 m, one segment each)
+/// from fixed anchors 110 m out at 0, 120 and 240 degrees in the xy plane
+/// to a free 10 kg ring at the origin, moving at `v` (m/s): a star with
+/// pretension T0 = EA (110 - 100) / 100 = 1e4 N, in free space.
+fn pretensioned_star(v: [f64; 3]) -> Topology {
+    let mut text = String::from(
+        "version = 1\n[environment]\ngravity = \"uniform\"\ng = 0.0\n\
+         [[material]]\nname = \"line\"\nea = 1e5\ndamping = 0.0\nlinear_density = 0.0\n",
+    );
+    text += &format!(
+        "[[point]]\nname = \"ring\"\nmass = 10.0\nposition = [0.0, 0.0, 0.0]\n\
+         velocity = [{:e}, {:e}, {:e}]\n",
+        v[0], v[1], v[2]
+    );
+    for i in 0..3 {
+        let th = 2.0 * std::f64::consts::PI * i as f64 / 3.0;
+        text += &format!(
+            "[[point]]\nname = \"anchor{i}\"\nkind = \"fixed\"\nposition = [{:e}, {:e}, 0.0]\n\
+             [[line]]\nname = \"l{i}\"\nmaterial = \"line\"\na = \"anchor{i}\"\nb = \"ring\"\n\
+             length = 100.0\nsegments = 1\n",
+            110.0 * libm::cos(th),
+            110.0 * libm::sin(th)
+        );
+    }
+    topology::parse(&text, "star.toml").expect("a valid network")
+}
+
+/// The angular frequency (rad/s) of the ring's motion along `axis`, from
+/// the downward zero crossings of that coordinate over `t_end` (s).
+fn ring_frequency(v: [f64; 3], axis: usize, t_end: f64) -> f64 {
+    let t = pretensioned_star(v);
+    let net = Network::new(&t).unwrap();
+    let ring = net.layout().point(t.point_id("ring").unwrap()).unwrap();
+    let (mut q, mut p) = net.initial_state(&t);
+    let mut crossings = Vec::new();
+    let mut last = (0.0, 0.0);
+    integrate(&net, &mut q, &mut p, t_end, 1e-11, |t, q, _| {
+        let x = q[ring][axis];
+        if last.1 > 0.0 && x <= 0.0 {
+            crossings.push(last.0 + (t - last.0) * last.1 / (last.1 - x));
+        }
+        last = (t, x);
+    });
+    let periods = (crossings.len() - 1) as f64;
+    2.0 * std::f64::consts::PI * periods / (crossings[crossings.len() - 1] - crossings[0])
+}
+
+#[test]
+fn a_pretensioned_star_oscillates_with_its_geometric_stiffness() {
+    // One line's tangent stiffness at the ring, with u its direction and
+    // l = 110 m its stretched length: (EA / L) u u^T + (T0 / l) (I - u u^T),
+    // the second term the geometric stiffness of the pretension. Summed
+    // over three lines 120 degrees apart in the plane (sum of u u^T = 1.5
+    // I in the plane, 0 across it):
+    //   in the plane:  K = 1.5 (EA / L + T0 / l)  (1636.4 N/m)
+    //   across it:     K = 3 T0 / l               (272.7 N/m, geometric only)
+    // and w = sqrt(K / m). Without the geometric term the in-plane
+    // frequency would be 12.247 rad/s, 4.3 % lower.
+    let (ea_l, t0_l, m): (f64, f64, f64) = (1e5 / 100.0, 1e4 / 110.0, 10.0);
+    let in_plane = (1.5 * (ea_l + t0_l) / m).sqrt();
+    let across = (3.0 * t0_l / m).sqrt();
+    let measured_in = ring_frequency([0.01, 0.0, 0.0], 0, 10.0);
+    let measured_across = ring_frequency([0.0, 0.0, 0.01], 2, 20.0);
+    let e_in = (measured_in - in_plane).abs() / in_plane;
+    let e_across = (measured_across - across).abs() / across;
+    eprintln!(
+        "pretensioned star: in plane {measured_in:.7} against {in_plane:.7} rad/s ({e_in:.1e}), \
+         across {measured_across:.7} against {across:.7} ({e_across:.1e})"
+    );
+    // Bound 1e-5: amplitudes of 1 mm or less against 110 m lines shift
+    // the frequencies by (A / l)^2 EA / T0, below 1e-9; the crossings and
+    // the integrator's phase error (1e-11) are below 1e-7.
+    assert!(e_in < 1e-5 && e_across < 1e-5);
+}
+
+#[test]
+fn a_run_advances_to_communication_points_by_the_driver() {
+    // The steady spin through the driver, both methods: the tension stays
+    // m w^2 r at every communication point (bound as in the steady test).
+    let r = steady_radius(1.0);
+    let t = spokes(1, r, 1.0, 0.0, 0.0);
+    for method in [
+        tether_model::solver::Method::Implicit,
+        tether_model::solver::Method::Explicit,
+    ] {
+        let net = Network::new(&t).unwrap();
+        let (q, p) = net.initial_state(&t);
+        let mut run = Run::new(net, q, p, method, 1e-10);
+        for k in 1..=20 {
+            run.advance(k as f64).expect("a steady spin integrates");
+            assert_eq!(run.t, k as f64);
+            for s in run.network.segments() {
+                let tension = run.network.segment_force(s, &run.q, &run.p).tension;
+                assert!(
+                    (tension / (100.0 * r) - 1.0).abs() < 1e-6,
+                    "{method:?} at {k} s: {tension}"
+                );
+            }
+        }
+        assert!(run.stats().steps > 0);
+    }
+}

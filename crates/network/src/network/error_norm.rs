@@ -1,0 +1,155 @@
+//! The error norm of a network's state, after the Tether's
+//! (crates/model/src/model/error_norm.rs): node positions and velocities
+//! against the network's size and characteristic rate; along each segment
+//! the error changes the strain, hence the tension, and is measured
+//! against the strain (so that tensions come out accurate to about the
+//! relative tolerance of their size); across it the error turns the
+//! segment and is measured against its length.
+
+use super::{End, Network};
+use tether_model::solver::Vec3;
+
+/// The characteristic scales of one network, fixed when it is built.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ErrorScales {
+    /// Length scale of node positions (m): the longest line.
+    pub length_scale: f64,
+    /// Characteristic rate of the whole network's motion (rad/s): the
+    /// fastest of its initial speeds over its size, the pendulum rate
+    /// `sqrt(g / L)`, and 1e-3 rad/s.
+    pub omega_ref: f64,
+    /// Per line: the rate of its elastic bounce `sqrt(EA / (L m))` (rad/s,
+    /// `m` the heaviest block at its ends), for the velocity scales of
+    /// its segments' length changes.
+    pub omega_wave: Vec<f64>,
+    /// Per line: its characteristic strain (1), the floor of the scale of
+    /// its strain errors: its largest initial strain, or the strain of the
+    /// weight it may carry, at least 1e-9.
+    pub strain_scale: Vec<f64>,
+}
+
+/// `64 eps / rtol` (1): the smallest length error worth asking for, per
+/// unit of the positions it is computed from.
+fn roundoff_floor(rtol: f64) -> f64 {
+    64.0 * f64::EPSILON / rtol
+}
+
+impl ErrorScales {
+    /// The scales of `net` at its initial state `(q, p)`, with gravity of
+    /// magnitude `g` (m/s^2).
+    pub fn new(net: &Network, q: &[Vec3], p: &[Vec3], g: f64) -> ErrorScales {
+        let lines = net
+            .segments
+            .iter()
+            .map(|s| s.line.index() + 1)
+            .max()
+            .unwrap_or(0);
+        let mut length = vec![0.0; lines];
+        let mut ea = vec![0.0f64; lines];
+        let mut end_mass = vec![0.0f64; lines];
+        let mut strain = vec![1e-9f64; lines];
+        for s in &net.segments {
+            let l = s.line.index();
+            length[l] += s.length;
+            ea[l] = ea[l].max(s.material.ea);
+            for e in s.ends {
+                if let End::Node(b) = e {
+                    end_mass[l] = end_mass[l].max(net.masses[b]);
+                }
+            }
+            strain[l] = strain[l].max(net.segment_force(s, q, p).strain);
+        }
+        let length_scale = length.iter().copied().fold(1e-3, f64::max);
+        let speed = p.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        let omega_ref = (speed / length_scale)
+            .max((g / length_scale).sqrt())
+            .max(1e-3);
+        let omega_wave = (0..lines)
+            .map(|l| (ea[l] / (length[l].max(1e-9) * end_mass[l].max(1e-9))).sqrt())
+            .collect();
+        let total_mass: f64 = net.masses.iter().sum();
+        for l in 0..lines {
+            strain[l] = strain[l].max(total_mass * g / ea[l].max(1e-9));
+        }
+        ErrorScales {
+            length_scale,
+            omega_ref,
+            omega_wave,
+            strain_scale: strain,
+        }
+    }
+
+    /// The weights of the error norm at `(q, p)` for relative tolerance
+    /// `rtol`, into `w`: two per block (position, velocity; zero for the
+    /// reference block, which nothing moves), then six per segment (its
+    /// unit direction times the axial weight, the axial correction
+    /// `1 - (w_t/w_a)^2`, and the squared transverse and velocity weights).
+    pub fn weights(&self, net: &Network, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
+        let (l, om) = (self.length_scale, self.omega_ref);
+        let floor = roundoff_floor(rtol);
+        w.clear();
+        for ((x, v), &m) in q.iter().zip(p).zip(&net.masses) {
+            if m > 0.0 {
+                w.extend([1.0 / (x.norm() + l), 1.0 / (v.norm() + om * l)]);
+            } else {
+                w.extend([0.0, 0.0]);
+            }
+        }
+        for s in &net.segments {
+            let line = s.line.index();
+            let (xa, va) = Network::end_state(s.ends[0], q, p);
+            let (xb, vb) = Network::end_state(s.ends[1], q, p);
+            let (d, d_dot) = (xb - xa, vb - va);
+            let length = d.norm();
+            let scale = length.max(s.length);
+            let u = if length > 0.0 {
+                d / length
+            } else {
+                Vec3::zeros()
+            };
+            let strain = (length / s.length - 1.0).abs() + self.strain_scale[line];
+            let roundoff = floor * (xa.norm() + xb.norm() + s.length);
+            let v_scale = d_dot.norm() + self.omega_wave[line].max(om) * scale;
+            let w_axial = 1.0 / (s.length * strain + roundoff);
+            let w_transverse = 1.0 / scale;
+            let ua = u * w_axial;
+            w.extend([
+                ua.x,
+                ua.y,
+                ua.z,
+                1.0 - (w_transverse / w_axial).powi(2),
+                w_transverse * w_transverse,
+                1.0 / (v_scale * v_scale),
+            ]);
+        }
+    }
+}
+
+/// Weighted RMS size (1) of a perturbation `(eq, ep)` of the state of
+/// `net` whose weights, from [`ErrorScales::weights`], are `w`.
+pub fn weighted_norm(net: &Network, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
+    let blocks = eq.len();
+    let (block_w, segment_w) = w.split_at(2 * blocks);
+    let mut sum = 0.0;
+    for ((wb, e), f) in block_w.chunks_exact(2).zip(eq).zip(ep) {
+        sum += e.norm_squared() * (wb[0] * wb[0]) + f.norm_squared() * (wb[1] * wb[1]);
+    }
+    let error = |end: End, x: &[Vec3]| match end {
+        End::Node(b) => x[b],
+        End::Fixed(_) => Vec3::zeros(),
+    };
+    // Per segment, as the Tether's: (w_a e_a)^2 + w_t^2 (|e|^2 - e_a^2) +
+    // w_v^2 |f|^2 of the relative error e, its axial part e_a and the
+    // relative velocity error f.
+    for (ws, s) in segment_w.chunks_exact(6).zip(&net.segments) {
+        let ua = Vec3::new(ws[0], ws[1], ws[2]);
+        let de = error(s.ends[1], eq) - error(s.ends[0], eq);
+        let df = error(s.ends[1], ep) - error(s.ends[0], ep);
+        let axial = ua.dot(&de);
+        sum += ws[3] * axial * axial + ws[4] * de.norm_squared();
+        sum += ws[5] * df.norm_squared();
+    }
+    let moving = net.masses.iter().filter(|&&m| m > 0.0).count();
+    let count = 6 * moving + 6 * net.segments.len();
+    (sum / count.max(1) as f64).sqrt()
+}

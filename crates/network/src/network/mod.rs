@@ -20,6 +20,7 @@ use topology::{Anchor, Block, Gravity, Law, Layout, LineId, PointKind, Topology}
 
 mod error_norm;
 mod run;
+pub mod statics;
 #[cfg(test)]
 mod tests;
 

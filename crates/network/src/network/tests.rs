@@ -365,3 +365,115 @@ fn a_run_advances_to_communication_points_by_the_driver() {
         assert!(run.stats().steps > 0);
     }
 }
+
+/// A line of 100 m (EA 1e6 N, 1 kg/m) of `segments` segments between
+/// fixed points 99 m apart at one height, under g = 9.81 m/s^2.
+fn hanging_line(segments: usize) -> Topology {
+    let text = format!(
+        "version = 1\n[environment]\ngravity = \"uniform\"\ng = 9.81\n\
+         [[material]]\nname = \"cable\"\nea = 1e6\ndamping = 0.0\nlinear_density = 1.0\n\
+         [[point]]\nname = \"left\"\nkind = \"fixed\"\nposition = [0.0, 0.0, 0.0]\n\
+         [[point]]\nname = \"right\"\nkind = \"fixed\"\nposition = [99.0, 0.0, 0.0]\n\
+         [[line]]\nname = \"cable\"\nmaterial = \"cable\"\na = \"left\"\nb = \"right\"\n\
+         length = 100.0\nsegments = {segments}\n"
+    );
+    topology::parse(&text, "catenary.toml").expect("a valid network")
+}
+
+/// The horizontal tension H (N) of the elastic catenary (Irvine, Cable
+/// Structures, 1981) of unstretched length L, weight w per unstretched
+/// length and axial stiffness EA between supports at one height a span l
+/// apart: l = H L / EA + (2 H / w) asinh(w L / (2 H)), solved by bisection.
+fn catenary_h(l: f64, big_l: f64, w: f64, ea: f64) -> f64 {
+    let span = |h: f64| h * big_l / ea + 2.0 * h / w * libm::asinh(w * big_l / (2.0 * h));
+    let (mut lo, mut hi) = (1e-3, 1e7);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if span(mid) < l {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// The lumped-mass line's horizontal tension at static equilibrium (N),
+/// and the largest imbalance of its support reactions against the weight
+/// of its moving nodes (N).
+fn hanging_h(segments: usize) -> (f64, f64) {
+    let t = hanging_line(segments);
+    let net = Network::new(&t).unwrap();
+    let (mut q, _) = net.initial_state(&t);
+    // Start on a parabola 101 m long (sag 8.6 m), its nodes at equal arc
+    // lengths, so that every segment starts taut: a straight start 99 m
+    // long would leave every segment slack, and evenly spaced x the
+    // flattest ones.
+    let sag = 8.6;
+    let z = |x: f64| -4.0 * sag * x * (99.0 - x) / (99.0 * 99.0);
+    let fine = 20_000;
+    let mut arc = vec![0.0];
+    for k in 1..=fine {
+        let (x0, x1) = (
+            99.0 * (k - 1) as f64 / fine as f64,
+            99.0 * k as f64 / fine as f64,
+        );
+        let ds = ((x1 - x0) * (x1 - x0) + (z(x1) - z(x0)) * (z(x1) - z(x0))).sqrt();
+        arc.push(arc[k - 1] + ds);
+    }
+    let layout = net.layout();
+    let id = topology::LineId::new(0);
+    for k in 1..segments {
+        let target = arc[fine] * k as f64 / segments as f64;
+        let j = arc.partition_point(|&a| a < target).min(fine);
+        let x = 99.0 * j as f64 / fine as f64;
+        let b = layout.line_node(id, k).unwrap();
+        q[b] = Vec3::new(x, 0.0, z(x));
+    }
+    // Tolerance 1e-7 m/s^2: round-off of the accelerations is about 1e-9
+    // (positions of 100 m to epsilon, times segment stiffnesses of 2e5 N/m,
+    // over node masses of 2.5 to 5 kg).
+    let eq = statics::equilibrium(&net, &q, 1e-7, 50).expect("the line hangs");
+    let rest = vec![Vec3::zeros(); q.len()];
+    let forces: Vec<SegmentForce> = net
+        .segments()
+        .iter()
+        .map(|s| net.segment_force(s, &eq.q, &rest))
+        .collect();
+    let h = forces[0].tension * forces[0].direction[0];
+    let last = forces[forces.len() - 1];
+    let vertical = forces[0].tension * forces[0].direction[2] - last.tension * last.direction[2];
+    let weight: f64 = net.masses().iter().sum::<f64>() * 9.81;
+    (h, (-vertical - weight).abs())
+}
+
+#[test]
+fn a_hanging_line_converges_to_the_elastic_catenary() {
+    let expected = catenary_h(99.0, 100.0, 9.81, 1e6);
+    let (h20, imbalance20) = hanging_h(20);
+    let (h40, imbalance40) = hanging_h(40);
+    let (e20, e40) = (
+        (h20 - expected).abs() / expected,
+        (h40 - expected).abs() / expected,
+    );
+    eprintln!(
+        "catenary H {expected:.4} N: 20 segments {h20:.4} ({e20:.2e}), 40 segments {h40:.4} \
+         ({e40:.2e}), ratio {:.2}; reactions against weight {imbalance20:.1e}, {imbalance40:.1e} N",
+        e20 / e40
+    );
+    // The supports carry the weight of the moving nodes: static
+    // equilibrium, to the Newton residual (1e-7 m/s^2 times 100 kg).
+    assert!(imbalance20 < 1e-5 && imbalance40 < 1e-5);
+    // Lumped masses converge to the continuous catenary at second order in
+    // the segment length: doubling the segments divides the error by
+    // about 4 (bound: by more than 3), and at 40 segments it is below
+    // 1e-3 of H.
+    assert!(e20 / e40 > 3.0, "order: {:.2}", e20 / e40);
+    assert!(e40 < 1e-3, "{e40:.2e}");
+    // Richardson's extrapolation of the two removes the second-order term;
+    // what is left is of fourth order, about e20^2 (1e-6): bound 1e-5.
+    let extrapolated = (4.0 * h40 - h20) / 3.0;
+    let e_rich = (extrapolated - expected).abs() / expected;
+    eprintln!("extrapolated H {extrapolated:.4} N ({e_rich:.1e})");
+    assert!(e_rich < 1e-5, "{e_rich:.2e}");
+}

@@ -15,11 +15,12 @@
 use crate::matrix::{NetworkMatrix, Pattern};
 use std::sync::Arc;
 use tether_model::model::tether::{Material, SegmentForce};
-use tether_model::solver::{SecondOrderSystem, Vec3};
+use tether_model::solver::{SecondOrderSystem, Span, Vec3};
 use topology::{Anchor, Block, Gravity, Law, Layout, LineId, PointKind, Topology};
 
 mod error_norm;
 mod run;
+mod slack;
 pub mod statics;
 #[cfg(test)]
 mod tests;
@@ -258,14 +259,23 @@ impl Network {
     }
 }
 
-impl SecondOrderSystem for Network {
-    type Matrix = NetworkMatrix;
-
-    fn acceleration(&self, _t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
+impl Network {
+    /// The accelerations at `(q, p)` with the segments on their own
+    /// branches (`held` None) or held on the given ones, into `a`; returns
+    /// how many segments are on another branch than their own.
+    fn acceleration_with(
+        &self,
+        q: &[Vec3],
+        p: &[Vec3],
+        held: Option<&[bool]>,
+        a: &mut [Vec3],
+    ) -> usize {
         // The forces (N) first, into `a`.
         a.iter_mut().for_each(|x| *x = Vec3::zeros());
-        for s in &self.segments {
-            let f = self.segment_force(s, q, p);
+        let mut switched = 0;
+        for (k, s) in self.segments.iter().enumerate() {
+            let (f, other) = self.segment_held(s, q, p, held.map(|h| h[k]));
+            switched += usize::from(other);
             let pull = f.direction * f.tension;
             if let End::Node(b) = s.ends[0] {
                 a[b] += pull;
@@ -281,20 +291,23 @@ impl SecondOrderSystem for Network {
                 Vec3::zeros()
             };
         }
+        switched
     }
 
-    fn jacobian(
+    /// `da/dq` and `da/dp` at `(q, p)`, the segments on their own branches
+    /// or held as in [`Self::acceleration_with`].
+    fn jacobian_with(
         &self,
-        _t: f64,
         q: &[Vec3],
         p: &[Vec3],
+        held: Option<&[bool]>,
         dq: &mut NetworkMatrix,
         dp: &mut NetworkMatrix,
     ) {
         *dq = NetworkMatrix::zeros(Arc::clone(&self.pattern));
         *dp = NetworkMatrix::zeros(Arc::clone(&self.pattern));
-        for s in &self.segments {
-            let f = self.segment_force(s, q, p);
+        for (n, s) in self.segments.iter().enumerate() {
+            let (f, _) = self.segment_held(s, q, p, held.map(|h| h[n]));
             // The force on end A is T u(d), d = x_B - x_A: its derivative
             // with respect to d is (k, c); on end B the force is opposite.
             let (k, c) = s.material.segment_jacobian(&f, s.length);
@@ -312,6 +325,56 @@ impl SecondOrderSystem for Network {
                 }
             }
         }
+    }
+}
+
+impl SecondOrderSystem for Network {
+    type Matrix = NetworkMatrix;
+
+    fn acceleration(&self, _t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
+        self.acceleration_with(q, p, None, a);
+    }
+
+    fn jacobian(
+        &self,
+        _t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        dq: &mut NetworkMatrix,
+        dp: &mut NetworkMatrix,
+    ) {
+        self.jacobian_with(q, p, None, dq, dp);
+    }
+
+    fn branches(&self, _t: f64, q: &[Vec3], p: &[Vec3], b: &mut Vec<bool>) {
+        self.taut_segments(q, p, b);
+    }
+
+    fn acceleration_held(
+        &self,
+        _t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        b: &[bool],
+        a: &mut [Vec3],
+    ) -> usize {
+        self.acceleration_with(q, p, self.held(b), a)
+    }
+
+    fn first_switch(&self, span: &Span, b: &[bool]) -> Option<f64> {
+        Network::first_switch(self, span, b)
+    }
+
+    fn jacobian_held(
+        &self,
+        _t: f64,
+        q: &[Vec3],
+        p: &[Vec3],
+        b: &[bool],
+        dq: &mut NetworkMatrix,
+        dp: &mut NetworkMatrix,
+    ) {
+        self.jacobian_with(q, p, self.held(b), dq, dp);
     }
 
     fn error_weights(&self, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {

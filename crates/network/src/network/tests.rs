@@ -477,3 +477,43 @@ fn a_hanging_line_converges_to_the_elastic_catenary() {
     eprintln!("extrapolated H {extrapolated:.4} N ({e_rich:.1e})");
     assert!(e_rich < 1e-5, "{e_rich:.2e}");
 }
+
+#[test]
+fn a_bouncing_mass_keeps_the_period_of_its_slack_and_taut_arcs() {
+    // A 10 kg point hangs from a fixed point by a massless line (10 m,
+    // EA 1e4 N: k = 1000 N/m) under g = 9.81 m/s^2, starting where the
+    // line is unstretched and moving up at v0 = 2 m/s. The line goes slack
+    // at once: a ballistic arc of 2 v0 / g back to the same point. Taut,
+    // the mass oscillates about the static stretch d = m g / k at w =
+    // sqrt(k / m), with amplitude A = sqrt(d^2 + (v0 / w)^2), and is taut
+    // for the arc below the unstretched point: (2 pi - 2 acos(d / A)) / w.
+    // The motion repeats with the sum of the two as its period.
+    let text = "version = 1\n[environment]\ngravity = \"uniform\"\ng = 9.81\n\
+        [[material]]\nname = \"line\"\nea = 1e4\ndamping = 0.0\nlinear_density = 0.0\n\
+        [[point]]\nname = \"top\"\nkind = \"fixed\"\nposition = [0.0, 0.0, 10.0]\n\
+        [[point]]\nname = \"mass\"\nmass = 10.0\nposition = [0.0, 0.0, 0.0]\nvelocity = [0.0, 0.0, 2.0]\n\
+        [[line]]\nname = \"line\"\nmaterial = \"line\"\na = \"top\"\nb = \"mass\"\nlength = 10.0\nsegments = 1\n";
+    let t = topology::parse(text, "bounce.toml").unwrap();
+    let (g, v0, k, m): (f64, f64, f64, f64) = (9.81, 2.0, 1000.0, 10.0);
+    let (d, w) = (m * g / k, (k / m).sqrt());
+    let amplitude = (d * d + (v0 / w) * (v0 / w)).sqrt();
+    let period = 2.0 * v0 / g + (2.0 * std::f64::consts::PI - 2.0 * libm::acos(d / amplitude)) / w;
+    let net = Network::new(&t).unwrap();
+    let mass = net.layout().point(t.point_id("mass").unwrap()).unwrap();
+    let (q, p) = net.initial_state(&t);
+    let mut run = Run::new(net, q, p, tether_model::solver::Method::Implicit, 1e-10);
+    run.advance(10.0 * period).expect("the bounce integrates");
+    let (z, vz) = (run.q[mass][2], run.p[mass][2]);
+    eprintln!(
+        "bounce: period {period:.9} s; after 10 periods z = {z:.2e} m, v = {vz:.9} m/s, {} steps",
+        run.stats().steps
+    );
+    // Bound 1e-6 m and 1e-5 m/s after 10 periods (20 switches): each
+    // switching time is resolved to the tolerance's order (1e-10 of the
+    // system's scales, the line's 10 m and its bounce rate), and a timing
+    // error dt shifts the phase by v0 dt.
+    assert!(
+        z.abs() < 1e-6 && (vz - v0).abs() < 1e-5,
+        "z {z:.2e}, v {vz}"
+    );
+}

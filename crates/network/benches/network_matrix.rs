@@ -21,40 +21,9 @@ use std::time::Instant;
 use tether_model::solver::{BorderedLu, BorderedMatrix, Mat3, Vec3};
 use tether_network::matrix::{BorderSolve, NetworkLu, NetworkMatrix, Pattern};
 
-fn lcg(s: &mut u64) -> f64 {
-    *s = s
-        .wrapping_mul(6_364_136_223_846_793_005)
-        .wrapping_add(1_442_695_040_888_963_407);
-    ((*s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-}
-
-fn block(s: &mut u64, scale: f64, diag: f64) -> Mat3 {
-    Mat3::from_fn(|_, _| lcg(s) * scale) + Mat3::identity() * diag
-}
-
-fn filled(pattern: Arc<Pattern>) -> NetworkMatrix {
-    let mut s = 1u64;
-    let mut m = NetworkMatrix::zeros(Arc::clone(&pattern));
-    let n = pattern.n_chain();
-    for c in 0..pattern.chains() {
-        let r = pattern.chain_range(c);
-        for i in r.clone() {
-            *m.block_mut(i, i) = block(&mut s, 0.3, 4.0);
-            if i > r.start {
-                *m.block_mut(i, i - 1) = block(&mut s, 0.3, 0.0);
-                *m.block_mut(i - 1, i) = block(&mut s, 0.3, 0.0);
-            }
-        }
-    }
-    for &(e, i) in pattern.links() {
-        *m.block_mut(i, n + e) = block(&mut s, 0.5, 0.0);
-        *m.block_mut(n + e, i) = block(&mut s, 0.5, 0.0);
-    }
-    for &(e, f) in pattern.corner() {
-        *m.block_mut(n + e, n + f) = block(&mut s, 0.3, if e == f { 6.0 } else { 0.0 });
-    }
-    m
-}
+#[path = "../src/matrix/shapes.rs"]
+mod shapes;
+use shapes::{arrow_star as star, lattice, random_block, random_matrix, ring};
 
 /// Best time (s) of `reps` runs of `f`.
 fn best(reps: usize, mut f: impl FnMut()) -> f64 {
@@ -69,7 +38,7 @@ fn best(reps: usize, mut f: impl FnMut()) -> f64 {
 
 /// The factorisation and one solve, each the best of `reps` (s).
 fn network_cost(pattern: Arc<Pattern>, choice: BorderSolve, reps: usize) -> (f64, f64) {
-    let m = filled(Arc::clone(&pattern));
+    let m = random_matrix(Arc::clone(&pattern), 1);
     let mut lu = NetworkLu::new(choice);
     lu.factor(&m).expect("nonsingular");
     let mut x = vec![Vec3::new(1.0, 2.0, 3.0); pattern.len()];
@@ -78,50 +47,15 @@ fn network_cost(pattern: Arc<Pattern>, choice: BorderSolve, reps: usize) -> (f64
     (factor, solve)
 }
 
-/// `lines` chains of `len` blocks, each linked at its last block to one
-/// junction (the layout orients a line from a junction to a free end
-/// toward the junction).
-fn star(lines: usize, len: usize) -> Arc<Pattern> {
-    let links: Vec<(usize, usize)> = (0..lines).map(|c| (c * len + len - 1, 0)).collect();
-    Arc::new(Pattern::new(&vec![len; lines], 1, &links, &[]).expect("a star"))
-}
-
-fn ring(n: usize, len: usize) -> Arc<Pattern> {
-    let links: Vec<(usize, usize)> = (0..n)
-        .flat_map(|c| [(c * len, c), (c * len + len - 1, (c + 1) % n)])
-        .collect();
-    Arc::new(Pattern::new(&vec![len; n], n, &links, &[]).expect("a ring"))
-}
-
-fn lattice(k: usize, len: usize) -> Arc<Pattern> {
-    let mut ends = Vec::new();
-    for r in 0..k {
-        for c in 0..k {
-            if c + 1 < k {
-                ends.push((r * k + c, r * k + c + 1));
-            }
-            if r + 1 < k {
-                ends.push((r * k + c, (r + 1) * k + c));
-            }
-        }
-    }
-    let links: Vec<(usize, usize)> = ends
-        .iter()
-        .enumerate()
-        .flat_map(|(c, &(a, b))| [(c * len, a), (c * len + len - 1, b)])
-        .collect();
-    Arc::new(Pattern::new(&vec![len; ends.len()], k * k, &links, &[]).expect("a lattice"))
-}
-
 fn bordered_chain_cost(n: usize, reps: usize) -> (f64, f64) {
     let mut s = 1u64;
     let mut m = BorderedMatrix::default();
     m.resize_zeroed(n, 0);
     for i in 0..n {
-        *m.block_mut(i, i) = block(&mut s, 0.3, 4.0);
+        *m.block_mut(i, i) = random_block(&mut s, 0.3) + Mat3::identity() * 4.0;
         if i > 0 {
-            *m.block_mut(i, i - 1) = block(&mut s, 0.3, 0.0);
-            *m.block_mut(i - 1, i) = block(&mut s, 0.3, 0.0);
+            *m.block_mut(i, i - 1) = random_block(&mut s, 0.3);
+            *m.block_mut(i - 1, i) = random_block(&mut s, 0.3);
         }
     }
     let mut lu = BorderedLu::default();

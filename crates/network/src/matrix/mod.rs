@@ -107,7 +107,8 @@ impl NetworkMatrix {
     /// A block outside the pattern is a programming error (the model's
     /// Jacobian and its layout disagree), as in the chain's own matrix.
     pub fn block_mut(&mut self, r: usize, c: usize) -> &mut Mat3 {
-        let p = Arc::clone(&self.pattern);
+        // Disjoint fields: the pattern is read while a block is lent.
+        let p = &self.pattern;
         let n = p.n_chain();
         let missing = || -> ! { panic!("block ({r}, {c}) is not in the network's pattern") };
         match (r < n, c < n) {
@@ -140,6 +141,16 @@ impl NetworkMatrix {
                 Some(k) => &mut self.corner[k],
                 None => missing(),
             },
+        }
+    }
+
+    /// Zero every block, taking `pattern` (reusing the storage when it is
+    /// the pattern already held).
+    pub fn reset(&mut self, pattern: &Arc<Pattern>) {
+        if Arc::ptr_eq(&self.pattern, pattern) {
+            self.set_zero();
+        } else {
+            *self = NetworkMatrix::zeros(Arc::clone(pattern));
         }
     }
 

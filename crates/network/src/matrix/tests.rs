@@ -7,49 +7,9 @@ use super::*;
 use nalgebra::{DMatrix, DVector};
 use tether_model::solver::SingularBlock;
 
-/// A uniform pseudo-random number in [-1, 1) (a linear congruential
-/// generator: reproducible, no dependency).
-fn lcg(s: &mut u64) -> f64 {
-    *s = s
-        .wrapping_mul(6_364_136_223_846_793_005)
-        .wrapping_add(1_442_695_040_888_963_407);
-    ((*s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-}
-
-fn random_block(s: &mut u64, scale: f64) -> Mat3 {
-    Mat3::from_fn(|_, _| lcg(s) * scale)
-}
-
-/// Every block of `pattern` random, the diagonal blocks dominant (as in a
-/// Newton matrix `I - h g J - (h g)^2 J'` of a mass-spring network).
-fn random_matrix(pattern: Arc<Pattern>, seed: u64) -> NetworkMatrix {
-    let mut s = seed;
-    let mut m = NetworkMatrix::zeros(Arc::clone(&pattern));
-    let n = pattern.n_chain();
-    for c in 0..pattern.chains() {
-        let range = pattern.chain_range(c);
-        for i in range.clone() {
-            *m.block_mut(i, i) = random_block(&mut s, 0.3) + Mat3::identity() * 4.0;
-            if i > range.start {
-                *m.block_mut(i, i - 1) = random_block(&mut s, 0.3);
-                *m.block_mut(i - 1, i) = random_block(&mut s, 0.3);
-            }
-        }
-    }
-    for &(e, i) in pattern.links() {
-        *m.block_mut(i, n + e) = random_block(&mut s, 0.5);
-        *m.block_mut(n + e, i) = random_block(&mut s, 0.5);
-    }
-    for &(e, f) in pattern.corner() {
-        let dominant = if e == f {
-            Mat3::identity() * 6.0
-        } else {
-            Mat3::zeros()
-        };
-        *m.block_mut(n + e, n + f) = random_block(&mut s, 0.3) + dominant;
-    }
-    m
-}
+#[path = "shapes.rs"]
+mod shapes;
+use shapes::{lattice, lcg, random_matrix, ring};
 
 fn dense_of(m: &NetworkMatrix) -> DMatrix<f64> {
     let total = m.pattern().len();
@@ -96,37 +56,6 @@ fn solve_error(m: &NetworkMatrix, choice: BorderSolve, seed: u64) -> f64 {
 fn star() -> Arc<Pattern> {
     let links = [(0, 0), (40, 0), (80, 0), (78, 1), (79, 1)];
     Arc::new(Pattern::new(&[40, 40, 40], 3, &links, &[(0, 2)]).unwrap())
-}
-
-/// A ring of `n` chains of `len` blocks between `n` junctions: chain `c`
-/// runs from junction `c` to junction `c + 1 (mod n)`.
-fn ring(n: usize, len: usize) -> Arc<Pattern> {
-    let links: Vec<(usize, usize)> = (0..n)
-        .flat_map(|c| [(c * len, c), (c * len + len - 1, (c + 1) % n)])
-        .collect();
-    Arc::new(Pattern::new(&vec![len; n], n, &links, &[]).unwrap())
-}
-
-/// A square lattice of `k x k` junctions joined by chains of `len` blocks
-/// along rows and columns: `2 k (k - 1)` chains, `k^2` border blocks.
-fn lattice(k: usize, len: usize) -> Arc<Pattern> {
-    let mut ends = Vec::new();
-    for r in 0..k {
-        for c in 0..k {
-            if c + 1 < k {
-                ends.push((r * k + c, r * k + c + 1));
-            }
-            if r + 1 < k {
-                ends.push((r * k + c, (r + 1) * k + c));
-            }
-        }
-    }
-    let links: Vec<(usize, usize)> = ends
-        .iter()
-        .enumerate()
-        .flat_map(|(c, &(a, b))| [(c * len, a), (c * len + len - 1, b)])
-        .collect();
-    Arc::new(Pattern::new(&vec![len; ends.len()], k * k, &links, &[]).unwrap())
 }
 
 // Bound: 1e-12 relative. The matrices are block diagonally dominant

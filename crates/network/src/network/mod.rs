@@ -304,8 +304,8 @@ impl Network {
         dq: &mut NetworkMatrix,
         dp: &mut NetworkMatrix,
     ) {
-        *dq = NetworkMatrix::zeros(Arc::clone(&self.pattern));
-        *dp = NetworkMatrix::zeros(Arc::clone(&self.pattern));
+        dq.reset(&self.pattern);
+        dp.reset(&self.pattern);
         for (n, s) in self.segments.iter().enumerate() {
             let (f, _) = self.segment_held(s, q, p, held.map(|h| h[n]));
             // The force on end A is T u(d), d = x_B - x_A: its derivative

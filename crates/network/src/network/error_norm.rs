@@ -7,6 +7,7 @@
 //! segment and is measured against its length.
 
 use super::{End, Network};
+use tether_model::model::gravity::Gravity;
 use tether_model::solver::Vec3;
 
 /// The characteristic scales of one network, fixed when it is built.
@@ -16,7 +17,8 @@ pub struct ErrorScales {
     pub length_scale: f64,
     /// Characteristic rate of the whole network's motion (rad/s): the
     /// fastest of its initial speeds over its size, the pendulum rate
-    /// `sqrt(g / L)`, and 1e-3 rad/s.
+    /// `sqrt(g / L)` (in orbit, the libration rate `sqrt(3) n` of mean
+    /// motion `n`), and 1e-3 rad/s.
     pub omega_ref: f64,
     /// Per line: the rate of its elastic bounce `sqrt(EA / (L m))` (rad/s,
     /// `m` the heaviest block at its ends), for the velocity scales of
@@ -24,7 +26,9 @@ pub struct ErrorScales {
     pub omega_wave: Vec<f64>,
     /// Per line: its characteristic strain (1), the floor of the scale of
     /// its strain errors: its largest initial strain, or the strain of the
-    /// weight it may carry, at least 1e-9.
+    /// weight it may carry (in orbit, the gravity-gradient tension
+    /// `3 (M/4) n^2 L` of the whole mass M split in two halves L apart, as
+    /// the Tether's of its reduced mass), at least 1e-9.
     pub strain_scale: Vec<f64>,
 }
 
@@ -35,9 +39,8 @@ fn roundoff_floor(rtol: f64) -> f64 {
 }
 
 impl ErrorScales {
-    /// The scales of `net` at its initial state `(q, p)`, with gravity of
-    /// magnitude `g` (m/s^2).
-    pub fn new(net: &Network, q: &[Vec3], p: &[Vec3], g: f64) -> ErrorScales {
+    /// The scales of `net` at its initial state `(q, p)`.
+    pub fn new(net: &Network, q: &[Vec3], p: &[Vec3]) -> ErrorScales {
         let lines = net
             .segments
             .iter()
@@ -60,16 +63,26 @@ impl ErrorScales {
             strain[l] = strain[l].max(net.segment_force(s, q, p).strain);
         }
         let length_scale = length.iter().copied().fold(1e-3, f64::max);
-        let speed = p.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        // The speeds of the blocks, not the reference block's drift.
+        let speed = p.iter().skip(1).map(|v| v.norm()).fold(0.0, f64::max);
+        let total_mass: f64 = net.masses.iter().sum();
+        // Acceleration (m/s^2) of the characteristic load: the weight, or
+        // the tidal pull on half the mass.
+        let (g, mass) = match net.field.gravity {
+            Gravity::Uniform { g } => (g, total_mass),
+            Gravity::Central { .. } => {
+                let n = net.field.orbit_rate;
+                (3.0 * n * n * length_scale, 0.25 * total_mass)
+            }
+        };
         let omega_ref = (speed / length_scale)
             .max((g / length_scale).sqrt())
             .max(1e-3);
         let omega_wave = (0..lines)
             .map(|l| (ea[l] / (length[l].max(1e-9) * end_mass[l].max(1e-9))).sqrt())
             .collect();
-        let total_mass: f64 = net.masses.iter().sum();
         for l in 0..lines {
-            strain[l] = strain[l].max(total_mass * g / ea[l].max(1e-9));
+            strain[l] = strain[l].max(mass * g / ea[l].max(1e-9));
         }
         ErrorScales {
             length_scale,
@@ -80,16 +93,16 @@ impl ErrorScales {
     }
 
     /// The weights of the error norm at `(q, p)` for relative tolerance
-    /// `rtol`, into `w`: two per block (position, velocity; zero for the
-    /// reference block, which nothing moves), then six per segment (its
+    /// `rtol`, into `w`: two per block (position, velocity; zero for a
+    /// reference block that does not move), then six per segment (its
     /// unit direction times the axial weight, the axial correction
     /// `1 - (w_t/w_a)^2`, and the squared transverse and velocity weights).
     pub fn weights(&self, net: &Network, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
         let (l, om) = (self.length_scale, self.omega_ref);
         let floor = roundoff_floor(rtol);
         w.clear();
-        for ((x, v), &m) in q.iter().zip(p).zip(&net.masses) {
-            if m > 0.0 {
+        for (b, (x, v)) in q.iter().zip(p).enumerate() {
+            if net.moves(b) {
                 w.extend([1.0 / (x.norm() + l), 1.0 / (v.norm() + om * l)]);
             } else {
                 w.extend([0.0, 0.0]);
@@ -149,7 +162,7 @@ pub fn weighted_norm(net: &Network, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 
         sum += ws[3] * axial * axial + ws[4] * de.norm_squared();
         sum += ws[5] * df.norm_squared();
     }
-    let moving = net.masses.iter().filter(|&&m| m > 0.0).count();
+    let moving = (0..blocks).filter(|&b| net.moves(b)).count();
     let count = 6 * moving + 6 * net.segments.len();
     (sum / count.max(1) as f64).sqrt()
 }

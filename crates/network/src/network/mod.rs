@@ -7,18 +7,22 @@
 //! [`Material`]: bilinear or low-tension, Kelvin-Voigt damping, slack
 //! above zero strain), pulling its two nodes toward each other.
 //!
-//! This version covers free and fixed points, point-mass bodies and
-//! uniform gravity (zero for free space), in a non-rotating frame. A
-//! network that needs more (an orbit, a rigid body, a coupled point, a
-//! reel) is refused by [`Network::new`] with a message naming the item.
+//! This version covers free and fixed points, point-mass bodies, uniform
+//! gravity (zero for free space) in a ground frame, and central gravity in
+//! the rotating frame of a reference orbit (module `orbit`). A network
+//! that needs more (a rigid body, a coupled point, a reel, drag) is
+//! refused by [`Network::new`] with a message naming the item.
 
 use crate::matrix::{NetworkMatrix, Pattern};
 use std::sync::Arc;
 use tether_model::model::tether::{Material, SegmentForce};
 use tether_model::solver::{SecondOrderSystem, Span, Vec3};
-use topology::{Anchor, Block, Gravity, Law, Layout, LineId, PointKind, Topology};
+use topology::{Anchor, Block, Law, Layout, LineId, PointKind, Topology};
 
 mod error_norm;
+pub mod orbit;
+#[cfg(test)]
+mod orbit_tests;
 mod run;
 mod slack;
 pub mod statics;
@@ -26,6 +30,7 @@ pub mod statics;
 mod tests;
 
 pub use error_norm::ErrorScales;
+pub use orbit::Field;
 pub use run::Run;
 
 /// One end of a segment: a node of the state, or a fixed point.
@@ -55,12 +60,12 @@ pub struct Segment {
 pub struct Network {
     layout: Layout,
     pattern: Arc<Pattern>,
-    /// Mass of each block (kg); 0 for the reference block, which nothing
-    /// moves in this version.
+    /// Mass of each block (kg); 0 for the reference block, which carries
+    /// no mass of its own (module `orbit`).
     masses: Vec<f64>,
     segments: Vec<Segment>,
-    /// Uniform gravity (m/s^2), along -z.
-    gravity: Vec3,
+    /// The frame of the positions and the gravity.
+    field: Field,
     /// The scales of the error norm.
     scales: ErrorScales,
 }
@@ -139,7 +144,7 @@ impl Network {
             pattern,
             masses,
             segments,
-            gravity: Vec3::new(0.0, 0.0, -topology.environment.g),
+            field: Field::of(topology),
             scales: ErrorScales {
                 length_scale: 1.0,
                 omega_ref: 1.0,
@@ -148,7 +153,7 @@ impl Network {
             },
         };
         let (q, p) = network.initial_state(topology);
-        network.scales = ErrorScales::new(&network, &q, &p, topology.environment.g);
+        network.scales = ErrorScales::new(&network, &q, &p);
         Ok(network)
     }
 
@@ -174,7 +179,9 @@ impl Network {
 
     /// The state at t = 0 (positions m, velocities m/s): points and bodies
     /// where the file puts them, each line's interior nodes evenly along
-    /// the straight line between its ends, moving as they do in between.
+    /// the straight line between its ends, moving as they do in between;
+    /// in orbit, measured from the reference block where it follows the
+    /// centre of mass (module `orbit`).
     pub fn initial_state(&self, topology: &Topology) -> (Vec<Vec3>, Vec<Vec3>) {
         let n = self.layout.len();
         let (mut q, mut p) = (vec![Vec3::zeros(); n], vec![Vec3::zeros(); n]);
@@ -211,7 +218,7 @@ impl Network {
                 }
             }
         }
-        (q, p)
+        self.state_from_frame(q, p)
     }
 
     /// Position and velocity of a segment end.
@@ -239,7 +246,7 @@ impl Network {
     }
 
     /// Strain energy of the segments (J) plus the potential of uniform
-    /// gravity (J, zero at z = 0).
+    /// gravity (J, zero at z = 0; in orbit, the strain energy alone).
     pub fn potential_energy(&self, q: &[Vec3], p: &[Vec3]) -> f64 {
         let strain: f64 = self
             .segments
@@ -253,18 +260,27 @@ impl Network {
             .masses
             .iter()
             .zip(q)
-            .map(|(m, x)| -m * self.gravity.dot(x))
+            .map(|(m, x)| -m * self.uniform_gravity().dot(x))
             .sum();
         strain + weight
     }
 }
 
 impl Network {
-    /// The accelerations at `(q, p)` with the segments on their own
+    /// Uniform gravity's acceleration (m/s^2, along -z); zero in orbit.
+    fn uniform_gravity(&self) -> Vec3 {
+        match self.field.gravity {
+            tether_model::model::gravity::Gravity::Uniform { g } => Vec3::new(0.0, 0.0, -g),
+            _ => Vec3::zeros(),
+        }
+    }
+
+    /// The accelerations at `(t, q, p)` with the segments on their own
     /// branches (`held` None) or held on the given ones, into `a`; returns
     /// how many segments are on another branch than their own.
     fn acceleration_with(
         &self,
+        t: f64,
         q: &[Vec3],
         p: &[Vec3],
         held: Option<&[bool]>,
@@ -284,9 +300,14 @@ impl Network {
                 a[b] -= pull;
             }
         }
+        if self.field.in_orbit() {
+            self.orbit_accelerations(t, q, p, a);
+            return switched;
+        }
+        let gravity = self.uniform_gravity();
         for (ab, &m) in a.iter_mut().zip(&self.masses) {
             *ab = if m > 0.0 {
-                *ab / m + self.gravity
+                *ab / m + gravity
             } else {
                 Vec3::zeros()
             };
@@ -294,10 +315,11 @@ impl Network {
         switched
     }
 
-    /// `da/dq` and `da/dp` at `(q, p)`, the segments on their own branches
-    /// or held as in [`Self::acceleration_with`].
+    /// `da/dq` and `da/dp` at `(t, q, p)`, the segments on their own
+    /// branches or held as in [`Self::acceleration_with`].
     fn jacobian_with(
         &self,
+        t: f64,
         q: &[Vec3],
         p: &[Vec3],
         held: Option<&[bool]>,
@@ -325,25 +347,28 @@ impl Network {
                 }
             }
         }
+        if self.field.in_orbit() {
+            self.orbit_jacobian(t, q, dq, dp);
+        }
     }
 }
 
 impl SecondOrderSystem for Network {
     type Matrix = NetworkMatrix;
 
-    fn acceleration(&self, _t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
-        self.acceleration_with(q, p, None, a);
+    fn acceleration(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
+        self.acceleration_with(t, q, p, None, a);
     }
 
     fn jacobian(
         &self,
-        _t: f64,
+        t: f64,
         q: &[Vec3],
         p: &[Vec3],
         dq: &mut NetworkMatrix,
         dp: &mut NetworkMatrix,
     ) {
-        self.jacobian_with(q, p, None, dq, dp);
+        self.jacobian_with(t, q, p, None, dq, dp);
     }
 
     fn branches(&self, _t: f64, q: &[Vec3], p: &[Vec3], b: &mut Vec<bool>) {
@@ -352,13 +377,13 @@ impl SecondOrderSystem for Network {
 
     fn acceleration_held(
         &self,
-        _t: f64,
+        t: f64,
         q: &[Vec3],
         p: &[Vec3],
         b: &[bool],
         a: &mut [Vec3],
     ) -> usize {
-        self.acceleration_with(q, p, self.held(b), a)
+        self.acceleration_with(t, q, p, self.held(b), a)
     }
 
     fn first_switch(&self, span: &Span, b: &[bool]) -> Option<f64> {
@@ -367,14 +392,14 @@ impl SecondOrderSystem for Network {
 
     fn jacobian_held(
         &self,
-        _t: f64,
+        t: f64,
         q: &[Vec3],
         p: &[Vec3],
         b: &[bool],
         dq: &mut NetworkMatrix,
         dp: &mut NetworkMatrix,
     ) {
-        self.jacobian_with(q, p, self.held(b), dq, dp);
+        self.jacobian_with(t, q, p, self.held(b), dq, dp);
     }
 
     fn error_weights(&self, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
@@ -388,9 +413,9 @@ impl SecondOrderSystem for Network {
 
 /// Refuse what this version does not model, naming the item.
 fn supported(t: &Topology) -> Result<(), Unsupported> {
-    if t.environment.gravity != Gravity::Uniform {
+    if t.environment.atmosphere {
         return Err(Unsupported(
-            "environment.gravity = \"central\": networks in orbit are not modelled yet; use \"uniform\"".into(),
+            "environment.atmosphere = true: drag on networks is not modelled yet; use false".into(),
         ));
     }
     for p in &t.points {

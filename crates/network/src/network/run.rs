@@ -20,9 +20,10 @@ pub struct Run {
     settings: Settings,
 }
 
-/// The network between steps: nothing happens there yet (no breaks, no
-/// reels, no inputs), so every step is kept.
-struct Quiet<'a>(&'a Network);
+/// The network between steps: every step is kept (no breaks, no reels, no
+/// inputs yet); in orbit, the reference follows the centre of mass's
+/// osculating orbit ([`Network::rectify`]).
+struct Quiet<'a>(&'a mut Network);
 
 impl StepHooks for Quiet<'_> {
     type System = Network;
@@ -41,8 +42,8 @@ impl StepHooks for Quiet<'_> {
     fn check_accepted(&mut self, _t: f64, _h: f64, _q: &[Vec3], _p: &[Vec3]) -> Verdict {
         Verdict::Keep
     }
-    fn after_accepted(&mut self, _t: f64, _h: f64, _q: &mut Vec<Vec3>, _p: &mut Vec<Vec3>) -> bool {
-        false
+    fn after_accepted(&mut self, t: f64, _h: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
+        self.0.rectify(t, q, p)
     }
 }
 
@@ -74,7 +75,7 @@ impl Run {
             p: &mut self.p,
         };
         self.driver
-            .advance(&mut Quiet(&self.network), state, t_end, &self.settings)
+            .advance(&mut Quiet(&mut self.network), state, t_end, &self.settings)
     }
 
     /// The integrators' counters since the start.

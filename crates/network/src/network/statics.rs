@@ -47,11 +47,9 @@ pub fn equilibrium(
             });
         }
         net.jacobian(0.0, &q, &rest, &mut dq, &mut dp);
-        // Blocks without mass (the reference) do not move: an identity row.
-        for (b, &m) in net.masses().iter().enumerate() {
-            if m <= 0.0 {
-                *dq.block_mut(b, b) = Mat3::identity();
-            }
+        // A reference block that does not move: an identity row.
+        for b in (0..n).filter(|&b| !net.moves(b)) {
+            *dq.block_mut(b, b) = Mat3::identity();
         }
         lu.factor(&dq).map_err(|e| {
             format!(

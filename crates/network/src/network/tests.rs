@@ -253,7 +253,7 @@ fn example(name: &str) -> Topology {
 #[test]
 fn what_is_not_modelled_yet_is_refused_by_name() {
     let e = Network::new(&example("hub_spoke.toml")).unwrap_err();
-    assert!(e.0.contains("environment.gravity"), "{e}");
+    assert!(e.0.contains("body hub: rigid bodies"), "{e}");
     let mut t = example("star3_uniform.toml");
     let built = Network::new(&t).expect("fixed points, a free ring, uniform gravity");
     // Three lines of their file's segments, the ring the border.

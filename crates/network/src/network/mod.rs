@@ -19,16 +19,22 @@ use tether_model::model::tether::{Material, SegmentForce};
 use tether_model::solver::{SecondOrderSystem, Span, Vec3};
 use topology::{Anchor, Block, Law, Layout, LineId, PointKind, Topology};
 
+pub mod breaks;
+#[cfg(test)]
+mod breaks_tests;
 mod error_norm;
 pub mod orbit;
 #[cfg(test)]
 mod orbit_tests;
+#[cfg(test)]
+mod ring_tests;
 mod run;
 mod slack;
 pub mod statics;
 #[cfg(test)]
 mod tests;
 
+pub use breaks::Break;
 pub use error_norm::ErrorScales;
 pub use orbit::Field;
 pub use run::Run;
@@ -52,6 +58,10 @@ pub struct Segment {
     /// Unstretched length (m).
     pub length: f64,
     pub material: Material,
+    /// Tension at which it breaks (N); 0: unbreakable.
+    pub breaking_tension: f64,
+    /// Whether it broke (it then carries no force: module `breaks`).
+    pub broken: bool,
 }
 
 /// A network ready to integrate: its layout, the pattern of its Jacobian,
@@ -130,6 +140,8 @@ impl Network {
                             Law::LowTension { kappa } => kappa,
                         },
                     },
+                    breaking_tension: s.breaking_tension,
+                    broken: false,
                 });
             }
         }

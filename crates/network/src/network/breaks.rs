@@ -1,0 +1,121 @@
+//! Breaks, line by line, as the Tether's (crates/model/src/model/events.rs):
+//! a line breaks at its most loaded segment once that segment's tension
+//! reaches its breaking tension. A step that carries a segment more than
+//! 0.1 % past it is retried, shortened by regula falsi on the load, so the
+//! break is found within 0.1 % of the breaking tension. A broken segment
+//! carries no force from then on (its material is zeroed: no tension, no
+//! stiffness, no damping), and its line breaks no more: the two pieces
+//! fly free.
+
+use super::Network;
+use tether_model::model::tether::Material;
+use tether_model::solver::Vec3;
+use topology::LineId;
+
+/// The regula falsi's tolerance on the load at a break (1): a break is
+/// found below `1 + OVERSHOOT` times the breaking tension.
+pub const OVERSHOOT: f64 = 1e-3;
+
+/// A line's break.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Break {
+    pub line: LineId,
+    /// The segment that broke, from end A.
+    pub segment: usize,
+    /// Time (s).
+    pub t: f64,
+    /// Its tension when it broke (N).
+    pub tension: f64,
+    /// Its breaking tension (N).
+    pub breaking_tension: f64,
+}
+
+impl Network {
+    /// Whether some segment may still break: it has a breaking tension and
+    /// its line has not broken.
+    pub fn breakable(&self) -> bool {
+        let broken = self.broken_lines();
+        self.segments
+            .iter()
+            .any(|s| s.breaking_tension > 0.0 && !broken[s.line.index()])
+    }
+
+    /// Per line, whether it broke.
+    pub fn broken_lines(&self) -> Vec<bool> {
+        let lines = self.segments.iter().map(|s| s.line.index() + 1).max();
+        let mut broken = vec![false; lines.unwrap_or(0)];
+        for s in self.segments.iter().filter(|s| s.broken) {
+            broken[s.line.index()] = true;
+        }
+        broken
+    }
+
+    /// Each segment's load at `(q, p)`, its tension over its breaking
+    /// tension (1), into `loads`; 0 for a segment that cannot break.
+    pub fn loads(&self, q: &[Vec3], p: &[Vec3], loads: &mut Vec<f64>) {
+        let broken = self.broken_lines();
+        loads.clear();
+        loads.extend(self.segments.iter().map(|s| {
+            if s.breaking_tension > 0.0 && !broken[s.line.index()] {
+                self.segment_force(s, q, p).tension / s.breaking_tension
+            } else {
+                0.0
+            }
+        }));
+    }
+
+    /// The fraction (in [0.05, 0.9]) of a step to retry with when it took
+    /// a segment from below its breaking tension (`before`, loads at its
+    /// start) to more than [`OVERSHOOT`] past it (`after`): the smallest
+    /// regula-falsi estimate among such segments. `None`: keep the step.
+    pub fn break_retry(before: &[f64], after: &[f64]) -> Option<f64> {
+        before
+            .iter()
+            .zip(after)
+            .filter(|&(&b, &a)| b < 1.0 && a > 1.0 + OVERSHOOT)
+            .map(|(&b, &a)| ((1.0 - b) / (a - b)).clamp(0.05, 0.9))
+            .reduce(f64::min)
+    }
+
+    /// Raise each line's entry of `peaks` (N) to its largest segment
+    /// tension at `(q, p)`.
+    pub fn record_peaks(&self, q: &[Vec3], p: &[Vec3], peaks: &mut [f64]) {
+        for s in &self.segments {
+            let peak = &mut peaks[s.line.index()];
+            *peak = peak.max(self.segment_force(s, q, p).tension);
+        }
+    }
+
+    /// At time `t` (s), break every line whose most loaded segment carries
+    /// its breaking tension at `(q, p)`; returns the breaks.
+    pub fn break_lines(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> Vec<Break> {
+        let mut loads = Vec::new();
+        self.loads(q, p, &mut loads);
+        // Per line: its most loaded segment (index into `segments`).
+        let mut worst: Vec<Option<usize>> = vec![None; self.broken_lines().len()];
+        for (k, s) in self.segments.iter().enumerate() {
+            let w = &mut worst[s.line.index()];
+            if loads[k] >= 1.0 && w.is_none_or(|j| loads[k] > loads[j]) {
+                *w = Some(k);
+            }
+        }
+        let mut breaks = Vec::new();
+        for k in worst.into_iter().flatten() {
+            let s = &mut self.segments[k];
+            breaks.push(Break {
+                line: s.line,
+                segment: s.index,
+                t,
+                tension: loads[k] * s.breaking_tension,
+                breaking_tension: s.breaking_tension,
+            });
+            s.broken = true;
+            s.material = Material {
+                ea: 0.0,
+                damping: 0.0,
+                kappa: 0.0,
+            };
+        }
+        breaks
+    }
+}

@@ -8,7 +8,7 @@
 
 use super::{End, Network};
 use tether_model::model::gravity::Gravity;
-use tether_model::solver::Vec3;
+use tether_model::solver::{Mat3, Vec3};
 
 /// The characteristic scales of one network, fixed when it is built.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,9 +56,12 @@ impl ErrorScales {
             length[l] += s.length;
             ea[l] = ea[l].max(s.material.ea);
             for e in s.ends {
-                if let End::Node(b) = e {
-                    end_mass[l] = end_mass[l].max(net.masses[b]);
-                }
+                let block = match e {
+                    End::Node(b) => b,
+                    End::Attached { rigid, .. } => net.rigid[rigid].block,
+                    End::Fixed(_) => continue,
+                };
+                end_mass[l] = end_mass[l].max(net.masses[block]);
             }
             strain[l] = strain[l].max(net.segment_force(s, q, p).strain);
         }
@@ -94,15 +97,20 @@ impl ErrorScales {
 
     /// The weights of the error norm at `(q, p)` for relative tolerance
     /// `rtol`, into `w`: two per block (position, velocity; zero for a
-    /// reference block that does not move), then six per segment (its
-    /// unit direction times the axial weight, the axial correction
-    /// `1 - (w_t/w_a)^2`, and the squared transverse and velocity weights).
+    /// reference block that does not move; an attitude's in radians and
+    /// against the characteristic rate), then six per segment (its unit
+    /// direction times the axial weight, the axial correction
+    /// `1 - (w_t/w_a)^2`, and the squared transverse and velocity
+    /// weights), then eighteen per rigid body: its attitude matrix `R` and
+    /// `J_r(phi)`, by which an attitude error moves its attachments.
     pub fn weights(&self, net: &Network, q: &[Vec3], p: &[Vec3], rtol: f64, w: &mut Vec<f64>) {
         let (l, om) = (self.length_scale, self.omega_ref);
         let floor = roundoff_floor(rtol);
         w.clear();
         for (b, (x, v)) in q.iter().zip(p).enumerate() {
-            if net.moves(b) {
+            if net.is_attitude(b) {
+                w.extend([1.0, 1.0 / (v.norm() + om)]);
+            } else if net.moves(b) {
                 w.extend([1.0 / (x.norm() + l), 1.0 / (v.norm() + om * l)]);
             } else {
                 w.extend([0.0, 0.0]);
@@ -110,8 +118,8 @@ impl ErrorScales {
         }
         for s in &net.segments {
             let line = s.line.index();
-            let (xa, va) = Network::end_state(s.ends[0], q, p);
-            let (xb, vb) = Network::end_state(s.ends[1], q, p);
+            let (xa, va) = net.end_state(s.ends[0], q, p);
+            let (xb, vb) = net.end_state(s.ends[1], q, p);
             let (d, d_dot) = (xb - xa, vb - va);
             let length = d.norm();
             let scale = length.max(s.length);
@@ -135,6 +143,10 @@ impl ErrorScales {
                 1.0 / (v_scale * v_scale),
             ]);
         }
+        for r in &net.rigid {
+            w.extend(r.rotation(q).iter());
+            w.extend(tether_model::model::rigid_body::right_jacobian(&q[r.attitude]).iter());
+        }
     }
 }
 
@@ -142,14 +154,24 @@ impl ErrorScales {
 /// `net` whose weights, from [`ErrorScales::weights`], are `w`.
 pub fn weighted_norm(net: &Network, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
     let blocks = eq.len();
-    let (block_w, segment_w) = w.split_at(2 * blocks);
+    let (block_w, rest) = w.split_at(2 * blocks);
+    let (segment_w, rigid_w) = rest.split_at(6 * net.segments.len());
     let mut sum = 0.0;
     for ((wb, e), f) in block_w.chunks_exact(2).zip(eq).zip(ep) {
         sum += e.norm_squared() * (wb[0] * wb[0]) + f.norm_squared() * (wb[1] * wb[1]);
     }
+    // An attachment's error: its body's centre's, and the attitude's
+    // error e_phi turning its offset d, R (J_r e_phi) x d.
     let error = |end: End, x: &[Vec3]| match end {
         End::Node(b) => x[b],
         End::Fixed(_) => Vec3::zeros(),
+        End::Attached { rigid, offset } => {
+            let m = &rigid_w[18 * rigid..18 * rigid + 18];
+            let rot = Mat3::from_column_slice(&m[..9]);
+            let jr = Mat3::from_column_slice(&m[9..]);
+            let r = &net.rigid[rigid];
+            x[r.block] + rot * (jr * x[r.attitude]).cross(&offset)
+        }
     };
     // Per segment, as the Tether's: (w_a e_a)^2 + w_t^2 (|e|^2 - e_a^2) +
     // w_v^2 |f|^2 of the relative error e, its axial part e_a and the

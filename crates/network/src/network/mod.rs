@@ -7,18 +7,21 @@
 //! [`Material`]: bilinear or low-tension, Kelvin-Voigt damping, slack
 //! above zero strain), pulling its two nodes toward each other.
 //!
-//! This version covers free and fixed points, point-mass bodies, uniform
-//! gravity (zero for free space) in a ground frame, and central gravity in
-//! the rotating frame of a reference orbit (module `orbit`). A network
-//! that needs more (a rigid body, a coupled point, a reel, drag) is
-//! refused by [`Network::new`] with a message naming the item.
+//! This version covers free and fixed points, point-mass and rigid bodies
+//! (module `bodies`), uniform gravity (zero for free space) in a ground
+//! frame, and central gravity in the rotating frame of a reference orbit
+//! (module `orbit`). A network that needs more (a coupled point, a reel,
+//! drag) is refused by [`Network::new`] with a message naming the item.
 
 use crate::matrix::{NetworkMatrix, Pattern};
 use std::sync::Arc;
 use tether_model::model::tether::{Material, SegmentForce};
-use tether_model::solver::{SecondOrderSystem, Span, Vec3};
+use tether_model::solver::{Mat3, SecondOrderSystem, Span, Vec3};
 use topology::{Anchor, Block, Law, Layout, LineId, PointKind, Topology};
 
+pub mod bodies;
+#[cfg(test)]
+mod bodies_tests;
 pub mod breaks;
 #[cfg(test)]
 mod breaks_tests;
@@ -46,6 +49,9 @@ pub enum End {
     Node(usize),
     /// A fixed point, at this position (m).
     Fixed(Vec3),
+    /// An attachment of a rigid body ([`Network::rigid`]'s index) at this
+    /// offset from its centre of mass (m, body axes).
+    Attached { rigid: usize, offset: Vec3 },
 }
 
 /// One segment of a line.
@@ -71,8 +77,11 @@ pub struct Network {
     layout: Layout,
     pattern: Arc<Pattern>,
     /// Mass of each block (kg); 0 for the reference block, which carries
-    /// no mass of its own (module `orbit`).
+    /// no mass of its own (module `orbit`), and for the rigid bodies'
+    /// attitude blocks (whose inertia is the body's).
     masses: Vec<f64>,
+    /// The rigid bodies.
+    rigid: Vec<bodies::Rigid>,
     segments: Vec<Segment>,
     /// The frame of the positions and the gravity.
     field: Field,
@@ -99,6 +108,7 @@ impl Network {
         supported(topology)?;
         let layout = Layout::initial(topology).map_err(|e| Unsupported(e.to_string()))?;
         let pattern = Arc::new(pattern_of(&layout)?);
+        let rigid = bodies::rigid_bodies(topology, &layout).map_err(Unsupported)?;
         let mut masses = vec![0.0; layout.len()];
         for (i, p) in topology.points.iter().enumerate() {
             if let Some(b) = layout.point(topology::PointId::new(i)) {
@@ -114,17 +124,33 @@ impl Network {
         for (l, line) in topology.lines.iter().enumerate() {
             let id = LineId::new(l);
             for (k, s) in line.segments.iter().enumerate() {
-                let end = |node: usize| match layout.line_node(id, node) {
-                    Some(b) => End::Node(b),
-                    None => End::Fixed(anchor_position(
-                        topology,
-                        if node == 0 { line.a } else { line.b },
-                    )),
+                let end = |node: usize| {
+                    let anchor = if node == 0 { line.a } else { line.b };
+                    match (layout.line_node(id, node), anchor) {
+                        (Some(b), Anchor::Body { body, attachment })
+                            if node == 0 || node == line.segments.len() =>
+                        {
+                            match rigid.iter().position(|r| r.id == body) {
+                                Some(r) => End::Attached {
+                                    rigid: r,
+                                    offset: Vec3::from(
+                                        topology.bodies[body.index()].attachments[attachment]
+                                            .offset,
+                                    ),
+                                },
+                                None => End::Node(b),
+                            }
+                        }
+                        (Some(b), _) => End::Node(b),
+                        (None, _) => End::Fixed(anchor_position(topology, anchor)),
+                    }
                 };
                 let ends = [end(k), end(k + 1)];
                 for e in ends {
-                    if let End::Node(b) = e {
-                        masses[b] += 0.5 * s.mass();
+                    match e {
+                        End::Node(b) => masses[b] += 0.5 * s.mass(),
+                        End::Attached { rigid: r, .. } => masses[rigid[r].block] += 0.5 * s.mass(),
+                        End::Fixed(_) => {}
                     }
                 }
                 segments.push(Segment {
@@ -145,7 +171,8 @@ impl Network {
                 });
             }
         }
-        if let Some(b) = (1..masses.len()).find(|&b| masses[b] <= 0.0) {
+        let attitude = |b: usize| matches!(layout.blocks()[b], Block::Attitude(_));
+        if let Some(b) = (1..masses.len()).find(|&b| masses[b] <= 0.0 && !attitude(b)) {
             return Err(Unsupported(format!(
                 "block {b} ({:?}) has no mass: give its point, body or line a mass",
                 layout.blocks()[b]
@@ -155,6 +182,7 @@ impl Network {
             layout,
             pattern,
             masses,
+            rigid,
             segments,
             field: Field::of(topology),
             scales: ErrorScales {
@@ -207,6 +235,12 @@ impl Network {
                     let body = &topology.bodies[id.index()];
                     (body.position, body.velocity)
                 }
+                // phi = 0 at the file's attitude, phi' = J_r(0)^-1 w_rel =
+                // the file's angular velocity.
+                Block::Attitude(id) => match topology.bodies[id.index()].kind {
+                    topology::BodyKind::Rigid(r) => ([0.0; 3], r.angular_velocity),
+                    topology::BodyKind::Point => continue,
+                },
                 _ => continue,
             };
             q[b] = Vec3::from(x);
@@ -215,12 +249,7 @@ impl Network {
         for (l, line) in topology.lines.iter().enumerate() {
             let id = LineId::new(l);
             let n_seg = line.segments.len();
-            let at = |anchor| {
-                (
-                    anchor_position(topology, anchor),
-                    anchor_velocity(topology, anchor),
-                )
-            };
+            let at = |anchor| anchor_state(topology, anchor);
             let ((xa, va), (xb, vb)) = (at(line.a), at(line.b));
             for k in 1..n_seg {
                 if let Some(b) = self.layout.line_node(id, k) {
@@ -234,27 +263,39 @@ impl Network {
     }
 
     /// Position and velocity of a segment end.
-    fn end_state(end: End, q: &[Vec3], p: &[Vec3]) -> (Vec3, Vec3) {
+    fn end_state(&self, end: End, q: &[Vec3], p: &[Vec3]) -> (Vec3, Vec3) {
         match end {
             End::Node(b) => (q[b], p[b]),
             End::Fixed(x) => (x, Vec3::zeros()),
+            End::Attached { rigid, offset } => self.rigid[rigid].point(q, p, &offset),
         }
     }
 
     /// The force state of segment `s` at `(q, p)`.
     pub fn segment_force(&self, s: &Segment, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
-        let (xa, va) = Self::end_state(s.ends[0], q, p);
-        let (xb, vb) = Self::end_state(s.ends[1], q, p);
+        let (xa, va) = self.end_state(s.ends[0], q, p);
+        let (xb, vb) = self.end_state(s.ends[1], q, p);
         s.material.segment(&(xb - xa), &(vb - va), s.length, 0.0)
     }
 
-    /// Kinetic energy (J).
-    pub fn kinetic_energy(&self, p: &[Vec3]) -> f64 {
-        self.masses
+    /// Kinetic energy (J) in a frame that does not rotate (uniform
+    /// gravity): of the blocks' masses, and of the rigid bodies' rotation.
+    pub fn kinetic_energy(&self, q: &[Vec3], p: &[Vec3]) -> f64 {
+        let translation: f64 = self
+            .masses
             .iter()
             .zip(p)
             .map(|(m, v)| 0.5 * m * v.norm_squared())
-            .sum()
+            .sum();
+        let rotation: f64 = self
+            .rigid
+            .iter()
+            .map(|r| {
+                let w = r.kinematics(q, p, &Vec3::zeros()).omega;
+                tether_model::model::rigid_body::rotational_energy(&r.body, &w)
+            })
+            .sum();
+        translation + rotation
     }
 
     /// Strain energy of the segments (J) plus the potential of uniform
@@ -305,12 +346,23 @@ impl Network {
             let (f, other) = self.segment_held(s, q, p, held.map(|h| h[k]));
             switched += usize::from(other);
             let pull = f.direction * f.tension;
-            if let End::Node(b) = s.ends[0] {
-                a[b] += pull;
+            for (end, force) in [(s.ends[0], pull), (s.ends[1], -pull)] {
+                match end {
+                    End::Node(b) => a[b] += force,
+                    End::Fixed(_) => {}
+                    End::Attached { rigid, offset } => {
+                        // The force at the centre, its torque (N m, body
+                        // axes) in the attitude's entry.
+                        let r = &self.rigid[rigid];
+                        a[r.block] += force;
+                        a[r.attitude] += offset.cross(&(r.rotation(q).transpose() * force));
+                    }
+                }
             }
-            if let End::Node(b) = s.ends[1] {
-                a[b] -= pull;
-            }
+        }
+        if !self.rigid.is_empty() {
+            let f = self.field.frame(t);
+            self.attitude_accelerations(&f, q, p, a);
         }
         if self.field.in_orbit() {
             self.orbit_accelerations(t, q, p, a);
@@ -318,12 +370,11 @@ impl Network {
         }
         let gravity = self.uniform_gravity();
         for (ab, &m) in a.iter_mut().zip(&self.masses) {
-            *ab = if m > 0.0 {
-                *ab / m + gravity
-            } else {
-                Vec3::zeros()
-            };
+            if m > 0.0 {
+                *ab = *ab / m + gravity;
+            }
         }
+        a[0] = Vec3::zeros();
         switched
     }
 
@@ -345,9 +396,13 @@ impl Network {
             // The force on end A is T u(d), d = x_B - x_A: its derivative
             // with respect to d is (k, c); on end B the force is opposite.
             let (k, c) = s.material.segment_jacobian(&f, s.length);
+            if s.ends.iter().any(|e| matches!(e, End::Attached { .. })) {
+                self.attached_segment_jacobian(s, q, (&k, &c), dq, dp);
+                continue;
+            }
             let nodes = s.ends.map(|e| match e {
                 End::Node(b) => Some(b),
-                End::Fixed(_) => None,
+                _ => None,
             });
             for (side, sign) in [(0, 1.0), (1, -1.0)] {
                 let Some(r) = nodes[side] else { continue };
@@ -359,8 +414,38 @@ impl Network {
                 }
             }
         }
+        if !self.rigid.is_empty() {
+            let f = self.field.frame(t);
+            self.attitude_jacobian(&f, q, p, held, dq, dp);
+        }
         if self.field.in_orbit() {
             self.orbit_jacobian(t, q, dq, dp);
+        }
+    }
+
+    /// The part of the Jacobian of a segment with an end at a rigid body,
+    /// its force Jacobians `(k, c)` (N/m, N s/m, with respect to `x_B -
+    /// x_A`): each end's rows ([`Self::end_rows`]) times the force's
+    /// change with each end's columns ([`Self::end_columns`]).
+    fn attached_segment_jacobian(
+        &self,
+        s: &Segment,
+        q: &[Vec3],
+        (k, c): (&Mat3, &Mat3),
+        dq: &mut NetworkMatrix,
+        dp: &mut NetworkMatrix,
+    ) {
+        for (side, sign) in [(0, 1.0), (1, -1.0)] {
+            for (row, to_row) in self.end_rows(s.ends[side], q).into_iter().flatten() {
+                for (other, d_sign) in [(0, -1.0), (1, 1.0)] {
+                    for (col, from_col) in self.end_columns(s.ends[other], q).into_iter().flatten()
+                    {
+                        let scale = sign * d_sign;
+                        *dq.block_mut(row, col) += to_row * (k * scale) * from_col;
+                        *dp.block_mut(row, col) += to_row * (c * scale) * from_col;
+                    }
+                }
+            }
         }
     }
 }
@@ -438,14 +523,6 @@ fn supported(t: &Topology) -> Result<(), Unsupported> {
             )));
         }
     }
-    for b in &t.bodies {
-        if matches!(b.kind, topology::BodyKind::Rigid(_)) {
-            return Err(Unsupported(format!(
-                "body {}: rigid bodies are not modelled yet",
-                b.name
-            )));
-        }
-    }
     for l in &t.lines {
         if l.reel.is_some() {
             return Err(Unsupported(format!(
@@ -477,20 +554,34 @@ fn pattern_of(layout: &Layout) -> Result<Pattern, Unsupported> {
     Pattern::new(&lengths, border.len(), &links, &corner).map_err(|e| Unsupported(e.0))
 }
 
-/// Where a point or a body is at t = 0 (m): a point body's attachments
-/// are at its centre (rigid bodies, whose attachments are offset, are not
-/// modelled yet).
-fn anchor_position(t: &Topology, anchor: Anchor) -> Vec3 {
+/// Where a point or a body attachment is at t = 0 (m), and how it moves
+/// (m/s): a point body's attachments are at its centre, a rigid body's at
+/// their offsets turned by its attitude, moving with its rate.
+fn anchor_state(t: &Topology, anchor: Anchor) -> (Vec3, Vec3) {
     match anchor {
-        Anchor::Point(id) => Vec3::from(t.points[id.index()].position),
-        Anchor::Body { body, .. } => Vec3::from(t.bodies[body.index()].position),
+        Anchor::Point(id) => {
+            let p = &t.points[id.index()];
+            (Vec3::from(p.position), Vec3::from(p.velocity))
+        }
+        Anchor::Body { body, attachment } => {
+            let b = &t.bodies[body.index()];
+            let (x, v) = (Vec3::from(b.position), Vec3::from(b.velocity));
+            let topology::BodyKind::Rigid(r) = b.kind else {
+                return (x, v);
+            };
+            let [w, i, j, k] = r.attitude;
+            let rot =
+                nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(w, i, j, k))
+                    .to_rotation_matrix()
+                    .into_inner();
+            let d = Vec3::from(b.attachments[attachment].offset);
+            let w_rel = Vec3::from(r.angular_velocity);
+            (x + rot * d, v + rot * w_rel.cross(&d))
+        }
     }
 }
 
-/// How a point or a body attachment moves at t = 0 (m/s).
-fn anchor_velocity(t: &Topology, anchor: Anchor) -> Vec3 {
-    match anchor {
-        Anchor::Point(id) => Vec3::from(t.points[id.index()].velocity),
-        Anchor::Body { body, .. } => Vec3::from(t.bodies[body.index()].velocity),
-    }
+/// Where a point or a body attachment is at t = 0 (m).
+fn anchor_position(t: &Topology, anchor: Anchor) -> Vec3 {
+    anchor_state(t, anchor).0
 }

@@ -106,7 +106,7 @@ impl Network {
 
     /// The reference block's offset (m): `q[0]` when it follows the
     /// centre of mass, zero otherwise.
-    fn offset(&self, q: &[Vec3]) -> Vec3 {
+    pub(super) fn offset(&self, q: &[Vec3]) -> Vec3 {
         if self.field.follows_cm {
             q[0]
         } else {
@@ -149,7 +149,11 @@ impl Network {
         };
         let (xc, vc) = (centre(&x), centre(&v));
         for (y, c) in [(&mut x, xc), (&mut v, vc)] {
-            y.iter_mut().skip(1).for_each(|y| *y -= c);
+            for (b, y) in y.iter_mut().enumerate().skip(1) {
+                if self.masses[b] > 0.0 {
+                    *y -= c;
+                }
+            }
             y[0] = c;
         }
         (x, v)
@@ -162,24 +166,28 @@ impl Network {
     pub(super) fn orbit_accelerations(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
         let f = self.field.frame(t);
         let q0 = self.offset(q);
-        let mut mean = Vec3::zeros();
+        // The rigid bodies' inertia in the field, an external force.
+        let mut mean = self.inertia_gravity(&f, q, a);
         let mut total = 0.0;
         for b in 1..a.len() {
             let m = self.masses[b];
+            if m == 0.0 {
+                continue; // an attitude
+            }
             let g = self.field.gravity.difference(&f.k, &(q0 + q[b]), &f.axis);
             mean += g * m;
             total += m;
             a[b] = a[b] / m + g;
         }
         if !self.field.follows_cm {
-            for b in 1..a.len() {
+            for b in (1..a.len()).filter(|&b| self.masses[b] > 0.0) {
                 a[b] += f.fictitious(&q[b], &p[b]);
             }
             a[0] = Vec3::zeros();
             return;
         }
         mean /= total;
-        for b in 1..a.len() {
+        for b in (1..a.len()).filter(|&b| self.masses[b] > 0.0) {
             a[b] += f.fictitious(&q[b], &p[b]) - mean;
         }
         a[0] = mean + f.fictitious(&q[0], &p[0]);
@@ -203,7 +211,8 @@ impl Network {
         let centrifugal = Mat3::new(w * w, wd, 0.0, -wd, w * w, 0.0, 0.0, 0.0, 0.0);
         let coriolis = Mat3::new(0.0, 2.0 * w, 0.0, -2.0 * w, 0.0, 0.0, 0.0, 0.0, 0.0);
         let q0 = self.offset(q);
-        for (b, x) in q.iter().enumerate().filter(|(b, _)| self.moves(*b)) {
+        let translates = |b: usize| self.moves(b) && !self.is_attitude(b);
+        for (b, x) in q.iter().enumerate().filter(|(b, _)| translates(*b)) {
             let rho = if b == 0 { q0 } else { q0 + x };
             *dq.block_mut(b, b) += self.field.gravity.gradient(&(f.k + rho)) + centrifugal;
             *dp.block_mut(b, b) += coriolis;
@@ -230,11 +239,12 @@ impl Network {
         let new = Reference::Kepler(orbit);
         let frame = new.frame_at(t);
         let w_old = old.omega_vec();
-        for b in 1..q.len() {
+        for b in (1..q.len()).filter(|&b| !self.is_attitude(b)) {
             let dx = old.rot * q[b];
             let dv = old.rot * (p[b] + w_old.cross(&q[b]));
             (q[b], p[b]) = frame.from_inertial(&dx, &dv);
         }
+        self.reframe_attitudes(q, p, &old, &frame);
         self.field.trajectory = Trajectory::new(new);
         q[0] = Vec3::zeros();
         p[0] = Vec3::zeros();

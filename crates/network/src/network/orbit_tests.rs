@@ -5,6 +5,7 @@
 
 use super::*;
 use nalgebra::{Matrix4, Vector4};
+use tether_model::model::rigid_body;
 use tether_model::solver::Method;
 
 const MU: f64 = 3.986004418e14;
@@ -311,4 +312,59 @@ fn a_chain_in_orbit_librates_at_the_frequencies_of_hills_equations() {
     // and the crossings, interpolated over 5 s steps where the curvature
     // vanishes, are exact to 1e-6 of the period.
     assert!(errors.iter().all(|&e| e < 1e-3), "{errors:?}");
+}
+
+#[test]
+fn a_rigid_body_in_orbit_pitches_at_its_gravity_gradient_frequency() {
+    // A lone rigid body (principal inertias 100, 300 and 350 kg m^2 about
+    // the radial, along-track and normal axes) turned 1 mrad about the
+    // orbit normal: the gravity-gradient torque -3 n^2 (I_y - I_x) theta
+    // makes it pitch at w^2 = 3 n^2 (I_y - I_x) / I_z (the classical
+    // result for a rigid satellite in a circular orbit). A network needs a
+    // line: a slack one (10 m, the ends 5 m apart along-track, where a
+    // gram at rest is in relative equilibrium) to a free point, from the
+    // body's centre, which carries no force.
+    let n = mean_motion();
+    let half = 0.5e-3f64;
+    let text = format!(
+        "version = 1\n[orbit]\naltitude = {ALTITUDE:e}\neccentricity = 0.0\n\
+         [environment]\nj2 = 0.0\n\
+         [[body]]\nname = \"sat\"\nkind = \"rigid\"\nmass = 1000.0\n\
+         inertia = [100.0, 300.0, 350.0]\nposition = [0.0, 0.0, 0.0]\n\
+         attitude = [{:e}, 0.0, 0.0, {:e}]\n\
+         [[point]]\nname = \"gram\"\nmass = 1e-3\nposition = [0.0, 5.0, 0.0]\n\
+         [[material]]\nname = \"thread\"\nea = 1.0\nlinear_density = 0.0\n\
+         [[line]]\nname = \"thread\"\nmaterial = \"thread\"\na = \"sat\"\nb = \"gram\"\n\
+         length = 10.0\nsegments = 1\n",
+        libm::cos(half),
+        libm::sin(half)
+    );
+    let t = topology::parse(&text, "sat.toml").expect("a valid network");
+    let net = Network::new(&t).expect("a rigid body in orbit");
+    let (q, p) = net.initial_state(&t);
+    let k = net.rigid()[0].attitude;
+    let mut run = Run::new(net, q, p, Method::Implicit, 1e-9);
+    let expected = (3.0 * n * n * 200.0 / 350.0).sqrt();
+    let end = 2.5 * 2.0 * std::f64::consts::PI / expected;
+    let mut samples = Vec::new();
+    let mut time = 0.0;
+    while time < end {
+        time += 10.0;
+        run.advance(time).expect("the run goes on");
+        let r = &run.network.rigid()[0];
+        let rot = rigid_body::attitude(&r.body.reference, &run.q[k]);
+        let x_axis = rot * Vec3::x();
+        samples.push((time, libm::atan2(x_axis.y, x_axis.x)));
+    }
+    let measured = frequency(&samples);
+    let error = (measured - expected).abs() / expected;
+    eprintln!(
+        "rigid body pitch in orbit: {:.7} n against {:.7} n ({error:.2e})",
+        measured / n,
+        expected / n
+    );
+    // Bound 1e-5: the amplitude (1 mrad) shifts the frequency by its
+    // square; the crossings are interpolated over 10 s (1/430 of a
+    // period) where the curvature vanishes.
+    assert!(error < 1e-5, "{error:.2e}");
 }

@@ -88,6 +88,7 @@ impl StepHooks for Events<'_> {
                 changed = true;
             }
         }
+        changed |= self.network.rebase_attitudes(q, p, false);
         changed | self.network.rectify(t, q, p)
     }
 }

@@ -22,8 +22,8 @@ impl Network {
         let Some(taut) = held else {
             return (self.segment_force(s, q, p), false);
         };
-        let (xa, va) = Self::end_state(s.ends[0], q, p);
-        let (xb, vb) = Self::end_state(s.ends[1], q, p);
+        let (xa, va) = self.end_state(s.ends[0], q, p);
+        let (xb, vb) = self.end_state(s.ends[1], q, p);
         let (force, branch) = s
             .material
             .segment_on(&(xb - xa), &(vb - va), s.length, 0.0, taut);
@@ -32,8 +32,8 @@ impl Network {
 
     /// Segment `s`'s taut branch at `(q, p)`.
     fn taut_branch(&self, s: &Segment, q: &[Vec3], p: &[Vec3]) -> TautBranch {
-        let (xa, va) = Self::end_state(s.ends[0], q, p);
-        let (xb, vb) = Self::end_state(s.ends[1], q, p);
+        let (xa, va) = self.end_state(s.ends[0], q, p);
+        let (xb, vb) = self.end_state(s.ends[1], q, p);
         s.material
             .segment_on(&(xb - xa), &(vb - va), s.length, 0.0, true)
             .1
@@ -44,8 +44,8 @@ impl Network {
     /// strain and strain rate. Below it the taut and slack branches are
     /// the same force.
     fn roundoff_tension(&self, s: &Segment, q: &[Vec3], p: &[Vec3]) -> f64 {
-        let (xa, va) = Self::end_state(s.ends[0], q, p);
-        let (xb, vb) = Self::end_state(s.ends[1], q, p);
+        let (xa, va) = self.end_state(s.ends[0], q, p);
+        let (xb, vb) = self.end_state(s.ends[1], q, p);
         let units = 64.0 * f64::EPSILON / s.length;
         let strain = units * (xa.amax() + xb.amax());
         let rate = units * (va.amax() + vb.amax());

@@ -217,7 +217,7 @@ fn a_free_network_conserves_momentum_angular_momentum_and_energy() {
             .map(|((m, x), v)| x.cross(&(v * *m)))
             .sum()
     };
-    let energy = |q: &[Vec3], p: &[Vec3]| net.kinetic_energy(p) + net.potential_energy(q, p);
+    let energy = |q: &[Vec3], p: &[Vec3]| net.kinetic_energy(q, p) + net.potential_energy(q, p);
     let (p0, l0, e0) = (momentum(&p), angular(&q, &p), energy(&q, &p));
     let rtol = 1e-9;
     let mut steps = 0;
@@ -252,8 +252,9 @@ fn example(name: &str) -> Topology {
 
 #[test]
 fn what_is_not_modelled_yet_is_refused_by_name() {
-    let e = Network::new(&example("hub_spoke.toml")).unwrap_err();
-    assert!(e.0.contains("body hub: rigid bodies"), "{e}");
+    let e = Network::new(&example("tapered.toml")).unwrap_err();
+    assert!(e.0.contains("reels are not modelled yet"), "{e}");
+    Network::new(&example("hub_spoke.toml")).expect("a rigid hub in orbit");
     let mut t = example("star3_uniform.toml");
     let built = Network::new(&t).expect("fixed points, a free ring, uniform gravity");
     // Three lines of their file's segments, the ring the border.

@@ -34,6 +34,34 @@ pub trait Model: Sized + Send + 'static {
     /// The variable table. Must be deterministic.
     fn table() -> Table<Self::Settings, Self::Outputs>;
 
+    /// Whether each instance's table comes from its resources
+    /// ([`CoSimulation::INTERFACE_FROM_RESOURCES`]): then
+    /// [`Self::table_for`] and [`Self::settings_for`] give them.
+    const INTERFACE_FROM_RESOURCES: bool = false;
+
+    /// The table of an instance in `ctx`; an `Err` names the file and
+    /// what is wrong in it. The default is [`Self::table`].
+    fn table_for(ctx: &InstanceContext) -> Result<Table<Self::Settings, Self::Outputs>, String> {
+        let _ = ctx;
+        Ok(Self::table())
+    }
+
+    /// What identifies an instance in `ctx` ([`Self::identity`] for a
+    /// table from the resources: its names may come from there too). The
+    /// default is [`Self::identity`].
+    fn identity_for(ctx: &InstanceContext) -> Result<ModelInfo, String> {
+        let _ = ctx;
+        Ok(Self::identity())
+    }
+
+    /// The start settings of an instance in `ctx` (those of
+    /// [`Self::table_for`]'s start values). The default is
+    /// `Settings::default()`.
+    fn settings_for(ctx: &InstanceContext) -> Self::Settings {
+        let _ = ctx;
+        Self::Settings::default()
+    }
+
     /// A new instance (settings hold their start values).
     fn new(ctx: &InstanceContext) -> Self;
 
@@ -278,10 +306,18 @@ impl<M: Model> CoSimulation for Component<M> {
         model_info::<M>()
     }
 
+    const INTERFACE_FROM_RESOURCES: bool = M::INTERFACE_FROM_RESOURCES;
+
+    fn instance_model_info(ctx: &InstanceContext) -> Result<ModelInfo, String> {
+        Ok(model_info_of(M::identity_for(ctx)?, &M::table_for(ctx)?))
+    }
+
     fn instantiate(ctx: &InstanceContext) -> Self {
         Component {
-            table: M::table(),
-            settings: M::Settings::default(),
+            // A face instantiates only after `instance_model_info` gave
+            // this table; the build's own table stands in otherwise.
+            table: M::table_for(ctx).unwrap_or_else(|_| M::table()),
+            settings: M::settings_for(ctx),
             model: M::new(ctx),
             ctx: ctx.clone(),
             experiment: None,

@@ -92,6 +92,22 @@ pub trait CoSimulation: Sized + Send + 'static {
     /// model description generated from it.
     fn model_info() -> ModelInfo;
 
+    /// Whether each instance's interface comes from its resources (an FMU
+    /// generated from a file, whose binary is the same for every such
+    /// FMU): the faces then take the GUID or instantiation token and the
+    /// variables from [`Self::instance_model_info`] instead of
+    /// [`Self::model_info`].
+    const INTERFACE_FROM_RESOURCES: bool = false;
+
+    /// The interface of an instance in `ctx`, where
+    /// [`Self::INTERFACE_FROM_RESOURCES`]; an `Err` refuses the
+    /// instantiation with its message (naming the file and what is wrong
+    /// in it). The default is [`Self::model_info`].
+    fn instance_model_info(ctx: &InstanceContext) -> Result<ModelInfo, String> {
+        let _ = ctx;
+        Ok(Self::model_info())
+    }
+
     /// A new instance holding every start value.
     fn instantiate(ctx: &InstanceContext) -> Self;
 

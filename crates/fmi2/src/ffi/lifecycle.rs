@@ -157,15 +157,8 @@ unsafe fn instantiate_inner<M: CoSimulation>(
         logger.error("fmi2Instantiate: instanceName is NULL");
         return std::ptr::null_mut();
     };
-    let expected = expected_guid();
     // SAFETY: NULL or NUL-terminated by the caller's contract.
-    let received = unsafe { host::string(fmu_guid) };
-    if let Err(e) = check_type_and_guid(fmu_type, received.as_deref(), &expected) {
-        logger.error(&format!("fmi2Instantiate: {e}"));
-        return std::ptr::null_mut();
-    }
-    // SAFETY: NULL or NUL-terminated by the caller's contract.
-    let resource_dir = match unsafe { host::string(fmu_resource_location) } {
+    let resources = || match unsafe { host::string(fmu_resource_location) } {
         None => None,
         Some(uri) => match parse_resource_location(&uri) {
             Ok(dir) => dir,
@@ -177,12 +170,40 @@ unsafe fn instantiate_inner<M: CoSimulation>(
             }
         },
     };
+    // An interface read from the resources needs them before the GUID
+    // check; the build's own is checked first.
+    let (expected, variables, early_dir) = if M::INTERFACE_FROM_RESOURCES {
+        let ctx = InstanceContext {
+            instance_name: name.clone(),
+            resource_dir: resources(),
+        };
+        match M::instance_model_info(&ctx) {
+            Ok(own) => (
+                guid(&own),
+                own.fmi2_view().variables,
+                Some(ctx.resource_dir),
+            ),
+            Err(e) => {
+                logger.error(&format!("fmi2Instantiate: {e}"));
+                return std::ptr::null_mut();
+            }
+        }
+    } else {
+        (expected_guid(), info.variables, None)
+    };
+    // SAFETY: NULL or NUL-terminated by the caller's contract.
+    let received = unsafe { host::string(fmu_guid) };
+    if let Err(e) = check_type_and_guid(fmu_type, received.as_deref(), &expected) {
+        logger.error(&format!("fmi2Instantiate: {e}"));
+        return std::ptr::null_mut();
+    }
+    let resource_dir = early_dir.unwrap_or_else(resources);
     let ctx = InstanceContext {
         instance_name: name,
         resource_dir,
     };
     let model = M::instantiate(&ctx);
-    match Instance::new(model, logger, ctx, expected, info.variables, ()) {
+    match Instance::new(model, logger, ctx, expected, variables, ()) {
         Ok(inst) => {
             inst.logger.event("fmi2Instantiate: instance created");
             inst.into_raw()

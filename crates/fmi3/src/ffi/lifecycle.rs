@@ -127,19 +127,40 @@ unsafe fn instantiate_inner<M: CoSimulation>(
     let name = unsafe { host::string(request.instance_name) };
     // SAFETY: as above.
     let received = unsafe { host::string(request.instantiation_token) };
-    let expected = expected_token();
-    if let Err(e) = check_request(name.as_deref(), received.as_deref(), &expected, request) {
-        logger.error(&format!("{F}: {e}"));
-        return std::ptr::null_mut();
-    }
     // SAFETY: NULL or NUL-terminated by the caller's contract.
-    let resource_dir = match unsafe { host::string(request.resource_path) } {
+    let resources = || match unsafe { host::string(request.resource_path) } {
         None => None,
         Some(path) => parse_resource_path(&path).unwrap_or_else(|e| {
             logger.warning(&format!("{F}: {e}; continuing without resources"));
             None
         }),
     };
+    // An interface read from the resources needs them before the token
+    // check; the build's own is checked first.
+    let (expected, variables, early_dir) = if M::INTERFACE_FROM_RESOURCES {
+        let ctx = InstanceContext {
+            instance_name: name.clone().unwrap_or_default(),
+            resource_dir: resources(),
+        };
+        match M::instance_model_info(&ctx) {
+            Ok(own) => (
+                crate::xml::instantiation_token(&own),
+                own.fmi3_view().variables,
+                Some(ctx.resource_dir),
+            ),
+            Err(e) => {
+                logger.error(&format!("{F}: {e}"));
+                return std::ptr::null_mut();
+            }
+        }
+    } else {
+        (expected_token(), info.variables, None)
+    };
+    if let Err(e) = check_request(name.as_deref(), received.as_deref(), &expected, request) {
+        logger.error(&format!("{F}: {e}"));
+        return std::ptr::null_mut();
+    }
+    let resource_dir = early_dir.unwrap_or_else(resources);
     let ctx = InstanceContext {
         instance_name: name.unwrap_or_default(),
         resource_dir,
@@ -155,14 +176,7 @@ unsafe fn instantiate_inner<M: CoSimulation>(
         &standard_log_categories(),
         false,
     );
-    match Instance::new(
-        model,
-        logger,
-        ctx,
-        expected,
-        with_time(info.variables),
-        options,
-    ) {
+    match Instance::new(model, logger, ctx, expected, with_time(variables), options) {
         Ok(inst) => {
             inst.logger.event(&format!("{F}: instance created"));
             inst.into_raw()

@@ -440,6 +440,19 @@ impl<M: NewtonMatrix> Driver<M> {
     pub fn restore_carried(&mut self, data: &[f64], blocks: usize) -> Result<(), String> {
         self.sdirk.restore_carried(data, blocks)
     }
+
+    /// [`Self::restore_carried`] into Jacobians of `template`'s structure
+    /// (a matrix whose structure a saved state does not carry, as the
+    /// network's: its pattern comes from the network file).
+    pub fn restore_carried_like(
+        &mut self,
+        data: &[f64],
+        blocks: usize,
+        template: &M,
+    ) -> Result<(), String> {
+        self.sdirk.shape_jacobians(template);
+        self.sdirk.restore_carried(data, blocks)
+    }
 }
 
 /// The step to take when `remaining` (s) to the communication point is a

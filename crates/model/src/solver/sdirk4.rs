@@ -567,6 +567,14 @@ impl<M: NewtonMatrix> Sdirk4<M> {
 
     /// Restore what [`Self::carried`] wrote, for a state of `blocks` blocks.
     /// Anything inconsistent is an error (the bytes come from the host).
+    /// Give the Jacobians `template`'s structure (before
+    /// [`Self::restore_carried`] of a matrix whose structure is not
+    /// saved).
+    pub fn shape_jacobians(&mut self, template: &M) {
+        self.da_dq = template.clone();
+        self.da_dp = template.clone();
+    }
+
     pub fn restore_carried(&mut self, data: &[f64], blocks: usize) -> Result<(), String> {
         self.carry = Carry::default();
         if data.is_empty() {

@@ -32,6 +32,7 @@ mod orbit_tests;
 #[cfg(test)]
 mod ring_tests;
 mod run;
+mod saved;
 mod slack;
 pub mod statics;
 #[cfg(test)]
@@ -82,6 +83,8 @@ pub struct Network {
     masses: Vec<f64>,
     /// The rigid bodies.
     rigid: Vec<bodies::Rigid>,
+    /// Forces applied at each block (N, frame components): the inputs.
+    external: Vec<Vec3>,
     segments: Vec<Segment>,
     /// The frame of the positions and the gravity.
     field: Field,
@@ -181,6 +184,7 @@ impl Network {
         let mut network = Network {
             layout,
             pattern,
+            external: vec![Vec3::zeros(); masses.len()],
             masses,
             rigid,
             segments,
@@ -359,6 +363,9 @@ impl Network {
                     }
                 }
             }
+        }
+        if self.external.iter().any(|f| *f != Vec3::zeros()) {
+            a.iter_mut().zip(&self.external).for_each(|(a, f)| *a += f);
         }
         if !self.rigid.is_empty() {
             let f = self.field.frame(t);

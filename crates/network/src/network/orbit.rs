@@ -166,8 +166,9 @@ impl Network {
     pub(super) fn orbit_accelerations(&self, t: f64, q: &[Vec3], p: &[Vec3], a: &mut [Vec3]) {
         let f = self.field.frame(t);
         let q0 = self.offset(q);
-        // The rigid bodies' inertia in the field, an external force.
-        let mut mean = self.inertia_gravity(&f, q, a);
+        // The rigid bodies' inertia in the field and the applied forces:
+        // external forces on the whole.
+        let mut mean = self.inertia_gravity(&f, q, a) + self.external.iter().sum::<Vec3>();
         let mut total = 0.0;
         for b in 1..a.len() {
             let m = self.masses[b];

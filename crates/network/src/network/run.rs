@@ -20,8 +20,8 @@ pub struct Run {
     pub breaks: Vec<Break>,
     /// Per line, its largest segment tension (N) at the start of the last
     /// advance and at the ends of its steps.
-    peaks: Vec<f64>,
-    driver: Driver<NetworkMatrix>,
+    pub(super) peaks: Vec<f64>,
+    pub(super) driver: Driver<NetworkMatrix>,
     settings: Settings,
 }
 

@@ -120,16 +120,16 @@ sources="$(source_sha)"
 # writing was one of its features, compiled it three times: 50 s each on two
 # busy cores).
 t0=$SECONDS
-LIBS=(-p fmi2-tether -p fmi2-reel-controller -p fmi3-tether -p fmi3-reel-controller)
+LIBS=(-p fmi2-tether -p fmi2-reel-controller -p fmi3-tether -p fmi3-reel-controller -p fmi2-network -p fmi3-network)
 if $quick; then
     # Tether.fmu's cdylib and the packer only: three cdylibs and the
     # tether-linear binary fewer to compile and link.
     "$LINUX64_CARGO" zigbuild --release -p fmi2-tether -p packer --lib --bin packer
 else
-    # The network crate too, though no FMU needs it yet: `cargo test
-    # --workspace` builds faer with its "sparse" feature for it, and a
-    # build without it would compile faer and everything above it again.
-    "$LINUX64_CARGO" zigbuild --release "${LIBS[@]}" -p packer -p tether-fmu -p tether-network --lib --bin packer --bin tether-linear
+    # With the network FMUs' generic binaries and their generator
+    # (tether-network); the network crate's "sparse" faer is then the one
+    # `cargo test --workspace` builds too.
+    "$LINUX64_CARGO" zigbuild --release "${LIBS[@]}" -p packer -p tether-fmu -p tether-network --lib --bin packer --bin tether-linear --bin tether-network
 fi
 say "linux64 compiled in $((SECONDS - t0)) s"
 LINUX_OUT="$TARGET_DIR/$LINUX_TARGET/release"
@@ -149,7 +149,7 @@ if $aarch64; then
     # $CARGO, and zig from the venv that linux64-cargo.sh provisioned.
     ( t0=$SECONDS
       PATH="$ROOT/.venv/bin:$PATH" RUSTC_BOOTSTRAP=1 RUSTC="$WIN_RUSTC" CARGO="$WIN_CARGO" \
-          cargo-zigbuild zigbuild --locked --release --lib -p fmi3-tether -p fmi3-reel-controller \
+          cargo-zigbuild zigbuild --locked --release --lib -p fmi3-tether -p fmi3-reel-controller -p fmi3-network \
           -Zbuild-std=std,panic_unwind --target "$A64_TARGET.$GLIBC_BASELINE" --target-dir "$A64_TARGET_DIR"
       echo "aarch64 compiled in $((SECONDS - t0)) s" ) >"$A64_LOG" 2>&1 &
     a64_pid=$!
@@ -178,7 +178,7 @@ if $win64; then
     # between checkouts). SOURCE_DATE_EPOCH=0: strip would stamp the PE
     # header with the current time.
     mkdir -p "$WIN_OUT/stripped"
-    for lib in tether_fmi2 reel_controller_fmi2 tether_fmi3 reel_controller_fmi3; do
+    for lib in tether_fmi2 reel_controller_fmi2 tether_fmi3 reel_controller_fmi3 network_fmi2 network_fmi3; do
         SOURCE_DATE_EPOCH=0 "$WIN_STRIP" --strip-all -o "$WIN_OUT/stripped/$lib.dll" "$WIN_OUT/$lib.dll"
     done
 fi
@@ -311,3 +311,31 @@ $quick && exit 0
 package reel_controller_fmi2 ReelController 2
 package tether_fmi3 Tether 3
 package reel_controller_fmi3 ReelController 3
+
+# The network FMUs' generic binaries, checked as the FMUs' are, beside
+# their generator: target/fmu/tether-network FILE.toml --name ID writes
+# ID.fmu and ID-fmi3.fmu from them (docs/network-fmu.md).
+NET="$ROOT/target/fmu/network-binaries"
+rm -rf "$NET"
+# stage <built binary> <platform folder> <extension> <FMI version>
+stage() {
+    [[ -f "$1" ]] || die "$1 was not built"
+    mkdir -p "$NET/$2"
+    FMI_FUNCTIONS="$FMI2_FUNCTIONS"
+    [[ "$4" == 3 ]] && FMI_FUNCTIONS="$FMI3_FUNCTIONS"
+    if [[ "$3" == so ]]; then
+        say "network-binaries/$2/network.so: $(check_so "$1")"
+    else
+        say "network-binaries/$2/network.dll: $(check_dll "$1")"
+    fi
+    cp "$1" "$NET/$2/network.$3"
+}
+stage "$LINUX_OUT/libnetwork_fmi2.so" linux64 so 2
+stage "$LINUX_OUT/libnetwork_fmi3.so" x86_64-linux so 3
+if $win64; then
+    stage "$WIN_OUT/stripped/network_fmi2.dll" win64 dll 2
+    stage "$WIN_OUT/stripped/network_fmi3.dll" x86_64-windows dll 3
+fi
+$aarch64 && stage "$A64_OUT/libnetwork_fmi3.so" aarch64-linux so 3
+cp "$LINUX_OUT/tether-network" "$ROOT/target/fmu/tether-network"
+echo "$ROOT/target/fmu/tether-network"

@@ -135,10 +135,15 @@ pub fn model_info<M: Model>() -> ModelInfo {
     model_info_of(M::identity(), &M::table())
 }
 
-fn model_info_of<S, O>(identity: ModelInfo, table: &Table<S, O>) -> ModelInfo {
+/// The model description of `identity` with `table`'s variables and the
+/// catalogue definitions of exactly the units they use (for a table built
+/// at run time: [`Model::table_for`]).
+pub fn model_info_of<S, O>(identity: ModelInfo, table: &Table<S, O>) -> ModelInfo {
     ModelInfo {
-        // The table only names catalogue units (Table::new checks it).
-        unit_definitions: units::definitions_for(table.units()).unwrap_or_default(),
+        // The table only names catalogue units (Table::new checks it);
+        // seconds always, for FMI 3.0's independent variable `time`.
+        unit_definitions: units::definitions_for(table.units().into_iter().chain(["s"]))
+            .unwrap_or_default(),
         variables: table.scalar_variables(),
         ..identity
     }

@@ -5,7 +5,9 @@
 //! Checked: never a panic, abort or hang; an error always has a message,
 //! and so has each of its problems; a network that is accepted has lines,
 //! every line has segments and anchors that name its own points and
-//! bodies. Seeds: the example networks (examples/networks), in
+//! bodies; then the loader of a network FMU (the network model and its
+//! variables, `tether_network_fmu::model::Loaded`) builds it or refuses it
+//! with a message. Seeds: the example networks (examples/networks), in
 //! corpus/topology/.
 //!
 //! The parser is the first code of a network FMU to see its file (the
@@ -36,6 +38,9 @@ fuzz_target!(|data: &[u8]| {
                 }
             }
             assert!(t.total_mass().is_finite());
+            if let Err(e) = tether_network_fmu::model::Loaded::from_text(&text, "fuzz.toml", "Fuzz") {
+                assert!(!e.trim().is_empty());
+            }
         }
         Err(e) => {
             assert!(!e.to_string().trim().is_empty());

@@ -215,7 +215,33 @@ impl Builder {
     }
 }
 
-/// The plan of `t`'s FMU on `net` (built from `t`).
+/// Whether `t`'s items fit the value-reference scheme: at most a million
+/// points, bodies and lines (each kind's range holds a million blocks of
+/// [`STRIDE`]), and with per-segment outputs at most 32 000 lines (of up
+/// to 100 000 segments each, the most a line has).
+pub fn fits(t: &Topology) -> Result<(), String> {
+    let counts = [
+        ("points", t.points.len()),
+        ("bodies", t.bodies.len()),
+        ("lines", t.lines.len()),
+    ];
+    for (kind, n) in counts {
+        if n > 1_000_000 {
+            return Err(format!(
+                "{n} {kind}: a network FMU holds at most 1 000 000 of each"
+            ));
+        }
+    }
+    if t.outputs.segment_elongation && t.lines.len() > 32_000 {
+        return Err(format!(
+            "{} lines with outputs.segment_elongation: at most 32 000",
+            t.lines.len()
+        ));
+    }
+    Ok(())
+}
+
+/// The plan of `t`'s FMU on `net` (built from `t`; [`fits`] holds).
 pub fn plan(t: &Topology, net: &Network) -> Plan {
     let mut b = Builder::default();
     system(&mut b);

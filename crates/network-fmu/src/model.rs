@@ -50,6 +50,7 @@ impl Loaded {
             ));
         }
         let topology = topology::parse(text, file_name).map_err(|e| e.to_string())?;
+        interface::fits(&topology).map_err(|e| format!("{file_name}: {e}"))?;
         let network = Network::new(&topology).map_err(|e| format!("{file_name}: {e}"))?;
         let plan = interface::plan(&topology, &network);
         Ok(Loaded {

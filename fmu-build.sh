@@ -129,7 +129,7 @@ else
     # With the network FMUs' generic binaries and their generator
     # (tether-network); the network crate's "sparse" faer is then the one
     # `cargo test --workspace` builds too.
-    "$LINUX64_CARGO" zigbuild --release "${LIBS[@]}" -p packer -p tether-fmu -p tether-network --lib --bin packer --bin tether-linear --bin tether-network
+    "$LINUX64_CARGO" zigbuild --release "${LIBS[@]}" -p packer -p tether-fmu -p tether-network -p network-packer --lib --bin packer --bin tether-linear --bin tether-network
 fi
 say "linux64 compiled in $((SECONDS - t0)) s"
 LINUX_OUT="$TARGET_DIR/$LINUX_TARGET/release"

@@ -457,6 +457,14 @@ impl<S, O> Row<S, O> {
         self
     }
 
+    /// The start value, for a table built at run time whose default
+    /// settings cannot hold it (they are sized by the file it comes from);
+    /// [`Table::new`] keeps it.
+    pub fn with_start(mut self, value: Value) -> Self {
+        self.start = Some(value);
+        self
+    }
+
     /// The index handed to the accessors.
     pub fn at(mut self, index: usize) -> Self {
         self.index = index;
@@ -716,7 +724,10 @@ impl<S: Default, O> Table<S, O> {
         let defaults = S::default();
         for row in &mut rows {
             match row.access {
-                Access::Setting { get, .. } => row.start = Some(get(&defaults, row.index)),
+                Access::Setting { get, .. } if row.start.is_none() => {
+                    row.start = Some(get(&defaults, row.index))
+                }
+                Access::Setting { .. } => {}
                 Access::Text { get, .. } => row.start_text = Some(get(&defaults).to_owned()),
                 Access::Output(_) => {}
             }

@@ -19,7 +19,7 @@
 use fmu_core::table::Range;
 use fmu_core::{Row, Table, Type, Value};
 use tether_network::network::Network;
-use topology::{BodyId, BodyKind, PointId, PointKind, Topology};
+use topology::{BodyId, BodyKind, PointId, Topology};
 
 /// Value references per item.
 pub const STRIDE: u32 = 100;
@@ -31,9 +31,12 @@ pub const LINES: u32 = 300_000_000;
 pub const SEGMENTS: u32 = 1_000_000_000;
 pub const SEGMENTS_PER_LINE: u32 = 100_000;
 
-/// Fields of a point: position x, y, z (0 to 2), velocity (3 to 5).
+/// Fields of a point: position x, y, z (0 to 2), velocity (3 to 5); of a
+/// coupled point these are inputs, and the lines' force on it (10 to 12)
+/// an output.
 pub const POINT_POSITION: u32 = 0;
 pub const POINT_VELOCITY: u32 = 3;
+pub const POINT_FORCE: u32 = 10;
 /// Fields of a body: position of its centre (0 to 2), velocity (3 to 5),
 /// attitude quaternion w, x, y, z (6 to 9, rigid), angular velocity (10
 /// to 12, rigid); inputs: force (50 to 52), torque (53 to 55, rigid).
@@ -102,6 +105,8 @@ pub enum Real {
     Length(usize),
     /// Segment `s`'s elongation (m), by index into the network's segments.
     SegmentElongation(usize),
+    /// The lines' force on coupled point `c` (N), a component.
+    CoupledForce(usize, usize),
     /// The centre of mass's position and velocity component.
     CentrePosition(usize),
     CentreVelocity(usize),
@@ -128,6 +133,9 @@ pub enum Count {
 pub enum Input {
     Force(usize, usize),
     Torque(usize, usize),
+    /// Coupled point `c`'s position (m) or velocity (m/s) component.
+    CoupledPosition(usize, usize),
+    CoupledVelocity(usize, usize),
 }
 
 /// The FMU's variables, and what each reads or drives.
@@ -177,6 +185,19 @@ impl Builder {
     }
 
     fn input(&mut self, vr: u32, name: String, unit: &'static str, what: Input, about: String) {
+        self.input_from(vr, name, unit, what, about, 0.0);
+    }
+
+    /// An input whose start value is `start`.
+    fn input_from(
+        &mut self,
+        vr: u32,
+        name: String,
+        unit: &'static str,
+        what: Input,
+        about: String,
+        start: f64,
+    ) {
         let row = Row::input(
             vr,
             name,
@@ -189,8 +210,8 @@ impl Builder {
             },
         );
         let range = Range::symmetric(INPUT_LIMIT);
-        self.rows
-            .push(row.at(self.inputs.len()).range(range).describe(about));
+        let row = row.at(self.inputs.len()).range(range).describe(about);
+        self.rows.push(row.with_start(Value::Real(start)));
         self.inputs.push(what);
     }
 
@@ -332,22 +353,37 @@ fn points(b: &mut Builder, t: &Topology, net: &Network, i: usize, name: &str) {
                 &format!("Velocity of point {name} relative to the frame"),
             );
         }
-        None => {
-            let x = t.points[i].position;
-            let kind = if t.points[i].kind == PointKind::Fixed {
-                "fixed"
-            } else {
-                "prescribed"
-            };
-            b.vector(
-                base + POINT_POSITION,
-                &format!("{prefix}.position"),
-                "m",
-                |c| Real::Constant(x[c]),
-                &format!("Position of the {kind} point {name} in the frame"),
-            );
-        }
+        None => match net
+            .coupled()
+            .iter()
+            .position(|c| c.point == PointId::new(i))
+        {
+            Some(c) => coupled(b, t, base, &prefix, i, c, name),
+            None => {
+                let x = t.points[i].position;
+                b.vector(
+                    base + POINT_POSITION,
+                    &format!("{prefix}.position"),
+                    "m",
+                    |c| Real::Constant(x[c]),
+                    &format!("Position of the fixed point {name} in the frame"),
+                );
+            }
+        },
     }
+}
+
+/// A coupled point's inputs (its position and velocity, the file's at the
+/// start) and output (the lines' force on it).
+fn coupled(b: &mut Builder, t: &Topology, base: u32, prefix: &str, i: usize, c: usize, name: &str) {
+    let (x, v) = (t.points[i].position, t.points[i].velocity);
+    for (k, axis) in AXES.iter().enumerate() {
+        b.input_from(base + POINT_POSITION + k as u32, format!("{prefix}.position.{axis}"), "m", Input::CoupledPosition(c, k), format!("Position of the coupled point {name} in the frame, {axis} component, given by the host; between communication points it moves on at its velocity"), x[k]);
+    }
+    for (k, axis) in AXES.iter().enumerate() {
+        b.input_from(base + POINT_VELOCITY + k as u32, format!("{prefix}.velocity.{axis}"), "m/s", Input::CoupledVelocity(c, k), format!("Velocity of the coupled point {name} relative to the frame, {axis} component, given by the host"), v[k]);
+    }
+    b.vector(base + POINT_FORCE, &format!("{prefix}.force"), "N", |k| Real::CoupledForce(c, k), &format!("Force of the lines on the coupled point {name}, frame axes (the host's body feels its opposite)"));
 }
 
 fn bodies(b: &mut Builder, net: &Network, i: usize, name: &str, rigid: bool) {
@@ -489,13 +525,19 @@ pub fn outputs(
         segment_elongation.push(f.length - s.length);
     }
     let total: f64 = net.masses().iter().sum();
+    // A network of no moving mass (lines between prescribed points) has
+    // its centre at the frame's origin.
     let centre = |y: &[tether_model::solver::Vec3], c: usize| {
-        net.masses()
-            .iter()
-            .zip(y)
-            .map(|(m, y)| m * y[c])
-            .sum::<f64>()
-            / total
+        if total > 0.0 {
+            net.masses()
+                .iter()
+                .zip(y)
+                .map(|(m, y)| m * y[c])
+                .sum::<f64>()
+                / total
+        } else {
+            0.0
+        }
     };
     out.reals.clear();
     out.reals.extend(plan.reals.iter().map(|r| match *r {
@@ -520,6 +562,7 @@ pub fn outputs(
         Real::Strain(l) => strain[l],
         Real::Length(l) => length[l],
         Real::SegmentElongation(s) => segment_elongation[s],
+        Real::CoupledForce(c, k) => net.coupled_force(c, q, p)[k],
         Real::CentrePosition(c) => centre(&x, c),
         Real::CentreVelocity(c) => centre(&v, c),
     }));

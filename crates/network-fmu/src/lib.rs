@@ -4,8 +4,8 @@
 //! its variables ([`interface`]) and its model ([`model`]) from it.
 //!
 //! The binaries are built by the face crates
-//! (`crates/fmus/fmi2-network`, `crates/fmus/fmi3-network`); the packer's
-//! `tether-network` command writes the FMUs (docs/network-fmu.md).
+//! (`crates/fmus/fmi2-network`, `crates/fmus/fmi3-network`); the `tether-network` command
+//! (`crates/network-packer`) writes the FMUs (docs/network-fmu.md).
 
 pub mod interface;
 pub mod model;

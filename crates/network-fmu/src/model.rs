@@ -140,10 +140,14 @@ impl NetworkModel {
     fn apply_inputs(plan: &Plan, run: &mut Run, settings: &Settings) {
         let mut forces: Vec<(usize, Vec3)> = Vec::new();
         let mut torques: Vec<(usize, Vec3)> = Vec::new();
+        let mut positions: Vec<(usize, Vec3)> = Vec::new();
+        let mut velocities: Vec<(usize, Vec3)> = Vec::new();
         for (input, value) in plan.inputs.iter().zip(&settings.inputs) {
             let (list, (key, c)) = match *input {
                 Input::Force(b, c) => (&mut forces, (b, c)),
                 Input::Torque(r, c) => (&mut torques, (r, c)),
+                Input::CoupledPosition(p, c) => (&mut positions, (p, c)),
+                Input::CoupledVelocity(p, c) => (&mut velocities, (p, c)),
             };
             match list.iter_mut().find(|(k, _)| *k == key) {
                 Some((_, v)) => v[c] = *value,
@@ -160,6 +164,13 @@ impl NetworkModel {
         torques
             .into_iter()
             .for_each(|(r, m)| run.network.set_torque(r, m));
+        for (c, x) in positions {
+            let v = velocities
+                .iter()
+                .find(|(k, _)| *k == c)
+                .map_or(Vec3::zeros(), |(_, v)| *v);
+            run.set_coupled(c, x, v);
+        }
     }
 }
 
@@ -196,11 +207,22 @@ impl Model for NetworkModel {
         Ok(Loaded::from_resources(ctx)?.identity())
     }
 
+    /// The inputs at their start values (a coupled point's the file's
+    /// position and velocity, the rest zero).
     fn settings_for(ctx: &InstanceContext) -> Settings {
-        let inputs = Loaded::from_resources(ctx).map_or(0, |l| l.plan.inputs.len());
-        Settings {
-            inputs: vec![0.0; inputs],
+        let Ok(loaded) = Loaded::from_resources(ctx) else {
+            return Settings::default();
+        };
+        let mut inputs = vec![0.0; loaded.plan.inputs.len()];
+        for row in loaded.plan.table.rows() {
+            if let (fmu_core::table::Access::Setting { .. }, Some(start)) = (&row.access, row.start)
+            {
+                if let Some(x) = inputs.get_mut(row.index) {
+                    *x = start.real();
+                }
+            }
         }
+        Settings { inputs }
     }
 
     fn new(ctx: &InstanceContext) -> Self {
@@ -250,7 +272,7 @@ impl Model for NetworkModel {
         let counters = [stats.steps, stats.rejected, run.breaks.len() as u64];
         let mut peaks = run.peaks().to_vec();
         if self.run.is_none() {
-            run.network.record_peaks(&run.q, &run.p, &mut peaks);
+            run.network.record_peaks(run.t, &run.q, &run.p, &mut peaks);
         }
         interface::outputs(
             &loaded.plan,

@@ -171,3 +171,49 @@ fn bad_resources_are_refused_with_a_message_naming_the_file() {
     let e = Fmu::instance_model_info(&ctx).unwrap_err();
     assert!(e.contains("reels are not modelled yet"), "{e}");
 }
+
+#[test]
+fn a_coupled_point_is_driven_by_its_inputs_and_reports_the_line_force() {
+    // A massless line (EA 1e5 N, c 2e3 N s, 10 m) from a fixed anchor to a
+    // coupled fairlead the host drags along x at 0.3 m/s: the lines' force
+    // on the fairlead is -(EA (x/L - 1) + c v / L) along x (MoorDyn's
+    // coupling: positions and velocities in, forces out).
+    let text = "version = 1\n[environment]\ngravity = \"uniform\"\ng = 0.0\n\
+        [[material]]\nname = \"line\"\nea = 1e5\ndamping = 2e3\nlinear_density = 0.0\n\
+        [[point]]\nname = \"anchor\"\nkind = \"fixed\"\nposition = [0.0, 0.0, 0.0]\n\
+        [[point]]\nname = \"fairlead\"\nkind = \"coupled\"\nposition = [10.5, 0.0, 0.0]\n\
+        [[line]]\nname = \"line\"\nmaterial = \"line\"\na = \"anchor\"\nb = \"fairlead\"\n\
+        length = 10.0\nsegments = 1\n";
+    let ctx = resources("coupled", text, "Dragged");
+    let info = Fmu::instance_model_info(&ctx).expect("an interface");
+    let var = |name: &str| {
+        info.variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .value_reference
+    };
+    let (x_vr, vx_vr, f_vr) = (
+        var("point.fairlead.position.x"),
+        var("point.fairlead.velocity.x"),
+        var("point.fairlead.force.x"),
+    );
+    let mut fmu = initialized(&ctx);
+    // The inputs start where the file puts the point.
+    assert_eq!(fmu.get_real(x_vr).expect("an input"), 10.5);
+    let log = Logger::null();
+    let v = 0.3;
+    for k in 0..10 {
+        let t = 0.5 * k as f64;
+        fmu.set_real(x_vr, 10.5 + v * t).expect("an input");
+        fmu.set_real(vx_vr, v).expect("an input");
+        assert_eq!(fmu.do_step(t, 0.5, &log), StepOutcome::Complete);
+        let x = 10.5 + v * (t + 0.5);
+        let expected = -(1e5 * (x / 10.0 - 1.0) + 2e3 * v / 10.0);
+        let force = fmu.get_real(f_vr).expect("an output");
+        assert!(
+            (force - expected).abs() < 1e-9 * expected.abs(),
+            "{force} against {expected}"
+        );
+    }
+}

@@ -180,8 +180,10 @@ impl Network {
     /// orbit, the gravity gradient's stiffness (as the Tether's; the small
     /// terms of the attitude kinematics are left out, as a simplified
     /// Newton iteration allows).
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn attitude_jacobian(
         &self,
+        t: f64,
         f: &FrameState,
         q: &[Vec3],
         p: &[Vec3],
@@ -196,7 +198,7 @@ impl Network {
                     continue;
                 };
                 let r = &self.rigid[rigid];
-                let (force, _) = self.segment_held(s, q, p, held.map(|h| h[n]));
+                let (force, _) = self.segment_held(s, t, q, p, held.map(|h| h[n]));
                 let kin = r.kinematics(q, p, &frame_rate);
                 let f_body = kin.rot.transpose() * force.direction * (force.tension * sign);
                 let stiff = offset.cross_matrix() * f_body.cross_matrix();
@@ -228,7 +230,7 @@ impl Network {
     pub(super) fn end_columns(&self, end: End, q: &[Vec3]) -> [Option<(usize, Mat3)>; 2] {
         match end {
             End::Node(b) => [Some((b, Mat3::identity())), None],
-            End::Fixed(_) => [None, None],
+            End::Fixed(_) | End::Coupled(_) => [None, None],
             End::Attached { rigid, offset } => {
                 let r = &self.rigid[rigid];
                 let turn = -r.rotation(q)
@@ -245,7 +247,7 @@ impl Network {
     pub(super) fn end_rows(&self, end: End, q: &[Vec3]) -> [Option<(usize, Mat3)>; 2] {
         match end {
             End::Node(b) => [Some((b, Mat3::identity() / self.masses[b])), None],
-            End::Fixed(_) => [None, None],
+            End::Fixed(_) | End::Coupled(_) => [None, None],
             End::Attached { rigid, offset } => {
                 let r = &self.rigid[rigid];
                 let b = r.block;

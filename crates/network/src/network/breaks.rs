@@ -50,14 +50,14 @@ impl Network {
         broken
     }
 
-    /// Each segment's load at `(q, p)`, its tension over its breaking
+    /// Each segment's load at `(t, q, p)`, its tension over its breaking
     /// tension (1), into `loads`; 0 for a segment that cannot break.
-    pub fn loads(&self, q: &[Vec3], p: &[Vec3], loads: &mut Vec<f64>) {
+    pub fn loads(&self, t: f64, q: &[Vec3], p: &[Vec3], loads: &mut Vec<f64>) {
         let broken = self.broken_lines();
         loads.clear();
         loads.extend(self.segments.iter().map(|s| {
             if s.breaking_tension > 0.0 && !broken[s.line.index()] {
-                self.segment_force(s, q, p).tension / s.breaking_tension
+                self.segment_force_at(s, t, q, p).tension / s.breaking_tension
             } else {
                 0.0
             }
@@ -78,11 +78,11 @@ impl Network {
     }
 
     /// Raise each line's entry of `peaks` (N) to its largest segment
-    /// tension at `(q, p)`.
-    pub fn record_peaks(&self, q: &[Vec3], p: &[Vec3], peaks: &mut [f64]) {
+    /// tension at `(t, q, p)`.
+    pub fn record_peaks(&self, t: f64, q: &[Vec3], p: &[Vec3], peaks: &mut [f64]) {
         for s in &self.segments {
             let peak = &mut peaks[s.line.index()];
-            *peak = peak.max(self.segment_force(s, q, p).tension);
+            *peak = peak.max(self.segment_force_at(s, t, q, p).tension);
         }
     }
 
@@ -90,7 +90,7 @@ impl Network {
     /// its breaking tension at `(q, p)`; returns the breaks.
     pub fn break_lines(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> Vec<Break> {
         let mut loads = Vec::new();
-        self.loads(q, p, &mut loads);
+        self.loads(t, q, p, &mut loads);
         // Per line: its most loaded segment (index into `segments`).
         let mut worst: Vec<Option<usize>> = vec![None; self.broken_lines().len()];
         for (k, s) in self.segments.iter().enumerate() {

@@ -59,7 +59,7 @@ impl ErrorScales {
                 let block = match e {
                     End::Node(b) => b,
                     End::Attached { rigid, .. } => net.rigid[rigid].block,
-                    End::Fixed(_) => continue,
+                    End::Fixed(_) | End::Coupled(_) => continue,
                 };
                 end_mass[l] = end_mass[l].max(net.masses[block]);
             }
@@ -118,8 +118,9 @@ impl ErrorScales {
         }
         for s in &net.segments {
             let line = s.line.index();
-            let (xa, va) = net.end_state(s.ends[0], q, p);
-            let (xb, vb) = net.end_state(s.ends[1], q, p);
+            // The coupled points where they were last given: weights only.
+            let (xa, va) = net.end_state(s.ends[0], net.coupled_time, q, p);
+            let (xb, vb) = net.end_state(s.ends[1], net.coupled_time, q, p);
             let (d, d_dot) = (xb - xa, vb - va);
             let length = d.norm();
             let scale = length.max(s.length);
@@ -164,7 +165,7 @@ pub fn weighted_norm(net: &Network, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 
     // error e_phi turning its offset d, R (J_r e_phi) x d.
     let error = |end: End, x: &[Vec3]| match end {
         End::Node(b) => x[b],
-        End::Fixed(_) => Vec3::zeros(),
+        End::Fixed(_) | End::Coupled(_) => Vec3::zeros(),
         End::Attached { rigid, offset } => {
             let m = &rigid_w[18 * rigid..18 * rigid + 18];
             let rot = Mat3::from_column_slice(&m[..9]);

@@ -10,8 +10,9 @@
 //! This version covers free and fixed points, point-mass and rigid bodies
 //! (module `bodies`), uniform gravity (zero for free space) in a ground
 //! frame, and central gravity in the rotating frame of a reference orbit
-//! (module `orbit`). A network that needs more (a coupled point, a reel,
-//! drag) is refused by [`Network::new`] with a message naming the item.
+//! (module `orbit`), and coupled points, which a host moves (module
+//! `coupled`). A network that needs more (a reel, drag) is refused by
+//! [`Network::new`] with a message naming the item.
 
 use crate::matrix::{NetworkMatrix, Pattern};
 use std::sync::Arc;
@@ -25,6 +26,9 @@ mod bodies_tests;
 pub mod breaks;
 #[cfg(test)]
 mod breaks_tests;
+pub mod coupled;
+#[cfg(test)]
+mod coupled_tests;
 mod error_norm;
 pub mod orbit;
 #[cfg(test)]
@@ -53,6 +57,8 @@ pub enum End {
     /// An attachment of a rigid body ([`Network::rigid`]'s index) at this
     /// offset from its centre of mass (m, body axes).
     Attached { rigid: usize, offset: Vec3 },
+    /// A coupled point ([`Network::coupled`]'s index), moved by the host.
+    Coupled(usize),
 }
 
 /// One segment of a line.
@@ -85,6 +91,10 @@ pub struct Network {
     rigid: Vec<bodies::Rigid>,
     /// Forces applied at each block (N, frame components): the inputs.
     external: Vec<Vec3>,
+    /// The coupled points' motions, and the time they were last given at
+    /// (s, from the run's start).
+    coupled: Vec<coupled::Coupled>,
+    coupled_time: f64,
     segments: Vec<Segment>,
     /// The frame of the positions and the gravity.
     field: Field,
@@ -112,6 +122,7 @@ impl Network {
         let layout = Layout::initial(topology).map_err(|e| Unsupported(e.to_string()))?;
         let pattern = Arc::new(pattern_of(&layout)?);
         let rigid = bodies::rigid_bodies(topology, &layout).map_err(Unsupported)?;
+        let coupled = coupled::coupled_points(topology);
         let mut masses = vec![0.0; layout.len()];
         for (i, p) in topology.points.iter().enumerate() {
             if let Some(b) = layout.point(topology::PointId::new(i)) {
@@ -145,6 +156,14 @@ impl Network {
                             }
                         }
                         (Some(b), _) => End::Node(b),
+                        (None, Anchor::Point(id))
+                            if topology.points[id.index()].kind == PointKind::Coupled =>
+                        {
+                            match coupled.iter().position(|c| c.point == id) {
+                                Some(c) => End::Coupled(c),
+                                None => End::Fixed(anchor_position(topology, anchor)),
+                            }
+                        }
                         (None, _) => End::Fixed(anchor_position(topology, anchor)),
                     }
                 };
@@ -153,7 +172,7 @@ impl Network {
                     match e {
                         End::Node(b) => masses[b] += 0.5 * s.mass(),
                         End::Attached { rigid: r, .. } => masses[rigid[r].block] += 0.5 * s.mass(),
-                        End::Fixed(_) => {}
+                        End::Fixed(_) | End::Coupled(_) => {}
                     }
                 }
                 segments.push(Segment {
@@ -185,6 +204,8 @@ impl Network {
             layout,
             pattern,
             external: vec![Vec3::zeros(); masses.len()],
+            coupled,
+            coupled_time: 0.0,
             masses,
             rigid,
             segments,
@@ -266,19 +287,27 @@ impl Network {
         self.state_from_frame(q, p)
     }
 
-    /// Position and velocity of a segment end.
-    fn end_state(&self, end: End, q: &[Vec3], p: &[Vec3]) -> (Vec3, Vec3) {
+    /// Position and velocity of a segment end at time `t` (s).
+    fn end_state(&self, end: End, t: f64, q: &[Vec3], p: &[Vec3]) -> (Vec3, Vec3) {
         match end {
             End::Node(b) => (q[b], p[b]),
             End::Fixed(x) => (x, Vec3::zeros()),
             End::Attached { rigid, offset } => self.rigid[rigid].point(q, p, &offset),
+            End::Coupled(c) => self.coupled[c].at(t),
         }
     }
 
-    /// The force state of segment `s` at `(q, p)`.
+    /// The force state of segment `s` at `(q, p)`, at the time the coupled
+    /// points were last given at (a run keeps it at its own time between
+    /// advances).
     pub fn segment_force(&self, s: &Segment, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
-        let (xa, va) = self.end_state(s.ends[0], q, p);
-        let (xb, vb) = self.end_state(s.ends[1], q, p);
+        self.segment_force_at(s, self.coupled_time, q, p)
+    }
+
+    /// The force state of segment `s` at `(t, q, p)`.
+    pub fn segment_force_at(&self, s: &Segment, t: f64, q: &[Vec3], p: &[Vec3]) -> SegmentForce {
+        let (xa, va) = self.end_state(s.ends[0], t, q, p);
+        let (xb, vb) = self.end_state(s.ends[1], t, q, p);
         s.material.segment(&(xb - xa), &(vb - va), s.length, 0.0)
     }
 
@@ -347,13 +376,13 @@ impl Network {
         a.iter_mut().for_each(|x| *x = Vec3::zeros());
         let mut switched = 0;
         for (k, s) in self.segments.iter().enumerate() {
-            let (f, other) = self.segment_held(s, q, p, held.map(|h| h[k]));
+            let (f, other) = self.segment_held(s, t, q, p, held.map(|h| h[k]));
             switched += usize::from(other);
             let pull = f.direction * f.tension;
             for (end, force) in [(s.ends[0], pull), (s.ends[1], -pull)] {
                 match end {
                     End::Node(b) => a[b] += force,
-                    End::Fixed(_) => {}
+                    End::Fixed(_) | End::Coupled(_) => {}
                     End::Attached { rigid, offset } => {
                         // The force at the centre, its torque (N m, body
                         // axes) in the attitude's entry.
@@ -399,7 +428,7 @@ impl Network {
         dq.reset(&self.pattern);
         dp.reset(&self.pattern);
         for (n, s) in self.segments.iter().enumerate() {
-            let (f, _) = self.segment_held(s, q, p, held.map(|h| h[n]));
+            let (f, _) = self.segment_held(s, t, q, p, held.map(|h| h[n]));
             // The force on end A is T u(d), d = x_B - x_A: its derivative
             // with respect to d is (k, c); on end B the force is opposite.
             let (k, c) = s.material.segment_jacobian(&f, s.length);
@@ -423,7 +452,7 @@ impl Network {
         }
         if !self.rigid.is_empty() {
             let f = self.field.frame(t);
-            self.attitude_jacobian(&f, q, p, held, dq, dp);
+            self.attitude_jacobian(t, &f, q, p, held, dq, dp);
         }
         if self.field.in_orbit() {
             self.orbit_jacobian(t, q, dq, dp);
@@ -475,8 +504,8 @@ impl SecondOrderSystem for Network {
         self.jacobian_with(t, q, p, None, dq, dp);
     }
 
-    fn branches(&self, _t: f64, q: &[Vec3], p: &[Vec3], b: &mut Vec<bool>) {
-        self.taut_segments(q, p, b);
+    fn branches(&self, t: f64, q: &[Vec3], p: &[Vec3], b: &mut Vec<bool>) {
+        self.taut_segments(t, q, p, b);
     }
 
     fn acceleration_held(
@@ -521,14 +550,6 @@ fn supported(t: &Topology) -> Result<(), Unsupported> {
         return Err(Unsupported(
             "environment.atmosphere = true: drag on networks is not modelled yet; use false".into(),
         ));
-    }
-    for p in &t.points {
-        if p.kind == PointKind::Coupled {
-            return Err(Unsupported(format!(
-                "point {}: coupled points are not modelled yet",
-                p.name
-            )));
-        }
     }
     for l in &t.lines {
         if l.reel.is_some() {

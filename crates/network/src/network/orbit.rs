@@ -66,7 +66,8 @@ impl Field {
                     true_anomaly: o.true_anomaly,
                 };
                 let orbit = KeplerOrbit::from_elements(env.mu, &elements, 0.0);
-                let fixed = t.points.iter().any(|p| p.kind == PointKind::Fixed);
+                // A fixed or coupled point is prescribed in the frame.
+                let fixed = t.points.iter().any(|p| p.kind != PointKind::Free);
                 Field {
                     gravity: Gravity::Central {
                         mu: env.mu,

@@ -57,18 +57,18 @@ impl StepHooks for Events<'_> {
     fn step_limit(&self, _t: f64, _q: &[Vec3], _p: &[Vec3]) -> f64 {
         f64::INFINITY
     }
-    fn watch_attempt(&mut self, _t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
+    fn watch_attempt(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> bool {
         self.watching = self.tries < BREAK_TRIES && self.network.breakable();
         if self.watching {
-            self.network.loads(q, p, &mut self.before);
+            self.network.loads(t, q, p, &mut self.before);
         }
         self.watching
     }
-    fn check_accepted(&mut self, _t: f64, h: f64, q: &[Vec3], p: &[Vec3]) -> Verdict {
+    fn check_accepted(&mut self, t: f64, h: f64, q: &[Vec3], p: &[Vec3]) -> Verdict {
         if !self.watching {
             return Verdict::Keep;
         }
-        self.network.loads(q, p, &mut self.after);
+        self.network.loads(t + h, q, p, &mut self.after);
         match Network::break_retry(&self.before, &self.after) {
             Some(fraction) => {
                 self.tries += 1;
@@ -78,7 +78,7 @@ impl StepHooks for Events<'_> {
         }
     }
     fn after_accepted(&mut self, t: f64, _h: f64, q: &mut Vec<Vec3>, p: &mut Vec<Vec3>) -> bool {
-        self.network.record_peaks(q, p, self.peaks);
+        self.network.record_peaks(t, q, p, self.peaks);
         let mut changed = false;
         if self.network.breakable() {
             let breaks = self.network.break_lines(t, q, p);
@@ -119,7 +119,8 @@ impl Run {
     /// Advance to `t_end` (s).
     pub fn advance(&mut self, t_end: f64) -> Result<(), Failure> {
         self.peaks.iter_mut().for_each(|x| *x = 0.0);
-        self.network.record_peaks(&self.q, &self.p, &mut self.peaks);
+        self.network
+            .record_peaks(self.t, &self.q, &self.p, &mut self.peaks);
         let mut events = Events {
             network: &mut self.network,
             watching: false,
@@ -134,8 +135,11 @@ impl Run {
             q: &mut self.q,
             p: &mut self.p,
         };
-        self.driver
-            .advance(&mut events, state, t_end, &self.settings)
+        let result = self
+            .driver
+            .advance(&mut events, state, t_end, &self.settings);
+        self.network.advance_coupled(self.t);
+        result
     }
 
     /// Per line, its largest segment tension (N) seen in the last advance:

@@ -85,6 +85,13 @@ impl Run {
             write_vec3(w, &r.body.torque);
         }
         write_vec3s(w, &net.external);
+        w.f64(net.coupled_time);
+        w.u64(net.coupled.len() as u64);
+        for c in &net.coupled {
+            write_vec3(w, &c.x);
+            write_vec3(w, &c.v);
+            w.f64(c.t0);
+        }
         w.u64(self.breaks.len() as u64);
         for b in &self.breaks {
             w.u64(b.line.index() as u64);
@@ -161,6 +168,22 @@ impl Run {
         }
         let blocks = self.q.len();
         self.network.external = read_vec3s(r, blocks, "applied forces")?;
+        self.network.coupled_time = finite(r.f64()?, "coupled points' time")?;
+        let n = r.len(56)?;
+        if n != self.network.coupled.len() {
+            return Err(format!(
+                "saved state holds {n} coupled points, the network has {}",
+                self.network.coupled.len()
+            ));
+        }
+        for c in &mut self.network.coupled {
+            c.x = read_vec3(r)?;
+            c.v = read_vec3(r)?;
+            c.t0 = finite(r.f64()?, "coupled point's time")?;
+            if !c.x.iter().chain(c.v.iter()).all(|x| x.is_finite()) {
+                return Err("saved state holds a coupled point's motion that is not finite".into());
+            }
+        }
         let lines = self.peaks.len();
         let n = r.len(40)?;
         self.breaks = (0..n)

@@ -15,15 +15,16 @@ impl Network {
     pub(super) fn segment_held(
         &self,
         s: &Segment,
+        t: f64,
         q: &[Vec3],
         p: &[Vec3],
         held: Option<bool>,
     ) -> (SegmentForce, bool) {
         let Some(taut) = held else {
-            return (self.segment_force(s, q, p), false);
+            return (self.segment_force_at(s, t, q, p), false);
         };
-        let (xa, va) = self.end_state(s.ends[0], q, p);
-        let (xb, vb) = self.end_state(s.ends[1], q, p);
+        let (xa, va) = self.end_state(s.ends[0], t, q, p);
+        let (xb, vb) = self.end_state(s.ends[1], t, q, p);
         let (force, branch) = s
             .material
             .segment_on(&(xb - xa), &(vb - va), s.length, 0.0, taut);
@@ -31,9 +32,9 @@ impl Network {
     }
 
     /// Segment `s`'s taut branch at `(q, p)`.
-    fn taut_branch(&self, s: &Segment, q: &[Vec3], p: &[Vec3]) -> TautBranch {
-        let (xa, va) = self.end_state(s.ends[0], q, p);
-        let (xb, vb) = self.end_state(s.ends[1], q, p);
+    fn taut_branch(&self, s: &Segment, t: f64, q: &[Vec3], p: &[Vec3]) -> TautBranch {
+        let (xa, va) = self.end_state(s.ends[0], t, q, p);
+        let (xb, vb) = self.end_state(s.ends[1], t, q, p);
         s.material
             .segment_on(&(xb - xa), &(vb - va), s.length, 0.0, true)
             .1
@@ -43,9 +44,9 @@ impl Network {
     /// of 64 rounding units of its ends' positions and velocities in its
     /// strain and strain rate. Below it the taut and slack branches are
     /// the same force.
-    fn roundoff_tension(&self, s: &Segment, q: &[Vec3], p: &[Vec3]) -> f64 {
-        let (xa, va) = self.end_state(s.ends[0], q, p);
-        let (xb, vb) = self.end_state(s.ends[1], q, p);
+    fn roundoff_tension(&self, s: &Segment, t: f64, q: &[Vec3], p: &[Vec3]) -> f64 {
+        let (xa, va) = self.end_state(s.ends[0], t, q, p);
+        let (xb, vb) = self.end_state(s.ends[1], t, q, p);
         let units = 64.0 * f64::EPSILON / s.length;
         let strain = units * (xa.amax() + xb.amax());
         let rate = units * (va.amax() + vb.amax());
@@ -55,11 +56,11 @@ impl Network {
     /// The branch to hold each segment on from `(q, p)`, into `taut`: its
     /// own, except that a segment whose taut branch is within round-off of
     /// zero tension is held taut (the branches are then the same force).
-    pub fn taut_segments(&self, q: &[Vec3], p: &[Vec3], taut: &mut Vec<bool>) {
+    pub fn taut_segments(&self, t: f64, q: &[Vec3], p: &[Vec3], taut: &mut Vec<bool>) {
         taut.clear();
         taut.extend(self.segments.iter().map(|s| {
-            let b = self.taut_branch(s, q, p);
-            b.own || b.tension.abs() <= self.roundoff_tension(s, q, p)
+            let b = self.taut_branch(s, t, q, p);
+            b.own || b.tension.abs() <= self.roundoff_tension(s, t, q, p)
         }));
     }
 
@@ -81,13 +82,13 @@ impl Network {
             .iter()
             .zip(taut)
             .filter_map(|(s, &held)| {
-                let end = self.taut_branch(s, span.q1, span.p1);
+                let end = self.taut_branch(s, span.t1, span.q1, span.p1);
                 if end.own == held
-                    || end.tension.abs() <= self.roundoff_tension(s, span.q1, span.p1)
+                    || end.tension.abs() <= self.roundoff_tension(s, span.t1, span.q1, span.p1)
                 {
                     return None;
                 }
-                let g0 = self.taut_branch(s, span.q0, span.p0).switching;
+                let g0 = self.taut_branch(s, span.t0, span.q0, span.p0).switching;
                 let g1 = end.switching;
                 let on_held_side = (g0 > 0.0) == held;
                 Some(if on_held_side && g0 != g1 {

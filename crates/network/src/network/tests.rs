@@ -259,9 +259,9 @@ fn what_is_not_modelled_yet_is_refused_by_name() {
     let built = Network::new(&t).expect("fixed points, a free ring, uniform gravity");
     // Three lines of their file's segments, the ring the border.
     assert_eq!(built.pattern().n_border(), 1);
-    t.points[0].kind = PointKind::Coupled;
+    t.environment.atmosphere = true;
     let e = Network::new(&t).unwrap_err();
-    assert!(e.0.contains(&format!("point {}", t.points[0].name)), "{e}");
+    assert!(e.0.contains("environment.atmosphere"), "{e}");
 }
 
 /// Three massless lines (EA 1e5 N, unstretched 100 m, one segment each)

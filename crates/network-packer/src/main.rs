@@ -12,7 +12,10 @@
 //! those resources at instantiation, so its GUID (a hash of it, which
 //! holds the file's SHA-256) matches.
 
-#[path = "../docs.rs"]
+// The packer's variable tables as HTML, shared by source: the packer is a
+// binary crate, and this command must not depend on it (it compiles the
+// Tether model).
+#[path = "../../packer/src/docs.rs"]
 #[allow(dead_code)]
 mod docs;
 

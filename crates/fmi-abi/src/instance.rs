@@ -567,3 +567,47 @@ pub unsafe fn free<F: Face, M: CoSimulation>(c: *mut c_void, func: &str) {
         drop(unsafe { Box::from_raw(c as *mut Instance<F, M>) });
     });
 }
+
+/// What an instantiation is checked against and serves: the expected GUID
+/// (FMI 2.0) or instantiation token (FMI 3.0), and the variables.
+pub struct Interface {
+    /// The expected GUID or instantiation token.
+    pub expected: String,
+    /// The variables, in the face's view.
+    pub variables: Vec<fmu_core::variables::ScalarVariable>,
+    /// The resource folder, when the interface had it read already.
+    pub resource_dir: Option<Option<std::path::PathBuf>>,
+}
+
+/// The interface of an instance named `name`: the build's own (`own`:
+/// its expected GUID or token and variables), or, where the model's comes
+/// from its resources ([`CoSimulation::INTERFACE_FROM_RESOURCES`]), the
+/// one it reads from `resources()`, hashed and viewed for the face by
+/// `view`. An `Err` is the model's message on its resources.
+pub fn interface<M: CoSimulation>(
+    name: &str,
+    resources: impl FnOnce() -> Option<std::path::PathBuf>,
+    own: impl FnOnce() -> (String, Vec<fmu_core::variables::ScalarVariable>),
+    view: impl FnOnce(
+        &fmu_core::variables::ModelInfo,
+    ) -> (String, Vec<fmu_core::variables::ScalarVariable>),
+) -> Result<Interface, String> {
+    if !M::INTERFACE_FROM_RESOURCES {
+        let (expected, variables) = own();
+        return Ok(Interface {
+            expected,
+            variables,
+            resource_dir: None,
+        });
+    }
+    let ctx = InstanceContext {
+        instance_name: name.to_owned(),
+        resource_dir: resources(),
+    };
+    let (expected, variables) = view(&M::instance_model_info(&ctx)?);
+    Ok(Interface {
+        expected,
+        variables,
+        resource_dir: Some(ctx.resource_dir),
+    })
+}

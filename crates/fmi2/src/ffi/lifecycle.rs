@@ -5,15 +5,17 @@
 use std::ffi::c_int;
 
 use fmi_abi::host;
+use fmi_abi::instance::Interface;
 use fmu_core::guard::guarded;
 
 use super::with_instance;
 use crate::instance::{mask, parse_resource_location, Fmi2, FmiState, Instance};
 use crate::logger::host_logger;
 use crate::types::*;
-use crate::variables::standard_log_categories;
+use crate::variables::{standard_log_categories, LogCategory, ScalarVariable};
 use crate::xml::guid;
 use crate::{CoSimulation, Experiment, InstanceContext};
+use fmu_core::Logger;
 
 /// `fmi2Instantiate`. Returns NULL (with a log message where a logger
 /// exists) for NULL `functions`, NULL instance name or GUID, a type other
@@ -172,24 +174,22 @@ unsafe fn instantiate_inner<M: CoSimulation>(
     };
     // An interface read from the resources needs them before the GUID
     // check; the build's own is checked first.
-    let (expected, variables, early_dir) = if M::INTERFACE_FROM_RESOURCES {
-        let ctx = InstanceContext {
-            instance_name: name.clone(),
-            resource_dir: resources(),
-        };
-        match M::instance_model_info(&ctx) {
-            Ok(own) => (
-                guid(&own),
-                own.fmi2_view().variables,
-                Some(ctx.resource_dir),
-            ),
-            Err(e) => {
-                logger.error(&format!("fmi2Instantiate: {e}"));
-                return std::ptr::null_mut();
-            }
+    let interface = fmi_abi::instance::interface::<M>(
+        &name,
+        resources,
+        || (expected_guid(), info.variables),
+        |own| (guid(own), own.fmi2_view().variables),
+    );
+    let Interface {
+        expected,
+        variables,
+        resource_dir: early_dir,
+    } = match interface {
+        Ok(i) => i,
+        Err(e) => {
+            logger.error(&format!("fmi2Instantiate: {e}"));
+            return std::ptr::null_mut();
         }
-    } else {
-        (expected_guid(), info.variables, None)
     };
     // SAFETY: NULL or NUL-terminated by the caller's contract.
     let received = unsafe { host::string(fmu_guid) };
@@ -197,11 +197,23 @@ unsafe fn instantiate_inner<M: CoSimulation>(
         logger.error(&format!("fmi2Instantiate: {e}"));
         return std::ptr::null_mut();
     }
-    let resource_dir = early_dir.unwrap_or_else(resources);
     let ctx = InstanceContext {
         instance_name: name,
-        resource_dir,
+        resource_dir: early_dir.unwrap_or_else(resources),
     };
+    create::<M>(ctx, logger, expected, variables, cbs, &categories)
+}
+
+/// The instance of `M` in `ctx`, served with `variables` and the GUID
+/// `expected`, or NULL with a message on `cbs`' logger.
+fn create<M: CoSimulation>(
+    ctx: InstanceContext,
+    logger: Logger,
+    expected: String,
+    variables: Vec<ScalarVariable>,
+    cbs: &fmi2CallbackFunctions,
+    categories: &[LogCategory],
+) -> fmi2Component {
     let model = M::instantiate(&ctx);
     match Instance::new(model, logger, ctx, expected, variables, ()) {
         Ok(inst) => {
@@ -214,7 +226,7 @@ unsafe fn instantiate_inner<M: CoSimulation>(
                 cbs.logger,
                 cbs.component_environment,
                 "?",
-                &categories,
+                categories,
                 false,
             );
             log.error(&format!("fmi2Instantiate: {e}"));

@@ -3,6 +3,7 @@
 //! parameters, event mode).
 
 use fmi_abi::host;
+use fmi_abi::instance::Interface;
 use fmu_core::guard::guarded;
 use fmu_core::variables::{standard_log_categories, Causality};
 use fmu_core::{CoSimulation, InstanceContext};
@@ -137,24 +138,27 @@ unsafe fn instantiate_inner<M: CoSimulation>(
     };
     // An interface read from the resources needs them before the token
     // check; the build's own is checked first.
-    let (expected, variables, early_dir) = if M::INTERFACE_FROM_RESOURCES {
-        let ctx = InstanceContext {
-            instance_name: name.clone().unwrap_or_default(),
-            resource_dir: resources(),
-        };
-        match M::instance_model_info(&ctx) {
-            Ok(own) => (
-                crate::xml::instantiation_token(&own),
+    let interface = fmi_abi::instance::interface::<M>(
+        name.as_deref().unwrap_or_default(),
+        resources,
+        || (expected_token(), info.variables),
+        |own| {
+            (
+                crate::xml::instantiation_token(own),
                 own.fmi3_view().variables,
-                Some(ctx.resource_dir),
-            ),
-            Err(e) => {
-                logger.error(&format!("{F}: {e}"));
-                return std::ptr::null_mut();
-            }
+            )
+        },
+    );
+    let Interface {
+        expected,
+        variables,
+        resource_dir: early_dir,
+    } = match interface {
+        Ok(i) => i,
+        Err(e) => {
+            logger.error(&format!("{F}: {e}"));
+            return std::ptr::null_mut();
         }
-    } else {
-        (expected_token(), info.variables, None)
     };
     if let Err(e) = check_request(name.as_deref(), received.as_deref(), &expected, request) {
         logger.error(&format!("{F}: {e}"));

@@ -89,53 +89,81 @@ impl ErrorScales {
         for s in 0..n {
             let (i, j) = (s + 1, s + 2);
             let l_s = sys.seg_len[s];
-            let d = q[j] - q[i];
-            let d_dot = p[j] - p[i];
-            let length = d.norm();
-            let scale = length.max(l_s);
-            let u = if length > 0.0 {
-                d / length
-            } else {
-                Vec3::zeros()
-            };
-            // Along the segment the error changes the strain, hence the
-            // tension: it is measured against the strain itself (plus the
-            // characteristic strain of the system), so that tensions are
-            // accurate to about relTol of their size. Across it, the error
-            // turns the segment and is measured against its length. The
-            // velocity error is measured against the segment's length rate
-            // at the bounce rate: a strain-relative velocity scale would ask
-            // for the segment's own fastest axial vibrations (hundreds of
-            // rad/s for short segments) to be resolved at round-off
-            // amplitudes, while their effect on the strain is already held
-            // by the position term.
-            let strain = (length / l_s - 1.0).abs() + self.strain_scale;
             // Never ask for the length to better than ~64 rounding units of
             // the positions it is computed from (a very stiff tether has
             // strains of 1e-11, below what doubles can resolve at 1e4 m).
             let roundoff = floor * (q[0].norm() + q[i].norm() + q[j].norm() + l_s);
-            let v_scale = d_dot.norm() + w_seg * scale;
-            // Stored for `weighted_norm`: the axial weight along the
-            // direction, then the squared transverse and velocity weights
-            // and the axial correction (see there).
-            let w_axial = 1.0 / (l_s * strain + roundoff);
-            let w_transverse = 1.0 / scale;
-            let ua = u * w_axial;
-            w.extend([
-                ua.x,
-                ua.y,
-                ua.z,
-                1.0 - (w_transverse / w_axial).powi(2),
-                w_transverse * w_transverse,
-                1.0 / (v_scale * v_scale),
-            ]);
+            let seg = SegmentScales {
+                length: l_s,
+                strain: self.strain_scale,
+                roundoff,
+                rate: w_seg,
+            };
+            w.extend(seg.weights(&(q[j] - q[i]), &(p[j] - p[i])));
         }
+    }
+}
+
+/// What one segment's error weights are measured against.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SegmentScales {
+    /// Unstretched length (m).
+    pub length: f64,
+    /// Characteristic strain (1), the floor of the strain scale.
+    pub strain: f64,
+    /// The smallest length error worth asking for (m), from the rounding
+    /// of the positions the length is computed from.
+    pub roundoff: f64,
+    /// Rate of the segment's length changes (rad/s): the bounce rate, at
+    /// least the system's characteristic rate.
+    pub rate: f64,
+}
+
+impl SegmentScales {
+    /// The six weights of a segment whose ends are `d` apart (m) and
+    /// separate at `d_dot` (m/s): its unit direction times the axial
+    /// weight, the axial correction `1 - (w_t/w_a)^2`, the squared
+    /// transverse weight and the squared velocity weight (the weights are
+    /// the inverse scales of the axial, transverse and velocity errors).
+    ///
+    /// Along the segment the error changes the strain, hence the tension:
+    /// it is measured against the strain itself (plus the characteristic
+    /// strain), so that tensions are accurate to about the relative
+    /// tolerance of their size. Across it, the error turns the segment and
+    /// is measured against its length. The velocity error is measured
+    /// against the segment's length rate at the bounce rate: a
+    /// strain-relative velocity scale would ask for the segment's own
+    /// fastest axial vibrations (hundreds of rad/s for short segments) to
+    /// be resolved at round-off amplitudes, while their effect on the
+    /// strain is already held by the position term.
+    #[inline]
+    pub fn weights(&self, d: &Vec3, d_dot: &Vec3) -> [f64; 6] {
+        let length = d.norm();
+        let scale = length.max(self.length);
+        let u = if length > 0.0 {
+            d / length
+        } else {
+            Vec3::zeros()
+        };
+        let strain = (length / self.length - 1.0).abs() + self.strain;
+        let v_scale = d_dot.norm() + self.rate * scale;
+        let w_axial = 1.0 / (self.length * strain + self.roundoff);
+        let w_transverse = 1.0 / scale;
+        let ua = u * w_axial;
+        [
+            ua.x,
+            ua.y,
+            ua.z,
+            1.0 - (w_transverse / w_axial).powi(2),
+            w_transverse * w_transverse,
+            1.0 / (v_scale * v_scale),
+        ]
     }
 }
 
 /// `64 eps / rtol` (1): scales position magnitudes into the smallest length
 /// error worth asking for at relative tolerance `rtol`.
-fn roundoff_floor(rtol: f64) -> f64 {
+pub fn roundoff_floor(rtol: f64) -> f64 {
     64.0 * f64::EPSILON / rtol
 }
 

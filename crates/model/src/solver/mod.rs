@@ -216,6 +216,34 @@ pub struct SolverStats {
 }
 
 impl SolverStats {
+    /// The counters in the order FMU states save them.
+    pub fn counters(&self) -> [u64; 7] {
+        [
+            self.steps,
+            self.rejected,
+            self.rhs_evaluations,
+            self.jacobians,
+            self.newton_iterations,
+            self.newton_failures,
+            self.switch_rejections,
+        ]
+    }
+
+    /// The counters of [`Self::counters`]' order.
+    pub fn from_counters(c: [u64; 7]) -> SolverStats {
+        let [steps, rejected, rhs_evaluations, jacobians, newton_iterations, newton_failures, switch_rejections] =
+            c;
+        SolverStats {
+            steps,
+            rejected,
+            rhs_evaluations,
+            jacobians,
+            newton_iterations,
+            newton_failures,
+            switch_rejections,
+        }
+    }
+
     /// Difference `self - earlier`, for per-communication-step reports.
     pub fn since(&self, earlier: &SolverStats) -> SolverStats {
         SolverStats {

@@ -7,7 +7,7 @@
 //! stiffness, no damping), and its line breaks no more: the two pieces
 //! fly free.
 
-use super::Network;
+use super::{Network, Segment};
 use tether_model::model::tether::Material;
 use tether_model::solver::Vec3;
 use topology::LineId;
@@ -30,33 +30,47 @@ pub struct Break {
     pub breaking_tension: f64,
 }
 
+impl Segment {
+    /// Break it: from now on it carries no force (no tension, stiffness or
+    /// damping).
+    pub(super) fn cut(&mut self) {
+        self.broken = true;
+        self.material = Material {
+            ea: 0.0,
+            damping: 0.0,
+            kappa: 0.0,
+        };
+    }
+}
+
 impl Network {
     /// Whether some segment may still break: it has a breaking tension and
     /// its line has not broken.
     pub fn breakable(&self) -> bool {
-        let broken = self.broken_lines();
         self.segments
             .iter()
-            .any(|s| s.breaking_tension > 0.0 && !broken[s.line.index()])
+            .any(|s| s.breaking_tension > 0.0 && !self.line_broken[s.line.index()])
     }
 
     /// Per line, whether it broke.
-    pub fn broken_lines(&self) -> Vec<bool> {
-        let lines = self.segments.iter().map(|s| s.line.index() + 1).max();
-        let mut broken = vec![false; lines.unwrap_or(0)];
+    pub fn broken_lines(&self) -> &[bool] {
+        &self.line_broken
+    }
+
+    /// Per line, whether one of its segments broke (after a restore).
+    pub(super) fn mark_broken_lines(&mut self) {
+        self.line_broken.iter_mut().for_each(|b| *b = false);
         for s in self.segments.iter().filter(|s| s.broken) {
-            broken[s.line.index()] = true;
+            self.line_broken[s.line.index()] = true;
         }
-        broken
     }
 
     /// Each segment's load at `(t, q, p)`, its tension over its breaking
     /// tension (1), into `loads`; 0 for a segment that cannot break.
     pub fn loads(&self, t: f64, q: &[Vec3], p: &[Vec3], loads: &mut Vec<f64>) {
-        let broken = self.broken_lines();
         loads.clear();
         loads.extend(self.segments.iter().map(|s| {
-            if s.breaking_tension > 0.0 && !broken[s.line.index()] {
+            if s.breaking_tension > 0.0 && !self.line_broken[s.line.index()] {
                 self.segment_force_at(s, t, q, p).tension / s.breaking_tension
             } else {
                 0.0
@@ -87,12 +101,14 @@ impl Network {
     }
 
     /// At time `t` (s), break every line whose most loaded segment carries
-    /// its breaking tension at `(q, p)`; returns the breaks.
-    pub fn break_lines(&mut self, t: f64, q: &[Vec3], p: &[Vec3]) -> Vec<Break> {
-        let mut loads = Vec::new();
-        self.loads(t, q, p, &mut loads);
+    /// its breaking tension, by the segments' `loads` there (from
+    /// [`Self::loads`]); returns the breaks.
+    pub fn break_lines(&mut self, t: f64, loads: &[f64]) -> Vec<Break> {
+        if !loads.iter().any(|&l| l >= 1.0) {
+            return Vec::new();
+        }
         // Per line: its most loaded segment (index into `segments`).
-        let mut worst: Vec<Option<usize>> = vec![None; self.broken_lines().len()];
+        let mut worst: Vec<Option<usize>> = vec![None; self.line_broken.len()];
         for (k, s) in self.segments.iter().enumerate() {
             let w = &mut worst[s.line.index()];
             if loads[k] >= 1.0 && w.is_none_or(|j| loads[k] > loads[j]) {
@@ -109,12 +125,8 @@ impl Network {
                 tension: loads[k] * s.breaking_tension,
                 breaking_tension: s.breaking_tension,
             });
-            s.broken = true;
-            s.material = Material {
-                ea: 0.0,
-                damping: 0.0,
-                kappa: 0.0,
-            };
+            s.cut();
+            self.line_broken[s.line.index()] = true;
         }
         breaks
     }

@@ -7,6 +7,7 @@
 //! segment and is measured against its length.
 
 use super::{End, Network};
+use tether_model::model::error_norm::{roundoff_floor, SegmentScales};
 use tether_model::model::gravity::Gravity;
 use tether_model::solver::{Mat3, Vec3};
 
@@ -30,12 +31,6 @@ pub struct ErrorScales {
     /// `3 (M/4) n^2 L` of the whole mass M split in two halves L apart, as
     /// the Tether's of its reduced mass), at least 1e-9.
     pub strain_scale: Vec<f64>,
-}
-
-/// `64 eps / rtol` (1): the smallest length error worth asking for, per
-/// unit of the positions it is computed from.
-fn roundoff_floor(rtol: f64) -> f64 {
-    64.0 * f64::EPSILON / rtol
 }
 
 impl ErrorScales {
@@ -121,28 +116,13 @@ impl ErrorScales {
             // The coupled points where they were last given: weights only.
             let (xa, va) = net.end_state(s.ends[0], net.coupled_time, q, p);
             let (xb, vb) = net.end_state(s.ends[1], net.coupled_time, q, p);
-            let (d, d_dot) = (xb - xa, vb - va);
-            let length = d.norm();
-            let scale = length.max(s.length);
-            let u = if length > 0.0 {
-                d / length
-            } else {
-                Vec3::zeros()
+            let seg = SegmentScales {
+                length: s.length,
+                strain: self.strain_scale[line],
+                roundoff: floor * (xa.norm() + xb.norm() + s.length),
+                rate: self.omega_wave[line].max(om),
             };
-            let strain = (length / s.length - 1.0).abs() + self.strain_scale[line];
-            let roundoff = floor * (xa.norm() + xb.norm() + s.length);
-            let v_scale = d_dot.norm() + self.omega_wave[line].max(om) * scale;
-            let w_axial = 1.0 / (s.length * strain + roundoff);
-            let w_transverse = 1.0 / scale;
-            let ua = u * w_axial;
-            w.extend([
-                ua.x,
-                ua.y,
-                ua.z,
-                1.0 - (w_transverse / w_axial).powi(2),
-                w_transverse * w_transverse,
-                1.0 / (v_scale * v_scale),
-            ]);
+            w.extend(seg.weights(&(xb - xa), &(vb - va)));
         }
         for r in &net.rigid {
             w.extend(r.rotation(q).iter());

@@ -18,7 +18,7 @@ use crate::matrix::{NetworkMatrix, Pattern};
 use std::sync::Arc;
 use tether_model::model::tether::{Material, SegmentForce};
 use tether_model::solver::{Mat3, SecondOrderSystem, Span, Vec3};
-use topology::{Anchor, Block, Law, Layout, LineId, PointKind, Topology};
+use topology::{Anchor, Block, Law, Layout, LineId, Topology};
 
 pub mod bodies;
 #[cfg(test)]
@@ -89,6 +89,8 @@ pub struct Network {
     masses: Vec<f64>,
     /// The rigid bodies.
     rigid: Vec<bodies::Rigid>,
+    /// Per line, whether it broke (module `breaks`).
+    line_broken: Vec<bool>,
     /// Forces applied at each block (N, frame components): the inputs.
     external: Vec<Vec3>,
     /// The coupled points' motions, and the time they were last given at
@@ -123,76 +125,8 @@ impl Network {
         let pattern = Arc::new(pattern_of(&layout)?);
         let rigid = bodies::rigid_bodies(topology, &layout).map_err(Unsupported)?;
         let coupled = coupled::coupled_points(topology);
-        let mut masses = vec![0.0; layout.len()];
-        for (i, p) in topology.points.iter().enumerate() {
-            if let Some(b) = layout.point(topology::PointId::new(i)) {
-                masses[b] += p.mass;
-            }
-        }
-        for (i, body) in topology.bodies.iter().enumerate() {
-            if let Some(b) = layout.body(topology::BodyId::new(i)) {
-                masses[b] += body.mass;
-            }
-        }
-        let mut segments = Vec::new();
-        for (l, line) in topology.lines.iter().enumerate() {
-            let id = LineId::new(l);
-            for (k, s) in line.segments.iter().enumerate() {
-                let end = |node: usize| {
-                    let anchor = if node == 0 { line.a } else { line.b };
-                    match (layout.line_node(id, node), anchor) {
-                        (Some(b), Anchor::Body { body, attachment })
-                            if node == 0 || node == line.segments.len() =>
-                        {
-                            match rigid.iter().position(|r| r.id == body) {
-                                Some(r) => End::Attached {
-                                    rigid: r,
-                                    offset: Vec3::from(
-                                        topology.bodies[body.index()].attachments[attachment]
-                                            .offset,
-                                    ),
-                                },
-                                None => End::Node(b),
-                            }
-                        }
-                        (Some(b), _) => End::Node(b),
-                        (None, Anchor::Point(id))
-                            if topology.points[id.index()].kind == PointKind::Coupled =>
-                        {
-                            match coupled.iter().position(|c| c.point == id) {
-                                Some(c) => End::Coupled(c),
-                                None => End::Fixed(anchor_position(topology, anchor)),
-                            }
-                        }
-                        (None, _) => End::Fixed(anchor_position(topology, anchor)),
-                    }
-                };
-                let ends = [end(k), end(k + 1)];
-                for e in ends {
-                    match e {
-                        End::Node(b) => masses[b] += 0.5 * s.mass(),
-                        End::Attached { rigid: r, .. } => masses[rigid[r].block] += 0.5 * s.mass(),
-                        End::Fixed(_) | End::Coupled(_) => {}
-                    }
-                }
-                segments.push(Segment {
-                    line: id,
-                    index: k,
-                    ends,
-                    length: s.length,
-                    material: Material {
-                        ea: s.ea,
-                        damping: s.damping,
-                        kappa: match s.law {
-                            Law::Bilinear => 0.0,
-                            Law::LowTension { kappa } => kappa,
-                        },
-                    },
-                    breaking_tension: s.breaking_tension,
-                    broken: false,
-                });
-            }
-        }
+        let segments = segments_of(topology, &layout, &rigid, &coupled);
+        let masses = masses_of(topology, &layout, &rigid, &segments);
         let attitude = |b: usize| matches!(layout.blocks()[b], Block::Attitude(_));
         if let Some(b) = (1..masses.len()).find(|&b| masses[b] <= 0.0 && !attitude(b)) {
             return Err(Unsupported(format!(
@@ -204,6 +138,7 @@ impl Network {
             layout,
             pattern,
             external: vec![Vec3::zeros(); masses.len()],
+            line_broken: vec![false; topology.lines.len()],
             coupled,
             coupled_time: 0.0,
             masses,
@@ -542,6 +477,104 @@ impl SecondOrderSystem for Network {
     fn weighted_norm(&self, w: &[f64], eq: &[Vec3], ep: &[Vec3]) -> f64 {
         error_norm::weighted_norm(self, w, eq, ep)
     }
+}
+
+/// The segments of `t`'s lines, line by line from end A, each end a block
+/// of `layout`, a rigid body's attachment, a coupled point or a fixed one.
+fn segments_of(
+    t: &Topology,
+    layout: &Layout,
+    rigid: &[bodies::Rigid],
+    coupled: &[coupled::Coupled],
+) -> Vec<Segment> {
+    let mut segments = Vec::new();
+    for (l, line) in t.lines.iter().enumerate() {
+        let id = LineId::new(l);
+        let n = line.segments.len();
+        for (k, s) in line.segments.iter().enumerate() {
+            let end = |node| segment_end(t, layout, rigid, coupled, id, node, n);
+            segments.push(Segment {
+                line: id,
+                index: k,
+                ends: [end(k), end(k + 1)],
+                length: s.length,
+                material: Material {
+                    ea: s.ea,
+                    damping: s.damping,
+                    kappa: match s.law {
+                        Law::Bilinear => 0.0,
+                        Law::LowTension { kappa } => kappa,
+                    },
+                },
+                breaking_tension: s.breaking_tension,
+                broken: false,
+            });
+        }
+    }
+    segments
+}
+
+/// Node `node` (0 to `n`) of line `id` as a segment end.
+fn segment_end(
+    t: &Topology,
+    layout: &Layout,
+    rigid: &[bodies::Rigid],
+    coupled: &[coupled::Coupled],
+    id: LineId,
+    node: usize,
+    n: usize,
+) -> End {
+    let line = &t.lines[id.index()];
+    let anchor = if node == 0 { line.a } else { line.b };
+    match (layout.line_node(id, node), anchor) {
+        (Some(b), Anchor::Body { body, attachment }) if node == 0 || node == n => {
+            match rigid.iter().position(|r| r.id == body) {
+                Some(r) => End::Attached {
+                    rigid: r,
+                    offset: Vec3::from(t.bodies[body.index()].attachments[attachment].offset),
+                },
+                None => End::Node(b),
+            }
+        }
+        (Some(b), _) => End::Node(b),
+        (None, Anchor::Point(p)) => match coupled.iter().position(|c| c.point == p) {
+            Some(c) => End::Coupled(c),
+            None => End::Fixed(anchor_position(t, anchor)),
+        },
+        (None, _) => End::Fixed(anchor_position(t, anchor)),
+    }
+}
+
+/// The lumped mass of each block of `layout` (kg): its point's or body's
+/// own, and half of each segment next to it (at a rigid body's centre).
+fn masses_of(
+    t: &Topology,
+    layout: &Layout,
+    rigid: &[bodies::Rigid],
+    segments: &[Segment],
+) -> Vec<f64> {
+    let mut masses = vec![0.0; layout.len()];
+    for (i, p) in t.points.iter().enumerate() {
+        if let Some(b) = layout.point(topology::PointId::new(i)) {
+            masses[b] += p.mass;
+        }
+    }
+    for (i, body) in t.bodies.iter().enumerate() {
+        if let Some(b) = layout.body(topology::BodyId::new(i)) {
+            masses[b] += body.mass;
+        }
+    }
+    for s in segments {
+        let half = 0.5 * t.lines[s.line.index()].segments[s.index].mass();
+        for e in s.ends {
+            match e {
+                End::Node(b) => masses[b] += half,
+                End::Attached { rigid: r, .. } => masses[rigid[r].block] += half,
+                End::Fixed(_) | End::Coupled(_) => {}
+            }
+        }
+    }
+    masses
 }
 
 /// Refuse what this version does not model, naming the item.

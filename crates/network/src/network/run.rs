@@ -81,7 +81,11 @@ impl StepHooks for Events<'_> {
         self.network.record_peaks(t, q, p, self.peaks);
         let mut changed = false;
         if self.network.breakable() {
-            let breaks = self.network.break_lines(t, q, p);
+            // The loads at this state, from `check_accepted` when it watched.
+            if !self.watching {
+                self.network.loads(t, q, p, &mut self.after);
+            }
+            let breaks = self.network.break_lines(t, &self.after);
             if !breaks.is_empty() {
                 self.tries = 0;
                 self.breaks.extend(breaks);

@@ -16,7 +16,6 @@ use fmu_core::snapshot::{Reader, Writer};
 use nalgebra::{Quaternion, UnitQuaternion};
 use tether_model::model::frame::{Reference, Trajectory};
 use tether_model::model::orbit::KeplerOrbit;
-use tether_model::model::tether::Material;
 use tether_model::solver::{SolverStats, Vec3};
 use topology::LineId;
 
@@ -41,19 +40,6 @@ fn read_vec3s(r: &mut Reader, expected: usize, what: &str) -> Result<Vec<Vec3>, 
         ));
     }
     (0..n).map(|_| read_vec3(r)).collect()
-}
-
-/// The counters of [`SolverStats`], in saved order.
-fn counters(s: &SolverStats) -> [u64; 7] {
-    [
-        s.steps,
-        s.rejected,
-        s.rhs_evaluations,
-        s.jacobians,
-        s.newton_iterations,
-        s.newton_failures,
-        s.switch_rejections,
-    ]
 }
 
 impl Run {
@@ -105,7 +91,7 @@ impl Run {
         write_vec3s(w, &self.p);
         w.opt_f64(self.driver.control.next);
         w.f64(self.driver.control.last_error);
-        counters(&self.driver.stats).iter().for_each(|c| w.u64(*c));
+        self.driver.stats.counters().iter().for_each(|c| w.u64(*c));
         w.f64s(&self.driver.carried());
     }
 
@@ -119,71 +105,20 @@ impl Run {
         Ok(())
     }
 
+    /// [`Run::load`] in the order of [`Run::save`].
     fn load_into(&mut self, r: &mut Reader) -> Result<(), String> {
         self.t = finite(r.f64()?, "time")?;
-        let reference = if r.bool()? {
-            let (mu, r0, v0, epoch) = (r.f64()?, read_vec3(r)?, read_vec3(r)?, r.f64()?);
-            KeplerOrbit::from_state(mu, r0, v0, epoch)
-                .map_err(|e| format!("saved state holds an unusable reference orbit: {e}"))?;
-            Reference::Kepler(KeplerOrbit { mu, r0, v0, epoch })
-        } else {
-            Reference::Fixed
-        };
-        if self.network.field.in_orbit() != matches!(reference, Reference::Kepler(_)) {
-            return Err("saved state holds the reference of another gravity model".into());
-        }
-        self.network.field.trajectory = Trajectory::new(reference);
-        let n = r.len(1)?;
-        if n != self.network.segments.len() {
-            return Err(format!(
-                "saved state holds {n} segments, the network has {}",
-                self.network.segments.len()
-            ));
-        }
-        for s in &mut self.network.segments {
-            if r.bool()? {
-                s.broken = true;
-                s.material = Material {
-                    ea: 0.0,
-                    damping: 0.0,
-                    kappa: 0.0,
-                };
-            }
-        }
-        let n = r.len(56)?;
-        if n != self.network.rigid.len() {
-            return Err(format!(
-                "saved state holds {n} rigid bodies, the network has {}",
-                self.network.rigid.len()
-            ));
-        }
-        for body in &mut self.network.rigid {
-            let c = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
-            let q = Quaternion::new(c[3], c[0], c[1], c[2]);
-            if !c.iter().all(|x| x.is_finite()) || (q.norm() - 1.0).abs() > 1e-6 {
-                return Err("saved state holds an attitude that is not a unit quaternion".into());
-            }
-            body.body.reference = UnitQuaternion::from_quaternion(q);
-            body.body.torque = read_vec3(r)?;
-        }
-        let blocks = self.q.len();
-        self.network.external = read_vec3s(r, blocks, "applied forces")?;
-        self.network.coupled_time = finite(r.f64()?, "coupled points' time")?;
-        let n = r.len(56)?;
-        if n != self.network.coupled.len() {
-            return Err(format!(
-                "saved state holds {n} coupled points, the network has {}",
-                self.network.coupled.len()
-            ));
-        }
-        for c in &mut self.network.coupled {
-            c.x = read_vec3(r)?;
-            c.v = read_vec3(r)?;
-            c.t0 = finite(r.f64()?, "coupled point's time")?;
-            if !c.x.iter().chain(c.v.iter()).all(|x| x.is_finite()) {
-                return Err("saved state holds a coupled point's motion that is not finite".into());
-            }
-        }
+        self.network.load_reference(r)?;
+        self.network.load_segments(r)?;
+        self.network.load_bodies(r)?;
+        self.network.load_inputs(r, self.q.len())?;
+        self.load_breaks(r)?;
+        self.load_vectors(r)?;
+        self.load_driver(r)
+    }
+
+    /// The breaks and the peaks.
+    fn load_breaks(&mut self, r: &mut Reader) -> Result<(), String> {
         let lines = self.peaks.len();
         let n = r.len(40)?;
         self.breaks = (0..n)
@@ -212,6 +147,12 @@ impl Run {
             ));
         }
         self.peaks = peaks;
+        Ok(())
+    }
+
+    /// The positions and velocities.
+    fn load_vectors(&mut self, r: &mut Reader) -> Result<(), String> {
+        let blocks = self.q.len();
         self.q = read_vec3s(r, blocks, "positions")?;
         self.p = read_vec3s(r, blocks, "velocities")?;
         if !self
@@ -222,25 +163,103 @@ impl Run {
         {
             return Err("saved state holds a position or velocity that is not finite".into());
         }
+        Ok(())
+    }
+
+    /// The step-size controller, the counters and the carried Jacobians.
+    fn load_driver(&mut self, r: &mut Reader) -> Result<(), String> {
         self.driver.control.next = r.opt_f64()?;
         self.driver.control.last_error = r.f64()?;
         let mut c = [0u64; 7];
         for x in &mut c {
             *x = r.u64()?;
         }
-        self.driver.stats = SolverStats {
-            steps: c[0],
-            rejected: c[1],
-            rhs_evaluations: c[2],
-            jacobians: c[3],
-            newton_iterations: c[4],
-            newton_failures: c[5],
-            switch_rejections: c[6],
-        };
+        self.driver.stats = SolverStats::from_counters(c);
         let carried = r.f64s()?;
         let template = NetworkMatrix::zeros(std::sync::Arc::clone(self.network.pattern()));
         self.driver
-            .restore_carried_like(&carried, blocks, &template)
+            .restore_carried_like(&carried, self.q.len(), &template)
+    }
+}
+
+impl Network {
+    /// The reference trajectory, which must be of this network's gravity.
+    fn load_reference(&mut self, r: &mut Reader) -> Result<(), String> {
+        let reference = if r.bool()? {
+            let (mu, r0, v0, epoch) = (r.f64()?, read_vec3(r)?, read_vec3(r)?, r.f64()?);
+            KeplerOrbit::from_state(mu, r0, v0, epoch)
+                .map_err(|e| format!("saved state holds an unusable reference orbit: {e}"))?;
+            Reference::Kepler(KeplerOrbit { mu, r0, v0, epoch })
+        } else {
+            Reference::Fixed
+        };
+        if self.field.in_orbit() != matches!(reference, Reference::Kepler(_)) {
+            return Err("saved state holds the reference of another gravity model".into());
+        }
+        self.field.trajectory = Trajectory::new(reference);
+        Ok(())
+    }
+
+    /// Which segments broke.
+    fn load_segments(&mut self, r: &mut Reader) -> Result<(), String> {
+        let n = r.len(1)?;
+        if n != self.segments.len() {
+            return Err(format!(
+                "saved state holds {n} segments, the network has {}",
+                self.segments.len()
+            ));
+        }
+        for s in &mut self.segments {
+            if r.bool()? {
+                s.cut();
+            }
+        }
+        self.mark_broken_lines();
+        Ok(())
+    }
+
+    /// The rigid bodies' reference attitudes and torques.
+    fn load_bodies(&mut self, r: &mut Reader) -> Result<(), String> {
+        let n = r.len(56)?;
+        if n != self.rigid.len() {
+            return Err(format!(
+                "saved state holds {n} rigid bodies, the network has {}",
+                self.rigid.len()
+            ));
+        }
+        for body in &mut self.rigid {
+            let c = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
+            let q = Quaternion::new(c[3], c[0], c[1], c[2]);
+            if !c.iter().all(|x| x.is_finite()) || (q.norm() - 1.0).abs() > 1e-6 {
+                return Err("saved state holds an attitude that is not a unit quaternion".into());
+            }
+            body.body.reference = UnitQuaternion::from_quaternion(q);
+            body.body.torque = read_vec3(r)?;
+        }
+        Ok(())
+    }
+
+    /// The applied forces on the `blocks` blocks and the coupled points'
+    /// motions.
+    fn load_inputs(&mut self, r: &mut Reader, blocks: usize) -> Result<(), String> {
+        self.external = read_vec3s(r, blocks, "applied forces")?;
+        self.coupled_time = finite(r.f64()?, "coupled points' time")?;
+        let n = r.len(56)?;
+        if n != self.coupled.len() {
+            return Err(format!(
+                "saved state holds {n} coupled points, the network has {}",
+                self.coupled.len()
+            ));
+        }
+        for c in &mut self.coupled {
+            c.x = read_vec3(r)?;
+            c.v = read_vec3(r)?;
+            c.t0 = finite(r.f64()?, "coupled point's time")?;
+            if !c.x.iter().chain(c.v.iter()).all(|x| x.is_finite()) {
+                return Err("saved state holds a coupled point's motion that is not finite".into());
+            }
+        }
+        Ok(())
     }
 }
 

@@ -39,19 +39,6 @@ fn read_vec3s(r: &mut Reader) -> Result<Vec<Vec3>, String> {
     (0..n).map(|_| read_vec3(r)).collect()
 }
 
-/// The counters of [`SolverStats`], in saved order.
-fn counters(s: &SolverStats) -> [u64; 7] {
-    [
-        s.steps,
-        s.rejected,
-        s.rhs_evaluations,
-        s.jacobians,
-        s.newton_iterations,
-        s.newton_failures,
-        s.switch_rejections,
-    ]
-}
-
 /// What a saved state holds besides the state vectors, the system and the
 /// integrator.
 struct Scalars {
@@ -96,7 +83,7 @@ impl Scalars {
         w.bool(self.min_length_warned);
         w.f64(self.control.next.unwrap_or(-1.0));
         w.f64(self.control.last_error);
-        for c in counters(&self.stats) {
+        for c in self.stats.counters() {
             w.u64(c);
         }
         w.f64(self.peak.tension);
